@@ -1,0 +1,28 @@
+// Where every agent's body, eyes and hands are in a world state, and all shapes of a world.
+#pragma once
+
+#include <vector>
+
+#include "engine/geometry.hpp"
+#include "engine/scene.hpp"
+#include "engine/world.hpp"
+
+namespace selfsim {
+
+/// The eye frame of an agent (looks along +x, z up) in `world`.
+Pose eye_pose(const SceneModel& scene, const WorldState& world, int agent);
+
+/// The world grasp frame of an agent's hand (robots: FK; humans: in front of the torso).
+Pose hand_pose(const SceneModel& scene, const WorldState& world, int agent, int hand);
+
+/// Appends the placed shapes of one agent's body (every robot link; a human's torso and head).
+void append_agent_shapes(const SceneModel& scene, const WorldState& world, int agent,
+                         std::vector<PlacedShape>& out);
+
+/// Every shape in the world: static bodies, present objects, every present agent's body.
+std::vector<PlacedShape> world_shapes(const SceneModel& scene, const WorldState& world);
+
+/// Expectation: every held object is moved to its holder's grasp frame.
+void apply_holding(const SceneModel& scene, WorldState& world);
+
+}  // namespace selfsim

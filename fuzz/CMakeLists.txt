@@ -1,0 +1,1 @@
+# libFuzzer targets (clang): built when SELFSIM_BUILD_FUZZ is on.

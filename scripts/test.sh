@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Sets up and runs the whole test suite: Release build and every ctest test, the installed
+# package from a consumer project, the unit tests again under ASan+UBSan, and the parser fuzzer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+root=$(pwd)
+
+echo "== Release build and ctest"
+scripts/build.sh
+ctest --test-dir build --output-on-failure -j2
+
+echo "== install and consume with find_package(selfsim)"
+rm -rf build/prefix build/consumer
+cmake --install build --prefix build/prefix >/dev/null
+cmake -S tests/consumer -B build/consumer -G Ninja -DCMAKE_PREFIX_PATH="$root/build/prefix" >/dev/null
+cmake --build build/consumer -j2
+build/consumer/consumer "$root/examples/competitive_game/game.goals"
+
+echo "== unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang)"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_COMPILER=clang++ -DSELFSIM_SANITIZE=ON -DSELFSIM_UNIT_TESTS_ONLY=ON \
+  -DSELFSIM_BUILD_FUZZ=ON >/dev/null
+cmake --build build-asan -j2
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build-asan --output-on-failure -j2 -L unit
+
+echo "== fuzzing the goal parser for ${SELFSIM_FUZZ_SECONDS:-60} s"
+scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-60}"

@@ -1,0 +1,31 @@
+# Unit tests: one Catch2 executable per module, each test case registered with ctest.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(selfsim_catch_main OBJECT catch_main.cpp)
+target_link_libraries(selfsim_catch_main PUBLIC Catch2::Catch2)
+
+foreach(module dsl engine planners actions)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(test_sources)
+    add_executable(selfsim_${module}_tests ${test_sources} $<TARGET_OBJECTS:selfsim_catch_main>)
+    target_link_libraries(selfsim_${module}_tests PRIVATE selfsim::${module} Catch2::Catch2)
+    target_compile_definitions(selfsim_${module}_tests PRIVATE
+      SELFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    catch_discover_tests(selfsim_${module}_tests
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      TEST_PREFIX "${module}: "
+      PROPERTIES LABELS unit)
+  endif()
+endforeach()
+
+# The command line, end to end: golden files and exit statuses (not run in the sanitizer build).
+if(NOT SELFSIM_UNIT_TESTS_ONLY)
+  file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+  foreach(script ${cli_tests})
+    get_filename_component(test_name ${script} NAME_WE)
+    add_test(NAME "cli: ${test_name}" COMMAND bash ${script} $<TARGET_FILE:selfsim> ${PROJECT_SOURCE_DIR}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties("cli: ${test_name}" PROPERTIES LABELS cli)
+  endforeach()
+endif()
