@@ -22,6 +22,8 @@ struct SightIgnore {
 };
 
 /// The shapes of one world, prepared for fast segment queries (built once per world and frame).
+/// A shape blocks a line when the segment passes through its interior: touching its surface
+/// (a grazing line, or a point lying on it) does not block.
 class SightIndex {
  public:
   SightIndex() = default;
@@ -32,10 +34,22 @@ class SightIndex {
   const std::vector<PlacedShape>& shapes() const { return shapes_; }
 
  private:
-  struct Prepared;
+  /// One shape ready for the exact test: its frame inverted, its dimensions halved.
+  struct Prepared {
+    Eigen::Matrix3d shape_from_world_rotation;
+    Vec3 centre;  ///< world position of the shape's origin
+    Vec3 half;    ///< box: half extents; others: (radius, radius, half length)
+    ShapeKind kind = ShapeKind::kBox;
+    ShapeOwner owner;
+  };
+  bool blocks(const Prepared& shape, const Vec3& from, const Vec3& delta) const;
+
   std::vector<PlacedShape> shapes_;
-  std::vector<Aabb> boxes_;
-  std::vector<Pose> shape_from_world_;
+  std::vector<Prepared> prepared_;  ///< largest bounding boxes first: likely blockers early
+  /// Widened bounding boxes of `prepared_` in single precision, as six arrays of `padded_`
+  /// values (min x, y, z, max x, y, z) so that the prefilter runs four or eight boxes at once.
+  std::vector<float> bounds_;
+  int padded_ = 0;
 };
 
 }  // namespace selfsim
