@@ -9,6 +9,13 @@
 
 namespace selfsim {
 
+/// A human's gaze heading in `world`: toward its tracked agent's base (kTrack), else
+/// AgentState::gaze_yaw. Robots look through their eye link instead.
+double gaze_yaw(const SceneModel& scene, const WorldState& world, int agent);
+
+/// Writes every human's gaze_yaw from gaze_yaw() (tracking humans turn to their target).
+void update_gazes(const SceneModel& scene, WorldState& world);
+
 /// The eye frame of an agent (looks along +x, z up) in `world`.
 Pose eye_pose(const SceneModel& scene, const WorldState& world, int agent);
 
@@ -19,10 +26,14 @@ Pose hand_pose(const SceneModel& scene, const WorldState& world, int agent, int 
 void append_agent_shapes(const SceneModel& scene, const WorldState& world, int agent,
                          std::vector<PlacedShape>& out);
 
+/// The placed shape of one movable object (owner kObject) at its pose in `world`.
+PlacedShape object_shape(const SceneModel& scene, const WorldState& world, int object);
+
 /// Every shape in the world: static bodies, present objects, every present agent's body.
 std::vector<PlacedShape> world_shapes(const SceneModel& scene, const WorldState& world);
 
-/// Expectation: every held object is moved to its holder's grasp frame.
+/// Expectation: every held object (ObjectState::holder and ::hand set) is moved to its
+/// holder's grasp frame.
 void apply_holding(const SceneModel& scene, WorldState& world);
 
 }  // namespace selfsim

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,14 +33,14 @@ struct RobotJoint {
   int child_link = 0;
   Pose origin = Pose::Identity();  ///< parent link from joint frame at q = 0
   Vec3 axis = Vec3::UnitZ();
-  double lower = 0, upper = 0;     ///< position limits (continuous: unbounded)
-  double max_velocity = 1;         ///< rad/s or m/s, from the URDF
-  int q_index = -1;                ///< index into the joint vector; -1 for fixed joints
+  double lower = 0, upper = 0;  ///< position limits (continuous: unbounded)
+  double max_velocity = 1;      ///< rad/s or m/s, from the URDF
+  int q_index = -1;             ///< index into the joint vector; -1 for fixed joints
 };
 
 /// A hand: the link it is on, the grasp frame in which a held object sits, and its arm's joints.
 struct RobotHand {
-  std::string name;                ///< e.g. "left", "right"
+  std::string name;  ///< e.g. "left", "right"
   int link = 0;
   Pose grasp = Pose::Identity();   ///< link from grasp frame
   std::vector<int> arm_q_indices;  ///< joint-vector indices of this arm, shoulder first
@@ -81,8 +80,8 @@ class RobotModel {
   const Eigen::VectorXd& home() const { return home_; }  ///< the sidecar's initial joint vector
   /// Joint index of a moving joint by its q index, for limits and velocities.
   const RobotJoint& joint_for_q(int q_index) const { return joints_[q_to_joint_[q_index]]; }
-  int find_link(const std::string& name) const;      ///< -1 if absent
-  int find_hand(const std::string& name) const;      ///< -1 if absent
+  int find_link(const std::string& name) const;               ///< -1 if absent
+  int find_hand(const std::string& name) const;               ///< -1 if absent
   int find_posture(int hand, const std::string& name) const;  ///< -1 if absent
   /// Link pairs that never collide with each other (adjacent links and the sidecar's list).
   const std::vector<std::pair<int, int>>& allowed_collisions() const { return allowed_; }
@@ -99,6 +98,9 @@ class RobotModel {
   int dof_ = 0;
   Eigen::VectorXd home_;
 };
+
+/// Sets the arm joints of posture `posture` (an index into postures()) in the joint vector `q`.
+void apply_posture(const RobotModel& model, int posture, Eigen::VectorXd& q);
 
 /// World pose of every link for a base pose and joint vector (Pinocchio style: model in, data out).
 void forward_kinematics(const RobotModel& model, const Pose2& base, const Eigen::VectorXd& q,

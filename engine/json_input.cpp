@@ -1,0 +1,266 @@
+// Reading user-written JSON with precise error places (line/column, JSON pointer).
+#include "engine/json_input.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace selfsim {
+
+namespace {
+
+// RFC 6901: "~" and "/" in a key are escaped in a pointer.
+std::string escape_pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// nlohmann's message reads "[json.exception.parse_error.101] parse error at line 1, column 5:
+// syntax error ..."; keep only what comes after the place, which we print ourselves.
+std::string parse_error_reason(const std::string& what) {
+  const std::size_t column = what.find("column ");
+  std::size_t start = what.find(": ", column == std::string::npos ? 0 : column);
+  if (start == std::string::npos) return what;
+  return what.substr(start + 2);
+}
+
+}  // namespace
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    Diagnostic diagnostic;
+    diagnostic.place.file = path;
+    diagnostic.message = "cannot read " + what + " (no such file or not readable)";
+    throw InputError(diagnostic);
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+JsonDocument read_json_file(const std::string& path, const std::string& what) {
+  JsonDocument document;
+  document.path = path;
+  const std::string text = read_text_file(path, what);
+  try {
+    document.root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    // error.byte is the 1-based index of the last character read.
+    const std::size_t offset = error.byte == 0 ? 0 : std::min(error.byte - 1, text.size());
+    int line = 1;
+    std::size_t line_start = 0;
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        line_start = i + 1;
+      }
+    }
+    std::size_t line_end = text.find('\n', line_start);
+    if (line_end == std::string::npos) line_end = text.size();
+    Diagnostic diagnostic;
+    diagnostic.place.file = path;
+    diagnostic.place.line = line;
+    diagnostic.place.column = static_cast<int>(offset - line_start) + 1;
+    diagnostic.message = "invalid JSON: " + parse_error_reason(error.what());
+    diagnostic.source_line = text.substr(line_start, line_end - line_start);
+    if (!diagnostic.source_line.empty() && diagnostic.source_line.back() == '\r') {
+      diagnostic.source_line.pop_back();
+    }
+    throw InputError(diagnostic);
+  }
+  return document;
+}
+
+void fail_at(const std::string& file, const std::string& pointer, const std::string& message) {
+  Diagnostic diagnostic;
+  diagnostic.place.file = file;
+  diagnostic.place.json_pointer = pointer.empty() ? "/" : pointer;
+  diagnostic.message = message;
+  throw InputError(diagnostic);
+}
+
+std::string json_type_name(const nlohmann::json& value) {
+  switch (value.type()) {
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+    case nlohmann::json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unsupported value";
+  }
+}
+
+void JsonValue::fail(const std::string& message) const { fail_at(file(), pointer_, message); }
+
+void JsonValue::expected(const std::string& what) const {
+  fail("expected " + what + ", got " + json_type_name(*value_));
+}
+
+double JsonValue::as_number() const {
+  if (!value_->is_number()) expected("a number");
+  const double number = value_->get<double>();
+  if (!std::isfinite(number)) fail("expected a finite number");
+  return number;
+}
+
+double JsonValue::as_positive() const {
+  if (!value_->is_number()) expected("a positive number");
+  const double number = as_number();
+  if (!(number > 0)) fail("expected a positive number, got " + value_->dump());
+  return number;
+}
+
+int JsonValue::as_int() const {
+  if (!value_->is_number_integer()) expected("an integer");
+  const long long number = value_->get<long long>();
+  if (number < -1000000 || number > 1000000) fail("integer out of range: " + value_->dump());
+  return static_cast<int>(number);
+}
+
+bool JsonValue::as_bool() const {
+  if (!value_->is_boolean()) expected("true or false");
+  return value_->get<bool>();
+}
+
+std::string JsonValue::as_string() const {
+  if (!value_->is_string()) expected("a string");
+  std::string text = value_->get<std::string>();
+  if (text.empty()) fail("expected a non-empty string");
+  return text;
+}
+
+std::vector<JsonValue> JsonValue::as_array(std::size_t min_size) const {
+  if (!value_->is_array()) expected("an array");
+  if (value_->size() < min_size) {
+    fail("expected an array of at least " + std::to_string(min_size) + " elements, got " +
+         std::to_string(value_->size()));
+  }
+  std::vector<JsonValue> items;
+  for (std::size_t i = 0; i < value_->size(); ++i) {
+    items.emplace_back(*document_, (*value_)[i], pointer_ + "/" + std::to_string(i));
+  }
+  return items;
+}
+
+Vec3 JsonValue::as_vec3() const {
+  if (!value_->is_array() || value_->size() != 3) expected("an array of 3 numbers [x, y, z]");
+  const std::vector<JsonValue> items = as_array();
+  return Vec3(items[0].as_number(), items[1].as_number(), items[2].as_number());
+}
+
+void JsonValue::require_object() const {
+  if (!value_->is_object()) expected("an object");
+}
+
+bool JsonValue::has(const std::string& key) const {
+  require_object();
+  return value_->contains(key);
+}
+
+JsonValue JsonValue::at(const std::string& key) const {
+  require_object();
+  const auto found = value_->find(key);
+  if (found == value_->end()) fail("missing field \"" + key + "\"");
+  return JsonValue(*document_, *found, pointer_ + "/" + escape_pointer_token(key));
+}
+
+void JsonValue::allow_only(std::initializer_list<const char*> allowed) const {
+  require_object();
+  std::vector<std::string> names(allowed.begin(), allowed.end());
+  for (const auto& item : value_->items()) {
+    bool known = false;
+    for (const std::string& name : names) known = known || name == item.key();
+    if (known) continue;
+    std::string message = "unknown field \"" + item.key() + "\"";
+    const std::string suggestion = closest_match(item.key(), names);
+    if (!suggestion.empty()) message += " (did you mean \"" + suggestion + "\"?)";
+    fail_at(file(), pointer_ + "/" + escape_pointer_token(item.key()), message);
+  }
+}
+
+std::vector<std::string> JsonValue::keys() const {
+  require_object();
+  std::vector<std::string> out;
+  for (const auto& item : value_->items()) out.push_back(item.key());
+  return out;
+}
+
+double JsonValue::number_or(const std::string& key, double fallback) const {
+  return has(key) ? at(key).as_number() : fallback;
+}
+
+std::string JsonValue::string_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? at(key).as_string() : fallback;
+}
+
+bool JsonValue::bool_or(const std::string& key, bool fallback) const {
+  return has(key) ? at(key).as_bool() : fallback;
+}
+
+Shape read_shape(const JsonValue& value) {
+  const std::vector<std::string> types = {"box", "cylinder", "sphere", "capsule"};
+  const std::string type = value.at("type").as_string();
+  if (type == "box") {
+    value.allow_only({"type", "size"});
+    const JsonValue size = value.at("size");
+    const std::vector<JsonValue> items = size.as_array();
+    if (items.size() != 3) size.expected("an array of 3 positive numbers [x, y, z]");
+    return Shape::box(items[0].as_positive(), items[1].as_positive(), items[2].as_positive());
+  }
+  if (type == "sphere") {
+    value.allow_only({"type", "radius"});
+    return Shape::sphere(value.at("radius").as_positive());
+  }
+  if (type == "cylinder" || type == "capsule") {
+    value.allow_only({"type", "radius", "length"});
+    const double radius = value.at("radius").as_positive();
+    const double length = value.at("length").as_positive();
+    return type == "cylinder" ? Shape::cylinder(radius, length) : Shape::capsule(radius, length);
+  }
+  std::string message =
+      "unknown shape type \"" + type + "\" (expected box, cylinder, sphere or capsule";
+  const std::string suggestion = closest_match(type, types);
+  message += suggestion.empty() ? ")" : "; did you mean \"" + suggestion + "\"?)";
+  value.at("type").fail(message);
+}
+
+Pose read_pose(const JsonValue& value) {
+  value.allow_only({"xyz", "rpy", "yaw", "yaw_deg"});
+  Pose pose = Pose::Identity();
+  if (value.has("xyz")) pose.translation() = value.at("xyz").as_vec3();
+  const int rotations =
+      (value.has("rpy") ? 1 : 0) + (value.has("yaw") ? 1 : 0) + (value.has("yaw_deg") ? 1 : 0);
+  if (rotations > 1) value.fail("give only one of \"rpy\", \"yaw\" and \"yaw_deg\"");
+  Vec3 rpy = Vec3::Zero();
+  if (value.has("rpy")) rpy = value.at("rpy").as_vec3();
+  if (value.has("yaw")) rpy.z() = value.at("yaw").as_number();
+  if (value.has("yaw_deg")) rpy.z() = value.at("yaw_deg").as_number() * M_PI / 180;
+  // URDF convention: fixed-axis roll about x, then pitch about y, then yaw about z.
+  pose.linear() =
+      (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+       Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+          .toRotationMatrix();
+  return pose;
+}
+
+}  // namespace selfsim
