@@ -1,18 +1,57 @@
-// `selfsim parse`: not built yet (see the issues).
+// `selfsim parse FILE [--json] [--goals NAME]`: a goal file's canonical form or its JSON.
 #include <iostream>
+#include <memory>
 
 #include "cli/commands.hpp"
+#include "dsl/parser.hpp"
+#include "dsl/printer.hpp"
 
 namespace selfsim::cli {
 
+namespace {
+
+struct ParseOptions {
+  std::string file;
+  bool json = false;
+  std::string goals;  // empty: every goal set
+};
+
+int run_parse(const ParseOptions& options) {
+  const GoalFile file = load_goal_file(options.file);
+  const GoalSet* only = nullptr;
+  if (!options.goals.empty()) {
+    only = file.find(options.goals);
+    if (!only) {
+      std::string message = "no goal set `" + options.goals + "` in the file";
+      const std::string suggestion = closest_match(options.goals, file.set_names());
+      if (!suggestion.empty()) message += "; did you mean `" + suggestion + "`?";
+      Diagnostic diagnostic;
+      diagnostic.place.file = options.file;
+      diagnostic.message = message;
+      throw InputError(diagnostic);
+    }
+  }
+  if (options.json) {
+    nlohmann::json out = to_json(file);
+    if (only) out = {{"goal_sets", nlohmann::json::array({to_json(*only)})}};
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << (only ? canonical(*only) : canonical(file));
+  }
+  return 0;
+}
+
+}  // namespace
+
 void add_parse_command(CLI::App& app, CommandBody& body) {
-  CLI::App* command = app.add_subcommand("parse", "(not yet available)");
-  command->callback([&body] {
-    body = [] {
-      std::cerr << "selfsim parse: not available yet\n";
-      return 2;
-    };
-  });
+  auto options = std::make_shared<ParseOptions>();
+  CLI::App* command = app.add_subcommand(
+      "parse", "Parse a goal file and print its canonical form (or its JSON with --json)");
+  command->add_option("FILE", options->file, "The goal file (see docs/dsl.md)")->required();
+  command->add_flag("--json", options->json, "Print the syntax tree as JSON");
+  command->add_option("--goals", options->goals, "Print only the goal set called NAME")
+      ->type_name("NAME");
+  command->callback([&body, options] { body = [options] { return run_parse(*options); }; });
 }
 
 }  // namespace selfsim::cli

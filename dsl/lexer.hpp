@@ -1,0 +1,45 @@
+// The goal language's tokens and the lexer that cuts text into them (shared by other scripts).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dsl/diagnostics.hpp"
+
+namespace selfsim {
+
+/// A token's category. Words cover names and keywords alike (`not-sees` is one word).
+enum class TokenKind {
+  kWord,
+  kLeftBrace,
+  kRightBrace,
+  kLeftParen,
+  kRightParen,
+  kSemicolon,
+  kNewline,
+  kEnd,
+  kError,  ///< a character the language does not use; `text` holds the message
+};
+
+/// One token with its place in the text (line and column 1-based, columns in bytes).
+struct Token {
+  TokenKind kind = TokenKind::kEnd;
+  std::string text;
+  int line = 1;
+  int column = 1;
+};
+
+/// Cuts `text` into tokens; comments (`#` to the end of the line) and blanks are dropped. The
+/// list always ends with kEnd, or with kError at the first character that cannot start a token.
+std::vector<Token> tokenize(const std::string& text);
+
+/// The byte offset of the first byte that is not well-formed UTF-8, or npos if all is well.
+std::size_t find_invalid_utf8(const std::string& text);
+
+/// Splits `text` into its lines, without the line ends (`\n` or `\r\n`).
+std::vector<std::string> split_lines(const std::string& text);
+
+/// A readable rendering of a token for messages: `word`, `{`, "end of line", "end of file".
+std::string describe(const Token& token);
+
+}  // namespace selfsim

@@ -1,0 +1,156 @@
+// Checking the names of goals against a scene's names, with "did you mean" suggestions.
+#include "dsl/names.hpp"
+
+#include <algorithm>
+
+#include "dsl/lexer.hpp"
+
+namespace selfsim {
+
+namespace {
+
+void collect(const Clause& clause, std::vector<NameUse>& uses) {
+  const auto add = [&](const Term& term, NameRole role) {
+    if (term.kind == Term::Kind::kName) uses.push_back({term.name, role, term.place});
+  };
+  switch (clause.kind) {
+    case Clause::Kind::kFact: {
+      NameRole left = NameRole::kAny, right = NameRole::kAny;
+      if (clause.relation == Relation::kIn) left = NameRole::kThing, right = NameRole::kPlace;
+      if (clause.relation == Relation::kCarries) left = NameRole::kAgent, right = NameRole::kObject;
+      add(clause.args.at(0), left);
+      add(clause.args.at(1), right);
+      break;
+    }
+    case Clause::Kind::kAttitude:
+      if (clause.agent.kind == Specifier::Kind::kName) {
+        uses.push_back({clause.agent.name, NameRole::kAgent, clause.agent.place});
+      }
+      if (clause.object) add(*clause.object, NameRole::kThing);
+      if (clause.inner) collect(*clause.inner, uses);
+      break;
+    case Clause::Kind::kNot:
+      collect(*clause.inner, uses);
+      break;
+    case Clause::Kind::kAnd:
+    case Clause::Kind::kOr:
+      for (const ClausePtr& operand : clause.operands) collect(*operand, uses);
+      break;
+  }
+}
+
+std::string role_name(NameRole role) {
+  switch (role) {
+    case NameRole::kAgent:
+      return "agent";
+    case NameRole::kObject:
+      return "object";
+    case NameRole::kThing:
+      return "object or agent";
+    case NameRole::kPlace:
+      return "region or container";
+    case NameRole::kAny:
+      return "agent, object or region";
+  }
+  return "name";
+}
+
+class Resolver {
+ public:
+  Resolver(const NameTable& names, const std::string& source)
+      : lines_(source.empty() ? std::vector<std::string>{} : split_lines(source)) {
+    for (const NameTable::Agent& agent : names.agents) agents_.push_back(agent.name);
+    objects_ = names.objects;
+    objects_.insert(objects_.end(), names.object_kinds.begin(), names.object_kinds.end());
+    regions_ = names.regions;
+  }
+
+  void check(const NameUse& use) const {
+    const bool agent = among(use.name, agents_);
+    const bool object = among(use.name, objects_);
+    const bool region = among(use.name, regions_);
+    bool fits = false;
+    std::vector<std::string> candidates;
+    switch (use.role) {
+      case NameRole::kAgent:
+        fits = agent;
+        candidates = agents_;
+        break;
+      case NameRole::kObject:
+        fits = object;
+        candidates = objects_;
+        break;
+      case NameRole::kThing:
+        fits = object || agent;
+        candidates = join({&objects_, &agents_});
+        break;
+      case NameRole::kPlace:
+        fits = region || object;
+        candidates = join({&regions_, &objects_});
+        break;
+      case NameRole::kAny:
+        fits = agent || object || region;
+        candidates = join({&agents_, &objects_, &regions_});
+        break;
+    }
+    if (fits) return;
+    std::string message;
+    if (agent || object || region) {
+      const std::string what = agent ? "an agent" : object ? "an object" : "a region";
+      message =
+          "`" + use.name + "` is " + what + ", but a " + role_name(use.role) + " is needed here";
+    } else {
+      message = "unknown " + role_name(use.role) + " `" + use.name + "`";
+      const std::string suggestion = closest_match(use.name, candidates);
+      if (!suggestion.empty()) message += "; did you mean `" + suggestion + "`?";
+    }
+    std::string line;
+    if (use.place.line >= 1 && use.place.line <= static_cast<int>(lines_.size())) {
+      line = lines_[use.place.line - 1];
+    }
+    throw InputError({use.place, message, line});
+  }
+
+ private:
+  static bool among(const std::string& name, const std::vector<std::string>& names) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  }
+
+  static std::vector<std::string> join(
+      std::initializer_list<const std::vector<std::string>*> lists) {
+    std::vector<std::string> all;
+    for (const auto* list : lists) all.insert(all.end(), list->begin(), list->end());
+    return all;
+  }
+
+  std::vector<std::string> lines_;
+  std::vector<std::string> agents_, objects_, regions_;
+};
+
+}  // namespace
+
+std::vector<NameUse> collect_names(const Clause& clause) {
+  std::vector<NameUse> uses;
+  collect(clause, uses);
+  return uses;
+}
+
+std::vector<NameUse> collect_names(const GoalFile& file) {
+  std::vector<NameUse> uses;
+  for (const GoalSet& set : file.sets) {
+    for (const Goal& goal : set.goals) collect(*goal.clause, uses);
+  }
+  return uses;
+}
+
+void resolve_names(const GoalFile& file, const NameTable& names, const std::string& source) {
+  const Resolver resolver(names, source.empty() ? file.source : source);
+  for (const NameUse& use : collect_names(file)) resolver.check(use);
+}
+
+void resolve_names(const Clause& clause, const NameTable& names, const std::string& source) {
+  const Resolver resolver(names, source);
+  for (const NameUse& use : collect_names(clause)) resolver.check(use);
+}
+
+}  // namespace selfsim
