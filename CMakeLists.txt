@@ -32,6 +32,7 @@ find_package(urdfdom REQUIRED)
 find_package(ompl REQUIRED)  # OMPL 1.5 exports variables, not targets
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 set(SELFSIM_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -65,7 +66,7 @@ endfunction()
 selfsim_module(dsl PUBLIC_DEPS nlohmann_json::nlohmann_json)
 selfsim_module(engine
   PUBLIC_DEPS selfsim::dsl Eigen3::Eigen
-  PRIVATE_DEPS fcl urdfdom::urdfdom_model)
+  PRIVATE_DEPS fcl urdfdom::urdfdom_model tinyxml2::tinyxml2)
 selfsim_module(planners
   PUBLIC_DEPS selfsim::engine
   PRIVATE_DEPS fcl ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system
