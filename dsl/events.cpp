@@ -1,0 +1,351 @@
+// The event-script parser: one event or question a line, with goal-language diagnostics.
+#include "dsl/events.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "dsl/lexer.hpp"
+#include "dsl/parser.hpp"
+
+namespace selfsim {
+namespace {
+
+/// A piece of one line: a word (names, keywords, numbers), `:` or `?`.
+struct Piece {
+  enum class Kind { kWord, kColon, kQuestion, kSymbol, kEnd };
+  Kind kind = Kind::kEnd;
+  std::string text;
+  int column = 1;  ///< 1-based byte column in the file's line
+};
+
+const std::vector<std::string>& event_verbs() {
+  static const std::vector<std::string> verbs = {"enters", "exits", "is", "moves", "picks", "puts"};
+  return verbs;
+}
+
+bool is_keyword(const std::string& word) {
+  static const std::vector<std::string> keywords = {"enters", "exits", "is",    "in",    "moves",
+                                                    "to",     "picks", "up",    "puts",  "at",
+                                                    "where",  "does",  "think", "thinks"};
+  for (const std::string& keyword : keywords) {
+    if (word == keyword) return true;
+  }
+  return false;
+}
+
+bool word_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-' || c == '.';
+}
+
+/// Reads one line of a script: tokens and where they are, and the place for messages.
+class LineReader {
+ public:
+  LineReader(std::string file, int line, std::string text, int first_column)
+      : file_(std::move(file)), line_(line), text_(std::move(text)) {
+    cut(first_column);
+  }
+
+  const Piece& peek() const { return pieces_[next_]; }
+  Piece take() { return next_ + 1 < pieces_.size() ? pieces_[next_++] : pieces_[next_]; }
+  bool at_end() const { return peek().kind == Piece::Kind::kEnd; }
+  bool peek_word(const char* word) const {
+    return peek().kind == Piece::Kind::kWord && peek().text == word;
+  }
+  const std::string& text() const { return text_; }
+
+  [[noreturn]] void fail(int column, const std::string& message) const {
+    throw InputError({{file_, line_, column, ""}, message, text_});
+  }
+
+  static std::string describe(const Piece& piece) {
+    switch (piece.kind) {
+      case Piece::Kind::kEnd:
+        return "the end of the line";
+      case Piece::Kind::kColon:
+        return "':'";
+      case Piece::Kind::kQuestion:
+        return "'?'";
+      case Piece::Kind::kWord:
+      case Piece::Kind::kSymbol:
+        break;
+    }
+    return "'" + piece.text + "'";
+  }
+
+  /// A name (not a keyword) or an error saying what was expected after `after`.
+  NameRef name(const std::string& what, const std::string& after) {
+    const Piece& piece = peek();
+    if (piece.kind != Piece::Kind::kWord || is_keyword(piece.text) ||
+        !(std::isalpha(static_cast<unsigned char>(piece.text[0])) || piece.text[0] == '_')) {
+      const std::string where =
+          after.empty() ? " at the start of the event" : " after '" + after + "'";
+      fail(piece.column, "expected " + what + where + ", found " + describe(piece));
+    }
+    Piece taken = take();
+    return NameRef{taken.text, SourcePlace{file_, line_, taken.column, ""}, text_};
+  }
+
+  /// The keyword `word`, or an error saying it was expected after `after`.
+  void keyword(const char* word, const std::string& after) {
+    if (!peek_word(word)) {
+      fail(peek().column,
+           std::string("expected '") + word + "' after '" + after + "', found " + describe(peek()));
+    }
+    take();
+  }
+
+  /// Nothing more on the line, or an error naming what follows `what`.
+  void finish(const std::string& what) const {
+    if (!at_end()) fail(peek().column, "unexpected " + describe(peek()) + " after " + what);
+  }
+
+  /// The text from `column` to the end of the line's meaningful part, trimmed.
+  std::string rest_from(int column) const {
+    std::string rest = text_.substr(static_cast<std::size_t>(column - 1), end_column_ - column);
+    while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t')) rest.pop_back();
+    return rest;
+  }
+
+  SourcePlace place(int column) const { return SourcePlace{file_, line_, column, ""}; }
+
+ private:
+  void cut(int first_column) {
+    std::size_t i = static_cast<std::size_t>(first_column - 1);
+    while (i < text_.size()) {
+      const char c = text_[i];
+      if (c == '#') break;
+      if (c == ' ' || c == '\t' || c == '\r') {
+        ++i;
+        continue;
+      }
+      const int column = static_cast<int>(i) + 1;
+      if (c == ':' || c == '?') {
+        pieces_.push_back(
+            {c == ':' ? Piece::Kind::kColon : Piece::Kind::kQuestion, std::string(1, c), column});
+        ++i;
+        continue;
+      }
+      if (!word_char(c)) {
+        // Any other character (a whole UTF-8 sequence): the event grammar rejects it where it
+        // stands, while a clause question hands it on to the goal language's parser.
+        std::size_t end = i + 1;
+        while (end < text_.size() && (static_cast<unsigned char>(text_[end]) & 0xC0) == 0x80) ++end;
+        pieces_.push_back({Piece::Kind::kSymbol, text_.substr(i, end - i), column});
+        i = end;
+        continue;
+      }
+      std::size_t end = i;
+      while (end < text_.size() && word_char(text_[end])) ++end;
+      pieces_.push_back({Piece::Kind::kWord, text_.substr(i, end - i), column});
+      i = end;
+    }
+    end_column_ = static_cast<int>(i) + 1;
+    pieces_.push_back({Piece::Kind::kEnd, "", end_column_});
+  }
+
+  std::string file_;
+  int line_;
+  std::string text_;
+  std::vector<Piece> pieces_;
+  std::size_t next_ = 0;
+  int end_column_ = 1;
+};
+
+std::string join_words(const LineReader& reader, int from_column) {
+  std::istringstream words(reader.rest_from(from_column));
+  std::string word, joined;
+  while (words >> word) joined += (joined.empty() ? "" : " ") + word;
+  return joined;
+}
+
+Event parse_event(LineReader& reader) {
+  Event event;
+  const int start = reader.peek().column;
+  event.place = reader.place(start);
+  event.actor = reader.name("an agent or object name", "");
+  const Piece verb = reader.peek();
+  if (verb.kind != Piece::Kind::kWord) {
+    reader.fail(verb.column, "expected an event after '" + event.actor.name +
+                                 "' (enters, exits, is in, moves, picks up, puts), found " +
+                                 LineReader::describe(verb));
+  }
+  reader.take();
+  if (verb.text == "enters" || verb.text == "exits") {
+    event.kind = verb.text == "enters" ? Event::Kind::kEnters : Event::Kind::kExits;
+    event.region = reader.name("a region name", verb.text);
+  } else if (verb.text == "is") {
+    event.kind = Event::Kind::kIsIn;
+    reader.keyword("in", "is");
+    event.region = reader.name("a region name", "in");
+  } else if (verb.text == "moves") {
+    event.kind = Event::Kind::kMoves;
+    event.object = reader.name("an object name", "moves");
+    reader.keyword("to", "moves " + event.object.name);
+    event.region = reader.name("a region name", "to");
+  } else if (verb.text == "picks") {
+    event.kind = Event::Kind::kPicksUp;
+    reader.keyword("up", "picks");
+    event.object = reader.name("an object name", "up");
+  } else if (verb.text == "puts") {
+    event.kind = Event::Kind::kPutsIn;
+    event.object = reader.name("an object name", "puts");
+    reader.keyword("in", "puts " + event.object.name);
+    event.region = reader.name("a region name", "in");
+  } else {
+    std::string message = "unknown event '" + verb.text +
+                          "' (expected enters, exits, is in, moves, picks up or puts)";
+    const std::string suggestion = closest_match(verb.text, event_verbs());
+    if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
+    reader.fail(verb.column, message);
+  }
+  reader.finish("the event");
+  event.text = join_words(reader, start);
+  return event;
+}
+
+Question parse_where(LineReader& reader, Question question) {
+  reader.keyword("where", "?");
+  if (reader.peek_word("is")) {
+    reader.take();
+    question.object = reader.name("an object or agent name", "is");
+    reader.finish("the question");
+    return question;
+  }
+  if (!reader.peek_word("does")) {
+    reader.fail(reader.peek().column, "expected 'is' or 'does' after 'where', found " +
+                                          LineReader::describe(reader.peek()));
+  }
+  reader.take();
+  question.path.push_back(reader.name("an agent name", "does"));
+  reader.keyword("think", "does " + question.path.back().name);
+  for (;;) {
+    NameRef name =
+        reader.name("an agent or object name",
+                    question.path.size() == 1 ? std::string("think") : std::string("thinks"));
+    if (reader.peek_word("is")) {
+      reader.take();
+      question.object = std::move(name);
+      reader.finish("the question");
+      return question;
+    }
+    if (!reader.peek_word("thinks")) {
+      reader.fail(reader.peek().column, "expected 'thinks' or 'is' after '" + name.name +
+                                            "', found " + LineReader::describe(reader.peek()));
+    }
+    reader.take();
+    question.path.push_back(std::move(name));
+  }
+}
+
+Question parse_question_at(LineReader& reader) {
+  Question question;
+  if (reader.at_end()) reader.fail(reader.peek().column, "expected a question after '?'");
+  const int column = reader.peek().column;
+  question.place = reader.place(column);
+  question.source_line = reader.text();
+  question.text = join_words(reader, column);
+  if (reader.peek_word("where")) {
+    question.kind = Question::Kind::kWhere;
+    return parse_where(reader, std::move(question));
+  }
+  question.kind = Question::Kind::kClause;
+  const std::string clause_text = reader.rest_from(column);
+  question.clause = parse_clause(clause_text, question.place, reader.text());
+  return question;
+}
+
+}  // namespace
+
+Question parse_question(const std::string& text, const SourcePlace& start,
+                        const std::string& source_line) {
+  // Place the question inside its line so columns and carets come out right.
+  const std::string line = source_line.empty() ? text : source_line;
+  int first_column = start.column > 0 ? start.column : 1;
+  if (source_line.empty()) first_column = 1;
+  LineReader reader(start.file, start.line > 0 ? start.line : 1, line, first_column);
+  return parse_question_at(reader);
+}
+
+EventScript parse_event_script(const std::string& text, const std::string& filename) {
+  EventScript script;
+  script.file = filename;
+  const std::size_t invalid = find_invalid_utf8(text);
+  if (invalid != std::string::npos) {
+    int line = 1;
+    int column = 1;
+    for (std::size_t i = 0; i < invalid; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    throw InputError({{filename, line, column, ""}, "the file is not valid UTF-8", ""});
+  }
+  const std::vector<std::string> lines = split_lines(text);
+  std::optional<double> last_time;
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    LineReader reader(filename, static_cast<int>(l) + 1, lines[l], 1);
+    if (reader.at_end()) continue;
+    if (reader.peek().kind == Piece::Kind::kQuestion) {
+      reader.take();
+      script.questions.push_back(parse_question_at(reader));
+      script.items.push_back({true, static_cast<int>(script.questions.size()) - 1});
+      continue;
+    }
+    std::optional<double> at;
+    if (reader.peek_word("at")) {
+      reader.take();
+      const Piece time = reader.peek();
+      char* end = nullptr;
+      const double seconds =
+          time.kind == Piece::Kind::kWord ? std::strtod(time.text.c_str(), &end) : NAN;
+      if (time.kind != Piece::Kind::kWord || end == time.text.c_str() || *end != '\0' ||
+          !std::isfinite(seconds) || seconds < 0 || seconds > 1e6) {
+        reader.fail(time.column, "expected a time in seconds (0 to 1000000) after 'at', found " +
+                                     LineReader::describe(time));
+      }
+      if (last_time && seconds < *last_time) {
+        std::ostringstream message;
+        message << "time " << time.text << " is before the time of an earlier event (" << *last_time
+                << " s)";
+        reader.fail(time.column, message.str());
+      }
+      reader.take();
+      if (reader.peek().kind != Piece::Kind::kColon) {
+        reader.fail(reader.peek().column, "expected ':' after 'at " + time.text + "', found " +
+                                              LineReader::describe(reader.peek()));
+      }
+      reader.take();
+      if (reader.peek().kind == Piece::Kind::kQuestion) {
+        reader.fail(reader.peek().column,
+                    "a question takes no time: it is asked when the events before it are done");
+      }
+      if (reader.at_end()) {
+        reader.fail(reader.peek().column, "expected an event after 'at " + time.text + ":'");
+      }
+      at = seconds;
+      last_time = seconds;
+    }
+    Event event = parse_event(reader);
+    event.at_seconds = at;
+    script.events.push_back(std::move(event));
+    script.items.push_back({false, static_cast<int>(script.events.size()) - 1});
+  }
+  return script;
+}
+
+EventScript load_event_script(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({{path, 0, 0, ""}, "cannot read the event script", ""});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_event_script(text.str(), path);
+}
+
+}  // namespace selfsim

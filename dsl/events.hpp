@@ -1,0 +1,80 @@
+// Event scripts for the observer mode: scripted happenings and the questions asked about them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/ast.hpp"
+#include "dsl/diagnostics.hpp"
+
+namespace selfsim {
+
+/// A name as written in a script, with its place (names are resolved against a scene later).
+struct NameRef {
+  std::string name;
+  SourcePlace place;
+  std::string source_line;  ///< the whole line, for carets in later diagnostics
+};
+
+/// One scripted happening.
+struct Event {
+  enum class Kind {
+    kEnters,   ///< `A enters REGION`: A walks into the region
+    kExits,    ///< `A exits REGION`: A walks back out (to where it came in from)
+    kIsIn,     ///< `X is in REGION`: object or agent X is placed there at once
+    kMoves,    ///< `A moves O to REGION`: A walks to O, picks it up, carries it there, puts it
+    kPicksUp,  ///< `A picks up O`: A walks to O and takes it in a free hand
+    kPutsIn,   ///< `A puts O in REGION`: A carries O (held) to the region and puts it there
+  };
+  Kind kind = Kind::kEnters;
+  NameRef actor;                     ///< the agent (kIsIn: the object or agent placed)
+  NameRef object;                    ///< kMoves, kPicksUp, kPutsIn
+  NameRef region;                    ///< every kind but kPicksUp
+  std::optional<double> at_seconds;  ///< `at 4.5:`: when it starts (else: after the one before)
+  SourcePlace place;                 ///< where the event's first word is
+  std::string text;                  ///< the event as written, without time or comment
+};
+
+/// A question about the minds.
+struct Question {
+  enum class Kind {
+    kWhere,   ///< `where is O`, `where does A think [B thinks ...] O is`
+    kClause,  ///< any clause of the goal language, answered yes / no
+  };
+  Kind kind = Kind::kWhere;
+  std::vector<NameRef> path;  ///< kWhere: the agents whose thoughts, outermost first
+  NameRef object;             ///< kWhere
+  ClausePtr clause;           ///< kClause
+  std::string text;           ///< the question as written, without `?`, trimmed
+  SourcePlace place;          ///< where the question's text begins
+  std::string source_line;
+};
+
+/// One line of a script that does something: an event or a question, in script order.
+struct ScriptItem {
+  bool is_question = false;
+  int index = 0;  ///< into EventScript::events or EventScript::questions
+};
+
+/// A parsed event script.
+struct EventScript {
+  std::string file;
+  std::vector<Event> events;
+  std::vector<Question> questions;
+  std::vector<ScriptItem> items;
+};
+
+/// Parses the text of an event script; throws InputError (`FILE:LINE:COL: error: ...`, the
+/// line and a caret, "did you mean" for misspelt words) on any malformed line.
+EventScript parse_event_script(const std::string& text, const std::string& filename);
+
+/// Reads and parses an event script file (a missing file or bytes that are not UTF-8 are
+/// InputErrors too).
+EventScript load_event_script(const std::string& path);
+
+/// Parses one question (without `?`), e.g. from the command line's `--ask`; `start` places it.
+Question parse_question(const std::string& text, const SourcePlace& start,
+                        const std::string& source_line = "");
+
+}  // namespace selfsim
