@@ -1,0 +1,38 @@
+// Reading and writing behaviour trees: options shared by the JSON and BehaviorTree.CPP formats.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "engine/action.hpp"
+#include "engine/bt.hpp"
+#include "engine/scene.hpp"
+
+namespace selfsim::bt {
+
+/// Checks a Condition's clause text; returns the problem ("1:5: unknown word") or "" when fine.
+using ClauseChecker = std::function<std::string(const std::string& clause)>;
+
+/// What a tree reader needs: the registry for action names and ports, and optionally a scene
+/// (then object, region, agent, hand and posture names in ports must exist in it) and a clause
+/// checker for Condition nodes.
+struct TreeReadOptions {
+  const ActionRegistry* registry = nullptr;  ///< required
+  const SceneModel* scene = nullptr;         ///< optional: check names in ports
+  int agent = -1;                            ///< the acting agent, for hand and posture names
+  ClauseChecker check_clause;                ///< optional: check Condition clauses
+};
+
+/// Reads a tree from a file, by extension: `.json` (docs/behaviour-trees.md) or `.xml`
+/// (BehaviorTree.CPP v4). Throws InputError with the place on any problem.
+Tree load_tree(const std::string& path, const TreeReadOptions& options);
+
+/// The whole text of a file; throws InputError when it cannot be read.
+std::string read_text_file(const std::string& path);
+
+/// The problem with an action node's name and parameters under `options` ("" when fine);
+/// `bad_key` gets the offending parameter key, if any.
+std::string check_action_node(const TreeReadOptions& options, const std::string& action,
+                              const ActionParams& params, std::string* bad_key);
+
+}  // namespace selfsim::bt

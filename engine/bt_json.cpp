@@ -1,0 +1,294 @@
+// The JSON tree format: writing every node kind, reading it back with placed errors.
+#include "engine/bt_json.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "dsl/diagnostics.hpp"
+
+namespace selfsim::bt {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json node_to_json(const Node& node) {
+  ordered_json out;
+  out["type"] = kind_name(node.kind());
+  if (!node.name().empty()) out["name"] = node.name();
+  switch (node.kind()) {
+    case NodeKind::kParallel: {
+      const auto& parallel = static_cast<const Parallel&>(node);
+      out["success_threshold"] = parallel.success_threshold();
+      out["failure_threshold"] = parallel.failure_threshold();
+      break;
+    }
+    case NodeKind::kRetry:
+      out["attempts"] = static_cast<const Retry&>(node).attempts();
+      break;
+    case NodeKind::kCondition:
+      out["clause"] = static_cast<const ConditionNode&>(node).clause();
+      break;
+    case NodeKind::kAction: {
+      const auto& action = static_cast<const ActionNode&>(node);
+      out["action"] = action.action();
+      ordered_json params = ordered_json::object();
+      for (const auto& [key, value] : action.params().values()) params[key] = value;
+      out["params"] = params;
+      break;
+    }
+    default:
+      break;
+  }
+  switch (node.kind()) {
+    case NodeKind::kInverter:
+    case NodeKind::kRetry:
+      out["child"] = node_to_json(*node.children()[0]);
+      break;
+    case NodeKind::kSequence:
+    case NodeKind::kFallback:
+    case NodeKind::kReactiveSequence:
+    case NodeKind::kParallel: {
+      ordered_json children = ordered_json::array();
+      for (const std::unique_ptr<Node>& child : node.children()) {
+        children.push_back(node_to_json(*child));
+      }
+      out["children"] = children;
+      break;
+    }
+    default:
+      break;
+  }
+  return out;
+}
+
+// Reads nodes, throwing InputError at the JSON pointer of the problem.
+class Reader {
+ public:
+  Reader(const std::string& file, const TreeReadOptions& options)
+      : file_(file), options_(options) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
+    SourcePlace place;
+    place.file = file_;
+    place.json_pointer = pointer;
+    throw InputError(Diagnostic{place, message, ""});
+  }
+
+  void only_keys(const json& object, const std::string& pointer,
+                 const std::vector<std::string>& allowed, const std::string& what) const {
+    for (const auto& item : object.items()) {
+      if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) continue;
+      const std::string close = closest_match(item.key(), allowed);
+      std::string list;
+      for (const std::string& key : allowed) list += (list.empty() ? "" : ", ") + key;
+      fail(pointer + "/" + item.key(),
+           "unknown key '" + item.key() + "' in " + what +
+               (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; allowed: " + list);
+    }
+  }
+
+  const json& require(const json& object, const std::string& key, const std::string& pointer,
+                      const std::string& what) const {
+    const auto found = object.find(key);
+    if (found == object.end()) fail(pointer, what + " needs the key '" + key + "'");
+    return *found;
+  }
+
+  std::string string_at(const json& value, const std::string& pointer) const {
+    if (!value.is_string()) fail(pointer, "expected a string, got " + describe(value));
+    return value.get<std::string>();
+  }
+
+  int int_at(const json& value, const std::string& pointer) const {
+    if (!value.is_number_integer()) fail(pointer, "expected an integer, got " + describe(value));
+    return value.get<int>();
+  }
+
+  static std::string describe(const json& value) {
+    std::string text = value.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    return std::string(value.type_name()) + " " + text;
+  }
+
+  std::unique_ptr<Node> node(const json& value, const std::string& pointer) const {
+    if (!value.is_object()) fail(pointer, "expected a node object, got " + describe(value));
+    const std::string type =
+        string_at(require(value, "type", pointer, "a node"), pointer + "/type");
+    std::unique_ptr<Node> made = make(type, value, pointer);
+    if (value.contains("name")) made->set_name(string_at(value["name"], pointer + "/name"));
+    return made;
+  }
+
+  std::vector<std::unique_ptr<Node>> children(const json& value, const std::string& pointer,
+                                              const std::string& type) const {
+    const json& list = require(value, "children", pointer, "a " + type);
+    if (!list.is_array()) {
+      fail(pointer + "/children", "expected an array of nodes, got " + describe(list));
+    }
+    std::vector<std::unique_ptr<Node>> out;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      out.push_back(node(list[i], pointer + "/children/" + std::to_string(i)));
+    }
+    return out;
+  }
+
+  std::unique_ptr<Node> make(const std::string& type, const json& value,
+                             const std::string& pointer) const {
+    if (type == "Sequence" || type == "Fallback" || type == "ReactiveSequence") {
+      only_keys(value, pointer, {"type", "name", "children"}, "a " + type);
+      auto list = children(value, pointer, type);
+      if (type == "Sequence") return std::make_unique<Sequence>(std::move(list));
+      if (type == "Fallback") return std::make_unique<Fallback>(std::move(list));
+      return std::make_unique<ReactiveSequence>(std::move(list));
+    }
+    if (type == "Parallel") {
+      only_keys(value, pointer,
+                {"type", "name", "children", "success_threshold", "failure_threshold"},
+                "a Parallel");
+      auto list = children(value, pointer, type);
+      const int count = static_cast<int>(list.size());
+      int thresholds[2] = {-1, 1};
+      const char* keys[2] = {"success_threshold", "failure_threshold"};
+      for (int i = 0; i < 2; ++i) {
+        if (!value.contains(keys[i])) continue;
+        const std::string at = pointer + "/" + keys[i];
+        thresholds[i] = int_at(value[keys[i]], at);
+        const int resolved = thresholds[i] < 0 ? count + thresholds[i] + 1 : thresholds[i];
+        if (count > 0 && (resolved < 1 || resolved > count)) {
+          fail(at, "threshold " + std::to_string(thresholds[i]) + " does not fit " +
+                       std::to_string(count) + " children (use 1.." + std::to_string(count) +
+                       ", or -1 for all)");
+        }
+      }
+      return std::make_unique<Parallel>(std::move(list), thresholds[0], thresholds[1]);
+    }
+    if (type == "Inverter" || type == "Retry") {
+      if (type == "Inverter") {
+        only_keys(value, pointer, {"type", "name", "child"}, "an Inverter");
+      } else {
+        only_keys(value, pointer, {"type", "name", "child", "attempts"}, "a Retry");
+      }
+      std::unique_ptr<Node> child =
+          node(require(value, "child", pointer, "a " + type), pointer + "/child");
+      if (type == "Inverter") return std::make_unique<Inverter>(std::move(child));
+      const int attempts =
+          int_at(require(value, "attempts", pointer, "a Retry"), pointer + "/attempts");
+      if (attempts < 1) fail(pointer + "/attempts", "attempts must be at least 1");
+      return std::make_unique<Retry>(std::move(child), attempts);
+    }
+    if (type == "Condition") {
+      only_keys(value, pointer, {"type", "name", "clause"}, "a Condition");
+      const std::string clause =
+          string_at(require(value, "clause", pointer, "a Condition"), pointer + "/clause");
+      if (options_.check_clause) {
+        const std::string problem = options_.check_clause(clause);
+        if (!problem.empty()) fail(pointer + "/clause", "in the clause: " + problem);
+      }
+      return std::make_unique<ConditionNode>(clause);
+    }
+    if (type == "Action") {
+      only_keys(value, pointer, {"type", "name", "action", "params"}, "an Action");
+      const std::string name =
+          string_at(require(value, "action", pointer, "an Action"), pointer + "/action");
+      ActionParams params;
+      if (value.contains("params")) {
+        const json& object = value["params"];
+        if (!object.is_object()) {
+          fail(pointer + "/params", "expected an object of parameters, got " + describe(object));
+        }
+        for (const auto& item : object.items()) {
+          const json& param = item.value();
+          if (param.is_string()) {
+            params.set(item.key(), param.get<std::string>());
+          } else if (param.is_number()) {
+            params.set(item.key(), param.dump());
+          } else {
+            fail(pointer + "/params/" + item.key(),
+                 "expected a string or a number, got " + describe(param));
+          }
+        }
+      }
+      std::string bad_key;
+      const std::string problem = check_action_node(options_, name, params, &bad_key);
+      if (!problem.empty()) {
+        if (options_.registry->find(name) == nullptr) fail(pointer + "/action", problem);
+        fail(pointer + "/params" + (bad_key.empty() ? "" : "/" + bad_key), problem);
+      }
+      return std::make_unique<ActionNode>(*options_.registry, name, params);
+    }
+    const std::vector<std::string> types = {"Sequence", "Fallback", "ReactiveSequence", "Parallel",
+                                            "Inverter", "Retry",    "Condition",        "Action"};
+    const std::string close = closest_match(type, types);
+    fail(pointer + "/type", "unknown node type '" + type + "'" +
+                                (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                                "; node types: Sequence, Fallback, ReactiveSequence, Parallel, "
+                                "Inverter, Retry, Condition, Action");
+  }
+
+ private:
+  const std::string& file_;
+  const TreeReadOptions& options_;
+};
+
+// 1-based line and column of a byte offset.
+std::pair<int, int> line_column(const std::string& text, std::size_t byte) {
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+}  // namespace
+
+ordered_json tree_to_json(const Tree& tree) {
+  ordered_json out;
+  out["id"] = tree.id();
+  out["root"] = tree.empty() ? ordered_json(nullptr) : node_to_json(tree.root());
+  return out;
+}
+
+std::string save_tree_json(const Tree& tree) { return tree_to_json(tree).dump(2) + "\n"; }
+
+Tree load_tree_json(const std::string& text, const std::string& file,
+                    const TreeReadOptions& options) {
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::parse_error& error) {
+    // nlohmann reports the byte just past the problem; point at the byte itself.
+    const std::size_t byte = error.byte > 0 ? error.byte - 1 : 0;
+    const auto [line, column] = line_column(text, byte);
+    SourcePlace place;
+    place.file = file;
+    place.line = line;
+    place.column = column;
+    std::string message = error.what();
+    // Keep only nlohmann's explanation: the place is ours.
+    const std::size_t cut = message.find(": ", message.find("parse error"));
+    if (cut != std::string::npos) message = message.substr(cut + 2);
+    std::size_t start = text.rfind('\n', byte == 0 ? 0 : byte - 1);
+    start = start == std::string::npos || byte == 0 ? 0 : start + 1;
+    const std::size_t end = text.find('\n', start);
+    throw InputError(Diagnostic{place, "malformed JSON: " + message,
+                                text.substr(start, end == std::string::npos ? end : end - start)});
+  }
+  const Reader reader(file, options);
+  if (!document.is_object()) reader.fail("", "expected a tree object {\"id\": ..., \"root\": ...}");
+  reader.only_keys(document, "", {"id", "root"}, "a tree");
+  std::string id = "main";
+  if (document.contains("id")) id = reader.string_at(document["id"], "/id");
+  const json& root = reader.require(document, "root", "", "a tree");
+  if (root.is_null()) return Tree(id, nullptr);
+  return Tree(id, reader.node(root, "/root"));
+}
+
+}  // namespace selfsim::bt

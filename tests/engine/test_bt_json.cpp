@@ -1,0 +1,136 @@
+// The JSON tree format: round trips and every kind of error with its JSON pointer.
+#include <catch2/catch.hpp>
+
+#include "dsl/diagnostics.hpp"
+#include "engine/bt_io.hpp"
+#include "engine/bt_json.hpp"
+#include "test_bt_fixtures.hpp"
+
+using namespace selfsim;
+using namespace selfsim::bt;
+
+namespace {
+const ActionRegistry& registry() {
+  static const ActionRegistry instance = selfsim::testing::toy_registry();
+  return instance;
+}
+
+TreeReadOptions options() {
+  TreeReadOptions read;
+  read.registry = &registry();
+  return read;
+}
+
+const std::string kTrees = std::string(SELFSIM_SOURCE_DIR) + "/tests/data/trees/";
+
+// The message of the InputError that loading `text` throws.
+std::string error_of(const std::string& text, const TreeReadOptions& read = options()) {
+  try {
+    load_tree_json(text, "tree.json", read);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+std::string wrap(const std::string& root) { return "{\"id\": \"t\", \"root\": " + root + "}"; }
+}  // namespace
+
+TEST_CASE("a JSON tree with every node kind saves back to the same text", "[bt][json]") {
+  const std::string text = read_text_file(kTrees + "every_node.json");
+  const Tree tree = load_tree_json(text, "every_node.json", options());
+  REQUIRE(tree.id() == "carry_hidden");
+  REQUIRE(tree.root().kind() == NodeKind::kSequence);
+  REQUIRE(tree.root().children().size() == 4);
+  REQUIRE(tree.root().name() == "carry the cylinder hidden");
+  REQUIRE(save_tree_json(tree) == text);
+}
+
+TEST_CASE("a tree built in code saves as the documented JSON", "[bt][json]") {
+  const Tree tree("plan",
+                  sequence(action(registry(), "grab", {{"object", "cylinder"}, {"hand", "left"}})));
+  REQUIRE(tree_to_json(tree).dump() ==
+          R"({"id":"plan","root":{"type":"Sequence","children":[{"type":"Action","action":"grab",)"
+          R"("params":{"hand":"left","object":"cylinder"}}]}})");
+}
+
+TEST_CASE("numbers are accepted as parameter values and kept as their text", "[bt][json]") {
+  const Tree tree =
+      load_tree_json(wrap(R"({"type": "Action", "action": "scripted", "params": {"frames": 2.5}})"),
+                     "t.json", options());
+  REQUIRE(static_cast<const ActionNode&>(tree.root()).params().text("frames").value() == "2.5");
+}
+
+TEST_CASE("malformed JSON is reported with line and column", "[bt][json]") {
+  const std::string message = error_of("{\n  \"id\": \"t\",\n  \"root\": {\"type\": }\n}");
+  REQUIRE_THAT(message, Catch::StartsWith("tree.json:3:20: error: malformed JSON"));
+}
+
+TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
+  REQUIRE(error_of(wrap(R"({"type": "Sequense", "children": []})")) ==
+          "tree.json: error: at /root/type: unknown node type 'Sequense' (did you mean "
+          "'Sequence'?); node types: Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
+          "Retry, Condition, Action");
+  REQUIRE(error_of(wrap(
+              R"({"type": "Sequence", "children": [{"type": "Action", "action": "grap"}]})")) ==
+          "tree.json: error: at /root/children/0/action: unknown action 'grap' (did you mean "
+          "'grab'?); known actions: grab, scripted");
+  REQUIRE(
+      error_of(wrap(
+          R"({"type": "Action", "action": "grab", "params": {"object": "cylinder", "hnd": "left"}})")) ==
+      "tree.json: error: at /root/params/hnd: action 'grab': unknown parameter 'hnd' (did you "
+      "mean 'hand'?); this action takes: object, hand");
+  REQUIRE(
+      error_of(wrap(R"({"type": "Action", "action": "grab", "params": {"object": "cylinder"}})")) ==
+      "tree.json: error: at /root/params/hand: action 'grab': missing parameter 'hand' (hand: "
+      "the hand to take it with)");
+  REQUIRE(
+      error_of(wrap(
+          R"({"type": "Retry", "attempts": 0, "child": {"type": "Sequence", "children": []}})")) ==
+      "tree.json: error: at /root/attempts: attempts must be at least 1");
+  REQUIRE(
+      error_of(wrap(
+          R"({"type": "Parallel", "success_threshold": 3, "children": [{"type": "Condition", "clause": "x"}]})")) ==
+      "tree.json: error: at /root/success_threshold: threshold 3 does not fit 1 children (use "
+      "1..1, or -1 for all)");
+  REQUIRE(error_of(wrap(R"({"type": "Inverter", "childs": []})")) ==
+          "tree.json: error: at /root/childs: unknown key 'childs' in an Inverter (did you "
+          "mean 'child'?); allowed: type, name, child");
+  REQUIRE(error_of(wrap(R"({"type": "Condition", "clause": 3})")) ==
+          "tree.json: error: at /root/clause: expected a string, got number 3");
+  REQUIRE(error_of(R"({"id": "t"})") == "tree.json: error: a tree needs the key 'root'");
+  REQUIRE(error_of(wrap(R"([])")) ==
+          "tree.json: error: at /root: expected a node object, got array []");
+}
+
+TEST_CASE("with a scene, names in parameters must exist in it", "[bt][json]") {
+  const auto scene = selfsim::testing::toy_scene();
+  TreeReadOptions read = options();
+  read.scene = scene.get();
+  read.agent = 0;
+  REQUIRE(
+      error_of(
+          wrap(
+              R"({"type": "Action", "action": "grab", "params": {"object": "cylindr", "hand": "left"}})"),
+          read) ==
+      "tree.json: error: at /root/params/object: action 'grab': parameter 'object': no object "
+      "'cylindr' (did you mean 'cylinder'?)");
+}
+
+TEST_CASE("a clause checker rejects a bad Condition at its pointer", "[bt][json]") {
+  TreeReadOptions read = options();
+  read.check_clause = [](const std::string& clause) {
+    return clause == "good" ? std::string() : "1:1: not a clause";
+  };
+  REQUIRE(error_of(wrap(R"({"type": "Condition", "clause": "bad"})"), read) ==
+          "tree.json: error: at /root/clause: in the clause: 1:1: not a clause");
+  REQUIRE_NOTHROW(load_tree_json(wrap(R"({"type": "Condition", "clause": "good"})"), "t", read));
+}
+
+TEST_CASE("tree files are chosen by extension and a missing file is an input error", "[bt][json]") {
+  REQUIRE(load_tree(kTrees + "every_node.json", options()).id() == "carry_hidden");
+  REQUIRE_THROWS_WITH(load_tree(kTrees + "missing.json", options()),
+                      Catch::Contains("missing.json: error: cannot read the file"));
+  REQUIRE_THROWS_WITH(load_tree(kTrees + "every_node.txt", options()),
+                      Catch::Contains("must end in .json"));
+}

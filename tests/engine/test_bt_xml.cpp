@@ -1,0 +1,124 @@
+// BehaviorTree.CPP v4 XML: round trips with the JSON form, ports, SubTrees and placed errors.
+#include <catch2/catch.hpp>
+
+#include "dsl/diagnostics.hpp"
+#include "engine/bt_io.hpp"
+#include "engine/bt_json.hpp"
+#include "engine/bt_xml.hpp"
+#include "test_bt_fixtures.hpp"
+
+using namespace selfsim;
+using namespace selfsim::bt;
+
+namespace {
+const ActionRegistry& registry() {
+  static const ActionRegistry instance = selfsim::testing::toy_registry();
+  return instance;
+}
+
+TreeReadOptions options() {
+  TreeReadOptions read;
+  read.registry = &registry();
+  return read;
+}
+
+const std::string kTrees = std::string(SELFSIM_SOURCE_DIR) + "/tests/data/trees/";
+
+std::string error_of(const std::string& text) {
+  try {
+    load_tree_xml(text, "tree.xml", options());
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+std::string v4(const std::string& body) {
+  return "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\n" + body +
+         "\n</BehaviorTree>\n</root>";
+}
+}  // namespace
+
+TEST_CASE("BehaviorTree.CPP XML with every node kind exports back to the same text", "[bt][xml]") {
+  const std::string text = read_text_file(kTrees + "every_node.xml");
+  const Tree tree = load_tree_xml(text, "every_node.xml", options());
+  REQUIRE(save_tree_xml(tree) == text);
+}
+
+TEST_CASE("the XML and JSON forms of a tree carry the same tree", "[bt][xml]") {
+  const Tree from_xml = load_tree(kTrees + "every_node.xml", options());
+  REQUIRE(save_tree_json(from_xml) == read_text_file(kTrees + "every_node.json"));
+  const Tree from_json = load_tree(kTrees + "every_node.json", options());
+  REQUIRE(save_tree_xml(from_json) == read_text_file(kTrees + "every_node.xml"));
+}
+
+TEST_CASE("exported XML declares the actions used with their ports", "[bt][xml]") {
+  const Tree tree("plan",
+                  sequence(action(registry(), "grab", {{"object", "cylinder"}, {"hand", "left"}}),
+                           condition("cylinder in robot_goal")));
+  const std::string xml = save_tree_xml(tree, &registry());
+  REQUIRE_THAT(xml, Catch::Contains("<Action ID=\"grab\" hand=\"left\" object=\"cylinder\"/>"));
+  REQUIRE_THAT(xml, Catch::Contains("<TreeNodesModel>"));
+  REQUIRE_THAT(
+      xml, Catch::Contains("<input_port name=\"object\" type=\"std::string\">object: the object to "
+                           "take</input_port>"));
+  REQUIRE_THAT(xml, Catch::Contains("<Condition ID=\"Clause\">"));
+  REQUIRE_THAT(xml, !Catch::Contains("ID=\"scripted\""));  // only the actions used
+  // The model is skipped on reading.
+  REQUIRE(save_tree_json(load_tree_xml(xml, "plan.xml", options())) == save_tree_json(tree));
+}
+
+TEST_CASE("the compact action form and SubTrees are read", "[bt][xml]") {
+  const std::string text = R"(<root BTCPP_format="4" main_tree_to_execute="main">
+  <BehaviorTree ID="main">
+    <Sequence>
+      <grab object="football" hand="right"/>
+      <SubTree ID="finish"/>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="finish">
+    <Action ID="scripted" label="place"/>
+  </BehaviorTree>
+</root>)";
+  const Tree tree = load_tree_xml(text, "t.xml", options());
+  REQUIRE(tree.id() == "main");
+  const Node& second = *tree.root().children()[1];
+  REQUIRE(second.kind() == NodeKind::kAction);
+  REQUIRE(static_cast<const ActionNode&>(second).action() == "scripted");
+  REQUIRE(static_cast<const ActionNode&>(*tree.root().children()[0]).params() ==
+          ActionParams{{"hand", "right"}, {"object", "football"}});
+}
+
+TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
+  REQUIRE_THAT(error_of("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\n<Sequence>\n</root>"),
+               Catch::StartsWith("tree.xml:") && Catch::Contains("malformed XML"));
+  REQUIRE(
+      error_of(
+          "<root BTCPP_format=\"3\"><BehaviorTree ID=\"t\"><Sequence/></BehaviorTree></root>") ==
+      "tree.xml:1: error: only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
+      "BTCPP_format=\"3\"");
+  REQUIRE(error_of(v4("<Sequense/>")) ==
+          "tree.xml:3: error: unknown node <Sequense> (did you mean <Sequence>?); selfsim reads "
+          "Sequence, Fallback, ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, "
+          "Condition, Action, SubTree and registered actions");
+  REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"cylinder\" hnd=\"left\"/>")) ==
+          "tree.xml:3: error: action 'grab': unknown parameter 'hnd' (did you mean 'hand'?); this "
+          "action takes: object, hand");
+  REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"{target}\" hand=\"left\"/>")) ==
+          "tree.xml:3: error: port 'object' refers to the blackboard ({target}); selfsim trees "
+          "take literal values only");
+  REQUIRE(error_of(v4("<Inverter>\n<Condition ID=\"Clause\" clause=\"a\"/>\n<Condition "
+                      "ID=\"Clause\" clause=\"b\"/>\n</Inverter>")) ==
+          "tree.xml:3: error: <Inverter> needs exactly one child, has 2");
+  REQUIRE(error_of(v4(
+              "<RetryUntilSuccessful num_attempts=\"many\"><Sequence/></RetryUntilSuccessful>")) ==
+          "tree.xml:3: error: attribute 'num_attempts' must be an integer, got 'many'");
+  REQUIRE(error_of(v4("<Condition ID=\"IsDoorOpen\"/>")) ==
+          "tree.xml:3: error: unknown condition 'IsDoorOpen'; selfsim conditions are <Condition "
+          "ID=\"Clause\" clause=\"...\"/>");
+  REQUIRE(error_of(v4("<SubTree ID=\"t\"/>")) == "tree.xml:3: error: SubTree 't' includes itself");
+  REQUIRE(error_of("<root BTCPP_format=\"4\" main_tree_to_execute=\"mainn\"><BehaviorTree "
+                   "ID=\"main\"><Sequence/></BehaviorTree></root>") ==
+          "tree.xml:1: error: main_tree_to_execute names 'mainn', which is not a BehaviorTree here "
+          "(did you mean 'main'?)");
+}
