@@ -1,0 +1,99 @@
+// Motion planning with OMPL (behind a pimpl): the base in SE(2) and each arm in its joint space,
+// validity by the FCL collision world, deterministic per seed, with a cache of solved motions.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/geometry.hpp"
+#include "engine/scene.hpp"
+#include "engine/world.hpp"
+#include "planners/collision.hpp"
+#include "planners/trajectory.hpp"
+
+namespace selfsim {
+
+/// How a planning query ended. Only kSolved carries a trajectory.
+enum class MotionStatus {
+  kSolved,             ///< an exact, collision-free, simplified and timed motion
+  kInvalidRequest,     ///< not a robot, no such hand, wrong number of arm values, ...
+  kStartInvalid,       ///< the current state is in collision or outside the limits
+  kGoalInvalid,        ///< the goal is in collision or outside the limits or the scene
+  kNoPathWithinLimit,  ///< no exact path found within the time limit (never approximated)
+};
+
+/// "solved", "invalid_request", "start_invalid", "goal_invalid", "no_path_within_limit".
+const char* motion_status_name(MotionStatus status);
+
+/// The outcome of one query.
+struct MotionResult {
+  MotionStatus status = MotionStatus::kInvalidRequest;
+  std::string reason;     ///< why it failed, naming the touching parts; empty when solved
+  Trajectory trajectory;  ///< empty unless solved
+  bool from_cache = false;
+  bool solved() const { return status == MotionStatus::kSolved; }
+};
+
+/// Per-query options (FCL style: a request struct rather than many arguments).
+struct MotionRequest {
+  double time_limit_s = 1.0;        ///< planner time; on expiry the query fails, never approximates
+  std::vector<ShapeOwner> ignored;  ///< left out of the collision world (see CollisionOptions)
+  bool check_held_objects = true;   ///< attach held objects to their hands and check them
+};
+
+/// Settings of a planner, fixed at construction.
+struct MotionSettings {
+  double base_linear_speed = 0.5;   ///< m/s, the base's speed limit (URDFs carry none for it)
+  double base_angular_speed = 1.0;  ///< rad/s, the base's turning limit
+  double check_step = 0.01;         ///< m: most any robot point moves between two validity checks
+  double padding = 0.005;  ///< m: robot shapes grown by this while planning (>= check_step / 2)
+  bool use_cache = true;
+  double cache_quantum_m = 1e-3;      ///< start and goal positions are snapped to this grid
+  double cache_quantum_rad = 1e-3;    ///< ... and angles and joint values to this one
+  std::size_t cache_capacity = 4096;  ///< the cache is emptied when it grows beyond this
+};
+
+/// Counters of the motion cache.
+struct MotionCacheStats {
+  long long hits = 0;
+  long long misses = 0;
+  std::size_t entries = 0;
+};
+
+/// Plans motions of robots in one scene. The same seed and inputs give the same trajectory, byte
+/// for byte, whatever was planned before (each query seeds OMPL's samplers, planner and
+/// simplifier from the seed and the query). Start and goal are snapped to the cache grid before
+/// planning, and the trajectory then runs from the exact start to the exact goal. Not
+/// thread-safe: use one planner per thread.
+class MotionPlanner {
+ public:
+  MotionPlanner(std::shared_ptr<const SceneModel> scene, std::uint64_t seed,
+                MotionSettings settings = {});
+  ~MotionPlanner();
+  MotionPlanner(MotionPlanner&&) noexcept;
+  MotionPlanner& operator=(MotionPlanner&&) noexcept;
+
+  /// Moves `agent`'s base to `goal` in SE(2) within the scene's extent, its arms held as they are.
+  MotionResult plan_base(const WorldState& world, int agent, const Pose2& goal,
+                         const MotionRequest& request = {});
+  /// Moves `hand`'s arm joints to `goal_arm_values` (one per RobotHand::arm_q_indices), the
+  /// base and the other joints held as they are.
+  MotionResult plan_arm(const WorldState& world, int agent, int hand,
+                        const std::vector<double>& goal_arm_values,
+                        const MotionRequest& request = {});
+
+  const MotionSettings& settings() const;
+  /// The speed limits used for timing `agent`'s motions (URDF velocities and the base's).
+  SpeedLimits speed_limits(int agent) const;
+  MotionCacheStats cache_stats() const;
+  void clear_cache();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace selfsim

@@ -1,0 +1,51 @@
+// The motion cache and its keys.
+#include "planners/motion_cache.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace selfsim {
+
+void MotionKey::add_exact(double value) {
+  std::int64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  values_.push_back(bits);
+}
+
+void MotionKey::add_cell(double value, double quantum) {
+  values_.push_back(static_cast<std::int64_t>(std::llround(value / quantum)));
+}
+
+std::uint64_t MotionKey::mix(std::uint64_t seed) const {
+  std::uint64_t h = seed;
+  auto step = [&h](std::uint64_t v) {
+    h += 0x9e3779b97f4a7c15ULL + v;
+    std::uint64_t z = h;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    h = z ^ (z >> 31);
+  };
+  for (std::int64_t v : values_) step(static_cast<std::uint64_t>(v));
+  step(values_.size());
+  return h;
+}
+
+double snap(double value, double quantum) { return std::llround(value / quantum) * quantum; }
+
+std::optional<std::vector<std::vector<double>>> MotionCache::find(const MotionKey& key) {
+  const auto it = entries_.find(key);
+  if (it == entries_.end()) {
+    ++misses_;
+    return std::nullopt;
+  }
+  ++hits_;
+  return it->second;
+}
+
+void MotionCache::store(const MotionKey& key, std::vector<std::vector<double>> path) {
+  // Results never depend on what the cache holds, so emptying it whole is harmless.
+  if (entries_.size() >= capacity_) entries_.clear();
+  entries_[key] = std::move(path);
+}
+
+}  // namespace selfsim
