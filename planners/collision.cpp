@@ -1,0 +1,398 @@
+// The FCL collision world of one robot: a broadphase of everything else, the robot's own shapes.
+#include "planners/collision.hpp"
+
+#include <fcl/fcl.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+
+#include "engine/bodies.hpp"
+#include "engine/robot_model.hpp"
+
+namespace selfsim {
+namespace {
+
+using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+Geometry make_geometry(const Shape& shape, double padding) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return std::make_shared<fcl::Boxd>(shape.size.x() + 2 * padding, shape.size.y() + 2 * padding,
+                                         shape.size.z() + 2 * padding);
+    case ShapeKind::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(shape.radius + padding, shape.length + 2 * padding);
+    case ShapeKind::kSphere:
+      return std::make_shared<fcl::Sphered>(shape.radius + padding);
+    case ShapeKind::kCapsule:
+      return std::make_shared<fcl::Capsuled>(shape.radius + padding, shape.length);
+  }
+  return nullptr;
+}
+
+// Radius of a sphere around the shape's centre that holds the whole shape.
+double bounding_radius(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.norm() / 2;
+    case ShapeKind::kCylinder:
+      return std::hypot(shape.radius, shape.length / 2);
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCapsule:
+      return shape.radius + shape.length / 2;
+  }
+  return 0;
+}
+
+bool owner_ignored(const std::vector<ShapeOwner>& ignored, const ShapeOwner& owner) {
+  for (const ShapeOwner& o : ignored) {
+    if (o.kind == owner.kind && o.index == owner.index) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  // Something in the world the robot may touch.
+  struct WorldEntry {
+    std::unique_ptr<fcl::CollisionObjectd> object;
+    ShapeOwner owner;
+  };
+  // A shape that moves with a robot link: a link's primitive or a held object.
+  struct RobotShape {
+    std::unique_ptr<fcl::CollisionObjectd> object;
+    int link = 0;
+    Pose origin = Pose::Identity();  // link from shape
+    ShapeOwner owner;
+    double radius = 0;                // bounding sphere radius (padded)
+    Pose in_base = Pose::Identity();  // base from shape, with the joints of fix_joints
+    bool moving = true;               // moved by the arm of fix_base_for_arm
+  };
+
+  std::shared_ptr<const SceneModel> scene;
+  int agent = 0;
+  const RobotModel* robot = nullptr;
+  CollisionOptions options;
+  std::vector<WorldEntry> world;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::vector<RobotShape> shapes;
+  std::vector<std::pair<int, int>> self_pairs;    // shape indices checked against each other
+  std::vector<std::pair<int, int>> moving_pairs;  // those with at least one moving shape
+  mutable std::vector<Pose> link_world;
+  mutable long long tests = 0;
+  double fixed_radius = 0;
+  double lever = 0;
+  Pose2 base_for_arm;
+
+  std::string describe(const ShapeOwner& owner) const {
+    switch (owner.kind) {
+      case ShapeOwner::Kind::kStatic:
+        return "static body '" + scene->bodies[owner.index].name + "'";
+      case ShapeOwner::Kind::kObject:
+        return "object '" + scene->objects[owner.index].id + "'";
+      case ShapeOwner::Kind::kAgent: {
+        const AgentModel& model = scene->agents[owner.index];
+        if (owner.index == agent && robot) return "link '" + robot->links()[owner.part].name + "'";
+        if (model.robot)
+          return "agent '" + model.name + "' link '" + model.robot->links()[owner.part].name + "'";
+        return "agent '" + model.name + (owner.part == 1 ? "' head" : "' torso");
+      }
+    }
+    return "?";
+  }
+
+  void place_shapes(const Pose2& base, const Eigen::VectorXd& q) const {
+    forward_kinematics(*robot, base, q, link_world);
+    for (const RobotShape& s : shapes) {
+      s.object->setTransform(link_world[s.link] * s.origin);
+      s.object->computeAABB();
+    }
+  }
+
+  bool pair_hits(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
+    if (!a->getAABB().overlap(b->getAABB())) return false;
+    ++tests;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(a, b, request, result);
+    return result.isCollision();
+  }
+
+  struct HitData {
+    const Impl* impl;
+    const fcl::CollisionObjectd* robot_object;
+    const fcl::CollisionObjectd* hit = nullptr;
+  };
+
+  static bool hit_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+    auto* hit = static_cast<HitData*>(data);
+    const fcl::CollisionObjectd* other = o1 == hit->robot_object ? o2 : o1;
+    ++hit->impl->tests;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(o1, o2, request, result);
+    if (result.isCollision()) hit->hit = other;
+    return hit->hit != nullptr;  // true stops the traversal
+  }
+
+  // The world entry the shape touches, or -1.
+  int world_hit(const RobotShape& s) const {
+    HitData data{this, s.object.get()};
+    manager.collide(s.object.get(), &data, &hit_callback);
+    if (!data.hit) return -1;
+    return static_cast<int>(reinterpret_cast<std::intptr_t>(data.hit->getUserData()));
+  }
+
+  std::optional<Contact> contact(bool only_moving, bool include_self) const {
+    for (const RobotShape& s : shapes) {
+      if (only_moving && !s.moving) continue;
+      const int hit = world_hit(s);
+      if (hit >= 0)
+        return Contact{s.owner, world[hit].owner,
+                       describe(s.owner) + " touches " + describe(world[hit].owner)};
+    }
+    if (!include_self) return std::nullopt;
+    for (const auto& [i, j] : only_moving ? moving_pairs : self_pairs) {
+      if (pair_hits(shapes[i].object.get(), shapes[j].object.get()))
+        return Contact{shapes[i].owner, shapes[j].owner,
+                       describe(shapes[i].owner) + " touches " + describe(shapes[j].owner)};
+    }
+    return std::nullopt;
+  }
+
+  void build(const WorldState& state);
+};
+
+void CollisionWorld::Impl::build(const WorldState& state) {
+  const SceneModel& s = *scene;
+  assert(agent >= 0 && agent < static_cast<int>(s.agents.size()));
+  robot = s.agents[agent].robot.get();
+  assert(robot && "collision worlds are built for robots");
+  auto add_world = [&](const Shape& shape, const Pose& pose, const ShapeOwner& owner) {
+    if (owner_ignored(options.ignored, owner)) return;
+    WorldEntry entry;
+    entry.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0), pose);
+    entry.object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(world.size())));
+    entry.object->computeAABB();
+    entry.owner = owner;
+    world.push_back(std::move(entry));
+  };
+  for (std::size_t i = 0; i < s.bodies.size(); ++i)
+    add_world(s.bodies[i].shape, s.bodies[i].pose,
+              ShapeOwner{ShapeOwner::Kind::kStatic, static_cast<int>(i), 0});
+  const AgentState& me = state.agents[agent];
+  for (std::size_t i = 0; i < s.objects.size() && i < state.objects.size(); ++i) {
+    const ObjectState& o = state.objects[i];
+    const bool in_my_hand =
+        std::find(me.held.begin(), me.held.end(), static_cast<int>(i)) != me.held.end();
+    if (!o.present || o.holder == agent || in_my_hand) continue;
+    add_world(s.objects[i].shape, o.pose,
+              ShapeOwner{ShapeOwner::Kind::kObject, static_cast<int>(i), 0});
+  }
+  for (std::size_t a = 0; a < s.agents.size() && a < state.agents.size(); ++a) {
+    if (static_cast<int>(a) == agent || !state.agents[a].present) continue;
+    std::vector<PlacedShape> body;
+    append_agent_shapes(s, state, static_cast<int>(a), body);
+    for (const PlacedShape& p : body) add_world(p.shape, p.pose, p.owner);
+  }
+  std::vector<fcl::CollisionObjectd*> objects;
+  for (WorldEntry& e : world) objects.push_back(e.object.get());
+  manager.registerObjects(objects);
+  manager.setup();
+
+  // The robot's own shapes, then the objects its hands hold.
+  for (std::size_t l = 0; l < robot->links().size(); ++l) {
+    for (const LinkShape& ls : robot->links()[l].shapes) {
+      RobotShape r;
+      r.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.padding));
+      r.link = static_cast<int>(l);
+      r.origin = ls.origin;
+      r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};
+      r.radius = bounding_radius(ls.shape) + options.padding;
+      shapes.push_back(std::move(r));
+    }
+  }
+  std::vector<int> held_hand_link(shapes.size(), -1);
+  if (options.check_held_objects) {
+    // Held objects: ObjectState::holder and ::hand (as apply_holding reads them), and the
+    // agent's per-hand list.
+    std::vector<int> held(robot->hands().size(), -1);
+    for (std::size_t i = 0; i < state.objects.size() && i < s.objects.size(); ++i) {
+      const ObjectState& o = state.objects[i];
+      if (o.holder == agent && o.hand >= 0 && o.hand < static_cast<int>(held.size()))
+        held[o.hand] = static_cast<int>(i);
+    }
+    for (std::size_t h = 0; h < held.size() && h < me.held.size(); ++h)
+      if (held[h] < 0) held[h] = me.held[h];
+    for (std::size_t h = 0; h < held.size(); ++h) {
+      const int object = held[h];
+      if (object < 0 || object >= static_cast<int>(s.objects.size())) continue;
+      const RobotHand& hand = robot->hands()[h];
+      RobotShape r;
+      r.object = std::make_unique<fcl::CollisionObjectd>(
+          make_geometry(s.objects[object].shape, options.padding));
+      r.link = hand.link;
+      r.origin = hand.grasp;
+      r.owner = ShapeOwner{ShapeOwner::Kind::kObject, object, 0};
+      r.radius = bounding_radius(s.objects[object].shape) + options.padding;
+      shapes.push_back(std::move(r));
+      held_hand_link.push_back(hand.link);
+    }
+  }
+
+  // Allowed pairs of links: the model's list and adjacent links.
+  std::set<std::pair<int, int>> allowed;
+  auto allow = [&](int a, int b) { allowed.insert({std::min(a, b), std::max(a, b)}); };
+  for (const auto& [a, b] : robot->allowed_collisions()) allow(a, b);
+  for (const RobotJoint& j : robot->joints()) allow(j.parent_link, j.child_link);
+  std::vector<std::vector<int>> adjacent(robot->links().size());
+  for (const RobotJoint& j : robot->joints()) {
+    adjacent[j.parent_link].push_back(j.child_link);
+    adjacent[j.child_link].push_back(j.parent_link);
+  }
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    for (std::size_t k = i + 1; k < shapes.size(); ++k) {
+      const RobotShape& a = shapes[i];
+      const RobotShape& b = shapes[k];
+      const bool a_held = a.owner.kind == ShapeOwner::Kind::kObject;
+      const bool b_held = b.owner.kind == ShapeOwner::Kind::kObject;
+      if (!a_held && !b_held) {
+        if (a.link == b.link || allowed.count({std::min(a.link, b.link), std::max(a.link, b.link)}))
+          continue;
+      } else if (a_held != b_held) {
+        // A held object may touch its own hand link and the links next to it.
+        const int hand_link = a_held ? held_hand_link[i] : held_hand_link[k];
+        const int other_link = a_held ? b.link : a.link;
+        const auto& next = adjacent[hand_link];
+        if (other_link == hand_link ||
+            std::find(next.begin(), next.end(), other_link) != next.end())
+          continue;
+      }
+      self_pairs.emplace_back(static_cast<int>(i), static_cast<int>(k));
+    }
+  }
+  moving_pairs = self_pairs;
+}
+
+CollisionWorld::CollisionWorld(std::shared_ptr<const SceneModel> scene, const WorldState& world,
+                               int agent, const CollisionOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->scene = std::move(scene);
+  impl_->agent = agent;
+  impl_->options = options;
+  impl_->build(world);
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+bool CollisionWorld::is_valid(const Pose2& base, const Eigen::VectorXd& q) const {
+  return !first_contact(base, q).has_value();
+}
+
+std::optional<Contact> CollisionWorld::first_contact(const Pose2& base,
+                                                     const Eigen::VectorXd& q) const {
+  impl_->place_shapes(base, q);
+  return impl_->contact(false, true);
+}
+
+double CollisionWorld::min_distance(const Pose2& base, const Eigen::VectorXd& q) const {
+  impl_->place_shapes(base, q);
+  double best = std::numeric_limits<double>::infinity();
+  fcl::DistanceRequestd request;
+  auto measure = [&](const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
+    fcl::DistanceResultd result;
+    ++impl_->tests;
+    best = std::min(best, fcl::distance(a, b, request, result));
+  };
+  for (const auto& s : impl_->shapes)
+    for (const auto& w : impl_->world) measure(s.object.get(), w.object.get());
+  for (const auto& [i, j] : impl_->self_pairs)
+    measure(impl_->shapes[i].object.get(), impl_->shapes[j].object.get());
+  return best;
+}
+
+void CollisionWorld::fix_joints(const Eigen::VectorXd& q) {
+  forward_kinematics(*impl_->robot, Pose2{}, q, impl_->link_world);
+  impl_->fixed_radius = 0;
+  for (auto& s : impl_->shapes) {
+    s.in_base = impl_->link_world[s.link] * s.origin;
+    s.moving = true;
+    impl_->fixed_radius =
+        std::max(impl_->fixed_radius, s.in_base.translation().head<2>().norm() + s.radius);
+  }
+}
+
+bool CollisionWorld::is_valid_base(const Pose2& base) const {
+  const Pose lift = to_pose(base);
+  for (const auto& s : impl_->shapes) {
+    s.object->setTransform(lift * s.in_base);
+    s.object->computeAABB();
+    if (impl_->world_hit(s) >= 0) return false;
+  }
+  return true;
+}
+
+double CollisionWorld::fixed_radius() const { return impl_->fixed_radius; }
+
+void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& q, int hand) {
+  Impl& m = *impl_;
+  const RobotModel& robot = *m.robot;
+  const RobotHand& h = robot.hands()[hand];
+  std::vector<bool> moving_link(robot.links().size(), false);
+  int first_joint = -1;
+  for (std::size_t j = 0; j < robot.joints().size(); ++j) {
+    const RobotJoint& joint = robot.joints()[j];
+    const bool arm_joint = std::find(h.arm_q_indices.begin(), h.arm_q_indices.end(),
+                                     joint.q_index) != h.arm_q_indices.end() &&
+                           joint.q_index >= 0;
+    if (arm_joint && first_joint < 0) first_joint = static_cast<int>(j);
+    if (arm_joint || moving_link[joint.parent_link]) moving_link[joint.child_link] = true;
+  }
+  m.place_shapes(base, q);
+  const Vec3 pivot = first_joint >= 0 ? Vec3(m.link_world[robot.joints()[first_joint].parent_link] *
+                                             robot.joints()[first_joint].origin.translation())
+                                      : m.link_world[0].translation();
+  m.lever = 0;
+  for (auto& s : m.shapes) {
+    s.moving = moving_link[s.link];
+    if (s.moving)
+      m.lever = std::max(m.lever, (s.object->getTranslation() - pivot).norm() + s.radius);
+  }
+  m.moving_pairs.clear();
+  for (const auto& [i, k] : m.self_pairs)
+    if (m.shapes[i].moving || m.shapes[k].moving) m.moving_pairs.emplace_back(i, k);
+  m.base_for_arm = base;
+}
+
+bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
+  Impl& m = *impl_;
+  forward_kinematics(*m.robot, m.base_for_arm, q, m.link_world);
+  for (const auto& s : m.shapes) {
+    if (!s.moving) continue;
+    s.object->setTransform(m.link_world[s.link] * s.origin);
+    s.object->computeAABB();
+  }
+  return !m.contact(true, true).has_value();
+}
+
+double CollisionWorld::arm_lever() const { return impl_->lever; }
+
+long long CollisionWorld::narrow_phase_tests() const { return impl_->tests; }
+
+bool shapes_overlap(const PlacedShape& a, const PlacedShape& b) {
+  const fcl::CollisionObjectd oa(make_geometry(a.shape, 0), a.pose);
+  const fcl::CollisionObjectd ob(make_geometry(b.shape, 0), b.pose);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(&oa, &ob, request, result);
+  return result.isCollision();
+}
+
+}  // namespace selfsim

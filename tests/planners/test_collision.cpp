@@ -1,0 +1,124 @@
+// The FCL collision world: the world, the robot's own links, held objects, ignored owners.
+#include <catch2/catch.hpp>
+
+#include "fixtures.hpp"
+#include "planners/collision.hpp"
+
+using namespace selfsim;
+
+namespace {
+
+Eigen::VectorXd arm(double shoulder, double elbow) {
+  Eigen::VectorXd q(2);
+  q << shoulder, elbow;
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("a robot in open floor space touches nothing", "[collision]") {
+  test::TestScene t = test::make_room();
+  CollisionWorld world(t.model, t.world, 0);
+  CHECK(world.is_valid(Pose2{0, 0, 0}, arm(0, 0)));
+  // The nearest pair is the robot's own: the forearm's cap is 0.21 m from the torso's face.
+  CHECK(world.min_distance(Pose2{0, 0, 0}, arm(0, 0)) == Approx(0.21));
+}
+
+TEST_CASE("a robot overlapping a wall is invalid and the contact names the wall", "[collision]") {
+  test::TestScene t = test::make_room();
+  CollisionWorld world(t.model, t.world, 0);
+  const auto contact = world.first_contact(Pose2{5.8, 0, 0}, arm(0, 0));
+  REQUIRE(contact.has_value());
+  CHECK(contact->description.find("wall_east") != std::string::npos);
+  CHECK(world.min_distance(Pose2{5.8, 0, 0}, arm(0, 0)) <= 0);
+}
+
+TEST_CASE("an arm folded into the torso collides with the robot itself", "[collision]") {
+  test::TestScene t = test::make_room();
+  CollisionWorld world(t.model, t.world, 0);
+  const auto contact = world.first_contact(Pose2{0, 0, 0}, arm(0.8, 2.6));
+  REQUIRE(contact.has_value());
+  CHECK(contact->description.find("link 'torso'") != std::string::npos);
+}
+
+TEST_CASE("adjacent links may overlap without being a collision", "[collision]") {
+  test::TestScene t = test::make_room();
+  // The upper arm's capsule does reach into the torso at home ...
+  std::vector<PlacedShape> shapes;
+  append_agent_shapes(*t.model, t.world, 0, shapes);
+  const PlacedShape& torso = shapes[1];
+  const PlacedShape& upper_arm = shapes[2];
+  REQUIRE(shapes_overlap(torso, upper_arm));
+  // ... and yet home is a valid state.
+  CollisionWorld world(t.model, t.world, 0);
+  CHECK(world.is_valid(Pose2{0, 0, 0}, arm(0, 0)));
+}
+
+TEST_CASE("the other agents' bodies are obstacles", "[collision]") {
+  test::TestScene t = test::make_room();
+  CollisionWorld world(t.model, t.world, 0);
+  const auto contact = world.first_contact(Pose2{4.5, 2.4, 0}, arm(0, 0));
+  REQUIRE(contact.has_value());
+  CHECK(contact->description.find("agent 'human'") != std::string::npos);
+}
+
+TEST_CASE("a held object collides with the world but not with its own hand", "[collision]") {
+  test::TestScene t = test::make_room();
+  const int stick = t.add_object("stick", Shape::box(0.6, 0.04, 0.04), Vec3(0, 0, 0));
+  t.add_body("pole", Shape::cylinder(0.04, 1.0), Vec3(1.0, -0.17, 1.0));
+  t.hold(stick);
+  // The stick overlaps the hand sphere and the forearm at its grasp ...
+  std::vector<PlacedShape> shapes;
+  append_agent_shapes(*t.model, t.world, 0, shapes);
+  PlacedShape stick_shape{t.model->objects[stick].shape, t.world.objects[stick].pose, {}};
+  REQUIRE(shapes_overlap(stick_shape, shapes[4]));
+  // ... which is allowed, while the pole it reaches into is not.
+  CollisionWorld world(t.model, t.world, 0);
+  const auto contact = world.first_contact(Pose2{0, 0, 0}, arm(0, 0));
+  REQUIRE(contact.has_value());
+  CHECK(contact->description == "object 'stick' touches static body 'pole'");
+  // Without the stick, the bare arm stops short of the pole.
+  CHECK(world.is_valid(Pose2{0, 0, 0}, arm(-0.5, 0)));
+  CollisionOptions bare;
+  bare.check_held_objects = false;
+  CHECK(CollisionWorld(t.model, t.world, 0, bare).is_valid(Pose2{0, 0, 0}, arm(0, 0)));
+}
+
+TEST_CASE("an ignored owner is left out of the world", "[collision]") {
+  test::TestScene t = test::make_room();
+  const int cup = t.add_object("cup", Shape::cylinder(0.04, 0.1), Vec3(0.72, -0.17, 1.0));
+  CHECK_FALSE(CollisionWorld(t.model, t.world, 0).is_valid(Pose2{0, 0, 0}, arm(0, 0)));
+  CollisionOptions options;
+  options.ignored.push_back(ShapeOwner{ShapeOwner::Kind::kObject, cup, 0});
+  CHECK(CollisionWorld(t.model, t.world, 0, options).is_valid(Pose2{0, 0, 0}, arm(0, 0)));
+}
+
+TEST_CASE("padding makes near misses collisions", "[collision]") {
+  test::TestScene t = test::make_room();
+  // The hand reaches 0.75 m ahead of the base's centre; the east wall's face is at x = 5.9.
+  CollisionWorld exact(t.model, t.world, 0);
+  CHECK(exact.is_valid(Pose2{5.9 - 0.75 - 0.003, 0, 0}, arm(0, 0)));
+  CollisionOptions padded;
+  padded.padding = 0.005;
+  CHECK_FALSE(CollisionWorld(t.model, t.world, 0, padded)
+                  .is_valid(Pose2{5.9 - 0.75 - 0.003, 0, 0}, arm(0, 0)));
+}
+
+TEST_CASE("the base and arm fast paths agree with the full check", "[collision]") {
+  test::TestScene t = test::make_room();
+  t.add_body("pole", Shape::cylinder(0.04, 1.0), Vec3(0.6, -0.6, 1.0));
+  CollisionWorld world(t.model, t.world, 0);
+  world.fix_joints(arm(0, 0));
+  world.fix_base_for_arm(Pose2{0, 0, 0}, arm(0, 0), 0);
+  for (double shoulder = -2.5; shoulder <= 2.5; shoulder += 0.1) {
+    INFO("shoulder " << shoulder);
+    CHECK(world.is_valid_arm(arm(shoulder, 0.3)) ==
+          world.is_valid(Pose2{0, 0, 0}, arm(shoulder, 0.3)));
+  }
+  world.fix_joints(arm(0, 0));
+  for (double x = -2; x <= 6; x += 0.25) {
+    INFO("x " << x);
+    CHECK(world.is_valid_base(Pose2{x, -2.5, 0.3}) ==
+          world.is_valid(Pose2{x, -2.5, 0.3}, arm(0, 0)));
+  }
+}
