@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/parser.hpp"
 
 namespace selfsim::bt {
 
@@ -221,6 +222,14 @@ Status Retry::on_tick(TickContext& context) {
     }
     child.halt(context);
   }
+}
+
+ConditionNode::ConditionNode(std::string clause)
+    : clause_(std::move(clause)), parsed_(parse_clause(clause_, SourcePlace{})) {}
+
+ConditionNode::ConditionNode(std::string clause, ClausePtr parsed)
+    : clause_(std::move(clause)), parsed_(std::move(parsed)) {
+  if (!parsed_) throw std::invalid_argument("ConditionNode: no parsed clause for " + clause_);
 }
 
 Status ConditionNode::on_tick(TickContext& context) {

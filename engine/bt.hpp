@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "dsl/ast.hpp"
 #include "engine/action.hpp"
 
 namespace selfsim::bt {
@@ -219,17 +220,24 @@ class Retry : public Node {
 /// success when it holds, failure otherwise, never running.
 class ConditionNode : public Node {
  public:
-  explicit ConditionNode(std::string clause) : clause_(std::move(clause)) {}
+  /// Parses `clause` (throws InputError, placed within the clause text, when it is not one).
+  explicit ConditionNode(std::string clause);
+  /// Takes a clause parsed elsewhere; `clause` is its text.
+  ConditionNode(std::string clause, ClausePtr parsed);
   NodeKind kind() const override { return NodeKind::kCondition; }
   std::unique_ptr<Node> clone() const override { return std::make_unique<ConditionNode>(*this); }
   /// The clause as written ("human sees robot carries football").
   const std::string& clause() const { return clause_; }
+  /// The parsed clause, for evaluators.
+  const Clause& parsed() const { return *parsed_; }
+  const ClausePtr& parsed_ptr() const { return parsed_; }
 
  protected:
   Status on_tick(TickContext& context) override;
 
  private:
   std::string clause_;
+  ClausePtr parsed_;
 };
 
 /// A registered action type with its parameters; starts the action on its first tick, advances

@@ -1,6 +1,7 @@
 // Tree files by extension, file reading, and the action-node checks both formats share.
 #include "engine/bt_io.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -47,6 +48,50 @@ std::string check_action_node(const TreeReadOptions& options, const std::string&
   const std::string problem =
       check_params(type->ports, params, options.scene, options.agent, bad_key);
   return problem.empty() ? "" : "action '" + action + "': " + problem;
+}
+
+NameTable goal_names(const SceneModel& scene) {
+  NameTable names;
+  for (const AgentModel& agent : scene.agents) {
+    names.agents.push_back(NameTable::Agent{agent.name, agent.kind == AgentModel::Kind::kRobot
+                                                            ? AgentKind::kRobot
+                                                            : AgentKind::kHuman});
+  }
+  for (const ObjectModel& object : scene.objects) {
+    names.objects.push_back(object.id);
+    if (!object.kind.empty() && std::find(names.object_kinds.begin(), names.object_kinds.end(),
+                                          object.kind) == names.object_kinds.end()) {
+      names.object_kinds.push_back(object.kind);
+    }
+  }
+  for (const Region& region : scene.regions) names.regions.push_back(region.name);
+  return names;
+}
+
+std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& options,
+                                                   const std::string& clause,
+                                                   std::string* problem) {
+  const auto placed = [&](const InputError& error) {
+    const Diagnostic& diagnostic = error.diagnostic();
+    return "in the clause '" + clause + "', column " + std::to_string(diagnostic.place.column) +
+           ": " + diagnostic.message;
+  };
+  std::unique_ptr<ConditionNode> node;
+  try {
+    node = std::make_unique<ConditionNode>(clause);
+    if (options.scene != nullptr) resolve_names(node->parsed(), goal_names(*options.scene), clause);
+  } catch (const InputError& error) {
+    *problem = placed(error);
+    return nullptr;
+  }
+  if (options.check_clause) {
+    const std::string extra = options.check_clause(clause);
+    if (!extra.empty()) {
+      *problem = "in the clause '" + clause + "': " + extra;
+      return nullptr;
+    }
+  }
+  return node;
 }
 
 }  // namespace selfsim::bt

@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 
+#include "dsl/names.hpp"
 #include "engine/action.hpp"
 #include "engine/bt.hpp"
 #include "engine/scene.hpp"
@@ -14,8 +15,7 @@ namespace selfsim::bt {
 using ClauseChecker = std::function<std::string(const std::string& clause)>;
 
 /// What a tree reader needs: the registry for action names and ports, and optionally a scene
-/// (then object, region, agent, hand and posture names in ports must exist in it) and a clause
-/// checker for Condition nodes.
+/// (then names in ports and in Condition clauses must exist in it) and an extra clause check.
 struct TreeReadOptions {
   const ActionRegistry* registry = nullptr;  ///< required
   const SceneModel* scene = nullptr;         ///< optional: check names in ports
@@ -34,5 +34,13 @@ std::string read_text_file(const std::string& path);
 /// `bad_key` gets the offending parameter key, if any.
 std::string check_action_node(const TreeReadOptions& options, const std::string& action,
                               const ActionParams& params, std::string* bad_key);
+
+/// A Condition node for `clause`, or null with `problem` set: a parse error ("column 7: ...")
+/// or, with a scene in `options`, a name it does not have, or what check_clause says.
+std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& options,
+                                                   const std::string& clause, std::string* problem);
+
+/// The names goals may use in `scene` (agents with their kind, objects, kinds, regions).
+NameTable goal_names(const SceneModel& scene);
 
 }  // namespace selfsim::bt

@@ -182,11 +182,10 @@ class Reader {
       only_keys(value, pointer, {"type", "name", "clause"}, "a Condition");
       const std::string clause =
           string_at(require(value, "clause", pointer, "a Condition"), pointer + "/clause");
-      if (options_.check_clause) {
-        const std::string problem = options_.check_clause(clause);
-        if (!problem.empty()) fail(pointer + "/clause", "in the clause: " + problem);
-      }
-      return std::make_unique<ConditionNode>(clause);
+      std::string problem;
+      std::unique_ptr<ConditionNode> made = make_condition_node(options_, clause, &problem);
+      if (!made) fail(pointer + "/clause", problem);
+      return made;
     }
     if (type == "Action") {
       only_keys(value, pointer, {"type", "name", "action", "params"}, "an Action");

@@ -209,11 +209,10 @@ class XmlReader {
       only_attributes(element, {"ID", "name", "clause"});
       const char* clause = element->Attribute("clause");
       if (clause == nullptr) fail(element, "a Condition needs the attribute 'clause'");
-      if (options_.check_clause) {
-        const std::string problem = options_.check_clause(clause);
-        if (!problem.empty()) fail(element, "in the clause: " + problem);
-      }
-      return std::make_unique<ConditionNode>(clause);
+      std::string problem;
+      std::unique_ptr<ConditionNode> made = make_condition_node(options_, clause, &problem);
+      if (!made) fail(element, problem);
+      return made;
     }
     if (tag == "Action") {
       const std::string id = id_of(element);

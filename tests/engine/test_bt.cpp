@@ -45,10 +45,10 @@ TEST_CASE("a sequence fails at the first failing child and skips the rest", "[bt
 
 TEST_CASE("a sequence resumes at its running child without re-ticking earlier ones", "[bt]") {
   TreeBench bench;
-  bench.conditions.truth["door open"] = true;
-  Tree tree("main", sequence(condition("door open"), step("walk", 3)));
+  bench.conditions.truth["door in hall"] = true;
+  Tree tree("main", sequence(condition("door in hall"), step("walk", 3)));
   bench.tick(tree);
-  bench.conditions.truth["door open"] = false;  // not looked at again while walking
+  bench.conditions.truth["door in hall"] = false;  // not looked at again while walking
   while (bench.tick(tree) == Status::kRunning) {
   }
   REQUIRE(tree.status() == Status::kSuccess);
@@ -113,7 +113,7 @@ TEST_CASE("an inverter swaps success and failure and passes running through", "[
   Tree tree("main", inverter(step("a", 1)));
   REQUIRE(bench.tick(tree) == Status::kRunning);
   REQUIRE(bench.tick(tree) == Status::kFailure);
-  Tree negated("main", inverter(condition("never true")));
+  Tree negated("main", inverter(condition("unicorn in robot_goal")));
   REQUIRE(bench.tick(negated) == Status::kSuccess);
 }
 
@@ -125,10 +125,10 @@ TEST_CASE("a retry reruns a failing child up to its attempts", "[bt]") {
   REQUIRE(tree.failure_reason() == "scripted: scripted failure (after 3 attempts)");
   // A condition that comes to hold stops the retrying.
   TreeBench later;
-  Tree waiting("main", retry(sequence(step("look", 1), condition("found")), 5));
+  Tree waiting("main", retry(sequence(step("look", 1), condition("key in drawer")), 5));
   later.tick(waiting);
   later.tick(waiting);  // look ends, found fails, look restarts
-  later.conditions.truth["found"] = true;
+  later.conditions.truth["key in drawer"] = true;
   REQUIRE(later.tick(waiting) == Status::kSuccess);
   REQUIRE(later.conditions.evaluations == 2);
   REQUIRE_THROWS_AS(retry(step("a", 1), 0), std::invalid_argument);

@@ -90,7 +90,7 @@ TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
       "tree.json: error: at /root/attempts: attempts must be at least 1");
   REQUIRE(
       error_of(wrap(
-          R"({"type": "Parallel", "success_threshold": 3, "children": [{"type": "Condition", "clause": "x"}]})")) ==
+          R"({"type": "Parallel", "success_threshold": 3, "children": [{"type": "Condition", "clause": "x in y"}]})")) ==
       "tree.json: error: at /root/success_threshold: threshold 3 does not fit 1 children (use "
       "1..1, or -1 for all)");
   REQUIRE(error_of(wrap(R"({"type": "Inverter", "childs": []})")) ==
@@ -117,14 +117,32 @@ TEST_CASE("with a scene, names in parameters must exist in it", "[bt][json]") {
       "'cylindr' (did you mean 'cylinder'?)");
 }
 
-TEST_CASE("a clause checker rejects a bad Condition at its pointer", "[bt][json]") {
+TEST_CASE("a Condition whose clause does not parse is refused at its pointer", "[bt][json]") {
+  REQUIRE_THAT(error_of(wrap(R"({"type": "Condition", "clause": "human sees"})")),
+               Catch::StartsWith("tree.json: error: at /root/clause: in the clause 'human sees', "
+                                 "column 11: "));
+}
+
+TEST_CASE("with a scene, names in a Condition's clause must exist in it", "[bt][json]") {
+  const auto scene = selfsim::testing::toy_scene();
+  TreeReadOptions read = options();
+  read.scene = scene.get();
+  REQUIRE_THAT(error_of(wrap(R"({"type": "Condition", "clause": "cylinder in robot_gaol"})"), read),
+               Catch::StartsWith("tree.json: error: at /root/clause: in the clause 'cylinder in "
+                                 "robot_gaol', column 13: ") &&
+                   Catch::Contains("robot_goal"));
+  REQUIRE_NOTHROW(load_tree_json(
+      wrap(R"({"type": "Condition", "clause": "cylinder in robot_goal"})"), "t", read));
+}
+
+TEST_CASE("an extra clause check rejects a Condition at its pointer", "[bt][json]") {
   TreeReadOptions read = options();
   read.check_clause = [](const std::string& clause) {
-    return clause == "good" ? std::string() : "1:1: not a clause";
+    return clause == "a in b" ? std::string() : "only 'a in b' here";
   };
-  REQUIRE(error_of(wrap(R"({"type": "Condition", "clause": "bad"})"), read) ==
-          "tree.json: error: at /root/clause: in the clause: 1:1: not a clause");
-  REQUIRE_NOTHROW(load_tree_json(wrap(R"({"type": "Condition", "clause": "good"})"), "t", read));
+  REQUIRE(error_of(wrap(R"({"type": "Condition", "clause": "c in d"})"), read) ==
+          "tree.json: error: at /root/clause: in the clause 'c in d': only 'a in b' here");
+  REQUIRE_NOTHROW(load_tree_json(wrap(R"({"type": "Condition", "clause": "a in b"})"), "t", read));
 }
 
 TEST_CASE("tree files are chosen by extension and a missing file is an input error", "[bt][json]") {

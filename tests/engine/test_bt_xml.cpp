@@ -107,8 +107,8 @@ TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"{target}\" hand=\"left\"/>")) ==
           "tree.xml:3: error: port 'object' refers to the blackboard ({target}); selfsim trees "
           "take literal values only");
-  REQUIRE(error_of(v4("<Inverter>\n<Condition ID=\"Clause\" clause=\"a\"/>\n<Condition "
-                      "ID=\"Clause\" clause=\"b\"/>\n</Inverter>")) ==
+  REQUIRE(error_of(v4("<Inverter>\n<Condition ID=\"Clause\" clause=\"a in b\"/>\n<Condition "
+                      "ID=\"Clause\" clause=\"b in c\"/>\n</Inverter>")) ==
           "tree.xml:3: error: <Inverter> needs exactly one child, has 2");
   REQUIRE(error_of(v4(
               "<RetryUntilSuccessful num_attempts=\"many\"><Sequence/></RetryUntilSuccessful>")) ==
