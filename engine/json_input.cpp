@@ -2,6 +2,8 @@
 #include "engine/json_input.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -87,6 +89,15 @@ void fail_at(const std::string& file, const std::string& pointer, const std::str
   diagnostic.place.json_pointer = pointer.empty() ? "/" : pointer;
   diagnostic.message = message;
   throw InputError(diagnostic);
+}
+
+std::string format_number(double value) {
+  char buffer[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
 }
 
 std::string json_type_name(const nlohmann::json& value) {

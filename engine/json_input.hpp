@@ -29,6 +29,9 @@ JsonDocument read_json_file(const std::string& path, const std::string& what);
 [[noreturn]] void fail_at(const std::string& file, const std::string& pointer,
                           const std::string& message);
 
+/// A number as a user wrote it: shortest form that reads back the same ("2.4", "0", "-1").
+std::string format_number(double value);
+
 /// The JSON type of a value as a user reads it ("a number", "a string", "an object", ...).
 std::string json_type_name(const nlohmann::json& value);
 

@@ -255,7 +255,7 @@ double read_joint_value(const RobotModel& model, int q_index, const JsonValue& v
   const RobotJoint& joint = model.joint_for_q(q_index);
   if (x < joint.lower - 1e-9 || x > joint.upper + 1e-9) {
     value.fail("value " + value.raw().dump() + " is outside the limits of joint \"" + joint.name +
-               "\" [" + std::to_string(joint.lower) + ", " + std::to_string(joint.upper) + "]");
+               "\" [" + format_number(joint.lower) + ", " + format_number(joint.upper) + "]");
   }
   return x;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/names.hpp"
 #include "engine/geometry.hpp"
 #include "engine/robot_model.hpp"
 #include "engine/world.hpp"
@@ -25,13 +26,13 @@ struct Region {
   std::string kind;  ///< "area", "room", "container", ... (free text, documented)
   Shape shape;       ///< the volume
   Pose pose = Pose::Identity();
-  int parent = -1;   ///< the smallest region containing this one, or -1
+  int parent = -1;  ///< the smallest region containing this one, or -1
 };
 
 /// A movable object's constant description.
 struct ObjectModel {
   std::string id;
-  std::string kind;    ///< e.g. "cylinder", "football"
+  std::string kind;  ///< e.g. "cylinder", "football"
   std::string colour;
   Shape shape;
   bool graspable = true;
@@ -49,8 +50,8 @@ struct HumanBody {
 struct Gaze {
   enum class Mode { kFixed, kTrack };
   Mode mode = Mode::kFixed;
-  double yaw = 0;     ///< kFixed: world heading (radians)
-  int target = -1;    ///< kTrack: agent index
+  double yaw = 0;   ///< kFixed: world heading (radians)
+  int target = -1;  ///< kTrack: agent index
 };
 
 /// An agent's constant description.
@@ -94,6 +95,9 @@ struct Scene {
   std::shared_ptr<const SceneModel> model;
   WorldState initial;
 };
+
+/// The names a scene offers to goals (agents with their kinds, objects, kinds, regions).
+NameTable name_table(const SceneModel& scene);
 
 /// Reads a scene JSON file (and the robots' URDFs it names, relative to the file);
 /// throws InputError with line/column or JSON pointer on any problem.
