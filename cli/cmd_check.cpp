@@ -1,18 +1,122 @@
-// `selfsim check`: not built yet (see the issues).
+// `selfsim check SCENE [GOALS]`: validates a scene (and a goal file's names against it).
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "cli/commands.hpp"
+#include "dsl/names.hpp"
+#include "dsl/parser.hpp"
+#include "engine/json_input.hpp"
+#include "engine/scene.hpp"
 
 namespace selfsim::cli {
 
+namespace {
+
+struct CheckOptions {
+  std::string scene;
+  std::string goals;  // empty: the scene only
+};
+
+template <typename T, typename Name>
+std::string join(const std::vector<T>& items, Name name) {
+  std::string out;
+  for (const T& item : items) out += (out.empty() ? "" : ", ") + name(item);
+  return out;
+}
+
+std::string count(std::size_t n, const std::string& singular, const std::string& plural) {
+  return std::to_string(n) + " " + (n == 1 ? singular : plural);
+}
+
+std::string describe_agent(const SceneModel& scene, const AgentModel& agent) {
+  std::ostringstream out;
+  out << agent.name << " (";
+  if (agent.kind == AgentModel::Kind::kRobot) {
+    const RobotModel& robot = *agent.robot;
+    out << "robot " << robot.name() << ", " << robot.dof() << " joints, hands "
+        << join(robot.hands(), [](const RobotHand& hand) { return hand.name; });
+  } else {
+    out << "human, ";
+    if (agent.gaze.mode == Gaze::Mode::kTrack) {
+      out << "gaze tracks " << scene.agents[agent.gaze.target].name;
+    } else {
+      out << "gaze fixed at " << format_number(agent.gaze.yaw * 180 / M_PI) << " deg";
+    }
+  }
+  out << ")";
+  return out.str();
+}
+
+// Where an object starts: in a hand, or in the most specific region around it.
+std::string placement(const SceneModel& scene, const WorldState& world, int object) {
+  const ObjectState& state = world.objects[object];
+  if (state.holder >= 0) return "held by " + scene.agents[state.holder].name;
+  const int region = scene.region_at(state.pose.translation());
+  return region >= 0 ? "in " + scene.regions[region].name : "outside every region";
+}
+
+std::string summary(const SceneModel& scene, const WorldState& world) {
+  std::ostringstream out;
+  out << "scene " << scene.name << " (" << scene.path << "): ok\n";
+  out << "  settings: frame rate " << format_number(scene.frame_rate) << "/s, mind depth "
+      << scene.mind_depth << ", visibility threshold " << format_number(scene.visibility_threshold)
+      << ", root agent "
+      << (scene.root_agent >= 0 ? scene.agents[scene.root_agent].name : std::string("none"))
+      << "\n";
+  out << "  " << count(scene.bodies.size(), "body", "bodies") << ": "
+      << join(scene.bodies, [](const StaticBody& body) { return body.name; }) << "\n";
+  out << "  " << count(scene.regions.size(), "region", "regions") << ": "
+      << join(scene.regions,
+              [&](const Region& region) {
+                std::string text = region.name + " (" + region.kind;
+                if (region.parent >= 0) text += " in " + scene.regions[region.parent].name;
+                return text + ")";
+              })
+      << "\n";
+  out << "  " << count(scene.objects.size(), "object", "objects") << ": "
+      << join(scene.objects,
+              [&](const ObjectModel& object) {
+                std::string text = object.id + " (" + object.kind;
+                if (!object.colour.empty()) text += ", " + object.colour;
+                if (!object.graspable) text += ", not graspable";
+                const int index = static_cast<int>(&object - &scene.objects[0]);
+                return text + ", " + placement(scene, world, index) + ")";
+              })
+      << "\n";
+  out << "  " << count(scene.agents.size(), "agent", "agents") << ": "
+      << join(scene.agents, [&](const AgentModel& agent) { return describe_agent(scene, agent); })
+      << "\n";
+  return out.str();
+}
+
+int run_check(const CheckOptions& options) {
+  const Scene scene = load_scene(options.scene);
+  std::string text = summary(*scene.model, scene.initial);
+  if (!options.goals.empty()) {
+    const GoalFile goals = load_goal_file(options.goals);
+    resolve_names(goals, name_table(*scene.model));
+    std::size_t statements = 0;
+    for (const GoalSet& set : goals.sets) statements += set.goals.size();
+    text += "goals " + options.goals + ": ok, " +
+            count(goals.sets.size(), "goal set", "goal sets") + " (" +
+            join(goals.set_names(), [](const std::string& name) { return name; }) + "), " +
+            count(statements, "goal", "goals") + ", every name found in the scene\n";
+  }
+  // Printed only once everything is valid: a failing check prints the error alone.
+  std::cout << text;
+  return 0;
+}
+
+}  // namespace
+
 void add_check_command(CLI::App& app, CommandBody& body) {
-  CLI::App* command = app.add_subcommand("check", "(not yet available)");
-  command->callback([&body] {
-    body = [] {
-      std::cerr << "selfsim check: not available yet\n";
-      return 2;
-    };
-  });
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* command = app.add_subcommand(
+      "check", "Validate a scene file and, if given, resolve a goal file's names against it");
+  command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
+  command->add_option("GOALS", options->goals, "A goal file (see docs/dsl.md)");
+  command->callback([&body, options] { body = [options] { return run_check(*options); }; });
 }
 
 }  // namespace selfsim::cli

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -95,7 +96,11 @@ std::string format_number(double value) {
   char buffer[32];
   for (int precision = 1; precision <= 17; ++precision) {
     std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
+    // %g picks the exponent form for 30 at precision 1 ("3e+01"); keep it only for tiny or
+    // huge magnitudes.
+    const bool exponent = std::strchr(buffer, 'e') != nullptr;
+    const bool ordinary = std::abs(value) >= 1e-4 && std::abs(value) < 1e15;
+    if (std::strtod(buffer, nullptr) == value && !(exponent && ordinary)) break;
   }
   return buffer;
 }
