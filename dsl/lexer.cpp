@@ -105,7 +105,13 @@ std::vector<Token> tokenize(const std::string& text) {
   };
   while (i < text.size()) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+    if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') {
+      ++i;  // `\r\n`: the line ends where the `\r` stands
+      push(TokenKind::kNewline, "\n");
+      ++i;
+      ++line;
+      column = 1;
+    } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
       ++i;
       ++column;
     } else if (c == '\n') {

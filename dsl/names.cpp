@@ -55,6 +55,10 @@ std::string role_name(NameRole role) {
   return "name";
 }
 
+std::string with_article(const std::string& noun) {
+  return (noun[0] == 'a' || noun[0] == 'o' ? "an " : "a ") + noun;
+}
+
 class Resolver {
  public:
   Resolver(const NameTable& names, const std::string& source)
@@ -97,8 +101,8 @@ class Resolver {
     std::string message;
     if (agent || object || region) {
       const std::string what = agent ? "an agent" : object ? "an object" : "a region";
-      message =
-          "`" + use.name + "` is " + what + ", but a " + role_name(use.role) + " is needed here";
+      message = "`" + use.name + "` is " + what + ", but " + with_article(role_name(use.role)) +
+                " is needed here";
     } else {
       message = "unknown " + role_name(use.role) + " `" + use.name + "`";
       const std::string suggestion = closest_match(use.name, candidates);

@@ -57,11 +57,16 @@ const std::string& verbs_and_relations() {
   return text;
 }
 
-// Replaces bytes that are not UTF-8 so that a diagnostic never prints them.
+// Replaces bytes that are not UTF-8, and control characters, so that a diagnostic never
+// prints them (tabs stay: the caret line repeats them to line up).
 std::string printable_line(std::string line) {
   for (std::size_t bad = find_invalid_utf8(line); bad != std::string::npos;
        bad = find_invalid_utf8(line)) {
     line[bad] = '?';
+  }
+  for (char& c : line) {
+    const unsigned char byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\t') || byte == 0x7F) c = '?';
   }
   return line;
 }

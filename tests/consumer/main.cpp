@@ -1,7 +1,6 @@
 // Parses the goal file named on the command line with the installed library; prints it back.
-#include <selfsim/selfsim.hpp>
-
 #include <iostream>
+#include <selfsim/selfsim.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 2) {
