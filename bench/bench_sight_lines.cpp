@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/bodies.hpp"
+#include "engine/perception.hpp"
+#include "engine/scene.hpp"
 #include "engine/sight.hpp"
 
 using selfsim::PlacedShape;
@@ -28,11 +31,17 @@ struct Line {
   SightIgnore ignore;
 };
 
+// An eye and the head it sits in (which never blocks its own lines).
+struct Eye {
+  Vec3 at;
+  ShapeOwner head;
+};
+
 // Shapes and the eyes that look at them.
 struct BenchScene {
   std::string name;
   std::vector<PlacedShape> shapes;
-  std::vector<Vec3> eyes;
+  std::vector<Eye> eyes;
 };
 
 PlacedShape place(Shape shape, const Vec3& at, ShapeOwner owner, double yaw = 0, double tilt = 0) {
@@ -72,7 +81,7 @@ BenchScene synthetic_scene() {
   }
   s.push_back(place(Shape::cylinder(0.2, 1.45), Vec3(0.3, -1.8, 0.725), {Kind::kAgent, 0, 0}));
   s.push_back(place(Shape::sphere(0.12), Vec3(0.3, -1.8, 1.57), {Kind::kAgent, 0, 1}));
-  scene.eyes.push_back(Vec3(0.42, -1.8, 1.6));
+  scene.eyes.push_back({Vec3(0.39, -1.8, 1.6), {Kind::kAgent, 0, 1}});
   // The robot: base, torso, head, two arms of five primitives each, neck and mast.
   const Vec3 robot(-0.3, 1.6, 0);
   int link = 0;
@@ -98,27 +107,46 @@ BenchScene synthetic_scene() {
   }
   s.push_back(
       place(Shape::box(0.05, 0.05, 0.25), robot + Vec3(-0.15, 0, 1.6), {Kind::kAgent, 1, link++}));
-  scene.eyes.push_back(robot + Vec3(0.12, 0, 1.58));
+  scene.eyes.push_back({robot + Vec3(0.12, 0, 1.58), {Kind::kAgent, 1, 4}});
   return scene;
 }
 
-// Seeded lines from an eye to a point in a target shape's bounding box, the target ignored
-// (as perception asks them), plus the observer's own head ignored when it is an agent.
+// The competitive game's shapes in its initial state, seen from every agent's eye.
+BenchScene game_scene(const std::string& path) {
+  const selfsim::Scene game = selfsim::load_scene(path);
+  const selfsim::SceneModel& model = *game.model;
+  BenchScene scene;
+  scene.name = "competitive game " + path;
+  scene.shapes = selfsim::world_shapes(model, game.initial);
+  for (int agent = 0; agent < int(model.agents.size()); ++agent) {
+    const selfsim::AgentModel& agent_model = model.agents[agent];
+    const int head = agent_model.robot ? agent_model.robot->eyes().link : 1;
+    scene.eyes.push_back({selfsim::eye_pose(model, game.initial, agent).translation(),
+                          {ShapeOwner::Kind::kAgent, agent, head}});
+  }
+  return scene;
+}
+
+// Seeded lines as perception asks them: from an eye to one of the sample points of a target
+// shape, the target's owner and the eye's head ignored.
 std::vector<Line> make_lines(const BenchScene& scene, int count, unsigned seed) {
   std::mt19937 random(seed);
   std::uniform_int_distribution<int> pick_eye(0, int(scene.eyes.size()) - 1);
   std::uniform_int_distribution<int> pick_shape(0, int(scene.shapes.size()) - 1);
-  std::uniform_real_distribution<double> unit(0, 1);
   std::vector<Line> lines;
   lines.reserve(count);
-  for (int i = 0; i < count; ++i) {
-    Line line;
-    line.from = scene.eyes[pick_eye(random)];
+  std::vector<Vec3> points;
+  while (int(lines.size()) < count) {
+    const Eye& eye = scene.eyes[pick_eye(random)];
     const PlacedShape& target = scene.shapes[pick_shape(random)];
-    const selfsim::Aabb box = selfsim::bounding_box(target);
-    const Vec3 mix(unit(random), unit(random), unit(random));
-    line.to = box.min + (box.max - box.min).cwiseProduct(mix);
+    if (target.owner == eye.head) continue;
+    points.clear();
+    selfsim::append_sample_points(target, selfsim::kObjectSurfacePoints, points);
+    Line line;
+    line.from = eye.at;
+    line.to = points[std::uniform_int_distribution<int>(0, int(points.size()) - 1)(random)];
     line.ignore.add(target.owner, true);
+    line.ignore.add(eye.head, false);
     lines.push_back(line);
   }
   return lines;
@@ -270,9 +298,41 @@ void run(const BenchScene& scene, int count, unsigned seed) {
 
 }  // namespace
 
+// Whole perceive() calls on the game's initial state: every agent observing, as a frame does.
+void run_perceive(const std::string& path) {
+  const selfsim::Scene game = selfsim::load_scene(path);
+  const selfsim::SceneModel& model = *game.model;
+  const int calls = 2000;
+  std::size_t seen = 0;
+  auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < calls; ++i) {
+    const SightIndex index(selfsim::world_shapes(model, game.initial));
+    for (int agent = 0; agent < int(model.agents.size()); ++agent) {
+      const selfsim::Percepts percepts = selfsim::perceive(model, game.initial, index, agent);
+      seen += percepts.objects.size() + percepts.agents.size();
+    }
+  }
+  const double us = seconds_since(start) * 1e6 / calls;
+  std::printf(
+      "perceive: %.1f us per frame (world shapes + index + perceive for each of %zu "
+      "agents; %zu things seen per frame)\n",
+      us, model.agents.size(), seen / calls);
+}
+
+// Usage: bench_sight_lines [LINES [SEED [SCENE]]]; SCENE defaults to the competitive game.
 int main(int argc, char** argv) {
   const int count = argc > 1 ? std::atoi(argv[1]) : 20000;
   const unsigned seed = argc > 2 ? unsigned(std::atoi(argv[2])) : 7u;
+  const std::string game =
+      argc > 3 ? argv[3]
+               : std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json";
   run(synthetic_scene(), count, seed);
+  try {
+    run(game_scene(game), count, seed);
+    run_perceive(game);
+  } catch (const selfsim::InputError& error) {
+    std::fprintf(stderr, "%s\n", error.what());
+    return 2;
+  }
   return 0;
 }

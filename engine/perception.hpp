@@ -47,6 +47,24 @@ struct Percepts {
 Percepts perceive(const SceneModel& scene, const WorldState& world, const SightIndex& index,
                   int observer);
 
+/// The fraction of an object's sample points the observer sees (in view, in range, clear line);
+/// 0 when the object or the observer is not present. `perceive` decides "seen" by it.
+double object_visible_fraction(const SceneModel& scene, const WorldState& world,
+                               const SightIndex& index, int observer, int object);
+
+/// The same for another agent's body (a human's torso and head, every robot link).
+double agent_visible_fraction(const SceneModel& scene, const WorldState& world,
+                              const SightIndex& index, int observer, int agent);
+
+/// Appends the fixed sample points of a placed shape, in world coordinates: its centre and
+/// `surface_points` (6 or 14) points just inside its surface, in directions from the centre
+/// along the local axes and (for 14) the diagonals of a cube.
+void append_sample_points(const PlacedShape& shape, int surface_points, std::vector<Vec3>& out);
+
+/// Surface points sampled on each object, and on each shape of an agent's body.
+constexpr int kObjectSurfacePoints = 14;
+constexpr int kBodySurfacePoints = 6;
+
 /// Whether a point (a place an object is believed to be) is in the observer's view: within
 /// the field of view and range, with a clear line of sight. Belief maintenance asks this.
 bool point_in_view(const SceneModel& scene, const WorldState& world, const SightIndex& index,
