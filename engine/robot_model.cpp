@@ -2,6 +2,7 @@
 #include "engine/robot_model.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>  // urdfdom parses with TinyXML; we ask it for the place of XML errors
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -49,7 +50,29 @@ std::string trim(std::string text) {
   return text.substr(start);
 }
 
+// urdfdom reports XML syntax errors without a place; TinyXML (which it uses) knows the line.
+void check_xml(const std::string& path, const std::string& text) {
+  TiXmlDocument document;
+  document.Parse(text.c_str());
+  if (!document.Error()) return;
+  Diagnostic diagnostic;
+  diagnostic.place.file = path;
+  diagnostic.place.line = document.ErrorRow();
+  diagnostic.place.column = document.ErrorCol();
+  diagnostic.message = std::string("invalid URDF: malformed XML: ") + document.ErrorDesc();
+  std::size_t start = 0;
+  for (int line = 1; line < diagnostic.place.line && start != std::string::npos; ++line) {
+    start = text.find('\n', start);
+    if (start != std::string::npos) ++start;
+  }
+  if (start != std::string::npos && start < text.size()) {
+    diagnostic.source_line = text.substr(start, text.find('\n', start) - start);
+  }
+  throw InputError(diagnostic);
+}
+
 urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& path, const std::string& text) {
+  check_xml(path, text);
   // console_bridge's handler is global state: one parse at a time.
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);

@@ -33,7 +33,7 @@ expect $bad/joint_out_of_limits.json "$bad/joint_out_of_limits.json: error: at /
 expect $bad/root_not_robot.json "$bad/root_not_robot.json: error: at /settings/root_agent: the root agent \"sally\" must be a robot"
 expect $bad/two_placements.json "$bad/two_placements.json: error: at /objects/1: object \"can\": give exactly one of \"pose\", \"in\" (a region) and \"held_by\""
 expect $bad/missing_urdf.json "$bad/missing_urdf.json: error: at /agents/0/urdf: cannot read \"../../../../robots/mobile_manipulator/no_such_robot.urdf\" (robots/mobile_manipulator/no_such_robot.urdf)"
-expect $bad/bad_urdf.json "$bad/robot_unclosed.urdf: error: invalid URDF: Failed to read Element name"
+expect $bad/bad_urdf.json "$bad/robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to read Element name"
 expect $bad/no_such_scene.json "$bad/no_such_scene.json: error: cannot read scene file (no such file or not readable)"
 [ "$failures" -eq 0 ] || { echo "$failures failures"; exit 1; }
 echo "ok"

@@ -274,10 +274,14 @@ TEST_CASE("a missing URDF file is a clear input error") {
             "no_such_robot.urdf: error: cannot read URDF file (no such file or not readable)");
 }
 
-TEST_CASE("a URDF that does not parse is an input error with urdfdom's reason") {
+TEST_CASE("a URDF that is not well-formed XML is an input error at its line and column") {
   const std::string message =
       load_error(kBadDir + "robot_unclosed.urdf", kRobotDir + "robot.sidecar.json");
-  CHECK(message.rfind(kBadDir + "robot_unclosed.urdf: error: invalid URDF", 0) == 0);
+  CHECK(message == kBadDir +
+                       "robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to "
+                       "read Element name\n"
+                       "    <inertial><origin xyz=\"0 0 0.05\"/><mass value=\"0.5\"/><inertia\n" +
+                       std::string(58, ' ') + "^");
 }
 
 TEST_CASE("a URDF joint naming a missing link is an input error") {
@@ -287,6 +291,18 @@ TEST_CASE("a URDF joint naming a missing link is an input error") {
   CHECK(message.rfind(kBadDir + "robot_missing_link.urdf: error: invalid URDF: ", 0) == 0);
   CHECK(message.find("parent link [left_upperarm_link] of joint [left_elbow] not found") !=
         std::string::npos);
+}
+
+TEST_CASE("mesh collision geometry and floating joints are rejected with their line") {
+  CHECK(load_error(kBadDir + "robot_mesh.urdf", kRobotDir + "robot.sidecar.json") ==
+        kBadDir +
+            "robot_mesh.urdf:11: error: link \"hand_link\": mesh collision geometry is not "
+            "supported (use box, cylinder or sphere)");
+  CHECK(load_error(kBadDir + "robot_floating.urdf", kRobotDir + "robot.sidecar.json") ==
+        kBadDir +
+            "robot_floating.urdf:5: error: joint \"world_joint\": only revolute, continuous, "
+            "prismatic and fixed joints are supported (the base's planar pose is the agent's "
+            "base, not a joint)");
 }
 
 TEST_CASE("a sidecar naming a link the URDF lacks fails at its JSON pointer with a suggestion") {

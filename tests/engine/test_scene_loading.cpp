@@ -351,6 +351,9 @@ TEST_CASE("a robot whose URDF is missing fails at the scene's urdf field") {
 }
 
 TEST_CASE("a robot whose URDF does not parse fails with the URDF's place") {
-  CHECK(load_error(kBad + "bad_urdf.json") ==
-        kBad + "robot_unclosed.urdf: error: invalid URDF: Failed to read Element name");
+  const std::string message = load_error(kBad + "bad_urdf.json");
+  CHECK(message.substr(0, message.find('\n')) ==
+        kBad +
+            "robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to read "
+            "Element name");
 }
