@@ -65,13 +65,20 @@ struct CollisionWorld::Impl {
   };
   // A shape that moves with a robot link: a link's primitive or a held object.
   struct RobotShape {
-    std::unique_ptr<fcl::CollisionObjectd> object;
+    std::unique_ptr<fcl::CollisionObjectd> object;       // grown by the world padding
+    std::unique_ptr<fcl::CollisionObjectd> self_object;  // grown by the self padding
     int link = 0;
     Pose origin = Pose::Identity();  // link from shape
     ShapeOwner owner;
     double radius = 0;                // bounding sphere radius (padded)
     Pose in_base = Pose::Identity();  // base from shape, with the joints of fix_joints
     bool moving = true;               // moved by the arm of fix_base_for_arm
+    void set_pose(const Pose& pose) const {
+      object->setTransform(pose);
+      object->computeAABB();
+      self_object->setTransform(pose);
+      self_object->computeAABB();
+    }
   };
 
   std::shared_ptr<const SceneModel> scene;
@@ -108,10 +115,7 @@ struct CollisionWorld::Impl {
 
   void place_shapes(const Pose2& base, const Eigen::VectorXd& q) const {
     forward_kinematics(*robot, base, q, link_world);
-    for (const RobotShape& s : shapes) {
-      s.object->setTransform(link_world[s.link] * s.origin);
-      s.object->computeAABB();
-    }
+    for (const RobotShape& s : shapes) s.set_pose(link_world[s.link] * s.origin);
   }
 
   bool pair_hits(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
@@ -121,6 +125,19 @@ struct CollisionWorld::Impl {
     fcl::CollisionResultd result;
     fcl::collide(a, b, request, result);
     return result.isCollision();
+  }
+
+  std::unique_ptr<fcl::CollisionObjectd> bound;  // around the robot with fixed joints
+  double bound_z = 0;
+  mutable std::vector<int> candidates;
+
+  // Collects the world entries whose boxes overlap the query's box; no narrow phase.
+  static bool candidate_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+    auto* out = static_cast<std::vector<int>*>(data);
+    for (fcl::CollisionObjectd* o : {o1, o2})
+      if (o->getUserData())
+        out->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData())) - 1);
+    return false;
   }
 
   struct HitData {
@@ -145,7 +162,7 @@ struct CollisionWorld::Impl {
     HitData data{this, s.object.get()};
     manager.collide(s.object.get(), &data, &hit_callback);
     if (!data.hit) return -1;
-    return static_cast<int>(reinterpret_cast<std::intptr_t>(data.hit->getUserData()));
+    return static_cast<int>(reinterpret_cast<std::intptr_t>(data.hit->getUserData())) - 1;
   }
 
   std::optional<Contact> contact(bool only_moving, bool include_self) const {
@@ -158,7 +175,7 @@ struct CollisionWorld::Impl {
     }
     if (!include_self) return std::nullopt;
     for (const auto& [i, j] : only_moving ? moving_pairs : self_pairs) {
-      if (pair_hits(shapes[i].object.get(), shapes[j].object.get()))
+      if (pair_hits(shapes[i].self_object.get(), shapes[j].self_object.get()))
         return Contact{shapes[i].owner, shapes[j].owner,
                        describe(shapes[i].owner) + " touches " + describe(shapes[j].owner)};
     }
@@ -177,7 +194,9 @@ void CollisionWorld::Impl::build(const WorldState& state) {
     if (owner_ignored(options.ignored, owner)) return;
     WorldEntry entry;
     entry.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0), pose);
-    entry.object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(world.size())));
+    // User data: index + 1, so that query objects (null) are told apart.
+    entry.object->setUserData(
+        reinterpret_cast<void*>(static_cast<std::intptr_t>(world.size()) + 1));
     entry.object->computeAABB();
     entry.owner = owner;
     world.push_back(std::move(entry));
@@ -210,6 +229,8 @@ void CollisionWorld::Impl::build(const WorldState& state) {
     for (const LinkShape& ls : robot->links()[l].shapes) {
       RobotShape r;
       r.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.padding));
+      r.self_object =
+          std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.self_padding));
       r.link = static_cast<int>(l);
       r.origin = ls.origin;
       r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};
@@ -236,6 +257,8 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       RobotShape r;
       r.object = std::make_unique<fcl::CollisionObjectd>(
           make_geometry(s.objects[object].shape, options.padding));
+      r.self_object = std::make_unique<fcl::CollisionObjectd>(
+          make_geometry(s.objects[object].shape, options.self_padding));
       r.link = hand.link;
       r.origin = hand.grasp;
       r.owner = ShapeOwner{ShapeOwner::Kind::kObject, object, 0};
@@ -314,27 +337,47 @@ double CollisionWorld::min_distance(const Pose2& base, const Eigen::VectorXd& q)
   for (const auto& s : impl_->shapes)
     for (const auto& w : impl_->world) measure(s.object.get(), w.object.get());
   for (const auto& [i, j] : impl_->self_pairs)
-    measure(impl_->shapes[i].object.get(), impl_->shapes[j].object.get());
+    measure(impl_->shapes[i].self_object.get(), impl_->shapes[j].self_object.get());
   return best;
 }
 
 void CollisionWorld::fix_joints(const Eigen::VectorXd& q) {
-  forward_kinematics(*impl_->robot, Pose2{}, q, impl_->link_world);
-  impl_->fixed_radius = 0;
-  for (auto& s : impl_->shapes) {
-    s.in_base = impl_->link_world[s.link] * s.origin;
+  Impl& m = *impl_;
+  forward_kinematics(*m.robot, Pose2{}, q, m.link_world);
+  m.fixed_radius = 0;
+  double z_low = 1e300, z_high = -1e300;
+  for (auto& s : m.shapes) {
+    s.in_base = m.link_world[s.link] * s.origin;
     s.moving = true;
-    impl_->fixed_radius =
-        std::max(impl_->fixed_radius, s.in_base.translation().head<2>().norm() + s.radius);
+    m.fixed_radius = std::max(m.fixed_radius, s.in_base.translation().head<2>().norm() + s.radius);
+    z_low = std::min(z_low, s.in_base.translation().z() - s.radius);
+    z_high = std::max(z_high, s.in_base.translation().z() + s.radius);
   }
+  // An upright box around the robot, whatever its heading: one broadphase query finds what it
+  // may touch.
+  const double side = 2 * m.fixed_radius;
+  m.bound = std::make_unique<fcl::CollisionObjectd>(
+      std::make_shared<fcl::Boxd>(side, side, std::max(z_high - z_low, 1e-6)));
+  m.bound->setUserData(nullptr);  // FCL leaves it uninitialised
+  m.bound_z = (z_low + z_high) / 2;
 }
 
 bool CollisionWorld::is_valid_base(const Pose2& base) const {
+  Impl& m = *impl_;
+  assert(m.bound && "fix_joints first");
+  Pose at = Pose::Identity();
+  at.translation() = Vec3(base.x, base.y, m.bound_z);
+  m.bound->setTransform(at);
+  m.bound->computeAABB();
+  m.candidates.clear();
+  m.manager.collide(m.bound.get(), &m.candidates, &Impl::candidate_callback);
+  if (m.candidates.empty()) return true;
   const Pose lift = to_pose(base);
-  for (const auto& s : impl_->shapes) {
+  for (const auto& s : m.shapes) {
     s.object->setTransform(lift * s.in_base);
     s.object->computeAABB();
-    if (impl_->world_hit(s) >= 0) return false;
+    for (int c : m.candidates)
+      if (m.pair_hits(s.object.get(), m.world[c].object.get())) return false;
   }
   return true;
 }
@@ -376,8 +419,7 @@ bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
   forward_kinematics(*m.robot, m.base_for_arm, q, m.link_world);
   for (const auto& s : m.shapes) {
     if (!s.moving) continue;
-    s.object->setTransform(m.link_world[s.link] * s.origin);
-    s.object->computeAABB();
+    s.set_pose(m.link_world[s.link] * s.origin);
   }
   return !m.contact(true, true).has_value();
 }

@@ -19,6 +19,8 @@ struct CollisionOptions {
   /// Every robot shape (and held object) is grown by this much (m): a safety margin that also
   /// covers the motion between two validity checks of a planner (see docs/motion.md).
   double padding = 0.0;
+  /// The same for the robot's shapes against each other (self-collision).
+  double self_padding = 0.0;
   /// Owners left out of the world for this query: e.g. the object about to be grabbed, or the
   /// table a held object is lifted from. Agents are matched on kind and index (every part).
   std::vector<ShapeOwner> ignored;

@@ -210,9 +210,10 @@ struct MotionPlanner::Impl {
     return std::nullopt;
   }
 
-  CollisionOptions collision_options(const MotionRequest& request) const {
+  CollisionOptions collision_options(const MotionRequest& request, bool base) const {
     CollisionOptions options;
-    options.padding = settings.padding;
+    options.padding = base ? settings.base_padding : settings.padding;
+    options.self_padding = settings.padding;
     options.ignored = request.ignored;
     options.check_held_objects = request.check_held_objects;
     return options;
@@ -298,7 +299,7 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
     if (auto hit = m.cache.find(key)) return finish(*hit, true);
   }
 
-  CollisionWorld collision(m.scene, world, agent, m.collision_options(request));
+  CollisionWorld collision(m.scene, world, agent, m.collision_options(request, true));
   if (auto contact = collision.first_contact(start, me.joints))
     return failure(MotionStatus::kStartInvalid, "start: " + contact->description);
   collision.fix_joints(me.joints);
@@ -335,7 +336,7 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
     space->setSubspaceWeight(1, radius);
     // OMPL counts check steps per subspace: translation and turning each move a point by at most
     // half a check step between two checks.
-    const double step = m.settings.check_step;
+    const double step = m.settings.base_check_step;
     const double extent_xy = std::hypot(hi_x - lo_x, hi_y - lo_y);
     const double fraction = std::min(step / 2 / extent_xy, step / 2 / radius / M_PI);
     const CollisionWorld* checker = &collision;
@@ -435,7 +436,7 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     if (auto hit = m.cache.find(key)) return finish(*hit, true);
   }
 
-  CollisionWorld collision(m.scene, world, agent, m.collision_options(request));
+  CollisionWorld collision(m.scene, world, agent, m.collision_options(request, false));
   if (auto contact = collision.first_contact(me.base, me.joints))
     return failure(MotionStatus::kStartInvalid, "start: " + contact->description);
   if (auto contact = collision.first_contact(me.base, goal_q))

@@ -48,8 +48,14 @@ struct MotionRequest {
 struct MotionSettings {
   double base_linear_speed = 0.5;   ///< m/s, the base's speed limit (URDFs carry none for it)
   double base_angular_speed = 1.0;  ///< rad/s, the base's turning limit
-  double check_step = 0.01;         ///< m: most any robot point moves between two validity checks
-  double padding = 0.005;  ///< m: robot shapes grown by this while planning (>= check_step / 2)
+  /// Arm motions: the most any robot point moves between two validity checks (m), and how much
+  /// the robot's shapes are grown while planning (m, at least half the step: see docs/motion.md).
+  double check_step = 0.01;
+  double padding = 0.005;
+  /// Base motions: the same against the world (the robot's own links do not move relative to
+  /// each other then, and keep `padding` between them).
+  double base_check_step = 0.04;
+  double base_padding = 0.02;
   bool use_cache = true;
   double cache_quantum_m = 1e-3;      ///< start and goal positions are snapped to this grid
   double cache_quantum_rad = 1e-3;    ///< ... and angles and joint values to this one
