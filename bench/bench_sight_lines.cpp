@@ -1,7 +1,7 @@
 // Sight-line speed: our SightIndex against FCL's thin-capsule stopgap, on the same lines.
 #include <fcl/fcl.h>
+#include <time.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -127,9 +127,18 @@ BenchScene game_scene(const std::string& path) {
   return scene;
 }
 
-// Seeded lines as perception asks them: from an eye to one of the sample points of a target
-// shape, the target's owner and the eye's head ignored.
-std::vector<Line> make_lines(const BenchScene& scene, int count, unsigned seed) {
+// Lines sharing one eye and one target shape, as perception casts them: one bundle each.
+struct Group {
+  int first = 0;  // into the lines
+  int count = 0;
+  Vec3 centre;
+  double radius = 0;
+};
+
+// Seeded lines as perception asks them: from an eye to every sample point of a target shape
+// (centre and 14 surface points), the target's owner and the eye's head ignored.
+std::vector<Line> make_lines(const BenchScene& scene, int count, unsigned seed,
+                             std::vector<Group>& groups) {
   std::mt19937 random(seed);
   std::uniform_int_distribution<int> pick_eye(0, int(scene.eyes.size()) - 1);
   std::uniform_int_distribution<int> pick_shape(0, int(scene.shapes.size()) - 1);
@@ -142,12 +151,21 @@ std::vector<Line> make_lines(const BenchScene& scene, int count, unsigned seed) 
     if (target.owner == eye.head) continue;
     points.clear();
     selfsim::append_sample_points(target, selfsim::kObjectSurfacePoints, points);
-    Line line;
-    line.from = eye.at;
-    line.to = points[std::uniform_int_distribution<int>(0, int(points.size()) - 1)(random)];
-    line.ignore.add(target.owner, true);
-    line.ignore.add(eye.head, false);
-    lines.push_back(line);
+    Group group;
+    group.first = int(lines.size());
+    group.centre = target.pose.translation();
+    group.radius = selfsim::bounding_radius(target.shape);
+    for (const Vec3& point : points) {
+      if (int(lines.size()) == count) break;
+      Line line;
+      line.from = eye.at;
+      line.to = point;
+      line.ignore.add(target.owner, true);
+      line.ignore.add(eye.head, false);
+      lines.push_back(line);
+    }
+    group.count = int(lines.size()) - group.first;
+    groups.push_back(group);
   }
   return lines;
 }
@@ -235,16 +253,23 @@ bool dense_sampling_clear(const std::vector<PlacedShape>& shapes, const Line& li
   return true;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+// This thread's CPU time: the machine is shared, and time spent waiting for a core while
+// another process runs is no cost of the code measured.
+double cpu_now() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return double(now.tv_sec) + 1e-9 * double(now.tv_nsec);
 }
 
+double seconds_since(double start) { return cpu_now() - start; }
+
 void run(const BenchScene& scene, int count, unsigned seed) {
-  const std::vector<Line> lines = make_lines(scene, count, seed);
+  std::vector<Group> groups;
+  const std::vector<Line> lines = make_lines(scene, count, seed, groups);
 
   // Building the index is part of every frame's cost: time it too.
   const int builds = 2000;
-  auto start = std::chrono::steady_clock::now();
+  double start = cpu_now();
   std::size_t keep = 0;
   for (int i = 0; i < builds; ++i) keep += SightIndex(scene.shapes).shapes().size();
   const double build_ns = seconds_since(start) * 1e9 / builds;
@@ -255,19 +280,33 @@ void run(const BenchScene& scene, int count, unsigned seed) {
   const FclThinCapsule fcl_baseline(scene.shapes);
   std::vector<char> ours(lines.size());
   std::vector<char> theirs(lines.size());
+  std::vector<char> bundled(lines.size());
+  selfsim::SightBundle bundle;
+  double bundled_ns = 1e300;
   double ours_ns = 1e300;
   double fcl_ns = 1e300;
   constexpr int kRounds = 5;
   constexpr int kOurPasses = 10;  // ours is fast: more passes for a measurable round
   for (int round = 0; round < kRounds; ++round) {
-    start = std::chrono::steady_clock::now();
+    start = cpu_now();
     for (int pass = 0; pass < kOurPasses; ++pass) {
       for (std::size_t i = 0; i < lines.size(); ++i) {
         ours[i] = index.line_clear(lines[i].from, lines[i].to, lines[i].ignore);
       }
     }
     ours_ns = std::min(ours_ns, seconds_since(start) * 1e9 / (kOurPasses * lines.size()));
-    start = std::chrono::steady_clock::now();
+    start = cpu_now();
+    for (int pass = 0; pass < kOurPasses; ++pass) {
+      for (const Group& group : groups) {
+        const Line& first = lines[group.first];
+        index.gather(first.from, group.centre, group.radius, first.ignore, bundle);
+        for (int i = group.first; i < group.first + group.count; ++i) {
+          bundled[i] = index.line_clear(bundle, lines[i].to);
+        }
+      }
+    }
+    bundled_ns = std::min(bundled_ns, seconds_since(start) * 1e9 / (kOurPasses * lines.size()));
+    start = cpu_now();
     for (std::size_t i = 0; i < lines.size(); ++i) theirs[i] = fcl_baseline.line_clear(lines[i]);
     fcl_ns = std::min(fcl_ns, seconds_since(start) * 1e9 / lines.size());
   }
@@ -276,7 +315,9 @@ void run(const BenchScene& scene, int count, unsigned seed) {
   std::size_t disagreements = 0;
   std::size_t checked = 0;     // disagreements checked by dense point sampling (at most 200)
   std::size_t ours_right = 0;  // of those, where dense point sampling sides with us
+  std::size_t bundle_differs = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
+    bundle_differs += bundled[i] != ours[i] ? 1 : 0;
     blocked += ours[i] ? 0 : 1;
     disagreements += ours[i] != theirs[i] ? 1 : 0;
     if (ours[i] != theirs[i] && checked < 200) {
@@ -288,8 +329,12 @@ void run(const BenchScene& scene, int count, unsigned seed) {
               scene.name.c_str(), scene.shapes.size(), lines.size(), seed, kRounds);
   std::printf("  SightIndex:        %8.1f ns/line  (index build %.0f ns, %zu)\n", ours_ns, build_ns,
               keep / builds);
+  std::printf("  SightIndex bundled: %7.1f ns/line  (%zu bundles, gathering included)\n",
+              bundled_ns, groups.size());
   std::printf("  FCL thin capsule:  %8.1f ns/line\n", fcl_ns);
-  std::printf("  ratio:             %8.1fx faster\n", fcl_ns / ours_ns);
+  std::printf("  ratio:             %8.1fx faster one line at a time, %.1fx bundled\n",
+              fcl_ns / ours_ns, fcl_ns / bundled_ns);
+  std::printf("  bundled answers differing from single lines: %zu\n", bundle_differs);
   std::printf("  blocked: %.1f%%, disagreements: %zu of %zu (thin capsule: grazing contacts)\n",
               100.0 * blocked / lines.size(), disagreements, lines.size());
   std::printf("  dense point sampling sides with SightIndex on %zu of %zu disagreements checked\n",
@@ -304,7 +349,7 @@ void run_perceive(const std::string& path) {
   const selfsim::SceneModel& model = *game.model;
   const int calls = 2000;
   std::size_t seen = 0;
-  auto start = std::chrono::steady_clock::now();
+  double start = cpu_now();
   for (int i = 0; i < calls; ++i) {
     const SightIndex index(selfsim::world_shapes(model, game.initial));
     for (int agent = 0; agent < int(model.agents.size()); ++agent) {

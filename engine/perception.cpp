@@ -29,7 +29,7 @@ const Vec3& sample_direction(int k) {
 // How far from the centre the surface is along the unit local direction `u`.
 double surface_distance(const Shape& shape, const Vec3& u) {
   constexpr double kHuge = 1e300;
-  const double across = std::hypot(u.x(), u.y());
+  const double across = std::sqrt(u.x() * u.x() + u.y() * u.y());
   const double half_length = shape.length / 2;
   switch (shape.kind) {
     case ShapeKind::kBox: {
@@ -78,7 +78,8 @@ struct Viewpoint {
       return false;
     }
     if (half_vertical < M_PI / 2) {
-      return std::abs(q.z()) <= tan_half_vertical * std::hypot(q.x(), q.y());
+      return q.z() * q.z() <=
+             tan_half_vertical * tan_half_vertical * (q.x() * q.x() + q.y() * q.y());
     }
     return true;
   }
@@ -113,18 +114,25 @@ double visible_fraction(const Viewpoint& view, const SightIndex& index, const Sh
   SightIgnore ignore;
   ignore.add(target, true);
   ignore.add(view.head, false);
+  // One bundle per thread, reused: after the first calls perception allocates nothing.
+  thread_local SightBundle bundle;
   int total = 0;
   int visible = 0;
   for (const PlacedShape& shape : index.shapes()) {
     if (shape.owner.kind != target.kind || shape.owner.index != target.index) continue;
+    total += 1 + surface_points;
+    const Vec3& centre = shape.pose.translation();
+    const double radius = bounding_radius(shape.shape);
+    // Wholly out of range: none of its points can be seen.
+    if ((centre - view.eye).norm() - radius > view.range) continue;
+    index.gather(view.eye, centre, radius, ignore, bundle);
     for (int k = -1; k < surface_points; ++k) {
-      Vec3 point = shape.pose.translation();
+      Vec3 point = centre;
       if (k >= 0) {
         const Vec3& u = sample_direction(k);
         point = shape.pose * (u * (kSurfaceInset * surface_distance(shape.shape, u)));
       }
-      ++total;
-      if (view.in_view(point) && index.line_clear(view.eye, point, ignore)) ++visible;
+      if (view.in_view(point) && index.line_clear(bundle, point)) ++visible;
     }
   }
   return total > 0 ? double(visible) / total : 0.0;

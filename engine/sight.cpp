@@ -62,6 +62,20 @@ inline bool segment_enters_ball(const Vec3& origin, const Vec3& delta, const Vec
 
 }  // namespace
 
+double bounding_radius(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.norm() / 2;
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCylinder:
+      return std::hypot(shape.radius, shape.length / 2);
+    case ShapeKind::kCapsule:
+      return shape.radius + shape.length / 2;
+  }
+  return 0;
+}
+
 bool SightIgnore::ignores(const ShapeOwner& owner) const {
   for (int i = 0; i < count; ++i) {
     const ShapeOwner& ignored = owners[i];
@@ -99,6 +113,7 @@ SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shap
     prepared.centre = placed.pose.translation();
     prepared.kind = placed.shape.kind;
     prepared.owner = placed.owner;
+    prepared.ball_radius = bounding_radius(placed.shape);
     prepared.half = placed.shape.kind == ShapeKind::kBox
                         ? Vec3(placed.shape.size / 2)
                         : Vec3(placed.shape.radius, placed.shape.radius, placed.shape.length / 2);
@@ -180,6 +195,56 @@ bool SightIndex::line_clear(const Vec3& from, const Vec3& to, const SightIgnore&
       if (ignore.count > 0 && ignore.ignores(shape.owner)) continue;
       if (blocks(shape, from, delta)) return false;
     }
+  }
+  return true;
+}
+
+void SightIndex::gather(const Vec3& from, const Vec3& centre, double radius,
+                        const SightIgnore& ignore, SightBundle& bundle) const {
+  bundle.from_ = from;
+  bundle.centre_ = centre;
+  bundle.radius_ = radius;
+  bundle.candidates_.clear();
+  // Every segment from `from` to a point p within `radius` of `centre` stays within `radius`
+  // of the segment from `from` to `centre` (its point at t is t * (p - centre) away), so a
+  // shape whose ball is farther than that can block none of them.
+  const Vec3 axis = centre - from;
+  const double axis_squared = axis.squaredNorm();
+  for (int i = 0; i < int(prepared_.size()); ++i) {
+    const Prepared& shape = prepared_[i];
+    if (ignore.count > 0 && ignore.ignores(shape.owner)) continue;
+    const Vec3 offset = shape.centre - from;
+    const double t = axis_squared > 0 ? std::clamp(offset.dot(axis) / axis_squared, 0.0, 1.0) : 0.0;
+    const double reach = shape.ball_radius + radius + 1e-9;
+    if ((offset - t * axis).squaredNorm() >= reach * reach) continue;
+    // Balls are loose around flat shapes (walls, table tops): also ask the shape's bounding box
+    // grown by `radius`, which holds every point within `radius` of the box.
+    double lo = 0;
+    double hi = 1;
+    bool touches = true;
+    for (int a = 0; a < 3 && touches; ++a) {
+      const double low = bounds_[a * padded_ + i] - radius;
+      const double high = bounds_[(a + 3) * padded_ + i] + radius;
+      if (axis[a] == 0) {
+        touches = from[a] >= low && from[a] <= high;
+        continue;
+      }
+      double t0 = (low - from[a]) / axis[a];
+      double t1 = (high - from[a]) / axis[a];
+      if (t0 > t1) std::swap(t0, t1);
+      lo = std::max(lo, t0);
+      hi = std::min(hi, t1);
+      touches = lo <= hi;
+    }
+    if (touches) bundle.candidates_.push_back(i);
+  }
+}
+
+bool SightIndex::line_clear(const SightBundle& bundle, const Vec3& to) const {
+  assert((to - bundle.centre_).norm() <= bundle.radius_ * (1 + 1e-9) + 1e-9);
+  const Vec3 delta = to - bundle.from_;
+  for (int i : bundle.candidates_) {
+    if (blocks(prepared_[i], bundle.from_, delta)) return false;
   }
   return true;
 }

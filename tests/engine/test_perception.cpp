@@ -226,6 +226,10 @@ struct HeldFixture {
     const SightIndex index(world_shapes(scene, world));
     return perceive(scene, world, index, 1);
   }
+  double football_fraction() const {
+    const SightIndex index(world_shapes(scene, world));
+    return object_visible_fraction(scene, world, index, 1, 0);
+  }
 };
 
 }  // namespace
@@ -239,6 +243,7 @@ TEST_CASE("a hand behind the torso is hidden from a viewer in front and seen fro
   CHECK_FALSE(from_front.sees_holding(0, 0));
   REQUIRE(from_front.sees_agent(0));
   CHECK(from_front.agents[0].state.held[front.right] == -1);  // not seen held
+  CHECK(front.football_fraction() == 0.0);                    // wholly behind the torso
 
   const HeldFixture behind("behind", -2.5);
   const Percepts from_behind = behind.look();
@@ -246,6 +251,13 @@ TEST_CASE("a hand behind the torso is hidden from a viewer in front and seen fro
   CHECK(from_behind.sees_holding(0, 0));
   REQUIRE(from_behind.sees_agent(0));
   CHECK(from_behind.agents[0].state.held[behind.right] == 0);
+  CHECK(behind.football_fraction() > 0.8);  // only the hand covers a little of it
+}
+
+TEST_CASE("an object carried in front is hidden from behind", "[perception]") {
+  const HeldFixture behind("front", -2.5);
+  CHECK_FALSE(behind.look().sees_object(0));
+  CHECK(behind.football_fraction() == 0.0);
 }
 
 TEST_CASE("an object carried in front is seen held from in front", "[perception]") {

@@ -219,3 +219,45 @@ TEST_CASE("sight lines agree with dense point sampling on a random scene (seeded
   CHECK(blocked < lines * 3 / 4);
   CHECK(disagreements <= lines / 200);
 }
+
+TEST_CASE("lines through a bundle give the same answers as single lines (seeded)", "[sight]") {
+  std::mt19937 random(424242);
+  std::uniform_real_distribution<double> coordinate(-2, 2);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_real_distribution<double> size(0.05, 0.6);
+  std::vector<PlacedShape> shapes;
+  for (int i = 0; i < 40; ++i) {
+    const Shape shape = i % 4 == 0   ? Shape::box(size(random), size(random), size(random))
+                        : i % 4 == 1 ? Shape::cylinder(size(random) / 2, size(random))
+                        : i % 4 == 2 ? Shape::sphere(size(random) / 2)
+                                     : Shape::capsule(size(random) / 3, size(random));
+    const Eigen::Matrix3d rotation =
+        Eigen::AngleAxisd(unit(random) * M_PI, Vec3(unit(random), unit(random), 1).normalized())
+            .toRotationMatrix();
+    shapes.push_back(placed(shape, Vec3(coordinate(random), coordinate(random), coordinate(random)),
+                            object_owner(i), rotation));
+  }
+  const SightIndex index(shapes);
+  selfsim::SightBundle bundle;
+  int lines = 0;
+  int gathered = 0;
+  for (int group = 0; group < 300; ++group) {
+    const Vec3 from(coordinate(random), coordinate(random), coordinate(random));
+    const int target = group % 40;
+    const Vec3 centre = shapes[target].pose.translation();
+    const double radius = selfsim::bounding_radius(shapes[target].shape);
+    SightIgnore ignore;
+    ignore.add(object_owner(target), true);
+    index.gather(from, centre, radius, ignore, bundle);
+    gathered += bundle.size();
+    for (int k = 0; k < 20; ++k) {
+      Vec3 offset(unit(random), unit(random), unit(random));
+      if (offset.norm() > 1) offset /= offset.norm();
+      const Vec3 to = centre + radius * offset;
+      CHECK(index.line_clear(bundle, to) == index.line_clear(from, to, ignore));
+      ++lines;
+    }
+  }
+  // The bundle must actually leave shapes out, or it saves nothing.
+  CHECK(gathered < 300 * 39 / 2);
+}
