@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 
 #include "engine/bodies.hpp"
 #include "engine/json_input.hpp"
@@ -14,20 +13,6 @@
 namespace selfsim {
 
 namespace {
-
-double volume(const Shape& shape) {
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-      return shape.size.prod();
-    case ShapeKind::kSphere:
-      return 4.0 / 3.0 * M_PI * std::pow(shape.radius, 3);
-    case ShapeKind::kCylinder:
-      return M_PI * shape.radius * shape.radius * shape.length;
-    case ShapeKind::kCapsule:
-      return M_PI * shape.radius * shape.radius * (shape.length + 4.0 / 3.0 * shape.radius);
-  }
-  return 0;
-}
 
 // Half the extent of an upright shape along its local z.
 double half_height(const Shape& shape) {
@@ -173,8 +158,8 @@ struct Loader {
       for (int other = 0; other < static_cast<int>(scene.regions.size()); ++other) {
         const Region& candidate = scene.regions[other];
         if (&candidate == &region) continue;
-        const double candidate_volume = volume(candidate.shape);
-        if (candidate_volume <= volume(region.shape) || candidate_volume >= best) continue;
+        const double candidate_volume = region_volume(candidate);
+        if (candidate_volume <= region_volume(region) || candidate_volume >= best) continue;
         const PlacedShape placed{candidate.shape, candidate.pose, {}};
         bool inside = true;
         for (int corner = 0; corner < 8 && inside; ++corner) {
@@ -485,69 +470,6 @@ Scene load_scene(const std::string& path) {
   apply_holding(*scene, out.initial);
   out.model = scene;
   return out;
-}
-
-int SceneModel::find_object(const std::string& id) const {
-  for (int i = 0; i < static_cast<int>(objects.size()); ++i) {
-    if (objects[i].id == id) return i;
-  }
-  return -1;
-}
-
-int SceneModel::find_agent(const std::string& agent_name) const {
-  for (int i = 0; i < static_cast<int>(agents.size()); ++i) {
-    if (agents[i].name == agent_name) return i;
-  }
-  return -1;
-}
-
-int SceneModel::find_region(const std::string& region_name) const {
-  for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
-    if (regions[i].name == region_name) return i;
-  }
-  return -1;
-}
-
-int SceneModel::region_at(const Vec3& point) const {
-  int best = -1;
-  double best_volume = INFINITY;
-  for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
-    const double v = volume(regions[i].shape);
-    if (v < best_volume && contains(PlacedShape{regions[i].shape, regions[i].pose, {}}, point)) {
-      best = i;
-      best_volume = v;
-    }
-  }
-  return best;
-}
-
-std::vector<std::string> SceneModel::names() const {
-  std::vector<std::string> out;
-  std::set<std::string> seen;
-  auto add = [&](const std::string& name) {
-    if (seen.insert(name).second) out.push_back(name);
-  };
-  for (const AgentModel& agent : agents) add(agent.name);
-  for (const ObjectModel& object : objects) add(object.id);
-  for (const Region& region : regions) add(region.name);
-  for (const ObjectModel& object : objects) add(object.kind);
-  return out;
-}
-
-NameTable name_table(const SceneModel& scene) {
-  NameTable table;
-  for (const AgentModel& agent : scene.agents) {
-    table.agents.push_back({agent.name, agent.kind == AgentModel::Kind::kRobot
-                                            ? AgentKind::kRobot
-                                            : AgentKind::kHuman});
-  }
-  std::set<std::string> kinds;
-  for (const ObjectModel& object : scene.objects) {
-    table.objects.push_back(object.id);
-    if (kinds.insert(object.kind).second) table.object_kinds.push_back(object.kind);
-  }
-  for (const Region& region : scene.regions) table.regions.push_back(region.name);
-  return table;
 }
 
 }  // namespace selfsim

@@ -96,6 +96,9 @@ struct Scene {
   WorldState initial;
 };
 
+/// The volume of a region's shape (m^3); the smallest region around a point is the most specific.
+double region_volume(const Region& region);
+
 /// The names a scene offers to goals (agents with their kinds, objects, kinds, regions).
 NameTable name_table(const SceneModel& scene);
 
