@@ -66,7 +66,8 @@ struct CollisionWorld::Impl {
   // A shape that moves with a robot link: a link's primitive or a held object.
   struct RobotShape {
     std::unique_ptr<fcl::CollisionObjectd> object;       // grown by the world padding
-    std::unique_ptr<fcl::CollisionObjectd> self_object;  // grown by the self padding
+    std::unique_ptr<fcl::CollisionObjectd> self_object;  // grown by the self padding, if other
+    fcl::CollisionObjectd* self() const { return self_object ? self_object.get() : object.get(); }
     int link = 0;
     Pose origin = Pose::Identity();  // link from shape
     ShapeOwner owner;
@@ -76,6 +77,7 @@ struct CollisionWorld::Impl {
     void set_pose(const Pose& pose) const {
       object->setTransform(pose);
       object->computeAABB();
+      if (!self_object) return;
       self_object->setTransform(pose);
       self_object->computeAABB();
     }
@@ -175,7 +177,7 @@ struct CollisionWorld::Impl {
     }
     if (!include_self) return std::nullopt;
     for (const auto& [i, j] : only_moving ? moving_pairs : self_pairs) {
-      if (pair_hits(shapes[i].self_object.get(), shapes[j].self_object.get()))
+      if (pair_hits(shapes[i].self(), shapes[j].self()))
         return Contact{shapes[i].owner, shapes[j].owner,
                        describe(shapes[i].owner) + " touches " + describe(shapes[j].owner)};
     }
@@ -229,8 +231,9 @@ void CollisionWorld::Impl::build(const WorldState& state) {
     for (const LinkShape& ls : robot->links()[l].shapes) {
       RobotShape r;
       r.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.padding));
-      r.self_object =
-          std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.self_padding));
+      if (options.self_padding != options.padding)
+        r.self_object =
+            std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.self_padding));
       r.link = static_cast<int>(l);
       r.origin = ls.origin;
       r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};
@@ -257,8 +260,9 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       RobotShape r;
       r.object = std::make_unique<fcl::CollisionObjectd>(
           make_geometry(s.objects[object].shape, options.padding));
-      r.self_object = std::make_unique<fcl::CollisionObjectd>(
-          make_geometry(s.objects[object].shape, options.self_padding));
+      if (options.self_padding != options.padding)
+        r.self_object = std::make_unique<fcl::CollisionObjectd>(
+            make_geometry(s.objects[object].shape, options.self_padding));
       r.link = hand.link;
       r.origin = hand.grasp;
       r.owner = ShapeOwner{ShapeOwner::Kind::kObject, object, 0};
@@ -337,7 +341,7 @@ double CollisionWorld::min_distance(const Pose2& base, const Eigen::VectorXd& q)
   for (const auto& s : impl_->shapes)
     for (const auto& w : impl_->world) measure(s.object.get(), w.object.get());
   for (const auto& [i, j] : impl_->self_pairs)
-    measure(impl_->shapes[i].self_object.get(), impl_->shapes[j].self_object.get());
+    measure(impl_->shapes[i].self(), impl_->shapes[j].self());
   return best;
 }
 
