@@ -1,18 +1,71 @@
-// `selfsim replay`: not built yet (see the issues).
+// `selfsim replay SCENE EVENTS [--ask Q]... [--json]`: run an event script, answer its questions.
 #include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "dsl/events.hpp"
+#include "engine/observer.hpp"
+#include "engine/scene.hpp"
 
 namespace selfsim::cli {
 
+namespace {
+
+struct ReplayOptions {
+  std::string scene;
+  std::string events;
+  std::vector<std::string> asks;
+  bool json = false;
+};
+
+int run_replay(const ReplayOptions& options) {
+  const Scene scene = load_scene(options.scene);
+  const EventScript script = load_event_script(options.events);
+  std::vector<Question> extra;
+  for (std::size_t i = 0; i < options.asks.size(); ++i) {
+    std::string text = options.asks[i];
+    // `--ask '? where is marble'` and `--ask 'where is marble'` mean the same.
+    const std::size_t first = text.find_first_not_of(" \t");
+    int column = 1;
+    if (first != std::string::npos && text[first] == '?') {
+      column = static_cast<int>(first) + 2;
+      while (column <= static_cast<int>(text.size()) && text[column - 1] == ' ') ++column;
+    }
+    extra.push_back(parse_question(
+        text.substr(column - 1), SourcePlace{"--ask", static_cast<int>(i) + 1, column, ""}, text));
+  }
+  Observer observer(scene.model, scene.initial);
+  const std::vector<QuestionAnswer> answers = observer.replay(script, extra);
+  if (options.json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const QuestionAnswer& answer : answers) {
+      out.push_back({{"question", answer.question}, {"answer", answer.answer}});
+    }
+    std::cout << out.dump(2) << "\n";
+  } else {
+    for (const QuestionAnswer& answer : answers) {
+      std::cout << answer.question << ": " << answer.answer << "\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
 void add_replay_command(CLI::App& app, CommandBody& body) {
-  CLI::App* command = app.add_subcommand("replay", "(not yet available)");
-  command->callback([&body] {
-    body = [] {
-      std::cerr << "selfsim replay: not available yet\n";
-      return 2;
-    };
-  });
+  auto options = std::make_shared<ReplayOptions>();
+  CLI::App* command = app.add_subcommand(
+      "replay", "Run an event script in a scene and answer its questions (see docs/events.md)");
+  command->add_option("SCENE", options->scene, "The scene (see docs/scene.md)")->required();
+  command->add_option("EVENTS", options->events, "The event script (see docs/events.md)")
+      ->required();
+  command->add_option("--ask", options->asks, "A question asked after the script's events")
+      ->type_name("QUESTION")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command->add_flag("--json", options->json, "Print a JSON list of {question, answer}");
+  command->callback([&body, options] { body = [options] { return run_replay(*options); }; });
 }
 
 }  // namespace selfsim::cli
