@@ -53,7 +53,8 @@ EntityRef resolve(const SceneModel& scene, const NameRef& ref, bool objects, boo
     if (int r = scene.find_region(ref.name); r >= 0) return {EntityRef::Kind::kRegion, r};
   }
   const std::string kind = kind_of_name(scene, ref.name);
-  if (!kind.empty()) fail_at(ref, "'" + ref.name + "' is " + kind + ", not " + wanted);
+  const char* article = wanted[0] == 'a' || wanted[0] == 'o' ? "an " : "a ";
+  if (!kind.empty()) fail_at(ref, "'" + ref.name + "' is " + kind + ", not " + article + wanted);
   std::string message = "unknown " + wanted + " '" + ref.name + "'";
   const std::string suggestion = closest_match(ref.name, names_of(scene, objects, agents, regions));
   if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";

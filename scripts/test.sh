@@ -17,6 +17,12 @@ cmake -S tests/consumer -B build/consumer -G Ninja -DCMAKE_PREFIX_PATH="$root/bu
 cmake --build build/consumer -j2
 build/consumer/consumer "$root/examples/competitive_game/game.goals"
 
+echo "== the embedding example (examples/embed) against the installed package"
+rm -rf build/embed
+cmake -S examples/embed -B build/embed -G Ninja -DCMAKE_PREFIX_PATH="$root/build/prefix" >/dev/null
+cmake --build build/embed -j2
+build/embed/embed "$root/examples/false_belief/scene.json"
+
 echo "== unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++ -DSELFSIM_SANITIZE=ON -DSELFSIM_UNIT_TESTS_ONLY=ON \
