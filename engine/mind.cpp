@@ -88,8 +88,8 @@ void Mind::update(const SceneModel& scene, const WorldState& source,
 
 void Mind::update_models(const SceneModel& scene) {
   if (models_.empty()) return;
-  imagined_index_ = SightIndex(world_shapes(scene, believed_));
-  update_models_from(scene, imagined_index_);
+  scratch_.imagined_index = SightIndex(world_shapes(scene, believed_));
+  update_models_from(scene, scratch_.imagined_index);
 }
 
 void Mind::update_models_from(const SceneModel& scene, const SightIndex& index) {

@@ -95,7 +95,14 @@ class Mind {
   std::vector<BeliefMeta> agent_meta_;
   Percepts percepts_;
   std::vector<Mind> models_;
-  SightIndex imagined_index_;  ///< this mind's believed world, rebuilt once a frame for models
+  /// Scratch space, rebuilt every frame: a copy of the mind does not copy it.
+  struct Scratch {
+    SightIndex imagined_index;  ///< this mind's believed world, for its models' percepts
+    Scratch() = default;
+    Scratch(const Scratch&) {}
+    Scratch& operator=(const Scratch&) { return *this; }
+  };
+  Scratch scratch_;
 };
 
 }  // namespace selfsim

@@ -408,12 +408,17 @@ bool Observer::advance(Task& task) {
 }
 
 void Observer::frame() {
-  for (std::size_t i = 0; i < tasks_.size();) {
-    if (advance(tasks_[i])) {
-      tasks_.erase(tasks_.begin() + static_cast<std::ptrdiff_t>(i));
-    } else {
-      ++i;
+  try {
+    for (std::size_t i = 0; i < tasks_.size();) {
+      if (advance(tasks_[i])) {
+        tasks_.erase(tasks_.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        ++i;
+      }
     }
+  } catch (const InputError&) {
+    tasks_.clear();  // an event that cannot go on ends every running one: the caller is told
+    throw;
   }
   // Agents whose gaze tracks another turn their heads toward it while they stand still.
   for (std::size_t a = 0; a < world_.agents.size(); ++a) {
