@@ -1,6 +1,7 @@
-// Frames per second of the minds' update: the competitive game (the hypothetical robot's minds
+// Frames per CPU second (one core) of the minds' update: the competitive game (the hypothetical robot's minds
 // at depth 2 and 3) and four humans in the false-belief world, against one plain perception.
-#include <chrono>
+#include <time.h>
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -16,11 +17,19 @@ using namespace selfsim;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+/// CPU time of this thread: the machine is shared, so frames per CPU second on one core is the
+/// figure that does not depend on what else runs.
+struct CpuClock {
+  using time_point = double;
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  }
+};
+using Clock = CpuClock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return Clock::now() - start; }
 
 /// The scene with its minds `depth` deep.
 Scene with_depth(const Scene& scene, int depth) {
