@@ -46,7 +46,7 @@ expect_error "putting what is not held" \
   "$data/not_held.events:2:1: error: tom does not hold key" \
   "$scene" "$data/not_held.events"
 expect_error "bad clause question" \
-  "$data/bad_clause.events:2:" \
+  "$data/bad_clause.events:2:9: error: unknown word \`belives\`; did you mean \`believes\`?" \
   "$scene" "$data/bad_clause.events"
 expect_error "a bad --ask" \
   "--ask:1:10: error: unknown object or agent 'marbel'; did you mean 'marble'?" \
