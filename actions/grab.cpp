@@ -1,0 +1,153 @@
+// grab: checks of hand and object, inverse kinematics to the object, an OMPL arm motion.
+#include "actions/grab.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "actions/reach.hpp"
+
+namespace selfsim::actions {
+
+namespace {
+
+constexpr double kClearance = 0.02;  // m above the resting surface while held
+
+double half_height(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.z() / 2;
+    case ShapeKind::kCylinder:
+      return shape.length / 2;
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCapsule:
+      return shape.length / 2 + shape.radius;
+  }
+  return 0;
+}
+
+double bounding_radius(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.norm() / 2;
+    case ShapeKind::kCylinder:
+      return std::hypot(shape.length / 2, shape.radius);
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCapsule:
+      return shape.length / 2 + shape.radius;
+  }
+  return 0;
+}
+
+}  // namespace
+
+double grasp_lift(const Shape& shape) {
+  return std::max(0.0, bounding_radius(shape) - half_height(shape)) + kClearance;
+}
+
+std::string grab_problem(const ActionContext& context, int object, int hand) {
+  const SceneModel& scene = *context.scene;
+  const WorldState& world = *context.world;
+  const AgentState& me = world.agents[context.agent];
+  const RobotHand& robot_hand = scene.agents[context.agent].robot->hands()[hand];
+  if (hand < static_cast<int>(me.held.size()) && me.held[hand] >= 0) {
+    return "the " + robot_hand.name + " hand is full (it holds " + scene.objects[me.held[hand]].id +
+           ")";
+  }
+  const ObjectModel& model = scene.objects[object];
+  const ObjectState& state = world.objects[object];
+  if (!model.graspable) return model.id + " is not graspable";
+  if (!state.present) return model.id + " is not here";
+  if (state.holder >= 0) return model.id + " is held by " + scene.agents[state.holder].name;
+  const double distance = (state.pose.translation() - grasp_point(context, hand)).norm();
+  if (distance > robot_hand.reach) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%s is out of reach of the %s hand (%.2f m away, reach %.2f m)", model.id.c_str(),
+                  robot_hand.name.c_str(), distance, robot_hand.reach);
+    return text;
+  }
+  return "";
+}
+
+PortList Grab::ports() {
+  return {port("object", PortType::kObject, "the object to take"),
+          port("hand", PortType::kHand, "the free hand to take it with")};
+}
+
+Applicability Grab::applicable(const ActionContext& context) const {
+  const Applicability robot = robot_applicability(context);
+  if (!robot.applicable) return robot;
+  const std::vector<int> hands = free_hands(context);
+  if (hands.empty()) return Applicability::no("every hand is full");
+  for (int hand : hands) {
+    for (int object = 0; object < static_cast<int>(context.scene->objects.size()); ++object) {
+      if (grab_problem(context, object, hand).empty()) return Applicability::yes();
+    }
+  }
+  return Applicability::no("no graspable object within reach of a free hand");
+}
+
+void Grab::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
+  if (!robot_applicability(context).applicable) return;
+  for (int hand : free_hands(context)) {
+    for (int object = 0; object < static_cast<int>(context.scene->objects.size()); ++object) {
+      if (!grab_problem(context, object, hand).empty()) continue;
+      if (!visit(ActionParams{{"hand", hand_name(context, hand)},
+                              {"object", context.scene->objects[object].id}})) {
+        return;
+      }
+    }
+  }
+}
+
+ActionResult Grab::start(ActionContext& context, const ActionParams& params) {
+  follower_.clear();
+  const SceneModel& scene = *context.scene;
+  const Expected<int> object = params.object("object", scene);
+  if (!object.ok()) return ActionResult::failure(object.error());
+  const Expected<int> hand = params.hand("hand", scene, context.agent);
+  if (!hand.ok()) return ActionResult::failure(hand.error());
+  const std::string problem = grab_problem(context, object.value(), hand.value());
+  if (!problem.empty()) return ActionResult::failure(problem);
+
+  const ObjectState& state = context.world->objects[object.value()];
+  const Vec3 target =
+      state.pose.translation() + Vec3(0, 0, grasp_lift(scene.objects[object.value()].shape));
+  ReachOptions options;
+  options.padding = planner_->settings().padding;
+  options.ignored = {ShapeOwner{ShapeOwner::Kind::kObject, object.value(), 0}};
+  const Expected<std::vector<double>> arm = solve_reach(context, hand.value(), target, options);
+  if (!arm.ok())
+    return ActionResult::failure(scene.objects[object.value()].id + ": " + arm.error());
+  MotionRequest request;
+  request.ignored = options.ignored;
+  MotionResult motion =
+      planner_->plan_arm(*context.world, context.agent, hand.value(), arm.value(), request);
+  if (!motion.solved()) {
+    return ActionResult::failure(motion_failure("to " + scene.objects[object.value()].id, motion));
+  }
+  follower_.start(std::move(motion.trajectory));
+  return ActionResult::running();
+}
+
+ActionResult Grab::tick(ActionContext& context) {
+  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
+}
+
+void Grab::halt(ActionContext& context) {
+  (void)context;
+  follower_.clear();
+}
+
+std::vector<Expectation> Grab::expectations(const ActionContext& context,
+                                            const ActionParams& params) const {
+  const Expected<int> object = params.object("object", *context.scene);
+  const Expected<int> hand = params.hand("hand", *context.scene, context.agent);
+  if (!object.ok() || !hand.ok()) return {};
+  return {Expectation::held(object.value(), context.agent, hand.value())};
+}
+
+}  // namespace selfsim::actions

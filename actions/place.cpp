@@ -1,0 +1,165 @@
+// place: a resting spot in the region, inverse kinematics above it, an OMPL arm motion.
+#include "actions/place.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "actions/grab.hpp"
+#include "actions/reach.hpp"
+#include "engine/bodies.hpp"
+#include "planners/collision.hpp"
+
+namespace selfsim::actions {
+
+namespace {
+
+double half_extent(const Shape& shape, int axis) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size[axis] / 2;
+    case ShapeKind::kCylinder:
+      return axis == 2 ? shape.length / 2 : shape.radius;
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCapsule:
+      return axis == 2 ? shape.length / 2 + shape.radius : shape.radius;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::optional<Pose> resting_pose(const ActionContext& context, int object, int region) {
+  const SceneModel& scene = *context.scene;
+  const WorldState& world = *context.world;
+  const Region& area = scene.regions[region];
+  const Shape& shape = scene.objects[object].shape;
+  const double floor = -half_extent(area.shape, 2) + half_extent(shape, 2);
+  const double room = half_extent(area.shape, 0) - half_extent(shape, 0);
+  const double step = 2 * half_extent(shape, 0) + 0.02;
+  for (int k = 0; k * step / 2 <= room + 1e-9; ++k) {
+    // Spots: 0, +step, -step, +2 step, ... along the region's own x axis.
+    const double offset = (k % 2 == 1 ? 1 : -1) * ((k + 1) / 2) * step;
+    if (std::abs(offset) > room + 1e-9) continue;
+    Pose local = Pose::Identity();
+    local.translation() = Vec3(offset, 0, floor);
+    Pose pose = area.pose * local;
+    pose.linear() = Eigen::Matrix3d::Identity();  // upright, whatever the region's heading
+    PlacedShape candidate{shape, pose, ShapeOwner{ShapeOwner::Kind::kObject, object, 0}};
+    bool free = true;
+    for (int other = 0; other < static_cast<int>(scene.objects.size()) && free; ++other) {
+      if (other == object || !world.objects[other].present || world.objects[other].holder >= 0) {
+        continue;
+      }
+      free = !shapes_overlap(candidate, object_shape(scene, world, other));
+    }
+    if (free) return pose;
+  }
+  return std::nullopt;
+}
+
+PortList Place::ports() {
+  return {port("object", PortType::kObject, "the held object to put down"),
+          port("region", PortType::kRegion, "the region to put it in")};
+}
+
+std::string Place::problem(const ActionContext& context, int object, int region) const {
+  const SceneModel& scene = *context.scene;
+  const ObjectState& state = context.world->objects[object];
+  if (state.holder != context.agent || state.hand < 0) {
+    return scene.objects[object].id + " is not in the robot's hands";
+  }
+  const std::optional<Pose> pose = resting_pose(context, object, region);
+  if (!pose)
+    return "no free spot for " + scene.objects[object].id + " in " + scene.regions[region].name;
+  const RobotHand& hand = scene.agents[context.agent].robot->hands()[state.hand];
+  const double distance = (pose->translation() - grasp_point(context, state.hand)).norm();
+  if (distance > hand.reach) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "%s is out of reach of the %s hand (%.2f m away, reach %.2f m)",
+                  scene.regions[region].name.c_str(), hand.name.c_str(), distance, hand.reach);
+    return text;
+  }
+  return "";
+}
+
+Applicability Place::applicable(const ActionContext& context) const {
+  const Applicability robot = robot_applicability(context);
+  if (!robot.applicable) return robot;
+  for (int object : context.world->agents[context.agent].held) {
+    if (object >= 0) return Applicability::yes();
+  }
+  return Applicability::no("the robot holds nothing");
+}
+
+void Place::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
+  if (!applicable(context).applicable) return;
+  const SceneModel& scene = *context.scene;
+  for (int object : context.world->agents[context.agent].held) {
+    if (object < 0) continue;
+    for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
+      if (scene.regions[region].kind == "room" || !problem(context, object, region).empty()) {
+        continue;
+      }
+      if (!visit(ActionParams{{"object", scene.objects[object].id},
+                              {"region", scene.regions[region].name}})) {
+        return;
+      }
+    }
+  }
+}
+
+ActionResult Place::start(ActionContext& context, const ActionParams& params) {
+  follower_.clear();
+  resting_.reset();
+  const SceneModel& scene = *context.scene;
+  const Expected<int> object = params.object("object", scene);
+  if (!object.ok()) return ActionResult::failure(object.error());
+  const Expected<int> region = params.region("region", scene);
+  if (!region.ok()) return ActionResult::failure(region.error());
+  const std::string why = problem(context, object.value(), region.value());
+  if (!why.empty()) return ActionResult::failure(why);
+
+  const int hand = context.world->objects[object.value()].hand;
+  const Pose rest = *resting_pose(context, object.value(), region.value());
+  const Vec3 target =
+      rest.translation() + Vec3(0, 0, grasp_lift(scene.objects[object.value()].shape));
+  ReachOptions options;
+  options.padding = planner_->settings().padding;
+  const Expected<std::vector<double>> arm = solve_reach(context, hand, target, options);
+  if (!arm.ok())
+    return ActionResult::failure(scene.regions[region.value()].name + ": " + arm.error());
+  MotionResult motion = planner_->plan_arm(*context.world, context.agent, hand, arm.value());
+  if (!motion.solved()) {
+    return ActionResult::failure(
+        motion_failure("to " + scene.regions[region.value()].name, motion));
+  }
+  resting_ = rest;
+  follower_.start(std::move(motion.trajectory));
+  return ActionResult::running();
+}
+
+ActionResult Place::tick(ActionContext& context) {
+  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
+}
+
+void Place::halt(ActionContext& context) {
+  (void)context;
+  follower_.clear();
+  resting_.reset();
+}
+
+std::vector<Expectation> Place::expectations(const ActionContext& context,
+                                             const ActionParams& params) const {
+  const Expected<int> object = params.object("object", *context.scene);
+  const Expected<int> region = params.region("region", *context.scene);
+  if (!object.ok() || !region.ok()) return {};
+  // Before start (a planner asking ahead), the spot it would choose now.
+  const std::optional<Pose> pose =
+      resting_ ? resting_ : resting_pose(context, object.value(), region.value());
+  if (!pose) return {};
+  return {Expectation::placed(object.value(), region.value(), *pose)};
+}
+
+}  // namespace selfsim::actions

@@ -1,0 +1,35 @@
+// Arm configurations that bring a hand's grasp frame to a point: damped least-squares inverse
+// kinematics on the arm's joints (position only), checked for collision by the FCL world.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/action.hpp"
+#include "engine/geometry.hpp"
+
+namespace selfsim::actions {
+
+/// What a reach query may touch and how close it must get.
+struct ReachOptions {
+  double tolerance = 0.01;          ///< m: how far the grasp frame may end from the target
+  double padding = 0.005;           ///< m: robot shapes grown by this for the collision check
+  std::vector<ShapeOwner> ignored;  ///< left out of the collision check (the object to grab)
+};
+
+/// Arm values (one per RobotHand::arm_q_indices of `hand`) that bring the acting robot's grasp
+/// frame of `hand` to `target` without collision, searched from the current arm values, then
+/// from each named posture of that hand. The error says how close it came, or what collides.
+Expected<std::vector<double>> solve_reach(const ActionContext& context, int hand,
+                                          const Vec3& target, const ReachOptions& options = {});
+
+/// Arm values that make `hand` point at `target`: the arm stretched along the line from its
+/// shoulder to the target, as far as it reaches (same search and checks as solve_reach).
+Expected<std::vector<double>> solve_point(const ActionContext& context, int hand,
+                                          const Vec3& target, const ReachOptions& options = {});
+
+/// Joint values of the acting robot that turn its eyes to look at `target` (the revolute joints
+/// between the robot's root and its eye link), or the error why not.
+Expected<Eigen::VectorXd> solve_gaze(const ActionContext& context, const Vec3& target);
+
+}  // namespace selfsim::actions

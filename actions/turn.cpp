@@ -1,0 +1,82 @@
+// turn: a heading from the parameters, then an in-place SE(2) motion followed frame by frame.
+#include "actions/turn.hpp"
+
+#include <cmath>
+
+namespace selfsim::actions {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kAlreadyFacing = 1e-3;  // rad
+
+double heading_to(const WorldState& world, int from, int to) {
+  const Pose2& a = world.agents[from].base;
+  const Pose2& b = world.agents[to].base;
+  return std::atan2(b.y - a.y, b.x - a.x);
+}
+
+}  // namespace
+
+PortList Turn::ports() {
+  return {optional_port("heading", PortType::kAngle, "the heading to turn to (degrees)"),
+          optional_port("agent", PortType::kAgent, "an agent to turn and face")};
+}
+
+Applicability Turn::applicable(const ActionContext& context) const {
+  return robot_applicability(context);
+}
+
+void Turn::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
+  if (!applicable(context).applicable) return;
+  const WorldState& world = *context.world;
+  for (int agent = 0; agent < static_cast<int>(context.scene->agents.size()); ++agent) {
+    if (agent == context.agent || !world.agents[agent].present) continue;
+    const double change =
+        wrap_angle(heading_to(world, context.agent, agent) - world.agents[context.agent].base.yaw);
+    if (std::abs(change) < kAlreadyFacing) continue;
+    if (!visit(ActionParams{{"agent", context.scene->agents[agent].name}})) return;
+  }
+}
+
+ActionResult Turn::start(ActionContext& context, const ActionParams& params) {
+  follower_.clear();
+  if (params.has("heading") == params.has("agent")) {
+    return ActionResult::failure("give exactly one of 'heading' and 'agent'");
+  }
+  const Pose2 base = context.world->agents[context.agent].base;
+  double heading = 0;
+  std::string what;
+  if (params.has("heading")) {
+    const Expected<double> degrees = params.number("heading");
+    if (!degrees.ok()) return ActionResult::failure(degrees.error());
+    heading = wrap_angle(degrees.value() * kPi / 180);
+    what = "to heading " + params.text("heading").value();
+  } else {
+    const Expected<int> agent = params.agent("agent", *context.scene);
+    if (!agent.ok()) return ActionResult::failure(agent.error());
+    if (agent.value() == context.agent) return ActionResult::failure("an agent cannot face itself");
+    if (!context.world->agents[agent.value()].present) {
+      return ActionResult::failure("agent '" + params.text("agent").value() + "' is not here");
+    }
+    heading = heading_to(*context.world, context.agent, agent.value());
+    what = "to face " + params.text("agent").value();
+  }
+  if (std::abs(wrap_angle(heading - base.yaw)) < kAlreadyFacing) return ActionResult::success();
+  MotionResult motion =
+      planner_->plan_base(*context.world, context.agent, Pose2{base.x, base.y, heading});
+  if (!motion.solved()) return ActionResult::failure(motion_failure(what, motion));
+  follower_.start(std::move(motion.trajectory));
+  return ActionResult::running();
+}
+
+ActionResult Turn::tick(ActionContext& context) {
+  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
+}
+
+void Turn::halt(ActionContext& context) {
+  (void)context;
+  follower_.clear();
+}
+
+}  // namespace selfsim::actions
