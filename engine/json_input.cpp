@@ -2,6 +2,9 @@
 #include "engine/json_input.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -87,6 +90,19 @@ void fail_at(const std::string& file, const std::string& pointer, const std::str
   diagnostic.place.json_pointer = pointer.empty() ? "/" : pointer;
   diagnostic.message = message;
   throw InputError(diagnostic);
+}
+
+std::string format_number(double value) {
+  char buffer[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    // %g picks the exponent form for 30 at precision 1 ("3e+01"); keep it only for tiny or
+    // huge magnitudes.
+    const bool exponent = std::strchr(buffer, 'e') != nullptr;
+    const bool ordinary = std::abs(value) >= 1e-4 && std::abs(value) < 1e15;
+    if (std::strtod(buffer, nullptr) == value && !(exponent && ordinary)) break;
+  }
+  return buffer;
 }
 
 std::string json_type_name(const nlohmann::json& value) {
