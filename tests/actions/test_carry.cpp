@@ -1,0 +1,69 @@
+// The whole carry in the competitive game, action by action: grab, posture, navigate, place;
+// each motion re-checked densely and independently; the final state.
+#include <catch2/catch.hpp>
+
+#include "../planners/fixtures.hpp"
+#include "actions/grab.hpp"
+#include "actions/navigate.hpp"
+#include "actions/place.hpp"
+#include "actions/posture.hpp"
+#include "game.hpp"
+
+using namespace selfsim;
+using test::followed;
+using test::Game;
+using test::play;
+
+TEST_CASE("the robot carries the cylinder behind its back from its repository into its goal") {
+  Game game;
+  const int cylinder = game.object("cylinder");
+  const int right = game.hand("right");
+
+  test::Played grab = play(game, "grab", {{"object", "cylinder"}, {"hand", "right"}});
+  INFO(grab.reason);
+  REQUIRE(grab.status == bt::Status::kSuccess);
+  CHECK(grab.frames > 0);
+  CHECK(game.world.objects[cylinder].holder == game.robot);
+  CHECK(game.world.objects[cylinder].hand == right);
+  CHECK(game.world.agents[game.robot].held[right] == cylinder);
+  // The hand may touch the object it takes (and only that): check the motion without it.
+  WorldState without = grab.before;
+  without.objects[cylinder].present = false;
+  CHECK(test::dense_collision(*game.scene, without, game.robot, *followed<actions::Grab>(grab)) ==
+        "");
+
+  test::Played behind = play(game, "posture", {{"hand", "right"}, {"posture", "behind"}});
+  INFO(behind.reason);
+  REQUIRE(behind.status == bt::Status::kSuccess);
+  CHECK(test::dense_collision(*game.scene, behind.before, game.robot,
+                              *followed<actions::Posture>(behind)) == "");
+  const Vec3 held = test::in_robot_frame(game, game.world.objects[cylinder].pose.translation());
+  INFO("cylinder in the robot's frame: " << held.transpose());
+  CHECK(held.x() < -0.125);  // behind the torso's back face
+
+  test::Played go = play(game, "navigate", {{"region", "robot_goal"}});
+  INFO(go.reason);
+  REQUIRE(go.status == bt::Status::kSuccess);
+  CHECK(test::dense_collision(*game.scene, go.before, game.robot,
+                              *followed<actions::Navigate>(go)) == "");
+
+  CHECK(std::abs(game.world.agents[game.robot].base.y - 0.9) <
+        0.2);  // beside the table, not round it
+  test::Played front = play(game, "posture", {{"hand", "right"}, {"posture", "front"}});
+  INFO(front.reason);
+  REQUIRE(front.status == bt::Status::kSuccess);
+
+  test::Played put = play(game, "place", {{"object", "cylinder"}, {"region", "robot_goal"}});
+  INFO(put.reason);
+  REQUIRE(put.status == bt::Status::kSuccess);
+  CHECK(test::dense_collision(*game.scene, put.before, game.robot,
+                              *followed<actions::Place>(put)) == "");
+  CHECK(game.world.objects[cylinder].holder == -1);
+  CHECK(game.world.agents[game.robot].held[right] == -1);
+  CHECK(game.scene->region_at(game.world.objects[cylinder].pose.translation()) ==
+        game.region("robot_goal"));
+  CHECK(test::dense_collision(*game.scene, front.before, game.robot,
+                              *followed<actions::Posture>(front)) == "");
+  WARN("frames: grab " << grab.frames << " behind " << behind.frames << " navigate " << go.frames
+                       << " front " << front.frames << " place " << put.frames);
+}

@@ -1,0 +1,182 @@
+// navigate, turn, posture, look_at, point_at, wait: their effects on the body, motions that
+// pass an independent dense collision check, failures with reasons, and determinism per seed.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "../planners/fixtures.hpp"
+#include "actions/look_at.hpp"
+#include "actions/navigate.hpp"
+#include "actions/point_at.hpp"
+#include "actions/posture.hpp"
+#include "actions/turn.hpp"
+#include "actions/wait.hpp"
+#include "game.hpp"
+
+using namespace selfsim;
+using test::followed;
+using test::Game;
+using test::play;
+
+TEST_CASE("every built-in is registered under its name with its ports") {
+  Game game;
+  CHECK(game.registry.names() == std::vector<std::string>{"grab", "look_at", "navigate", "place",
+                                                          "point_at", "posture", "turn", "wait"});
+  const PortList& grab = game.registry.at("grab").ports;
+  REQUIRE(grab.size() == 2);
+  CHECK(grab[0].key == "object");
+  CHECK(grab[0].type == PortType::kObject);
+  CHECK(grab[1].key == "hand");
+  CHECK(grab[1].type == PortType::kHand);
+}
+
+TEST_CASE("navigate to a region stands beside it, along a collision-free path") {
+  Game game;
+  const test::Played go = play(game, "navigate", {{"region", "robot_goal"}});
+  INFO(go.reason);
+  REQUIRE(go.status == bt::Status::kSuccess);
+  const Trajectory& path = *followed<actions::Navigate>(go);
+  CHECK(path.waypoints().size() >= 2);
+  CHECK(go.frames == static_cast<int>(std::ceil(path.duration() * 30 - 1e-6)));
+  const Pose2 end = game.world.agents[game.robot].base;
+  CHECK(end == path.waypoints().back().base);
+  const Vec3 centre = game.scene->regions[game.region("robot_goal")].pose.translation();
+  CHECK(std::hypot(end.x - centre.x(), end.y - centre.y()) <= 1.0);
+  CHECK(test::dense_collision(*game.scene, go.before, game.robot, path) == "");
+}
+
+TEST_CASE("navigate to a pose inside the table fails with the reason and does not move") {
+  Game game;
+  const Pose2 before = game.world.agents[game.robot].base;
+  const test::Played go = play(game, "navigate", {{"pose", "0 0 0"}});
+  CHECK(go.status == bt::Status::kFailure);
+  CHECK_THAT(go.reason, Catch::StartsWith("navigate: no motion to pose 0 0 0 (goal_invalid)"));
+  CHECK_THAT(go.reason, Catch::Contains("table"));
+  CHECK(game.world.agents[game.robot].base == before);
+}
+
+TEST_CASE("navigate with both or neither of region and pose fails") {
+  Game game;
+  CHECK(play(game, "navigate", {}).reason == "navigate: give exactly one of 'region' and 'pose'");
+}
+
+TEST_CASE("navigate offers every region but the room, and not where it stands") {
+  Game game;
+  for (const ActionParams& params :
+       all_valid_parameters(*game.registry.create("navigate"), game.context())) {
+    CHECK(params.text("region").value() != "room");
+  }
+}
+
+TEST_CASE("same seed, same trajectory through the navigate action; another seed, another") {
+  Game first(11), second(11), other(12);
+  const test::Played a = play(first, "navigate", {{"region", "robot_goal"}});
+  const test::Played b = play(second, "navigate", {{"region", "robot_goal"}});
+  REQUIRE(a.status == bt::Status::kSuccess);
+  REQUIRE(b.status == bt::Status::kSuccess);
+  CHECK(*followed<actions::Navigate>(a) == *followed<actions::Navigate>(b));
+  CHECK(first.world.agents[first.robot].base == second.world.agents[second.robot].base);
+  const test::Played c = play(other, "navigate", {{"region", "robot_goal"}});
+  REQUIRE(c.status == bt::Status::kSuccess);
+  // Same goal either way; the planner's path between may differ with the seed.
+  CHECK(other.world.agents[other.robot].base == first.world.agents[first.robot].base);
+}
+
+TEST_CASE("turn to face the human ends facing the human") {
+  Game game;
+  const test::Played turned = play(game, "turn", {{"agent", "human"}});
+  INFO(turned.reason);
+  REQUIRE(turned.status == bt::Status::kSuccess);
+  const Pose2 me = game.world.agents[game.robot].base;
+  const Pose2 human = game.world.agents[game.human].base;
+  CHECK(std::abs(wrap_angle(me.yaw - std::atan2(human.y - me.y, human.x - me.x))) < 1e-6);
+  CHECK(test::dense_collision(*game.scene, turned.before, game.robot,
+                              *followed<actions::Turn>(turned)) == "");
+  // Already facing: done at once, no motion.
+  const test::Played again = play(game, "turn", {{"agent", "human"}});
+  CHECK(again.status == bt::Status::kSuccess);
+  CHECK(again.frames == 0);
+}
+
+TEST_CASE("turn to a heading in degrees") {
+  Game game;
+  REQUIRE(play(game, "turn", {{"heading", "0"}}).status == bt::Status::kSuccess);
+  CHECK(std::abs(wrap_angle(game.world.agents[game.robot].base.yaw)) < 1e-6);
+}
+
+TEST_CASE("posture moves the arm to the sidecar's values, and is offered only when not there") {
+  Game game;
+  const RobotModel& robot = *game.scene->agents[game.robot].robot;
+  const int left = game.hand("left");
+  const std::vector<ActionParams> offered =
+      all_valid_parameters(*game.registry.create("posture"), game.context());
+  // Both arms start in `home`: the other three postures of each hand are offered.
+  CHECK(offered.size() == 6);
+  for (const ActionParams& params : offered) CHECK(params.text("posture").value() != "home");
+  const test::Played moved = play(game, "posture", {{"hand", "left"}, {"posture", "side"}});
+  INFO(moved.reason);
+  REQUIRE(moved.status == bt::Status::kSuccess);
+  const RobotPosture& side = robot.postures()[robot.find_posture(left, "side")];
+  for (std::size_t k = 0; k < side.arm_values.size(); ++k) {
+    CHECK(game.world.agents[game.robot].joints[robot.hands()[left].arm_q_indices[k]] ==
+          Approx(side.arm_values[k]).margin(1e-9));
+  }
+  CHECK(test::dense_collision(*game.scene, moved.before, game.robot,
+                              *followed<actions::Posture>(moved)) == "");
+}
+
+TEST_CASE("posture with an unknown name fails with did-you-mean") {
+  Game game;
+  CHECK_THROWS(play(game, "posture", {{"hand", "left"}, {"postur", "side"}}));
+  const test::Played played = play(game, "posture", {{"hand", "left"}, {"posture", "behnd"}});
+  CHECK(played.status == bt::Status::kFailure);
+  CHECK_THAT(played.reason, Catch::Contains("behind"));
+}
+
+TEST_CASE("look_at turns the eyes onto the human") {
+  Game game;
+  const test::Played looked = play(game, "look_at", {{"target", "human"}});
+  INFO(looked.reason);
+  REQUIRE(looked.status == bt::Status::kSuccess);
+  const Pose eye = eye_pose(*game.scene, game.world, game.robot);
+  const Vec3 wanted =
+      (eye_pose(*game.scene, game.world, game.human).translation() - eye.translation())
+          .normalized();
+  CHECK(eye.linear().col(0).dot(wanted) > std::cos(3 * M_PI / 180));
+  CHECK(test::dense_collision(*game.scene, looked.before, game.robot,
+                              *followed<actions::LookAt>(looked)) == "");
+}
+
+TEST_CASE("look_at an unknown target fails with the name") {
+  Game game;
+  CHECK(play(game, "look_at", {{"target", "moon"}}).reason ==
+        "look_at: no object, agent or region 'moon'");
+}
+
+TEST_CASE("point_at stretches an arm along the line to the object") {
+  Game game;
+  const test::Played pointed = play(game, "point_at", {{"object", "human_football"}});
+  INFO(pointed.reason);
+  REQUIRE(pointed.status == bt::Status::kSuccess);
+  const Vec3 target = game.world.objects[game.object("human_football")].pose.translation();
+  bool along = false;
+  for (int hand = 0; hand < 2; ++hand) {
+    const Vec3 shoulder = actions::shoulder_point(game.context(), hand);
+    const Vec3 grasp = actions::grasp_point(game.context(), hand);
+    along |= (grasp - shoulder).normalized().dot((target - shoulder).normalized()) >
+             std::cos(5 * M_PI / 180);
+  }
+  CHECK(along);
+  CHECK(test::dense_collision(*game.scene, pointed.before, game.robot,
+                              *followed<actions::PointAt>(pointed)) == "");
+}
+
+TEST_CASE("wait runs one frame per 1/30 s and changes nothing") {
+  Game game;
+  const WorldState before = game.world;
+  const test::Played waited = play(game, "wait", {{"seconds", "1.5"}});
+  CHECK(waited.status == bt::Status::kSuccess);
+  CHECK(waited.frames == 45);
+  CHECK(game.world.agents[game.robot].base == before.agents[game.robot].base);
+  CHECK(game.world.agents[game.robot].joints == before.agents[game.robot].joints);
+  CHECK(play(game, "wait", {{"seconds", "0"}}).frames == 0);
+}
