@@ -1,0 +1,8 @@
+# A user's own action built against an installed selfsim (the repository's tests build it too).
+cmake_minimum_required(VERSION 3.25)
+project(selfsim_custom_action LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(selfsim REQUIRED)
+add_executable(custom_action_example wave.cpp)
+target_link_libraries(custom_action_example PRIVATE selfsim::selfsim)
