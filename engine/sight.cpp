@@ -69,7 +69,7 @@ double bounding_radius(const Shape& shape) {
     case ShapeKind::kSphere:
       return shape.radius;
     case ShapeKind::kCylinder:
-      return std::hypot(shape.radius, shape.length / 2);
+      return std::sqrt(shape.radius * shape.radius + shape.length * shape.length / 4);
     case ShapeKind::kCapsule:
       return shape.radius + shape.length / 2;
   }
@@ -96,7 +96,10 @@ SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shap
   std::vector<int> order(shapes_.size());
   std::iota(order.begin(), order.end(), 0);
   auto volume = [&boxes](int i) { return (boxes[i].max - boxes[i].min).prod(); };
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return volume(a) > volume(b); });
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double va = volume(a), vb = volume(b);
+    return va > vb || (va == vb && a < b);
+  });
   padded_ = int((shapes_.size() + kBlock - 1) / kBlock * kBlock);
   // Padding boxes sit far away as points: no segment of a sane scene reaches them.
   bounds_.assign(6 * std::size_t(padded_), kFarAway);
