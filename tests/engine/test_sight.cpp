@@ -198,8 +198,15 @@ TEST_CASE("sight lines agree with dense point sampling on a random scene (seeded
     SightIgnore ignore;
     ignore.add(object_owner(line % 40), true);
     bool oracle_clear = true;
+    const Vec3 low = from.cwiseMin(to);
+    const Vec3 high = from.cwiseMax(to);
     for (const PlacedShape& shape : shapes) {
       if (ignore.ignores(shape.owner)) continue;
+      // No sample can fall inside a shape whose bounding box the segment's box misses.
+      const selfsim::Aabb box = selfsim::bounding_box(shape);
+      if ((box.min.array() > high.array()).any() || (box.max.array() < low.array()).any()) {
+        continue;
+      }
       for (int k = 1; k < samples && oracle_clear; ++k) {
         if (selfsim::contains(shape, from + (to - from) * (double(k) / samples))) {
           oracle_clear = false;
