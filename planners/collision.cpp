@@ -97,6 +97,11 @@ struct CollisionWorld::Impl {
   double fixed_radius = 0;
   double lever = 0;
   Pose2 base_for_arm;
+  std::vector<int> arm_chain;  // joints moved by the arm of fix_base_for_arm, parents first
+  Eigen::VectorXd q_for_arm;   // the joints fix_base_for_arm was given
+  // Whether link_world and the still shapes are placed for the arm fast path; other queries
+  // move them.
+  mutable bool placed_for_arm = false;
 
   std::string describe(const ShapeOwner& owner) const {
     switch (owner.kind) {
@@ -116,6 +121,7 @@ struct CollisionWorld::Impl {
   }
 
   void place_shapes(const Pose2& base, const Eigen::VectorXd& q) const {
+    placed_for_arm = false;
     forward_kinematics(*robot, base, q, link_world);
     for (const RobotShape& s : shapes) s.set_pose(link_world[s.link] * s.origin);
   }
@@ -348,6 +354,7 @@ double CollisionWorld::min_distance(const Pose2& base, const Eigen::VectorXd& q)
 void CollisionWorld::fix_joints(const Eigen::VectorXd& q) {
   Impl& m = *impl_;
   forward_kinematics(*m.robot, Pose2{}, q, m.link_world);
+  m.placed_for_arm = false;
   m.fixed_radius = 0;
   double z_low = 1e300, z_high = -1e300;
   for (auto& s : m.shapes) {
@@ -373,6 +380,7 @@ bool CollisionWorld::is_valid_base(const Pose2& base) const {
   at.translation() = Vec3(base.x, base.y, m.bound_z);
   m.bound->setTransform(at);
   m.bound->computeAABB();
+  m.placed_for_arm = false;
   m.candidates.clear();
   m.manager.collide(m.bound.get(), &m.candidates, &Impl::candidate_callback);
   if (m.candidates.empty()) return true;
@@ -393,6 +401,7 @@ void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& 
   const RobotModel& robot = *m.robot;
   const RobotHand& h = robot.hands()[hand];
   std::vector<bool> moving_link(robot.links().size(), false);
+  m.arm_chain.clear();
   int first_joint = -1;
   for (std::size_t j = 0; j < robot.joints().size(); ++j) {
     const RobotJoint& joint = robot.joints()[j];
@@ -400,7 +409,10 @@ void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& 
                                      joint.q_index) != h.arm_q_indices.end() &&
                            joint.q_index >= 0;
     if (arm_joint && first_joint < 0) first_joint = static_cast<int>(j);
-    if (arm_joint || moving_link[joint.parent_link]) moving_link[joint.child_link] = true;
+    if (arm_joint || moving_link[joint.parent_link]) {
+      moving_link[joint.child_link] = true;
+      m.arm_chain.push_back(static_cast<int>(j));
+    }
   }
   m.place_shapes(base, q);
   const Vec3 pivot = first_joint >= 0 ? Vec3(m.link_world[robot.joints()[first_joint].parent_link] *
@@ -416,11 +428,30 @@ void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& 
   for (const auto& [i, k] : m.self_pairs)
     if (m.shapes[i].moving || m.shapes[k].moving) m.moving_pairs.emplace_back(i, k);
   m.base_for_arm = base;
+  m.q_for_arm = q;
+  m.placed_for_arm = true;
 }
 
 bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
   Impl& m = *impl_;
-  forward_kinematics(*m.robot, m.base_for_arm, q, m.link_world);
+  // Forward kinematics of the arm's chain only: the other links stay where fix_base_for_arm put
+  // them (same joint model as engine::forward_kinematics; the tests compare the two).
+  if (!m.placed_for_arm) {
+    m.place_shapes(m.base_for_arm, m.q_for_arm);
+    m.placed_for_arm = true;
+  }
+  for (int j : m.arm_chain) {
+    const RobotJoint& joint = m.robot->joints()[j];
+    Pose motion = Pose::Identity();
+    if (joint.q_index >= 0) {
+      const double value = q[joint.q_index];
+      if (joint.type == RobotJoint::Type::kPrismatic)
+        motion.translation() = joint.axis * value;
+      else
+        motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+    }
+    m.link_world[joint.child_link] = m.link_world[joint.parent_link] * joint.origin * motion;
+  }
   for (const auto& s : m.shapes) {
     if (!s.moving) continue;
     s.set_pose(m.link_world[s.link] * s.origin);

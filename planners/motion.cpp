@@ -94,7 +94,8 @@ struct PlanOutcome {
 PlanOutcome run_ompl(const ob::StateSpacePtr& space, const std::vector<double>& lower,
                      const std::vector<double>& upper, const ob::StateValidityCheckerFn& valid,
                      double resolution, const std::vector<double>& start,
-                     const std::vector<double>& goal, std::uint64_t seed, double time_limit) {
+                     const std::vector<double>& goal, std::uint64_t seed, double time_limit,
+                     double range_fraction) {
   const std::uint32_t sampler_seed = seed32(seed * 3 + 1);
   space->setStateSamplerAllocator([lower, upper, sampler_seed](const ob::StateSpace* s) {
     return std::make_shared<SeededSampler>(s, lower, upper, sampler_seed);
@@ -109,6 +110,9 @@ PlanOutcome run_ompl(const ob::StateSpacePtr& space, const std::vector<double>& 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start_state, goal_state);
   auto planner = std::make_shared<SeededRRTConnect>(si, seed32(seed * 3 + 2));
+  // Long extensions: measured about twice as fast as OMPL's default (0.2 of the extent) in the
+  // competitive game, where most of the space is free (docs/motion.md).
+  planner->setRange(range_fraction * si->getMaximumExtent());
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(time_limit));
@@ -344,10 +348,11 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
       const auto* s = state->as<ob::SE2StateSpace::StateType>();
       return checker->is_valid_base(Pose2{s->getX(), s->getY(), s->getYaw()});
     };
-    const PlanOutcome outcome = run_ompl(
-        space, {lo_x, lo_y, -M_PI}, {hi_x, hi_y, M_PI}, valid, fraction,
-        {snapped_start.x, snapped_start.y, snapped_start.yaw},
-        {snapped_goal.x, snapped_goal.y, snapped_goal.yaw}, key.mix(m.seed), request.time_limit_s);
+    const PlanOutcome outcome =
+        run_ompl(space, {lo_x, lo_y, -M_PI}, {hi_x, hi_y, M_PI}, valid, fraction,
+                 {snapped_start.x, snapped_start.y, snapped_start.yaw},
+                 {snapped_goal.x, snapped_goal.y, snapped_goal.yaw}, key.mix(m.seed),
+                 request.time_limit_s, m.settings.range_fraction);
     if (!outcome.solved)
       return failure(
           MotionStatus::kNoPathWithinLimit,
@@ -476,7 +481,7 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     };
     const PlanOutcome outcome =
         run_ompl(space, lower, upper, valid, std::min(1.0, joint_step / extent), snapped_start,
-                 snapped_goal, key.mix(m.seed), request.time_limit_s);
+                 snapped_goal, key.mix(m.seed), request.time_limit_s, m.settings.range_fraction);
     if (!outcome.solved)
       return failure(MotionStatus::kNoPathWithinLimit,
                      "no collision-free path for arm '" + h.name + "' found within " +

@@ -56,6 +56,8 @@ struct MotionSettings {
   /// each other then, and keep `padding` between them).
   double base_check_step = 0.04;
   double base_padding = 0.02;
+  /// RRTConnect's longest extension, as a fraction of the state space's extent.
+  double range_fraction = 0.4;
   bool use_cache = true;
   double cache_quantum_m = 1e-3;      ///< start and goal positions are snapped to this grid
   double cache_quantum_rad = 1e-3;    ///< ... and angles and joint values to this one

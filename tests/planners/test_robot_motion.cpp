@@ -1,6 +1,7 @@
 // Motion of the real mobile manipulator (robots/mobile_manipulator): its postures are valid and
 // reachable from each other, checked densely; its base drives around a table.
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "fixtures.hpp"
 #include "planners/motion.hpp"
@@ -104,4 +105,31 @@ TEST_CASE("the mobile manipulator drives around the table to the far side", "[ro
   INFO(m.reason);
   REQUIRE(m.solved());
   CHECK(test::dense_collision(*r.model, r.world, 0, m.trajectory) == "");
+}
+
+TEST_CASE("the arm fast path agrees with the full check on the mobile manipulator", "[robot]") {
+  RobotRoom r = robot_room();
+  const RobotModel& robot = *r.model->agents[0].robot;
+  // Near the table, so that some arm states touch it.
+  r.world.agents[0].base = Pose2{0, 0.85, -M_PI / 2};
+  CollisionWorld world(r.model, r.world, 0);
+  std::mt19937 random(7);
+  for (int hand = 0; hand < static_cast<int>(robot.hands().size()); ++hand) {
+    world.fix_base_for_arm(r.world.agents[0].base, r.world.agents[0].joints, hand);
+    int valid = 0, invalid = 0;
+    for (int i = 0; i < 300; ++i) {
+      Eigen::VectorXd q = r.world.agents[0].joints;
+      for (int index : robot.hands()[hand].arm_q_indices) {
+        const RobotJoint& joint = robot.joint_for_q(index);
+        q[index] = std::uniform_real_distribution<double>(joint.lower, joint.upper)(random);
+      }
+      const bool fast = world.is_valid_arm(q);
+      const bool full = world.is_valid(r.world.agents[0].base, q);
+      INFO("hand " << hand << " sample " << i);
+      REQUIRE(fast == full);
+      (full ? valid : invalid) += 1;
+    }
+    CHECK(valid > 0);
+    CHECK(invalid > 0);
+  }
 }
