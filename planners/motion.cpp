@@ -230,6 +230,8 @@ SpeedLimits MotionPlanner::Impl::limits(int agent) const {
   SpeedLimits limits;
   limits.base_linear = settings.base_linear_speed;
   limits.base_angular = settings.base_angular_speed;
+  if (agent < 0 || agent >= static_cast<int>(scene->agents.size()) || !scene->agents[agent].robot)
+    return limits;  // no joints to limit
   const RobotModel& robot = *scene->agents[agent].robot;
   limits.joint_max_velocity.resize(robot.dof());
   for (int q = 0; q < robot.dof(); ++q) {

@@ -94,7 +94,8 @@ class MotionPlanner {
                         const MotionRequest& request = {});
 
   const MotionSettings& settings() const;
-  /// The speed limits used for timing `agent`'s motions (URDF velocities and the base's).
+  /// The speed limits used for timing `agent`'s motions (URDF velocities and the base's; no joint
+  /// limits for an agent that is not a robot).
   SpeedLimits speed_limits(int agent) const;
   MotionCacheStats cache_stats() const;
   void clear_cache();

@@ -264,3 +264,21 @@ TEST_CASE("arm motions with a held object are cached and reproducible", "[motion
       same_bytes(MotionPlanner(t.model, 9, no_cache).plan_arm(t.world, 0, 0, {0.0, 0.0}).trajectory,
                  a.trajectory));
 }
+
+TEST_CASE("a held object is carried clear of walls in a base motion", "[motion]") {
+  test::TestScene t = divided_room();
+  const int stick = t.add_object("stick", Shape::box(0.6, 0.04, 0.04), Vec3(0, 0, 0));
+  t.hold(stick);
+  MotionPlanner planner(t.model, 6);
+  // The stick reaches 1.1 m ahead of the base: facing the east wall 1 m away, only it touches.
+  const MotionResult blocked = planner.plan_base(t.world, 0, Pose2{4.9, 1.0, 0});
+  CHECK(blocked.status == MotionStatus::kGoalInvalid);
+  CHECK(blocked.reason == "goal: object 'stick' touches static body 'wall_east'");
+  MotionRequest bare;
+  bare.check_held_objects = false;
+  CHECK(planner.plan_base(t.world, 0, Pose2{4.9, 1.0, 0}, bare).solved());
+  const MotionResult carried = planner.plan_base(t.world, 0, Pose2{4.2, 0, 0});
+  REQUIRE(carried.solved());
+  CHECK(test::dense_collision(*t.model, t.world, 0, carried.trajectory) == "");
+  CHECK(planner.speed_limits(1).joint_max_velocity.size() == 0);  // the human has no joints
+}
