@@ -138,3 +138,16 @@ TEST_CASE("names in questions and events are checked against the scene") {
   CHECK_THROWS_WITH(observer.run_events("mia exits garden\n"),
                     Catch::Contains("mia is not in garden (but in outside)"));
 }
+
+TEST_CASE("a robot named as the scene's root answers from its own eyes") {
+  const Scene scene =
+      load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
+  REQUIRE(scene.model->root_agent >= 0);
+  const Observer observer(scene.model, scene.initial);
+  CHECK(observer.root().owner() == scene.model->root_agent);
+  CHECK(observer.ask("where is cylinder") == "robot_repository");  // its own, in front of it
+  CHECK(observer.ask("where is human_cylinder") == "unknown");     // behind the occluder
+  CHECK(observer.ask("human sees robot") == "yes");
+  CHECK(observer.ask("where does human think cylinder is") == "unknown");
+  CHECK(observer.ask("me knows cylinder in robot_repository") == "yes");
+}
