@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kReachDistance = 0.45;  // how close an agent walks to what it takes or puts
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kMaxEventSeconds = 3600;  // no event of a script takes an hour
 
 [[noreturn]] void fail_at(const NameRef& ref, const std::string& message) {
   throw InputError({ref.place, message, ref.source_line});
@@ -311,6 +312,12 @@ bool Observer::advance(Task& task) {
   if (task.next >= task.steps.size()) return true;
   const Step& step = task.steps[task.next];
   const NameRef where{"", task.place, task.source_line};
+  // Walks toward moving things could in principle chase each other: no event runs for ever.
+  if (++task.frames > static_cast<std::int64_t>(kMaxEventSeconds * scene.frame_rate)) {
+    fail_at(where, "this event has not ended after " +
+                       std::to_string(static_cast<int>(kMaxEventSeconds)) +
+                       " s of simulated time (is an agent chasing a moving object?)");
+  }
   using K = Step::Kind;
   if (step.kind == K::kPlace) {
     if (task.agent >= 0) {

@@ -75,6 +75,7 @@ class Observer {
     int agent = -1;  ///< -1 for `O is in R`
     std::vector<Step> steps;
     std::size_t next = 0;
+    std::int64_t frames = 0;  ///< frames it has run
     Pose2 home;
     double home_gaze = 0;
     SourcePlace place;
