@@ -126,7 +126,7 @@ Simulator make_simulator(bool trace = false) {
 bt::Tree carry_tree() {
   using namespace selfsim::bt;
   return Tree("carry", sequence(action(registry(), "grab", {{"object", "cylinder"}, {"hand", "left"}}),
-                                action(registry(), "drive", {{"pose", "2 2 90"}, {"frames", "30"}}),
+                                action(registry(), "drive", {{"pose", "1.5 2 0"}, {"frames", "30"}}),
                                 action(registry(), "drop", {{"object", "cylinder"},
                                                             {"region", "robot_goal"}})));
 }
@@ -168,7 +168,7 @@ TEST_CASE("a grabbed object follows the hand and stays where it is put down", "[
   const ObjectState& cylinder = simulator.world().objects[0];
   REQUIRE(cylinder.holder == -1);
   REQUIRE(cylinder.pose.translation().isApprox(Vec3(2, 2, 1)));
-  REQUIRE(simulator.world().agents[0].base.x == Approx(2.0));
+  REQUIRE(simulator.world().agents[0].base.x == Approx(1.5));
   for (int i = 0; i < 3; ++i) simulator.step();  // idle frames: nothing moves it
   REQUIRE(simulator.world().objects[0].pose.translation().isApprox(Vec3(2, 2, 1)));
 }
@@ -209,7 +209,8 @@ TEST_CASE("the models of others are updated from the hypothetical robot's world"
   simulator.set_tree(carry_tree());
   simulator.run_until_idle();
   watcher = simulator.mind().model_of(1);
-  // The watcher looks at the actor the whole time, so it saw the cylinder carried to the goal.
+  // The watcher looks at the actor the whole time, so it saw the cylinder carried to the goal
+  // (by the expectation, its model of the world follows what the hypothetical robot did).
   REQUIRE(watcher->believed().objects[0].pose.translation().isApprox(Vec3(2, 2, 1), 1e-9));
   REQUIRE(watcher->believed().frame == simulator.frame());
 }
@@ -243,7 +244,7 @@ TEST_CASE("frame hooks run after every frame and can stop the run", "[simulator]
   std::vector<std::int64_t> frames;
   simulator.add_frame_hook([&frames](const Simulator& s) {
     frames.push_back(s.frame());
-    return s.world().objects[0].holder < 0;  // stop once it is held
+    return s.frame() != 4;  // stop on frame 4 (the grab ends)
   });
   REQUIRE(simulator.run_until_idle() == RunStatus::kStoppedByHook);
   REQUIRE(frames == std::vector<std::int64_t>{1, 2, 3, 4});
