@@ -136,6 +136,10 @@ class Simulator {
   nlohmann::ordered_json frame_json() const;
   /// The recorded trace (options.record_trace): static shapes once, then every frame.
   nlohmann::ordered_json trace_json() const;
+  /// How the run went (docs/simulator.md, what `selfsim simulate --json` prints): each action's
+  /// start and end, the final state (where each object is, who holds it, where agents stand),
+  /// and each goal's status with the frame it was decided on.
+  nlohmann::ordered_json report_json() const;
 
  private:
   std::shared_ptr<const SceneModel> scene_;

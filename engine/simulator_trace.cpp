@@ -276,6 +276,43 @@ ordered_json Simulator::frame_json() const {
   return out;
 }
 
+ordered_json Simulator::report_json() const {
+  const SceneModel& scene = *scene_;
+  const WorldState& world = this->world();
+  ordered_json out;
+  const bt::Status status = state_.tree.status();
+  out["status"] = state_.tree.empty() ? "no_tree" : bt::status_name(status);
+  if (status == bt::Status::kFailure) out["reason"] = state_.tree.failure_reason();
+  out["frames"] = world.frame;
+  out["time_s"] = time();
+  ordered_json actions = ordered_json::array();
+  for (const ActionRecord& record : state_.actions) actions.push_back(record_json(record));
+  out["actions"] = actions;
+  ordered_json objects = ordered_json::array();
+  for (std::size_t i = 0; i < world.objects.size(); ++i) {
+    const ObjectState& object = world.objects[i];
+    const int region =
+        region_of(scene, world, EntityRef{EntityRef::Kind::kObject, static_cast<int>(i)});
+    objects.push_back({{"id", object_name(scene, static_cast<int>(i))},
+                       {"region", region >= 0 ? scene.regions[region].name : ""},
+                       {"holder", agent_name(scene, object.holder)},
+                       {"hand", hand_name(scene, object.holder, object.hand)},
+                       {"position", position_json(object.pose)}});
+  }
+  ordered_json agents = ordered_json::array();
+  for (std::size_t i = 0; i < world.agents.size(); ++i) {
+    const AgentState& agent = world.agents[i];
+    const int region =
+        region_of(scene, world, EntityRef{EntityRef::Kind::kAgent, static_cast<int>(i)});
+    agents.push_back({{"name", agent_name(scene, static_cast<int>(i))},
+                      {"region", region >= 0 ? scene.regions[region].name : ""},
+                      {"base", {agent.base.x, agent.base.y, agent.base.yaw}}});
+  }
+  out["final"] = {{"objects", objects}, {"agents", agents}};
+  out["goals"] = goals_json(state_.goals);
+  return out;
+}
+
 ordered_json Simulator::trace_json() const {
   const SceneModel& scene = *scene_;
   ordered_json out;

@@ -125,10 +125,11 @@ Simulator make_simulator(bool trace = false) {
 
 bt::Tree carry_tree() {
   using namespace selfsim::bt;
-  return Tree("carry", sequence(action(registry(), "grab", {{"object", "cylinder"}, {"hand", "left"}}),
-                                action(registry(), "drive", {{"pose", "1.5 2 0"}, {"frames", "30"}}),
-                                action(registry(), "drop", {{"object", "cylinder"},
-                                                            {"region", "robot_goal"}})));
+  return Tree(
+      "carry",
+      sequence(action(registry(), "grab", {{"object", "cylinder"}, {"hand", "left"}}),
+               action(registry(), "drive", {{"pose", "1.5 2 0"}, {"frames", "30"}}),
+               action(registry(), "drop", {{"object", "cylinder"}, {"region", "robot_goal"}})));
 }
 
 GoalTracker goals(const Simulator& simulator, const std::string& text) {
@@ -218,7 +219,8 @@ TEST_CASE("the models of others are updated from the hypothetical robot's world"
 TEST_CASE("goals are followed on every frame and decided when the plan ends", "[simulator]") {
   Simulator simulator = make_simulator();
   simulator.set_tree(carry_tree());
-  simulator.set_goals(goals(simulator, "goals g { cylinder in robot_goal; eventually actor carries cylinder }"));
+  simulator.set_goals(
+      goals(simulator, "goals g { cylinder in robot_goal; eventually actor carries cylinder }"));
   simulator.run_until_idle();
   REQUIRE(simulator.goals().goals()[1].status == GoalStatus::kSatisfied);
   REQUIRE(simulator.goals().goals()[1].frame == 4);  // the frame the grab ended
@@ -231,9 +233,9 @@ TEST_CASE("goals are followed on every frame and decided when the plan ends", "[
 TEST_CASE("a condition node is answered on the hypothetical robot's mind", "[simulator]") {
   Simulator simulator = make_simulator();
   using namespace selfsim::bt;
-  simulator.set_tree(Tree("t", sequence(action(registry(), "grab", {{"object", "cylinder"}, {"hand", "right"}}),
-                                        condition("actor carries cylinder"),
-                                        condition("cylinder in robot_goal"))));
+  simulator.set_tree(Tree(
+      "t", sequence(action(registry(), "grab", {{"object", "cylinder"}, {"hand", "right"}}),
+                    condition("actor carries cylinder"), condition("cylinder in robot_goal"))));
   REQUIRE(simulator.run_until_idle() == RunStatus::kFailed);
   REQUIRE(simulator.failure_reason() == "condition does not hold: cylinder in robot_goal");
 }
@@ -285,4 +287,23 @@ TEST_CASE("the trace holds every frame's shapes, holdings, sight and goals", "[s
   REQUIRE(sees[0]["carries"][0]["object"] == "cylinder");
   REQUIRE(frame["goals"][0]["status"] == "satisfied");
   REQUIRE(trace["actions"].size() == 3);
+}
+
+TEST_CASE("the report gives each action's times, where things ended up, and the goals",
+          "[simulator]") {
+  Simulator simulator = make_simulator();
+  simulator.set_tree(carry_tree());
+  simulator.set_goals(goals(simulator, "goals g { cylinder in robot_goal }"));
+  simulator.run_until_idle();
+  simulator.finish_goals();
+  const nlohmann::ordered_json report = simulator.report_json();
+  REQUIRE(report["status"] == "success");
+  REQUIRE(report["actions"].size() == 3);
+  REQUIRE(report["actions"][1]["action"] == "drive");
+  REQUIRE(report["actions"][1]["start_frame"] == 4);
+  REQUIRE(report["actions"][1]["end_frame"] == 34);
+  REQUIRE(report["final"]["objects"][0]["region"] == "robot_goal");
+  REQUIRE(report["final"]["objects"][0]["holder"] == "");
+  REQUIRE(report["goals"][0]["status"] == "satisfied");
+  REQUIRE(report["goals"][0]["frame"] == 34);
 }
