@@ -13,6 +13,9 @@ using nlohmann::ordered_json;
 
 namespace {
 
+// Deeper trees are refused rather than risking the reader's stack.
+constexpr int kMaxTreeDepth = 200;
+
 ordered_json node_to_json(const Node& node) {
   ordered_json out;
   out["type"] = kind_name(node.kind());
@@ -114,6 +117,10 @@ class Reader {
 
   std::unique_ptr<Node> node(const json& value, const std::string& pointer) const {
     if (!value.is_object()) fail(pointer, "expected a node object, got " + describe(value));
+    if (depth_ >= kMaxTreeDepth) {
+      fail(pointer, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) + " nodes");
+    }
+    const DepthGuard guard(depth_);
     const std::string type =
         string_at(require(value, "type", pointer, "a node"), pointer + "/type");
     std::unique_ptr<Node> made = make(type, value, pointer);
@@ -227,8 +234,14 @@ class Reader {
   }
 
  private:
+  struct DepthGuard {
+    explicit DepthGuard(int& depth) : depth_(depth) { ++depth_; }
+    ~DepthGuard() { --depth_; }
+    int& depth_;
+  };
   const std::string& file_;
   const TreeReadOptions& options_;
+  mutable int depth_ = 0;
 };
 
 // 1-based line and column of a byte offset.

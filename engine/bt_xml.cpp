@@ -16,6 +16,8 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
+constexpr long kMaxNodes = 100000;
+
 const char* element_name(NodeKind kind) {
   switch (kind) {
     case NodeKind::kRetry:
@@ -138,6 +140,11 @@ class XmlReader {
   }
 
   std::unique_ptr<Node> node(const XMLElement* element) {
+    // SubTrees can multiply a small file into a huge tree: refuse beyond a bound.
+    if (++nodes_ > kMaxNodes) {
+      fail(element, "the tree has more than " + std::to_string(kMaxNodes) +
+                        " nodes once its SubTrees are inlined");
+    }
     std::unique_ptr<Node> made = make(element);
     const char* name = element->Attribute("name");
     if (name != nullptr && made->name().empty()) made->set_name(name);
@@ -251,6 +258,7 @@ class XmlReader {
   const TreeReadOptions& options_;
   const std::map<std::string, const XMLElement*>& trees_;
   std::vector<std::string> stack_;
+  long nodes_ = 0;
 };
 
 }  // namespace

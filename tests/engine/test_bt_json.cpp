@@ -152,3 +152,11 @@ TEST_CASE("tree files are chosen by extension and a missing file is an input err
   REQUIRE_THROWS_WITH(load_tree(kTrees + "every_node.txt", options()),
                       Catch::Contains("must end in .json"));
 }
+
+TEST_CASE("a tree nested too deeply is refused, not a crash", "[bt][json]") {
+  std::string text;
+  for (int i = 0; i < 300; ++i) text += R"({"type": "Inverter", "child": )";
+  text += R"({"type": "Sequence", "children": []})";
+  for (int i = 0; i < 300; ++i) text += "}";
+  REQUIRE_THAT(error_of(wrap(text)), Catch::Contains("nested deeper than 200 nodes"));
+}

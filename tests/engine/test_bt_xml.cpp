@@ -122,3 +122,14 @@ TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
           "tree.xml:1: error: main_tree_to_execute names 'mainn', which is not a BehaviorTree here "
           "(did you mean 'main'?)");
 }
+
+TEST_CASE("SubTrees that multiply into a huge tree are refused", "[bt][xml]") {
+  std::string text = "<root BTCPP_format=\"4\" main_tree_to_execute=\"t0\">\n";
+  for (int i = 0; i < 20; ++i) {
+    const std::string next = "t" + std::to_string(i + 1);
+    text += "<BehaviorTree ID=\"t" + std::to_string(i) + "\"><Sequence><SubTree ID=\"" + next +
+            "\"/><SubTree ID=\"" + next + "\"/></Sequence></BehaviorTree>\n";
+  }
+  text += "<BehaviorTree ID=\"t20\"><Sequence/></BehaviorTree>\n</root>";
+  REQUIRE_THAT(error_of(text), Catch::Contains("more than 100000 nodes"));
+}
