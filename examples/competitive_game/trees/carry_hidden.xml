@@ -3,9 +3,11 @@
     <BehaviorTree ID="carry_hidden">
         <Sequence name="carry the cylinder behind the back from the repository to the goal">
             <Action ID="grab" hand="right" object="cylinder"/>
+            <Action ID="navigate" name="step back from the table" pose="-0.95 1.3 -90"/>
             <Action ID="posture" hand="right" posture="behind"/>
-            <Action ID="navigate" region="robot_goal"/>
-            <Action ID="posture" hand="right" posture="front"/>
+            <Action ID="navigate" name="past the goal, behind the right occluder" pose="1.9 1 -90"/>
+            <Action ID="posture" hand="right" posture="home"/>
+            <Action ID="navigate" name="to the goal" pose="1.3 0.9 -90"/>
             <Action ID="place" object="cylinder" region="robot_goal"/>
         </Sequence>
     </BehaviorTree>
