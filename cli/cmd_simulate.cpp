@@ -1,18 +1,194 @@
-// `selfsim simulate`: not built yet (see the issues).
+// `selfsim simulate SCENE TREE`: runs a behaviour tree in the hypothetical robot and reports each
+// action's start and end, the final state and, with goals, each goal's status and frame.
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
+#include "actions/builtins.hpp"
 #include "cli/commands.hpp"
+#include "dsl/diagnostics.hpp"
+#include "dsl/names.hpp"
+#include "dsl/parser.hpp"
+#include "engine/bt_io.hpp"
+#include "engine/goal_eval.hpp"
+#include "engine/scene.hpp"
+#include "engine/simulator.hpp"
+#include "planners/motion.hpp"
 
 namespace selfsim::cli {
 
+namespace {
+
+struct SimulateOptions {
+  std::string scene;
+  std::string tree;
+  std::string goals;
+  std::string goals_name;
+  bool json = false;
+  std::string trace;
+  std::uint64_t seed = 1;
+  bool timing = false;
+};
+
+std::string fixed(double value, int digits = 3) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+// The goal set to follow: the one named, or the only one in the file.
+const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name) {
+  const SourcePlace place{file.file, 0, 0, ""};
+  if (name.empty()) {
+    if (file.sets.size() == 1) return file.sets.front();
+    std::string names;
+    for (const std::string& set : file.set_names()) names += (names.empty() ? "" : ", ") + set;
+    throw InputError(Diagnostic{
+        place, "the file has several goal sets; choose one with --goals-name (" + names + ")", ""});
+  }
+  const GoalSet* set = file.find(name);
+  if (set == nullptr) {
+    const std::string close = closest_match(name, file.set_names());
+    throw InputError(Diagnostic{
+        place,
+        "no goal set '" + name + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"),
+        ""});
+  }
+  return *set;
+}
+
+std::string text_report(const nlohmann::ordered_json& report, const SimulateOptions& options) {
+  std::ostringstream out;
+  out << "simulate " << options.tree << " in " << options.scene << ": "
+      << report["status"].get<std::string>() << " after " << report["frames"].get<long long>()
+      << " frames (" << fixed(report["time_s"].get<double>()) << " s)\n";
+  if (report.contains("reason")) out << "  reason: " << report["reason"].get<std::string>() << "\n";
+  out << "actions:\n";
+  for (const auto& action : report["actions"]) {
+    std::string params;
+    for (const auto& [key, value] : action["params"].items()) {
+      params += " " + key + "=" + value.get<std::string>();
+    }
+    out << "  " << fixed(action["start_s"].get<double>()) << " s .. "
+        << fixed(action["end_s"].get<double>()) << " s  (frames "
+        << action["start_frame"].get<long long>() << ".." << action["end_frame"].get<long long>()
+        << ")  " << action["action"].get<std::string>() << params << ": "
+        << action["outcome"].get<std::string>();
+    if (action.contains("reason")) out << " (" << action["reason"].get<std::string>() << ")";
+    out << "\n";
+  }
+  out << "final state:\n";
+  for (const auto& object : report["final"]["objects"]) {
+    out << "  " << object["id"].get<std::string>() << ": ";
+    const std::string holder = object["holder"].get<std::string>();
+    if (!holder.empty()) {
+      out << "held by " << holder << " (" << object["hand"].get<std::string>() << " hand)";
+    } else {
+      const std::string region = object["region"].get<std::string>();
+      out << (region.empty() ? "in no region" : "in " + region);
+    }
+    const auto& p = object["position"];
+    out << " at (" << fixed(p[0].get<double>(), 2) << ", " << fixed(p[1].get<double>(), 2) << ", "
+        << fixed(p[2].get<double>(), 2) << ")\n";
+  }
+  for (const auto& agent : report["final"]["agents"]) {
+    const auto& base = agent["base"];
+    out << "  " << agent["name"].get<std::string>() << ": at (" << fixed(base[0].get<double>(), 2)
+        << ", " << fixed(base[1].get<double>(), 2) << ") heading "
+        << fixed(base[2].get<double>() * 180 / 3.14159265358979323846, 1) << " deg";
+    const std::string region = agent["region"].get<std::string>();
+    if (!region.empty()) out << " in " << region;
+    out << "\n";
+  }
+  if (!report["goals"].empty()) {
+    out << "goals" << (options.goals_name.empty() ? "" : " " + options.goals_name) << ":\n";
+    for (const auto& goal : report["goals"]) {
+      out << "  " << goal["goal"].get<std::string>() << ": " << goal["status"].get<std::string>();
+      if (goal["frame"].get<long long>() >= 0) out << " (frame " << goal["frame"] << ")";
+      out << "\n";
+    }
+  }
+  return out.str();
+}
+
+int run_simulate(SimulateOptions options) {
+  const Scene scene = load_scene(options.scene);
+  auto planner = std::make_shared<MotionPlanner>(scene.model, options.seed);
+  ActionRegistry registry;
+  register_builtin_actions(registry, planner);
+
+  SimulatorOptions simulator_options;
+  simulator_options.seed = options.seed;
+  simulator_options.record_trace = !options.trace.empty();
+  Simulator simulator = Simulator::from_scene(scene, simulator_options);
+
+  bt::TreeReadOptions read;
+  read.registry = &registry;
+  read.scene = scene.model.get();
+  read.agent = simulator.agent();
+  const SceneModel& model = *scene.model;
+  const int agent = simulator.agent();
+  read.check_clause = [&model, agent](const std::string& clause) -> std::string {
+    try {
+      compile_clause(*parse_clause(clause, SourcePlace{"condition", 1, 1, ""}), model, agent);
+      return "";
+    } catch (const InputError& error) {
+      return error.diagnostic().message;
+    }
+  };
+  simulator.set_tree(bt::load_tree(options.tree, read));
+
+  if (!options.goals.empty()) {
+    const GoalFile file = load_goal_file(options.goals);
+    resolve_names(file, name_table(model));
+    const GoalSet& set = choose_goal_set(file, options.goals_name);
+    options.goals_name = set.name;
+    simulator.set_goals(GoalTracker(model, set.goals, agent));
+  } else if (!options.goals_name.empty()) {
+    throw InputError(Diagnostic{SourcePlace{}, "--goals-name needs --goals FILE", ""});
+  }
+
+  const auto started = std::chrono::steady_clock::now();
+  simulator.run_until_idle();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  simulator.finish_goals();
+  if (options.timing) {
+    std::cerr << "simulated " << simulator.frame() << " frames in " << fixed(wall_s * 1000, 1)
+              << " ms (" << fixed(simulator.frame() / wall_s, 0) << " frames/s)\n";
+  }
+
+  const nlohmann::ordered_json report = simulator.report_json();
+  if (!options.trace.empty()) write_file_atomically(options.trace, simulator.trace_json().dump());
+  if (options.json) {
+    std::cout << report.dump(2) << "\n";
+  } else {
+    std::cout << text_report(report, options);
+  }
+  bool goal_failed = false;
+  for (const auto& goal : report["goals"]) goal_failed |= goal["status"] == "failed";
+  return report["status"] == "success" && !goal_failed ? 0 : 1;
+}
+
+}  // namespace
+
 void add_simulate_command(CLI::App& app, CommandBody& body) {
-  CLI::App* command = app.add_subcommand("simulate", "(not yet available)");
-  command->callback([&body] {
-    body = [] {
-      std::cerr << "selfsim simulate: not available yet\n";
-      return 2;
-    };
-  });
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "simulate", "Run a behaviour tree in the hypothetical robot and report how it went");
+  command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
+  command->add_option("TREE", options->tree, "The tree: .json or BehaviorTree.CPP v4 .xml")
+      ->required();
+  command->add_option("--goals", options->goals, "A goal file whose goals are followed");
+  command->add_option("--goals-name", options->goals_name, "Which goal set of the file");
+  command->add_flag("--json", options->json, "Print the report as JSON (docs/simulator.md)");
+  command->add_option("--trace", options->trace, "Write every frame to this file (JSON)");
+  command->add_option("--seed", options->seed, "Seed of the motion planner and actions");
+  command->add_flag("--timing", options->timing, "Print the simulation speed to stderr");
+  command->callback([&body, options] { body = [options] { return run_simulate(*options); }; });
 }
 
 }  // namespace selfsim::cli

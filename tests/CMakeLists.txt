@@ -19,6 +19,14 @@ foreach(module dsl engine planners actions)
   endif()
 endforeach()
 
+# The user's own action of examples/custom_action: built against the library, run in a tree.
+add_executable(custom_action_example ${PROJECT_SOURCE_DIR}/examples/custom_action/wave.cpp)
+target_link_libraries(custom_action_example PRIVATE selfsim::actions)
+add_test(NAME "example: custom_action" COMMAND custom_action_example
+  ${PROJECT_SOURCE_DIR}/examples/competitive_game/scene.json
+  ${PROJECT_SOURCE_DIR}/examples/custom_action/wave.json)
+set_tests_properties("example: custom_action" PROPERTIES LABELS unit)
+
 # The command line, end to end: golden files and exit statuses (not run in the sanitizer build).
 if(NOT SELFSIM_UNIT_TESTS_ONLY)
   file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

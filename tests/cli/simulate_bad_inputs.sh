@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# `selfsim simulate` refuses bad inputs with exit status 2 and a message with the place, and
+# never leaves a partial trace file.
+set -euo pipefail
+selfsim=$1
+cd "$2"
+game=examples/competitive_game
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+expect_error() {  # expect_error PATTERN ARGS...: exit 2, stderr matching PATTERN, no stdout
+  local pattern=$1; shift
+  set +e
+  "$selfsim" simulate "$@" > "$tmp/out" 2> "$tmp/err"
+  local status=$?
+  set -e
+  if [ $status -ne 2 ]; then echo "exit $status (wanted 2) for: $*"; cat "$tmp/err"; exit 1; fi
+  if ! grep -qE -- "$pattern" "$tmp/err"; then
+    echo "message for '$*' does not match '$pattern':"; cat "$tmp/err"; exit 1
+  fi
+  if [ -s "$tmp/out" ]; then echo "output on error for: $*"; exit 1; fi
+}
+
+cat > "$tmp/grap.json" <<'TREE'
+{"root": {"type": "Sequence", "children": [
+  {"type": "Action", "action": "grap", "params": {"object": "cylinder", "hand": "right"}}]}}
+TREE
+cat > "$tmp/cylindr.json" <<'TREE'
+{"root": {"type": "Action", "action": "grab", "params": {"object": "cylindr", "hand": "right"}}}
+TREE
+cat > "$tmp/broken.json" <<'TREE'
+{"root": {"type": "Action", "action": "grab",
+TREE
+
+expect_error "no such file|cannot" $game/missing.json $game/trees/carry_open.json
+expect_error "at /root/children/0/action: unknown action 'grap' \(did you mean 'grab'\?\)" \
+  $game/scene.json "$tmp/grap.json"
+expect_error "at /root/params/object: .*'cylindr' \(did you mean 'cylinder'\?\)" \
+  $game/scene.json "$tmp/cylindr.json"
+expect_error "broken.json:[0-9]+:[0-9]+: error: malformed JSON" $game/scene.json "$tmp/broken.json"
+expect_error "no goal set 'hiden' \(did you mean 'hidden'\?\)" $game/scene.json \
+  $game/trees/carry_hidden.json --goals $game/trees/carry.goals --goals-name hiden
+expect_error "several goal sets; choose one with --goals-name \(seen, hidden\)" $game/scene.json \
+  $game/trees/carry_hidden.json --goals $game/trees/carry.goals
+expect_error "no-dir/trace.json.*cannot write" $game/scene.json $game/trees/carry_hidden.json \
+  --trace "$tmp/no-dir/trace.json"
+[ ! -e "$tmp/no-dir" ] || { echo "a partial trace was left"; exit 1; }
+echo "ok"
