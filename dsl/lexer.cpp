@@ -67,8 +67,8 @@ std::string unexpected_character(const std::string& text, std::size_t i) {
 
 }  // namespace
 
-std::size_t find_invalid_utf8(const std::string& text) {
-  for (std::size_t i = 0; i < text.size();) {
+std::size_t find_invalid_utf8(const std::string& text, std::size_t from) {
+  for (std::size_t i = from; i < text.size();) {
     const std::size_t length = utf8_length(text, i);
     if (length == 0) return i;
     i += length;

@@ -33,8 +33,8 @@ struct Token {
 /// list always ends with kEnd, or with kError at the first character that cannot start a token.
 std::vector<Token> tokenize(const std::string& text);
 
-/// The byte offset of the first byte that is not well-formed UTF-8, or npos if all is well.
-std::size_t find_invalid_utf8(const std::string& text);
+/// The byte offset of the first byte from `from` on that is not well-formed UTF-8, or npos.
+std::size_t find_invalid_utf8(const std::string& text, std::size_t from = 0);
 
 /// Splits `text` into its lines, without the line ends (`\n` or `\r\n`).
 std::vector<std::string> split_lines(const std::string& text);

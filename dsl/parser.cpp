@@ -61,7 +61,7 @@ const std::string& verbs_and_relations() {
 // prints them (tabs stay: the caret line repeats them to line up).
 std::string printable_line(std::string line) {
   for (std::size_t bad = find_invalid_utf8(line); bad != std::string::npos;
-       bad = find_invalid_utf8(line)) {
+       bad = find_invalid_utf8(line, bad + 1)) {
     line[bad] = '?';
   }
   for (char& c : line) {

@@ -74,3 +74,15 @@ TEST_CASE("random bytes give an input error, never a crash") {
     parse_and_check("goals g { " + text + " }");
   }
 }
+
+TEST_CASE("megabytes on one line are rejected in linear time, whatever they hold") {
+  const std::size_t size = 4 << 20;
+  CHECK_THROWS_WITH(selfsim::parse_goal_file(std::string(size, '\xff'), "big"),
+                    Catch::StartsWith("big:1:1: error: the text is not UTF-8"));
+  CHECK_THROWS_WITH(selfsim::parse_goal_file("goals g { " + std::string(size, '(') + " }", "big"),
+                    Catch::Contains("nested too deeply"));
+  CHECK_THROWS_WITH(selfsim::parse_goal_file(std::string(size, '\n') + "}", "big"),
+                    Catch::Contains("no goal set is open"));
+  CHECK_THROWS_WITH(selfsim::parse_goal_file("goals g { " + std::string(size, 'a') + " }", "big"),
+                    Catch::Contains("expected a verb"));
+}
