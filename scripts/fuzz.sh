@@ -5,6 +5,7 @@
 # a golden error case (tests/golden/dsl/, scripts/approve-golden.sh) once the parser is fixed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root=$(pwd)
 seconds=${1:-60}
 build_dir=${SELFSIM_ASAN_DIR:-build-asan}
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
@@ -20,7 +21,8 @@ cp examples/competitive_game/game.goals "$work/corpus/"
 cd "$work"
 # -max_len: goal files are small; longer inputs only slow the search. -timeout: a hang is a bug.
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ../fuzz/fuzz_goal_parser corpus -max_total_time="$seconds" -max_len=4096 -timeout=10 \
+  ../fuzz/fuzz_goal_parser corpus -dict="$root/fuzz/goals.dict" -max_total_time="$seconds" \
+  -max_len=4096 -timeout=10 \
   -rss_limit_mb=2048 -print_final_stats=1 2>fuzz.log || {
   tail -40 fuzz.log
   echo "fuzz: the goal parser failed; the input is in $work/crash-* (or leak-*/timeout-*)" >&2
