@@ -66,7 +66,8 @@ struct CollisionWorld::Impl {
   // A shape that moves with a robot link: a link's primitive or a held object.
   struct RobotShape {
     std::unique_ptr<fcl::CollisionObjectd> object;       // grown by the world padding
-    std::unique_ptr<fcl::CollisionObjectd> self_object;  // grown by the self padding
+    std::unique_ptr<fcl::CollisionObjectd> self_object;  // grown by the self padding, if other
+    fcl::CollisionObjectd* self() const { return self_object ? self_object.get() : object.get(); }
     int link = 0;
     Pose origin = Pose::Identity();  // link from shape
     ShapeOwner owner;
@@ -76,6 +77,7 @@ struct CollisionWorld::Impl {
     void set_pose(const Pose& pose) const {
       object->setTransform(pose);
       object->computeAABB();
+      if (!self_object) return;
       self_object->setTransform(pose);
       self_object->computeAABB();
     }
@@ -95,6 +97,11 @@ struct CollisionWorld::Impl {
   double fixed_radius = 0;
   double lever = 0;
   Pose2 base_for_arm;
+  std::vector<int> arm_chain;  // joints moved by the arm of fix_base_for_arm, parents first
+  Eigen::VectorXd q_for_arm;   // the joints fix_base_for_arm was given
+  // Whether link_world and the still shapes are placed for the arm fast path; other queries
+  // move them.
+  mutable bool placed_for_arm = false;
 
   std::string describe(const ShapeOwner& owner) const {
     switch (owner.kind) {
@@ -114,6 +121,7 @@ struct CollisionWorld::Impl {
   }
 
   void place_shapes(const Pose2& base, const Eigen::VectorXd& q) const {
+    placed_for_arm = false;
     forward_kinematics(*robot, base, q, link_world);
     for (const RobotShape& s : shapes) s.set_pose(link_world[s.link] * s.origin);
   }
@@ -175,7 +183,7 @@ struct CollisionWorld::Impl {
     }
     if (!include_self) return std::nullopt;
     for (const auto& [i, j] : only_moving ? moving_pairs : self_pairs) {
-      if (pair_hits(shapes[i].self_object.get(), shapes[j].self_object.get()))
+      if (pair_hits(shapes[i].self(), shapes[j].self()))
         return Contact{shapes[i].owner, shapes[j].owner,
                        describe(shapes[i].owner) + " touches " + describe(shapes[j].owner)};
     }
@@ -229,8 +237,9 @@ void CollisionWorld::Impl::build(const WorldState& state) {
     for (const LinkShape& ls : robot->links()[l].shapes) {
       RobotShape r;
       r.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.padding));
-      r.self_object =
-          std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.self_padding));
+      if (options.self_padding != options.padding)
+        r.self_object =
+            std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.self_padding));
       r.link = static_cast<int>(l);
       r.origin = ls.origin;
       r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};
@@ -257,8 +266,9 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       RobotShape r;
       r.object = std::make_unique<fcl::CollisionObjectd>(
           make_geometry(s.objects[object].shape, options.padding));
-      r.self_object = std::make_unique<fcl::CollisionObjectd>(
-          make_geometry(s.objects[object].shape, options.self_padding));
+      if (options.self_padding != options.padding)
+        r.self_object = std::make_unique<fcl::CollisionObjectd>(
+            make_geometry(s.objects[object].shape, options.self_padding));
       r.link = hand.link;
       r.origin = hand.grasp;
       r.owner = ShapeOwner{ShapeOwner::Kind::kObject, object, 0};
@@ -337,13 +347,14 @@ double CollisionWorld::min_distance(const Pose2& base, const Eigen::VectorXd& q)
   for (const auto& s : impl_->shapes)
     for (const auto& w : impl_->world) measure(s.object.get(), w.object.get());
   for (const auto& [i, j] : impl_->self_pairs)
-    measure(impl_->shapes[i].self_object.get(), impl_->shapes[j].self_object.get());
+    measure(impl_->shapes[i].self(), impl_->shapes[j].self());
   return best;
 }
 
 void CollisionWorld::fix_joints(const Eigen::VectorXd& q) {
   Impl& m = *impl_;
   forward_kinematics(*m.robot, Pose2{}, q, m.link_world);
+  m.placed_for_arm = false;
   m.fixed_radius = 0;
   double z_low = 1e300, z_high = -1e300;
   for (auto& s : m.shapes) {
@@ -369,6 +380,7 @@ bool CollisionWorld::is_valid_base(const Pose2& base) const {
   at.translation() = Vec3(base.x, base.y, m.bound_z);
   m.bound->setTransform(at);
   m.bound->computeAABB();
+  m.placed_for_arm = false;
   m.candidates.clear();
   m.manager.collide(m.bound.get(), &m.candidates, &Impl::candidate_callback);
   if (m.candidates.empty()) return true;
@@ -389,6 +401,7 @@ void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& 
   const RobotModel& robot = *m.robot;
   const RobotHand& h = robot.hands()[hand];
   std::vector<bool> moving_link(robot.links().size(), false);
+  m.arm_chain.clear();
   int first_joint = -1;
   for (std::size_t j = 0; j < robot.joints().size(); ++j) {
     const RobotJoint& joint = robot.joints()[j];
@@ -396,7 +409,10 @@ void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& 
                                      joint.q_index) != h.arm_q_indices.end() &&
                            joint.q_index >= 0;
     if (arm_joint && first_joint < 0) first_joint = static_cast<int>(j);
-    if (arm_joint || moving_link[joint.parent_link]) moving_link[joint.child_link] = true;
+    if (arm_joint || moving_link[joint.parent_link]) {
+      moving_link[joint.child_link] = true;
+      m.arm_chain.push_back(static_cast<int>(j));
+    }
   }
   m.place_shapes(base, q);
   const Vec3 pivot = first_joint >= 0 ? Vec3(m.link_world[robot.joints()[first_joint].parent_link] *
@@ -412,11 +428,30 @@ void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& 
   for (const auto& [i, k] : m.self_pairs)
     if (m.shapes[i].moving || m.shapes[k].moving) m.moving_pairs.emplace_back(i, k);
   m.base_for_arm = base;
+  m.q_for_arm = q;
+  m.placed_for_arm = true;
 }
 
 bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
   Impl& m = *impl_;
-  forward_kinematics(*m.robot, m.base_for_arm, q, m.link_world);
+  // Forward kinematics of the arm's chain only: the other links stay where fix_base_for_arm put
+  // them (same joint model as engine::forward_kinematics; the tests compare the two).
+  if (!m.placed_for_arm) {
+    m.place_shapes(m.base_for_arm, m.q_for_arm);
+    m.placed_for_arm = true;
+  }
+  for (int j : m.arm_chain) {
+    const RobotJoint& joint = m.robot->joints()[j];
+    Pose motion = Pose::Identity();
+    if (joint.q_index >= 0) {
+      const double value = q[joint.q_index];
+      if (joint.type == RobotJoint::Type::kPrismatic)
+        motion.translation() = joint.axis * value;
+      else
+        motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+    }
+    m.link_world[joint.child_link] = m.link_world[joint.parent_link] * joint.origin * motion;
+  }
   for (const auto& s : m.shapes) {
     if (!s.moving) continue;
     s.set_pose(m.link_world[s.link] * s.origin);
