@@ -3,10 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "dsl/lexer.hpp"
 #include "dsl/printer.hpp"
@@ -483,25 +480,6 @@ GoalFile parse_goal_file(const std::string& text, const std::string& filename) {
   GoalFile file = Parser(text, filename, SourcePlace{}, "", "the end of the file").goal_file();
   file.source = text;
   return file;
-}
-
-GoalFile load_goal_file(const std::string& path) {
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (!std::filesystem::exists(status)) {
-    throw InputError({{path, 0, 0, ""}, "cannot open the goal file: no such file", ""});
-  }
-  if (std::filesystem::is_directory(status)) {
-    throw InputError({{path, 0, 0, ""}, "cannot read the goal file: it is a directory", ""});
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  if (!in || !(content << in.rdbuf())) {
-    // An empty file makes `<<` fail too; tell the two apart.
-    if (in && in.peek() == std::char_traits<char>::eof()) return parse_goal_file("", path);
-    throw InputError({{path, 0, 0, ""}, "cannot read the goal file", ""});
-  }
-  return parse_goal_file(content.str(), path);
 }
 
 ClausePtr parse_clause(const std::string& text, const SourcePlace& start,
