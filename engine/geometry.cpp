@@ -62,7 +62,7 @@ bool Aabb::contains(const Vec3& point) const {
 Aabb bounding_box(const PlacedShape& placed) {
   const Shape& s = placed.shape;
   const Eigen::Matrix3d& r = placed.pose.linear();
-  Vec3 half;
+  Vec3 half = Vec3::Zero();
   switch (s.kind) {
     case ShapeKind::kBox:
       half = r.cwiseAbs() * (s.size / 2);
