@@ -1,5 +1,6 @@
-// Frames per CPU second (one core) of the minds' update: the competitive game (the hypothetical robot's minds
-// at depth 2 and 3) and four humans in the false-belief world, against one plain perception.
+// Frames per CPU second (one core) of the minds' update: the competitive game (the hypothetical
+// robot's minds at depth 2 and 3) and four humans in the false-belief world, against one plain
+// perception.
 #include <time.h>
 
 #include <cmath>

@@ -10,8 +10,8 @@ namespace selfsim {
 /// Where in a user's file something is: line and column (1-based) or a JSON pointer.
 struct SourcePlace {
   std::string file;
-  int line = 0;    ///< 0 when unknown
-  int column = 0;  ///< 0 when unknown
+  int line = 0;              ///< 0 when unknown
+  int column = 0;            ///< 0 when unknown
   std::string json_pointer;  ///< e.g. "/agents/1/fov_deg"; empty when not JSON
 };
 

@@ -15,10 +15,14 @@ Pose to_pose(const Pose2& planar, double z) {
 
 const char* shape_kind_name(ShapeKind kind) {
   switch (kind) {
-    case ShapeKind::kBox: return "box";
-    case ShapeKind::kCylinder: return "cylinder";
-    case ShapeKind::kSphere: return "sphere";
-    case ShapeKind::kCapsule: return "capsule";
+    case ShapeKind::kBox:
+      return "box";
+    case ShapeKind::kCylinder:
+      return "cylinder";
+    case ShapeKind::kSphere:
+      return "sphere";
+    case ShapeKind::kCapsule:
+      return "capsule";
   }
   return "?";
 }

@@ -308,8 +308,7 @@ TEST_CASE("the report gives each action's times, where things ended up, and the 
   REQUIRE(report["goals"][0]["frame"] == 34);
 }
 
-TEST_CASE("the same tree from the same state gives the same trace, byte for byte",
-          "[simulator]") {
+TEST_CASE("the same tree from the same state gives the same trace, byte for byte", "[simulator]") {
   std::string traces[2];
   for (std::string& trace : traces) {
     Simulator simulator = make_simulator(true);
