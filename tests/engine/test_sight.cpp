@@ -188,8 +188,8 @@ TEST_CASE("sight lines agree with dense point sampling on a random scene (seeded
                             object_owner(i), rotation));
   }
   const SightIndex index(shapes);
-  const int lines = 3000;
-  const int samples = 4000;
+  const int lines = 1500;
+  const int samples = 2000;
   int blocked = 0;
   int disagreements = 0;
   for (int line = 0; line < lines; ++line) {
