@@ -4,11 +4,14 @@
 # schema's, so only structural fixtures are listed as rejected.
 set -euo pipefail
 cd "$2"
-if ! python3 -c "import jsonschema" 2>/dev/null; then
+# Debian's python3 (python3-jsonschema from scripts/setup.sh), not another one first on PATH.
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+if ! "$python" -c "import jsonschema" 2>/dev/null; then
   echo "skipped: python3 jsonschema is not installed"
   exit 0
 fi
-python3 - <<'PY'
+"$python" - <<'PY'
 import json, sys, jsonschema
 schema = json.load(open("docs/scene.schema.json"))
 jsonschema.Draft202012Validator.check_schema(schema)
