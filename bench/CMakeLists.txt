@@ -1,4 +1,4 @@
-# Benchmarks, run on demand (scripts/bench.sh): each reports ratios against a baseline measured
+# Benchmarks, run on demand (`scripts/bench.sh`): each reports ratios against a baseline measured
 # in the same run. Each bench/*.cpp is one executable.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${bench_sources})
