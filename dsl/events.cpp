@@ -4,9 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
+#include "dsl/input_file.hpp"
 #include "dsl/lexer.hpp"
 #include "dsl/parser.hpp"
 
@@ -341,11 +341,7 @@ EventScript parse_event_script(const std::string& text, const std::string& filen
 }
 
 EventScript load_event_script(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({{path, 0, 0, ""}, "cannot read the event script", ""});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_event_script(text.str(), path);
+  return parse_event_script(read_input_file(path, "the event script"), path);
 }
 
 }  // namespace selfsim

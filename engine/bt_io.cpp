@@ -2,26 +2,17 @@
 #include "engine/bt_io.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/input_file.hpp"
 #include "engine/bt_json.hpp"
 #include "engine/bt_xml.hpp"
 
 namespace selfsim::bt {
 
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    SourcePlace place;
-    place.file = path;
-    throw InputError(Diagnostic{place, "cannot read the file", ""});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_input_file(path, "the behaviour tree file");
 }
 
 Tree load_tree(const std::string& path, const TreeReadOptions& options) {

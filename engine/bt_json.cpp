@@ -5,6 +5,7 @@
 #include <set>
 
 #include "dsl/diagnostics.hpp"
+#include "engine/json_input.hpp"
 
 namespace selfsim::bt {
 
@@ -244,21 +245,6 @@ class Reader {
   mutable int depth_ = 0;
 };
 
-// 1-based line and column of a byte offset.
-std::pair<int, int> line_column(const std::string& text, std::size_t byte) {
-  int line = 1;
-  int column = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
 }  // namespace
 
 ordered_json tree_to_json(const Tree& tree) {
@@ -272,27 +258,7 @@ std::string save_tree_json(const Tree& tree) { return tree_to_json(tree).dump(2)
 
 Tree load_tree_json(const std::string& text, const std::string& file,
                     const TreeReadOptions& options) {
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& error) {
-    // nlohmann reports the byte just past the problem; point at the byte itself.
-    const std::size_t byte = error.byte > 0 ? error.byte - 1 : 0;
-    const auto [line, column] = line_column(text, byte);
-    SourcePlace place;
-    place.file = file;
-    place.line = line;
-    place.column = column;
-    std::string message = error.what();
-    // Keep only nlohmann's explanation: the place is ours.
-    const std::size_t cut = message.find(": ", message.find("parse error"));
-    if (cut != std::string::npos) message = message.substr(cut + 2);
-    std::size_t start = text.rfind('\n', byte == 0 ? 0 : byte - 1);
-    start = start == std::string::npos || byte == 0 ? 0 : start + 1;
-    const std::size_t end = text.find('\n', start);
-    throw InputError(Diagnostic{place, "malformed JSON: " + message,
-                                text.substr(start, end == std::string::npos ? end : end - start)});
-  }
+  const json document = parse_json_text(text, file);
   const Reader reader(file, options);
   if (!document.is_object()) reader.fail("", "expected a tree object {\"id\": ..., \"root\": ...}");
   reader.only_keys(document, "", {"id", "root"}, "a tree");

@@ -1,12 +1,14 @@
 // Reading user-written JSON with precise error places (line/column, JSON pointer).
 #include "engine/json_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
+
+#include "dsl/input_file.hpp"
 
 namespace selfsim {
 
@@ -38,49 +40,68 @@ std::string parse_error_reason(const std::string& what) {
 
 }  // namespace
 
-std::string read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Diagnostic diagnostic;
-    diagnostic.place.file = path;
-    diagnostic.message = "cannot read " + what + " (no such file or not readable)";
-    throw InputError(diagnostic);
+namespace {
+
+// An InputError at byte `offset` of `text`: line, column and the line itself for the caret.
+[[noreturn]] void fail_at_byte(const std::string& file, const std::string& text,
+                               std::size_t offset, const std::string& message) {
+  offset = std::min(offset, text.size());
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::size_t line_end = text.find('\n', line_start);
+  if (line_end == std::string::npos) line_end = text.size();
+  Diagnostic diagnostic;
+  diagnostic.place.file = file;
+  diagnostic.place.line = line;
+  diagnostic.place.column = static_cast<int>(offset - line_start) + 1;
+  diagnostic.message = message;
+  diagnostic.source_line = text.substr(line_start, line_end - line_start);
+  if (!diagnostic.source_line.empty() && diagnostic.source_line.back() == '\r') {
+    diagnostic.source_line.pop_back();
+  }
+  throw InputError(diagnostic);
+}
+
+}  // namespace
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    // error.byte is the 1-based index of the last character read.
+    fail_at_byte(file, text, error.byte == 0 ? 0 : error.byte - 1,
+                 "invalid JSON: " + parse_error_reason(error.what()));
+  } catch (const nlohmann::json::out_of_range& error) {
+    // A number too large for a double ("1e400"): nlohmann names the number but not its place,
+    // so find the number as written.
+    const std::string what = error.what();
+    const std::size_t open = what.find('\'');
+    const std::size_t close = what.rfind('\'');
+    if (open != std::string::npos && close > open) {
+      const std::string number = what.substr(open + 1, close - open - 1);
+      const std::size_t at = text.find(number);
+      fail_at_byte(file, text, at == std::string::npos ? 0 : at,
+                   "invalid JSON: the number " + number + " is too large");
+    }
+    fail_at_byte(file, text, 0, "invalid JSON: a number is too large");
+  } catch (const nlohmann::json::exception& error) {
+    std::string what = error.what();
+    const std::size_t cut = what.find("] ");
+    fail_at_byte(file, text, 0,
+                 "invalid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
+  }
 }
 
 JsonDocument read_json_file(const std::string& path, const std::string& what) {
   JsonDocument document;
   document.path = path;
-  const std::string text = read_text_file(path, what);
-  try {
-    document.root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    // error.byte is the 1-based index of the last character read.
-    const std::size_t offset = error.byte == 0 ? 0 : std::min(error.byte - 1, text.size());
-    int line = 1;
-    std::size_t line_start = 0;
-    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        line_start = i + 1;
-      }
-    }
-    std::size_t line_end = text.find('\n', line_start);
-    if (line_end == std::string::npos) line_end = text.size();
-    Diagnostic diagnostic;
-    diagnostic.place.file = path;
-    diagnostic.place.line = line;
-    diagnostic.place.column = static_cast<int>(offset - line_start) + 1;
-    diagnostic.message = "invalid JSON: " + parse_error_reason(error.what());
-    diagnostic.source_line = text.substr(line_start, line_end - line_start);
-    if (!diagnostic.source_line.empty() && diagnostic.source_line.back() == '\r') {
-      diagnostic.source_line.pop_back();
-    }
-    throw InputError(diagnostic);
-  }
+  document.root = parse_json_text(read_input_file(path, what), path);
   return document;
 }
 

@@ -13,16 +13,17 @@
 
 namespace selfsim {
 
-/// Reads a whole file; throws InputError "cannot read FILE" (what: e.g. "scene file").
-std::string read_text_file(const std::string& path, const std::string& what);
-
 /// A parsed JSON document and where it came from.
 struct JsonDocument {
   std::string path;
   nlohmann::json root;
 };
 
-/// Reads and parses a JSON file; a syntax error becomes `FILE:LINE:COL: error: invalid JSON: ...`.
+/// Parses JSON text from `file`; any problem (a syntax error, a number too large for a double)
+/// becomes `FILE:LINE:COL: error: invalid JSON: ...` with the line and a caret.
+nlohmann::json parse_json_text(const std::string& text, const std::string& file);
+
+/// Reads (read_input_file; what: e.g. "the scene file") and parses a JSON file; a syntax error becomes `FILE:LINE:COL: error: invalid JSON: ...`.
 JsonDocument read_json_file(const std::string& path, const std::string& what);
 
 /// Throws InputError `FILE: error: at POINTER: MESSAGE`.

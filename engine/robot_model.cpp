@@ -12,6 +12,7 @@
 #include <set>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/input_file.hpp"
 #include "engine/json_input.hpp"
 
 namespace selfsim {
@@ -155,7 +156,7 @@ RobotJoint::Type to_joint_type(const urdf::Joint& joint, const std::string& path
 // Reads the URDF into the model's links and joints, parents first (depth first from the root,
 // children in urdfdom's order, which is by joint name).
 void read_kinematics(RobotModel& model, const std::string& path) {
-  const std::string text = read_text_file(path, "URDF file");
+  const std::string text = read_input_file(path, "the URDF file");
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf_text(path, text);
   model.name_ = urdf_model->getName();
   std::vector<urdf::LinkConstSharedPtr> stack = {urdf_model->getRoot()};
@@ -284,7 +285,7 @@ double read_joint_value(const RobotModel& model, int q_index, const JsonValue& v
 }
 
 void read_sidecar(RobotModel& model, const std::string& path) {
-  const JsonDocument document = read_json_file(path, "robot sidecar file");
+  const JsonDocument document = read_json_file(path, "the robot sidecar file");
   const JsonValue root = json_root(document);
   root.allow_only({"hands", "eyes", "home", "allowed_collisions", "postures"});
 

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
+#include "dsl/input_file.hpp"
 #include "engine/bodies.hpp"
 #include "engine/json_input.hpp"
 
@@ -45,8 +45,6 @@ std::string stem_of(const std::string& path) {
   const std::size_t dot = name.find('.');
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
-
-bool file_exists(const std::string& path) { return static_cast<bool>(std::ifstream(path)); }
 
 std::string with_suggestion(const std::string& message, const std::string& word,
                             const std::vector<std::string>& candidates) {
@@ -260,9 +258,11 @@ struct Loader {
       const JsonValue value = item.at(fields[i]);
       const std::string written = value.as_string();
       paths[i] = written[0] == '/' ? written : dir + written;
-      if (!file_exists(paths[i]))
+      const std::string problem = input_file_problem(paths[i]);
+      if (!problem.empty()) {
         value.fail("cannot read \"" + written + "\" (" +
-                   std::filesystem::path(paths[i]).lexically_normal().string() + ")");
+                   std::filesystem::path(paths[i]).lexically_normal().string() + "): " + problem);
+      }
     }
     agent.robot = RobotModel::load(paths[0], paths[1]);
     const RobotModel& robot = *agent.robot;
@@ -439,7 +439,7 @@ struct Loader {
 }  // namespace
 
 Scene load_scene(const std::string& path) {
-  const JsonDocument document = read_json_file(path, "scene file");
+  const JsonDocument document = read_json_file(path, "the scene file");
   const JsonValue root = json_root(document);
   root.allow_only(
       {"$schema", "name", "description", "settings", "bodies", "regions", "objects", "agents"});

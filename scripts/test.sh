@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up and runs the whole test suite: Release build and every ctest test, the installed
-# package from a consumer project, the unit tests again under ASan+UBSan, and the parser fuzzer.
+# package from a consumer project, the unit tests again under ASan+UBSan, and the fuzzers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -31,5 +31,6 @@ cmake --build build-asan -j2
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j2 -L unit
 
-echo "== fuzzing the goal parser for ${SELFSIM_FUZZ_SECONDS:-60} s"
-scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-60}"
+echo "== fuzzing: the goal parser, then event scripts and scenes"
+scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-60}" goal_parser
+scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-30}" event_script scene

@@ -43,7 +43,7 @@ expect one_set_json 0 '"name": "decoy"' '' -- parse --json --goals decoy "$game"
 expect unknown_set 2 '' "^$game: error: no goal set \`hid\` in the file; did you mean \`hide\`\?$" \
   -- parse "$game" --goals hid
 expect unknown_set_far 2 '' "no goal set \`zzzzzz\` in the file$" -- parse "$game" --goals zzzzzz
-expect missing_file 2 '' '^no/such.goals: error: cannot open the goal file: no such file$' \
+expect missing_file 2 '' '^no/such.goals: error: cannot read the goal file: no such file$' \
   -- parse no/such.goals
 expect directory 2 '' '^examples: error: cannot read the goal file: it is a directory$' \
   -- parse examples

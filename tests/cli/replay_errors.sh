@@ -52,7 +52,7 @@ expect_error "a bad --ask" \
   "--ask:1:10: error: unknown object or agent 'marbel'; did you mean 'marble'?" \
   "$scene" "$data/bad_clause_free.events" --ask "where is marbel"
 expect_error "missing script" \
-  "$data/nonexistent.events: error: cannot read the event script" \
+  "$data/nonexistent.events: error: cannot read the event script: no such file" \
   "$scene" "$data/nonexistent.events"
 expect_error "bytes that are not UTF-8" \
   "$data/not_utf8.events:1:7: error: the file is not valid UTF-8" \

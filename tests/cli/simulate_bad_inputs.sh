@@ -37,7 +37,7 @@ expect_error "at /root/children/0/action: unknown action 'grap' \(did you mean '
   $game/scene.json "$tmp/grap.json"
 expect_error "at /root/params/object: .*'cylindr' \(did you mean 'cylinder'\?\)" \
   $game/scene.json "$tmp/cylindr.json"
-expect_error "broken.json:[0-9]+:[0-9]+: error: malformed JSON" $game/scene.json "$tmp/broken.json"
+expect_error "broken.json:[0-9]+:[0-9]+: error: invalid JSON" $game/scene.json "$tmp/broken.json"
 expect_error "no goal set 'hiden' \(did you mean 'hidden'\?\)" $game/scene.json \
   $game/trees/carry_hidden.json --goals $game/trees/carry.goals --goals-name hiden
 expect_error "several goal sets; choose one with --goals-name \(seen, hidden\)" $game/scene.json \

@@ -200,7 +200,7 @@ TEST_CASE("a goal file finds its goal sets by name") {
 
 TEST_CASE("a missing file, a directory and an empty file are input errors naming the file") {
   CHECK_THROWS_WITH(selfsim::load_goal_file("/nonexistent/x.goals"),
-                    "/nonexistent/x.goals: error: cannot open the goal file: no such file");
+                    "/nonexistent/x.goals: error: cannot read the goal file: no such file");
   CHECK_THROWS_WITH(
       selfsim::load_goal_file(SELFSIM_SOURCE_DIR),
       std::string(SELFSIM_SOURCE_DIR) + ": error: cannot read the goal file: it is a directory");

@@ -215,6 +215,6 @@ TEST_CASE("bytes that are not UTF-8 and missing files are errors") {
     FAIL("no error");
   } catch (const InputError& error) {
     CHECK(std::string(error.what()) ==
-          "/nonexistent/x.events: error: cannot read the event script");
+          "/nonexistent/x.events: error: cannot read the event script: no such file");
   }
 }

@@ -63,7 +63,14 @@ TEST_CASE("numbers are accepted as parameter values and kept as their text", "[b
 
 TEST_CASE("malformed JSON is reported with line and column", "[bt][json]") {
   const std::string message = error_of("{\n  \"id\": \"t\",\n  \"root\": {\"type\": }\n}");
-  REQUIRE_THAT(message, Catch::StartsWith("tree.json:3:20: error: malformed JSON"));
+  REQUIRE_THAT(message, Catch::StartsWith("tree.json:3:20: error: invalid JSON"));
+}
+
+TEST_CASE("a number too large for a double is invalid JSON with its place", "[bt][json]") {
+  REQUIRE(error_of("{\"id\": \"t\",\n \"root\": -2e999}") ==
+          "tree.json:2:10: error: invalid JSON: the number -2e999 is too large\n"
+          " \"root\": -2e999}\n"
+          "         ^");
 }
 
 TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
@@ -147,8 +154,9 @@ TEST_CASE("an extra clause check rejects a Condition at its pointer", "[bt][json
 
 TEST_CASE("tree files are chosen by extension and a missing file is an input error", "[bt][json]") {
   REQUIRE(load_tree(kTrees + "every_node.json", options()).id() == "carry_hidden");
-  REQUIRE_THROWS_WITH(load_tree(kTrees + "missing.json", options()),
-                      Catch::Contains("missing.json: error: cannot read the file"));
+  REQUIRE_THROWS_WITH(
+      load_tree(kTrees + "missing.json", options()),
+      Catch::Contains("missing.json: error: cannot read the behaviour tree file: no such file"));
   REQUIRE_THROWS_WITH(load_tree(kTrees + "every_node.txt", options()),
                       Catch::Contains("must end in .json"));
 }

@@ -270,8 +270,7 @@ TEST_CASE("adjacent links and the sidecar's pairs are allowed to touch") {
 
 TEST_CASE("a missing URDF file is a clear input error") {
   CHECK(load_error(kBadDir + "no_such_robot.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir +
-            "no_such_robot.urdf: error: cannot read URDF file (no such file or not readable)");
+        kBadDir + "no_such_robot.urdf: error: cannot read the URDF file: no such file");
 }
 
 TEST_CASE("a URDF that is not well-formed XML is an input error at its line and column") {

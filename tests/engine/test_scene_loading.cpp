@@ -257,8 +257,7 @@ TEST_CASE("the competitive game: mid-path the human sees the robot's torso over 
 
 TEST_CASE("a scene file that does not exist is an input error") {
   CHECK(load_error(kScenes + "no_such_scene.json") ==
-        kScenes +
-            "no_such_scene.json: error: cannot read scene file (no such file or not readable)");
+        kScenes + "no_such_scene.json: error: cannot read the scene file: no such file");
 }
 
 TEST_CASE("malformed JSON is reported with line, column and a caret") {
@@ -268,6 +267,15 @@ TEST_CASE("malformed JSON is reported with line, column and a caret") {
             "unexpected string literal; expected '}'\n"
             "    {\"id\": \"ball\" \"kind\": \"ball\"}\n"
             "                       ^");
+}
+
+TEST_CASE("a number too large for a double is invalid JSON at its place, not a crash") {
+  // nlohmann throws out_of_range (not parse_error) for it, with no place of its own.
+  CHECK(load_error(kBad + "number_overflow.json") ==
+        kBad +
+            "number_overflow.json:3:30: error: invalid JSON: the number 1e400 is too large\n"
+            "  \"settings\": {\"frame_rate\": 1e400}\n"
+            "                             ^");
 }
 
 TEST_CASE("a field of the wrong type is reported at its JSON pointer with what was expected") {
@@ -347,7 +355,7 @@ TEST_CASE("a robot whose URDF is missing fails at the scene's urdf field") {
         kBad +
             "missing_urdf.json: error: at /agents/0/urdf: cannot read "
             "\"../../../../robots/mobile_manipulator/no_such_robot.urdf\" (" +
-            SELFSIM_SOURCE_DIR + "/robots/mobile_manipulator/no_such_robot.urdf)");
+            SELFSIM_SOURCE_DIR + "/robots/mobile_manipulator/no_such_robot.urdf): no such file");
 }
 
 TEST_CASE("a robot whose URDF does not parse fails with the URDF's place") {

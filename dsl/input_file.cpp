@@ -1,0 +1,67 @@
+// One reader for every user-named file: checks what the path is before opening it.
+#include "dsl/input_file.hpp"
+
+#include <cctype>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "dsl/diagnostics.hpp"
+
+namespace selfsim {
+
+namespace {
+
+[[noreturn]] void cannot_read(const std::string& path, const std::string& what,
+                              const std::string& reason) {
+  Diagnostic diagnostic;
+  diagnostic.place.file = path;
+  diagnostic.message = "cannot read " + what + ": " + reason;
+  throw InputError(diagnostic);
+}
+
+std::string lower_first(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+}  // namespace
+
+std::string input_file_problem(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty()) return "no file name given";
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);  // follows symbolic links
+  if (status.type() == fs::file_type::not_found) return "no such file";
+  if (error) return lower_first(error.message());
+  if (status.type() == fs::file_type::directory) return "it is a directory";
+  if (status.type() != fs::file_type::regular) return "it is not a regular file";
+  const std::uintmax_t size = fs::file_size(path, error);
+  if (error) return lower_first(error.message());
+  if (size > kMaxInputFileBytes) return "it is larger than 64 MiB";
+  return "";
+}
+
+std::string read_input_file(const std::string& path, const std::string& what) {
+  const std::string problem = input_file_problem(path);
+  if (!problem.empty()) cannot_read(path, what, problem);
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    cannot_read(path, what, errno != 0 ? lower_first(std::strerror(errno)) : "it cannot be opened");
+  std::string text;
+  char buffer[1 << 16];
+  // Read to the end rather than trust the size: the file may change while it is read; the cap
+  // still holds.
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputFileBytes) cannot_read(path, what, "it is larger than 64 MiB");
+  }
+  if (in.bad()) cannot_read(path, what, "a read error occurred");
+  return text;
+}
+
+}  // namespace selfsim

@@ -1,0 +1,24 @@
+// Reading a file a user named (a goal file, an event script, a scene, a URDF, a tree), with one
+// set of clear errors for every way that can go wrong.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace selfsim {
+
+/// The largest input file read (64 MiB): anything larger is refused, not read into memory.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{64} << 20;
+
+/// Why `path` cannot be read as an input file, or "" if it looks readable: "no such file", "it
+/// is a directory", "it is not a regular file" (a device or a pipe: never read, so never a
+/// hang), "it is larger than 64 MiB", or the system's reason. Opening may still fail
+/// (permissions), which read_input_file reports.
+std::string input_file_problem(const std::string& path);
+
+/// Reads the whole of a regular file. `what` names it in errors ("the scene file"); throws
+/// InputError `PATH: error: cannot read WHAT: REASON` with a reason of input_file_problem, or
+/// "permission denied" (or the system's reason) when the file cannot be opened.
+std::string read_input_file(const std::string& path, const std::string& what);
+
+}  // namespace selfsim

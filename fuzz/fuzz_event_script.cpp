@@ -1,0 +1,40 @@
+// libFuzzer target: any bytes given to the event-script parser give a script or an InputError;
+// a short script that parses is then run in the false-belief world, which must answer every
+// question or refuse the script with an InputError (unknown names, impossible events), never
+// crash or hang.
+#include <cstdint>
+#include <string>
+
+#include "dsl/events.hpp"
+#include "engine/observer.hpp"
+#include "engine/scene.hpp"
+
+namespace {
+
+const selfsim::Scene& false_belief_world() {
+  static const selfsim::Scene scene =
+      selfsim::load_scene(SELFSIM_SOURCE_DIR "/examples/false_belief/scene.json");
+  return scene;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  selfsim::EventScript script;
+  try {
+    script = selfsim::parse_event_script(text, "fuzz.events");
+  } catch (const selfsim::InputError&) {
+    return 0;  // bad input is expected; only crashes and hangs are findings
+  }
+  // Running costs simulated frames; a few events keep each input quick while still reaching
+  // every kind of event and question.
+  if (script.events.size() > 6) return 0;
+  const selfsim::Scene& scene = false_belief_world();
+  try {
+    selfsim::Observer observer(scene.model, scene.initial);
+    (void)observer.replay(script, {});
+  } catch (const selfsim::InputError&) {
+  }
+  return 0;
+}
