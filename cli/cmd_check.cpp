@@ -1,6 +1,7 @@
 // `selfsim check SCENE [GOALS]`: validates a scene (and a goal file's names against it).
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.hpp"
@@ -8,6 +9,7 @@
 #include "dsl/parser.hpp"
 #include "engine/json_input.hpp"
 #include "engine/scene.hpp"
+#include "planners/collision.hpp"
 
 namespace selfsim::cli {
 
@@ -90,9 +92,33 @@ std::string summary(const SceneModel& scene, const WorldState& world) {
   return out.str();
 }
 
+// Each robot's start checked by FCL as a motion planner will check it (scene bodies, objects,
+// other agents, its own links, what it holds): a robot that starts touching something can load
+// and be observed, but no motion from there can be planned, so `check` says so (a warning).
+std::string start_collisions(const Scene& scene, const std::string& file) {
+  std::string text;
+  for (std::size_t i = 0; i < scene.model->agents.size(); ++i) {
+    const AgentModel& agent = scene.model->agents[i];
+    if (agent.kind != AgentModel::Kind::kRobot || !scene.initial.agents[i].present) continue;
+    const AgentState& state = scene.initial.agents[i];
+    const CollisionWorld world(scene.model, scene.initial, static_cast<int>(i));
+    const std::optional<Contact> contact = world.first_contact(state.base, state.joints);
+    if (contact) {
+      std::cerr << file << ": warning: at /agents/" << i << ": robot '" << agent.name
+                << "' starts in collision: " << contact->description
+                << " (no motion can be planned from there)\n";
+      text += "  " + agent.name + " at its start: in collision: " + contact->description + "\n";
+    } else {
+      text += "  " + agent.name + " at its start: free of collision\n";
+    }
+  }
+  return text;
+}
+
 int run_check(const CheckOptions& options) {
   const Scene scene = load_scene(options.scene);
   std::string text = summary(*scene.model, scene.initial);
+  text += start_collisions(scene, options.scene);
   if (!options.goals.empty()) {
     const GoalFile goals = load_goal_file(options.goals);
     resolve_names(goals, name_table(*scene.model));

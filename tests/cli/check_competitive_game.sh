@@ -9,6 +9,7 @@ expected='scene competitive_game (examples/competitive_game/scene.json): ok
   5 regions: room (room), robot_repository (repository in room), robot_goal (goal in room), human_repository (repository in room), human_goal (goal in room)
   4 objects: cylinder (cylinder, red, in robot_repository), football (football, brown, in robot_repository), human_cylinder (cylinder, red, in human_repository), human_football (football, brown, in human_repository)
   2 agents: robot (robot mobile_manipulator, 10 joints, hands left, right), human (human, gaze tracks robot)
+  robot at its start: free of collision
 goals examples/competitive_game/game.goals: ok, 3 goal sets (decoy, hide, open), 6 goals, every name found in the scene'
 actual=$("$selfsim" check examples/competitive_game/scene.json examples/competitive_game/game.goals)
 if [ "$actual" != "$expected" ]; then
@@ -17,5 +18,5 @@ if [ "$actual" != "$expected" ]; then
 fi
 # The scene alone: the same summary without the goals line.
 scene_only=$("$selfsim" check examples/competitive_game/scene.json)
-[ "$scene_only" = "$(echo "$expected" | head -n 6)" ] || { echo "scene-only output differs"; exit 1; }
+[ "$scene_only" = "$(echo "$expected" | head -n 7)" ] || { echo "scene-only output differs"; exit 1; }
 echo "ok"
