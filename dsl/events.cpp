@@ -273,20 +273,7 @@ Question parse_question(const std::string& text, const SourcePlace& start,
 EventScript parse_event_script(const std::string& text, const std::string& filename) {
   EventScript script;
   script.file = filename;
-  const std::size_t invalid = find_invalid_utf8(text);
-  if (invalid != std::string::npos) {
-    int line = 1;
-    int column = 1;
-    for (std::size_t i = 0; i < invalid; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw InputError({{filename, line, column, ""}, "the file is not valid UTF-8", ""});
-  }
+  require_utf8(text, filename);
   const std::vector<std::string> lines = split_lines(text);
   std::optional<double> last_time;
   for (std::size_t l = 0; l < lines.size(); ++l) {

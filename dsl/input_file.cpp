@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/lexer.hpp"
 
 namespace selfsim {
 
@@ -62,6 +63,25 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   }
   if (in.bad()) cannot_read(path, what, "a read error occurred");
   return text;
+}
+
+void require_utf8(const std::string& text, const std::string& file) {
+  const std::size_t invalid = find_invalid_utf8(text);
+  if (invalid == std::string::npos) return;
+  int line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < invalid; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  Diagnostic diagnostic;
+  diagnostic.place.file = file;
+  diagnostic.place.line = line;
+  diagnostic.place.column = static_cast<int>(invalid - line_start) + 1;
+  diagnostic.message = "the file is not valid UTF-8";
+  throw InputError(diagnostic);
 }
 
 }  // namespace selfsim

@@ -21,4 +21,8 @@ std::string input_file_problem(const std::string& path);
 /// "permission denied" (or the system's reason) when the file cannot be opened.
 std::string read_input_file(const std::string& path, const std::string& what);
 
+/// Throws InputError `FILE:LINE:COL: error: the file is not valid UTF-8` at the first byte of
+/// `text` that is not UTF-8. Every name a user writes reaches JSON output, which must be UTF-8.
+void require_utf8(const std::string& text, const std::string& file);
+
 }  // namespace selfsim

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/input_file.hpp"
 #include "engine/json_input.hpp"
 
 namespace selfsim::bt {
@@ -258,6 +259,7 @@ std::string save_tree_json(const Tree& tree) { return tree_to_json(tree).dump(2)
 
 Tree load_tree_json(const std::string& text, const std::string& file,
                     const TreeReadOptions& options) {
+  require_utf8(text, file);
   const json document = parse_json_text(text, file);
   const Reader reader(file, options);
   if (!document.is_object()) reader.fail("", "expected a tree object {\"id\": ..., \"root\": ...}");

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/input_file.hpp"
 
 namespace selfsim::bt {
 
@@ -314,6 +315,7 @@ std::string save_tree_xml(const Tree& tree, const ActionRegistry* registry) {
 
 Tree load_tree_xml(const std::string& text, const std::string& file,
                    const TreeReadOptions& options) {
+  require_utf8(text, file);
   XMLDocument document;
   const auto fail = [&](int line, const std::string& message) {
     SourcePlace place;

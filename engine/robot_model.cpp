@@ -157,6 +157,7 @@ RobotJoint::Type to_joint_type(const urdf::Joint& joint, const std::string& path
 // children in urdfdom's order, which is by joint name).
 void read_kinematics(RobotModel& model, const std::string& path) {
   const std::string text = read_input_file(path, "the URDF file");
+  require_utf8(text, path);
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf_text(path, text);
   model.name_ = urdf_model->getName();
   std::vector<urdf::LinkConstSharedPtr> stack = {urdf_model->getRoot()};

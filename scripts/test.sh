@@ -31,6 +31,6 @@ cmake --build build-asan -j2
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j2 -L unit
 
-echo "== fuzzing: the goal parser, then event scripts and scenes"
+echo "== fuzzing: the goal parser, then event scripts, scenes and behaviour trees"
 scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-60}" goal_parser
-scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-30}" event_script scene
+scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-30}" event_script scene tree

@@ -66,6 +66,11 @@ TEST_CASE("malformed JSON is reported with line and column", "[bt][json]") {
   REQUIRE_THAT(message, Catch::StartsWith("tree.json:3:20: error: invalid JSON"));
 }
 
+TEST_CASE("a JSON tree with bytes that are not UTF-8 is refused at the first of them",
+          "[bt][json]") {
+  REQUIRE(error_of("{\"id\": \"t\xff\"}") == "tree.json:1:10: error: the file is not valid UTF-8");
+}
+
 TEST_CASE("a number too large for a double is invalid JSON with its place", "[bt][json]") {
   REQUIRE(error_of("{\"id\": \"t\",\n \"root\": -2e999}") ==
           "tree.json:2:10: error: invalid JSON: the number -2e999 is too large\n"

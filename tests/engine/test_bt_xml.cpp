@@ -89,6 +89,13 @@ TEST_CASE("the compact action form and SubTrees are read", "[bt][xml]") {
           ActionParams{{"hand", "right"}, {"object", "football"}});
 }
 
+TEST_CASE("an XML tree with bytes that are not UTF-8 is refused at the first of them",
+          "[bt][xml]") {
+  // Names reach JSON output (saved trees, traces), which must be UTF-8.
+  REQUIRE(error_of(v4("<Action ID=\"wait\" name=\"x\x99\" seconds=\"1\"/>")) ==
+          "tree.xml:3:26: error: the file is not valid UTF-8");
+}
+
 TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
   REQUIRE_THAT(error_of("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\n<Sequence>\n</root>"),
                Catch::StartsWith("tree.xml:") && Catch::Contains("malformed XML"));

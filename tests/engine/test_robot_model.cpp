@@ -273,6 +273,11 @@ TEST_CASE("a missing URDF file is a clear input error") {
         kBadDir + "no_such_robot.urdf: error: cannot read the URDF file: no such file");
 }
 
+TEST_CASE("a URDF with bytes that are not UTF-8 is an input error at the first of them") {
+  CHECK(load_error(kBadDir + "robot_not_utf8.urdf", kRobotDir + "robot.sidecar.json") ==
+        kBadDir + "robot_not_utf8.urdf:6:19: error: the file is not valid UTF-8");
+}
+
 TEST_CASE("a URDF that is not well-formed XML is an input error at its line and column") {
   const std::string message =
       load_error(kBadDir + "robot_unclosed.urdf", kRobotDir + "robot.sidecar.json");

@@ -1,0 +1,95 @@
+// libFuzzer target: any bytes given to the behaviour-tree readers (JSON, or BehaviorTree.CPP v4
+// XML when the text starts with '<') give a tree or an InputError; a tree that loads saves to
+// JSON that loads back to the same JSON, and to XML that loads back to it too (round trips).
+// Actions are described with the built-ins' names and ports, names checked against the
+// competitive game as `selfsim simulate` checks them.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "dsl/parser.hpp"
+#include "engine/action.hpp"
+#include "engine/bt_io.hpp"
+#include "engine/bt_json.hpp"
+#include "engine/bt_xml.hpp"
+#include "engine/goal_eval.hpp"
+#include "engine/scene.hpp"
+#include "tests/engine/test_bt_fixtures.hpp"
+
+namespace {
+
+using namespace selfsim;
+
+struct Setup {
+  Scene scene = load_scene(SELFSIM_SOURCE_DIR "/examples/competitive_game/scene.json");
+  ActionRegistry registry;
+  bt::TreeReadOptions options;
+
+  Setup() {
+    const auto add = [&](const std::string& name, PortList ports) {
+      registry.add_type(ActionType{name, std::move(ports),
+                                   [] { return std::make_unique<testing::ScriptedAction>(); }});
+    };
+    add("grab", {port("object", PortType::kObject, ""), port("hand", PortType::kHand, "")});
+    add("place", {port("object", PortType::kObject, ""), port("region", PortType::kRegion, "")});
+    add("navigate", {optional_port("region", PortType::kRegion, ""),
+                     optional_port("pose", PortType::kPose, "")});
+    add("turn", {optional_port("heading", PortType::kAngle, ""),
+                 optional_port("agent", PortType::kAgent, "")});
+    add("posture", {port("hand", PortType::kHand, ""), port("posture", PortType::kPosture, "")});
+    add("look_at", {port("target", PortType::kTarget, "")});
+    add("point_at",
+        {port("object", PortType::kObject, ""), optional_port("hand", PortType::kHand, "")});
+    add("wait", {port("seconds", PortType::kSeconds, "")});
+    add("note", {optional_port("count", PortType::kNumber, ""),
+                 optional_port("text", PortType::kText, "")});
+    registry.add<testing::ScriptedAction>("scripted");  // used by the test trees
+    options.registry = &registry;
+    options.scene = scene.model.get();
+    options.agent = 0;
+    const SceneModel* model = scene.model.get();
+    options.check_clause = [model](const std::string& clause) -> std::string {
+      try {
+        compile_clause(*parse_clause(clause, SourcePlace{"condition", 1, 1, ""}), *model, 0);
+        return "";
+      } catch (const InputError& error) {
+        return error.diagnostic().message;
+      }
+    };
+  }
+};
+
+[[noreturn]] void round_trip_broken(const char* what, const std::string& a, const std::string& b) {
+  std::fprintf(stderr, "%s round trip changed the tree:\n%s\n---\n%s\n", what, a.c_str(),
+               b.c_str());
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const Setup setup;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const bool xml = !text.empty() && text[0] == '<';
+  bt::Tree tree;
+  try {
+    tree = xml ? bt::load_tree_xml(text, "fuzz.xml", setup.options)
+               : bt::load_tree_json(text, "fuzz.json", setup.options);
+  } catch (const InputError&) {
+    return 0;  // bad input is expected; only crashes, hangs and broken round trips are findings
+  }
+  const std::string json = bt::save_tree_json(tree);
+  try {
+    const std::string again =
+        bt::save_tree_json(bt::load_tree_json(json, "saved.json", setup.options));
+    if (again != json) round_trip_broken("JSON", json, again);
+    const std::string from_xml = bt::save_tree_json(
+        bt::load_tree_xml(bt::save_tree_xml(tree, &setup.registry), "saved.xml", setup.options));
+    if (from_xml != json) round_trip_broken("XML", json, from_xml);
+  } catch (const InputError& error) {
+    std::fprintf(stderr, "a saved tree does not load back: %s\n%s\n", error.what(), json.c_str());
+    std::abort();
+  }
+  return 0;
+}
