@@ -1,6 +1,8 @@
 // One reader for every user-named file: checks what the path is before opening it.
 #include "dsl/input_file.hpp"
 
+#include <sys/stat.h>
+
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
@@ -29,6 +31,15 @@ std::string lower_first(std::string text) {
   return text;
 }
 
+// /dev/null is the one device read: as an empty file (an event script of questions only).
+bool is_dev_null(const std::string& path) {
+  // Compared as devices (std::filesystem::equivalent refuses character devices).
+  struct stat file {};
+  struct stat null {};
+  return ::stat(path.c_str(), &file) == 0 && ::stat("/dev/null", &null) == 0 &&
+         S_ISCHR(file.st_mode) && file.st_rdev == null.st_rdev;
+}
+
 }  // namespace
 
 std::string input_file_problem(const std::string& path) {
@@ -39,6 +50,7 @@ std::string input_file_problem(const std::string& path) {
   if (status.type() == fs::file_type::not_found) return "no such file";
   if (error) return lower_first(error.message());
   if (status.type() == fs::file_type::directory) return "it is a directory";
+  if (is_dev_null(path)) return "";
   if (status.type() != fs::file_type::regular) return "it is not a regular file";
   const std::uintmax_t size = fs::file_size(path, error);
   if (error) return lower_first(error.message());
@@ -49,6 +61,7 @@ std::string input_file_problem(const std::string& path) {
 std::string read_input_file(const std::string& path, const std::string& what) {
   const std::string problem = input_file_problem(path);
   if (!problem.empty()) cannot_read(path, what, problem);
+  if (is_dev_null(path)) return "";
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in)

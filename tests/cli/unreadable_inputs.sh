@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every command refuses a file it cannot read with one message naming it and exit status 2:
 # a directory, a device that never ends (/dev/zero) and a pipe with no writer (reading either
-# would hang), for each kind of input file. `timeout` turns a hang into a failure.
+# would hang), for each kind of input file. `timeout` turns a hang into a failure. /dev/null
+# alone reads as an empty file.
 set -euo pipefail
 selfsim=$1
 cd "$2"
@@ -41,5 +42,10 @@ for bad in "$work/zero.json" "$work/pipe.json"; do
 done
 expect "$work: error: cannot read the scene file: it is a directory" check "$work"
 expect "$work: error: cannot read the event script: it is a directory" replay $fb/scene.json "$work"
+# /dev/null is the one device read, as an empty file: a script of no events, questions by --ask.
+answer=$(timeout 20 "$selfsim" replay $fb/scene.json /dev/null --ask "where is marble") \
+  || { echo "FAIL: replay /dev/null exited $?"; failures=$((failures + 1)); }
+[ "$answer" = "where is marble: cupboard" ] \
+  || { echo "FAIL: replay /dev/null answered: $answer"; failures=$((failures + 1)); }
 [ "$failures" -eq 0 ] || { echo "$failures failures"; exit 1; }
 echo "ok"

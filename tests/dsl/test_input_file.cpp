@@ -87,6 +87,10 @@ TEST_CASE("devices and pipes are refused without being read") {
         fifo.string() + ": error: cannot read the scene file: it is not a regular file");
 }
 
+TEST_CASE("/dev/null reads as an empty file") {
+  REQUIRE(read_input_file("/dev/null", "x").empty());
+}
+
 TEST_CASE("a file larger than the cap is refused before it is read") {
   TempDir dir;
   const std::string at_cap = dir.file("at_cap.json", "");
