@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "dsl/names.hpp"
 #include "dsl/parser.hpp"
+#include "engine/goal_eval.hpp"
 #include "engine/json_input.hpp"
 #include "engine/scene.hpp"
 #include "planners/collision.hpp"
@@ -115,6 +116,15 @@ std::string start_collisions(const Scene& scene, const std::string& file) {
   return text;
 }
 
+// The robot a plan would be made for: the scene's root agent, else its first robot (-1: none).
+int planning_robot(const SceneModel& scene) {
+  if (scene.root_agent >= 0) return scene.root_agent;
+  for (std::size_t i = 0; i < scene.agents.size(); ++i) {
+    if (scene.agents[i].kind == AgentModel::Kind::kRobot) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 int run_check(const CheckOptions& options) {
   const Scene scene = load_scene(options.scene);
   std::string text = summary(*scene.model, scene.initial);
@@ -122,6 +132,10 @@ int run_check(const CheckOptions& options) {
   if (!options.goals.empty()) {
     const GoalFile goals = load_goal_file(options.goals);
     resolve_names(goals, name_table(*scene.model));
+    // Compiled as `selfsim simulate` compiles them, for the robot whose minds would hold them:
+    // goals deeper than the scene's minds, or using `me` with no robot, fail here too.
+    const int planner = planning_robot(*scene.model);
+    for (const GoalSet& set : goals.sets) (void)GoalTracker(*scene.model, set.goals, planner);
     std::size_t statements = 0;
     for (const GoalSet& set : goals.sets) statements += set.goals.size();
     text += "goals " + options.goals + ": ok, " +

@@ -28,6 +28,12 @@ bool reserved(const std::string& word) {
          among(word, kRelations) || among(word, kOperators) || among(word, kSpecifierWords);
 }
 
+}  // namespace
+
+bool is_reserved_word(const std::string& word) { return reserved(word); }
+
+namespace {
+
 bool is_word(const Token& token, const std::string& word) {
   return token.kind == TokenKind::kWord && token.text == word;
 }

@@ -24,4 +24,8 @@ GoalFile load_goal_file(const std::string& path);
 ClausePtr parse_clause(const std::string& text, const SourcePlace& start,
                        const std::string& start_line = "");
 
+/// Whether `word` is one of the goal language's own words (`goals`, modalities, attitudes,
+/// relations, `not` / `and` / `or`, `me`, `self`, `every`, `some`), which nothing may be named.
+bool is_reserved_word(const std::string& word);
+
 }  // namespace selfsim

@@ -43,8 +43,8 @@ std::string parse_error_reason(const std::string& what) {
 namespace {
 
 // An InputError at byte `offset` of `text`: line, column and the line itself for the caret.
-[[noreturn]] void fail_at_byte(const std::string& file, const std::string& text,
-                               std::size_t offset, const std::string& message) {
+[[noreturn]] void fail_at_byte(const std::string& file, const std::string& text, std::size_t offset,
+                               const std::string& message) {
   offset = std::min(offset, text.size());
   int line = 1;
   std::size_t line_start = 0;
@@ -156,7 +156,11 @@ void JsonValue::expected(const std::string& what) const {
 double JsonValue::as_number() const {
   if (!value_->is_number()) expected("a number");
   const double number = value_->get<double>();
-  if (!std::isfinite(number)) fail("expected a finite number");
+  // Finite is not enough: 1e300 m boxes overflow every geometry routine downstream (FCL's
+  // bounding volumes, degrees to radians), so a scene's numbers stay within a million.
+  if (!(std::abs(number) <= kMaxJsonNumber)) {
+    fail("expected a number from -1000000 to 1000000, got " + value_->dump());
+  }
   return number;
 }
 

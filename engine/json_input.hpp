@@ -36,6 +36,10 @@ std::string format_number(double value);
 /// The JSON type of a value as a user reads it ("a number", "a string", "an object", ...).
 std::string json_type_name(const nlohmann::json& value);
 
+/// The largest magnitude of a number in a scene or sidecar (metres, seconds, degrees, radians):
+/// larger ones are errors, not overflows later.
+inline constexpr double kMaxJsonNumber = 1e6;
+
 /// A JSON value at a pointer in a document, with typed accessors that fail with the place.
 class JsonValue {
  public:
@@ -50,7 +54,7 @@ class JsonValue {
   [[noreturn]] void expected(const std::string& what) const;
 
   // Scalars and containers of this value itself.
-  double as_number() const;
+  double as_number() const;  ///< a number within +-kMaxJsonNumber
   double as_positive() const;  ///< a number > 0
   int as_int() const;
   bool as_bool() const;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <set>
@@ -51,8 +52,70 @@ std::string trim(std::string text) {
   return text.substr(start);
 }
 
+// The line (1-based) of byte `offset`.
+int line_at(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+// TinyXML parses nested elements recursively: a deep enough file overflows the stack (and a
+// merely deep one takes quadratic time). A robot's tree is a few levels deep, so elements nested
+// deeper than kMaxXmlDepth are refused before TinyXML sees them. The scan only bounds the depth;
+// TinyXML still judges whether the XML is well formed.
+constexpr int kMaxXmlDepth = 100;
+
+void check_xml_depth(const std::string& path, const std::string& text) {
+  int depth = 0;
+  for (std::size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i)) {
+    const auto skip_to = [&](const char* end) {
+      const std::size_t found = text.find(end, i);
+      return found == std::string::npos ? text.size() : found + std::strlen(end);
+    };
+    if (text.compare(i, 4, "<!--") == 0) {
+      i = skip_to("-->");
+    } else if (text.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_to("]]>");
+    } else if (text.compare(i, 2, "<?") == 0 || text.compare(i, 2, "<!") == 0) {
+      i = skip_to(">");
+    } else if (text.compare(i, 2, "</") == 0) {
+      --depth;
+      i = skip_to(">");
+    } else {
+      // A start tag: find its end outside quoted attribute values.
+      const std::size_t start = i;
+      char quote = 0;
+      for (++i; i < text.size() && (quote != 0 || text[i] != '>'); ++i) {
+        if (quote != 0 && text[i] == quote) {
+          quote = 0;
+        } else if (quote == 0 && (text[i] == '"' || text[i] == '\'')) {
+          quote = text[i];
+        }
+      }
+      const bool empty_element = i < text.size() && text[i - 1] == '/';
+      if (i < text.size()) ++i;
+      if (!empty_element && ++depth > kMaxXmlDepth) {
+        Diagnostic diagnostic;
+        diagnostic.place.file = path;
+        diagnostic.place.line = line_at(text, start);
+        diagnostic.message =
+            "invalid URDF: elements nested more than " + std::to_string(kMaxXmlDepth) + " deep";
+        throw InputError(diagnostic);
+      }
+    }
+  }
+}
+
 // urdfdom reports XML syntax errors without a place; TinyXML (which it uses) knows the line.
 void check_xml(const std::string& path, const std::string& text) {
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos) {
+    // TinyXML reads C strings: the rest of the file would silently vanish.
+    Diagnostic diagnostic;
+    diagnostic.place.file = path;
+    diagnostic.place.line = line_at(text, nul);
+    diagnostic.message = "invalid URDF: the file contains a NUL byte";
+    throw InputError(diagnostic);
+  }
+  check_xml_depth(path, text);
   TiXmlDocument document;
   document.Parse(text.c_str());
   if (!document.Error()) return;
@@ -86,10 +149,26 @@ urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& path, const std
     output.messages_.push_back(error.what());
   }
   console_bridge::restorePreviousOutputHandler();
-  if (!model) {
+  // urdfdom logs some errors and carries on without the part it could not read (a collision
+  // whose radius is "nan" is dropped): any error it logs fails the load.
+  if (!model || !output.messages_.empty()) {
     std::string message = "invalid URDF";
-    if (!output.messages_.empty()) message += ": " + trim(output.messages_.front());
-    fail_urdf(path, text, "", message);
+    std::string needle;
+    if (!output.messages_.empty()) {
+      message += ": " + trim(output.messages_.front());
+      for (const std::string& logged : output.messages_) {
+        // "Could not parse collision element for Link [base_link]": place it at the link.
+        const std::size_t open = logged.find("Link [");
+        const std::size_t close = logged.find(']', open);
+        if (open != std::string::npos && close != std::string::npos) {
+          const std::string link = logged.substr(open + 6, close - open - 6);
+          needle = "<link name=\"" + link + "\"";
+          message += " (link \"" + link + "\")";
+          break;
+        }
+      }
+    }
+    fail_urdf(path, text, needle, message);
   }
   return model;
 }
@@ -104,27 +183,60 @@ Pose to_eigen(const urdf::Pose& pose) {
   return out;
 }
 
+// A robot's lengths (m): positive and finite, at most kMaxRobotLength; offsets within it.
+constexpr double kMaxRobotLength = 100;
+
+void check_origin(const urdf::Pose& pose, const std::string& path, const std::string& text,
+                  const std::string& needle, const std::string& what) {
+  const double values[] = {pose.position.x, pose.position.y, pose.position.z, pose.rotation.x,
+                           pose.rotation.y, pose.rotation.z, pose.rotation.w};
+  for (double value : values) {
+    if (!(std::abs(value) <= kMaxRobotLength)) {
+      fail_urdf(
+          path, text, needle,
+          what + ": an origin must be finite and within " + format_number(kMaxRobotLength) + " m");
+    }
+  }
+}
+
+double checked_length(double value, const std::string& path, const std::string& text,
+                      const std::string& needle, const std::string& what) {
+  if (!(value > 0 && value <= kMaxRobotLength)) {
+    fail_urdf(path, text, needle,
+              what + " must be a length above 0 and at most " + format_number(kMaxRobotLength) +
+                  " m, got " + format_number(value));
+  }
+  return value;
+}
+
 LinkShape to_link_shape(const urdf::Collision& collision, const std::string& link,
                         const std::string& path, const std::string& text) {
   LinkShape out;
-  out.origin = to_eigen(collision.origin);
   const urdf::Geometry* geometry = collision.geometry.get();
   const std::string needle = "<link name=\"" + link + "\"";
+  check_origin(collision.origin, path, text, needle, "link \"" + link + "\": collision");
+  out.origin = to_eigen(collision.origin);
+  const auto length = [&](double value, const char* what) {
+    return checked_length(value, path, text, needle, "link \"" + link + "\": collision " + what);
+  };
   if (geometry == nullptr)
     fail_urdf(path, text, needle, "link \"" + link + "\": collision without geometry");
   switch (geometry->type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(*geometry);
-      out.shape = Shape::box(box.dim.x, box.dim.y, box.dim.z);
+      out.shape = Shape::box(length(box.dim.x, "box size x"), length(box.dim.y, "box size y"),
+                             length(box.dim.z, "box size z"));
       break;
     }
     case urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const urdf::Cylinder&>(*geometry);
-      out.shape = Shape::cylinder(cylinder.radius, cylinder.length);
+      out.shape = Shape::cylinder(length(cylinder.radius, "cylinder radius"),
+                                  length(cylinder.length, "cylinder length"));
       break;
     }
     case urdf::Geometry::SPHERE:
-      out.shape = Shape::sphere(static_cast<const urdf::Sphere&>(*geometry).radius);
+      out.shape = Shape::sphere(
+          length(static_cast<const urdf::Sphere&>(*geometry).radius, "sphere radius"));
       break;
     case urdf::Geometry::MESH:
       fail_urdf(path, text, needle,
@@ -182,6 +294,9 @@ void read_kinematics(RobotModel& model, const std::string& path) {
       j.type = to_joint_type(joint, path, text);
       j.parent_link = link_index.at(joint.parent_link_name);
       j.child_link = index;
+      const std::string joint_needle = "<joint name=\"" + joint.name + "\"";
+      check_origin(joint.parent_to_joint_origin_transform, path, text, joint_needle,
+                   "joint \"" + joint.name + "\"");
       j.origin = to_eigen(joint.parent_to_joint_origin_transform);
       const Vec3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
       if (j.type != RobotJoint::Type::kFixed) {
@@ -191,6 +306,14 @@ void read_kinematics(RobotModel& model, const std::string& path) {
         }
         j.axis = axis.normalized();
         if (joint.limits) {
+          const double limits[] = {joint.limits->lower, joint.limits->upper,
+                                   joint.limits->velocity};
+          for (double limit : limits) {
+            if (!(std::abs(limit) <= 1e6)) {
+              fail_urdf(path, text, joint_needle,
+                        "joint \"" + joint.name + "\": limits must be finite numbers");
+            }
+          }
           j.lower = joint.limits->lower;
           j.upper = joint.limits->upper;
           if (joint.limits->velocity > 0) j.max_velocity = joint.limits->velocity;

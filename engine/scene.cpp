@@ -7,6 +7,7 @@
 #include <map>
 
 #include "dsl/input_file.hpp"
+#include "dsl/parser.hpp"
 #include "engine/bodies.hpp"
 #include "engine/json_input.hpp"
 
@@ -62,6 +63,11 @@ std::string read_name(const JsonValue& value) {
                "\" is not a valid name (use letters, digits and _, not starting "
                "with a digit)");
   }
+  if (is_reserved_word(name)) {
+    value.fail("\"" + name +
+               "\" is a word of the goal language and cannot name anything in a scene (goals "
+               "could not refer to it)");
+  }
   return name;
 }
 
@@ -102,7 +108,13 @@ struct Loader {
   void load_settings(const JsonValue& settings, std::string& root_agent_name,
                      JsonValue& root_agent_value) {
     settings.allow_only({"frame_rate", "mind_depth", "visibility_threshold", "root_agent"});
-    if (settings.has("frame_rate")) scene.frame_rate = settings.at("frame_rate").as_positive();
+    if (settings.has("frame_rate")) {
+      const JsonValue rate = settings.at("frame_rate");
+      scene.frame_rate = rate.as_positive();
+      if (scene.frame_rate < 1 || scene.frame_rate > 1000) {
+        rate.fail("expected a frame rate from 1 to 1000 frames a second, got " + rate.raw().dump());
+      }
+    }
     if (settings.has("mind_depth")) {
       const JsonValue depth = settings.at("mind_depth");
       scene.mind_depth = depth.as_int();

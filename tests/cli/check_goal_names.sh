@@ -21,4 +21,14 @@ status=$?
 set -e
 [ "$status" -eq 2 ] || { echo "missing goals: exit $status, expected 2"; exit 1; }
 grep -q "^$tmp/none.goals" "$tmp/err" || { echo "unexpected error:"; cat "$tmp/err"; exit 1; }
+# Goals are compiled as simulate compiles them: one deeper than the scene's minds (depth 2) fails.
+printf 'goals deep {\n  always human knows robot knows human knows cylinder in robot_goal\n}\n' \
+  >"$tmp/deep.goals"
+set +e
+"$selfsim" check examples/competitive_game/scene.json "$tmp/deep.goals" >"$tmp/out" 2>"$tmp/err"
+status=$?
+set -e
+[ "$status" -eq 2 ] || { echo "too deep: exit $status, expected 2"; exit 1; }
+grep -qx "$tmp/deep.goals:2:34: error: this goes 3 minds deep, but the scene's minds go 2 deep (mind_depth)" \
+  "$tmp/err" || { echo "too deep: unexpected error:"; cat "$tmp/err"; exit 1; }
 echo "ok"

@@ -273,6 +273,31 @@ TEST_CASE("a missing URDF file is a clear input error") {
         kBadDir + "no_such_robot.urdf: error: cannot read the URDF file: no such file");
 }
 
+TEST_CASE("a URDF collision size that is not a positive length is an input error at its link") {
+  CHECK(load_error(kBadDir + "robot_negative_radius.urdf", kRobotDir + "robot.sidecar.json") ==
+        kBadDir +
+            "robot_negative_radius.urdf:7: error: link \"base_link\": collision cylinder radius "
+            "must be a length above 0 and at most 100 m, got -0.28");
+}
+
+TEST_CASE("an error urdfdom logs while carrying on is an input error, not a dropped collision") {
+  // urdfdom reads radius="nan" as an error, logs it and loads the link without its collision.
+  CHECK(load_error(kBadDir + "robot_nan_radius.urdf", kRobotDir + "robot.sidecar.json") ==
+        kBadDir +
+            "robot_nan_radius.urdf:7: error: invalid URDF: radius [nan] is not a valid float "
+            "(link \"base_link\")");
+}
+
+TEST_CASE("a URDF nested too deeply for TinyXML's recursion is refused before it is parsed") {
+  CHECK(load_error(kBadDir + "robot_deep.urdf", kRobotDir + "robot.sidecar.json") ==
+        kBadDir + "robot_deep.urdf:5: error: invalid URDF: elements nested more than 100 deep");
+}
+
+TEST_CASE("a URDF with a NUL byte is refused at its line (TinyXML would stop reading there)") {
+  CHECK(load_error(kBadDir + "robot_nul.urdf", kRobotDir + "robot.sidecar.json") ==
+        kBadDir + "robot_nul.urdf:7: error: invalid URDF: the file contains a NUL byte");
+}
+
 TEST_CASE("a URDF with bytes that are not UTF-8 is an input error at the first of them") {
   CHECK(load_error(kBadDir + "robot_not_utf8.urdf", kRobotDir + "robot.sidecar.json") ==
         kBadDir + "robot_not_utf8.urdf:6:19: error: the file is not valid UTF-8");

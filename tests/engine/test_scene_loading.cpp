@@ -278,6 +278,29 @@ TEST_CASE("a number too large for a double is invalid JSON at its place, not a c
             "                             ^");
 }
 
+TEST_CASE("a number beyond a million is refused at its pointer, before geometry overflows") {
+  // 1e154 m is a finite double, but FCL's bounding volumes of such a box overflow and crash.
+  CHECK(load_error(kBad + "huge_number.json") ==
+        kBad +
+            "huge_number.json: error: at /bodies/0/shape/size/2: expected a number from -1000000 "
+            "to 1000000, got 1e+154");
+}
+
+TEST_CASE("a name that is a word of the goal language is refused") {
+  CHECK(load_error(kBad + "reserved_name.json") ==
+        kBad +
+            "reserved_name.json: error: at /agents/1/name: \"me\" is a word of the goal language "
+            "and cannot name anything in a scene (goals could not refer to it)");
+}
+
+TEST_CASE("a frame rate outside 1 to 1000 frames a second is refused") {
+  CHECK(
+      load_error(kBad + "frame_rate_too_high.json") ==
+      kBad +
+          "frame_rate_too_high.json: error: at /settings/frame_rate: expected a frame rate from 1 "
+          "to 1000 frames a second, got 100000.0");
+}
+
 TEST_CASE("a field of the wrong type is reported at its JSON pointer with what was expected") {
   CHECK(load_error(kBad + "wrong_type.json") ==
         kBad +
