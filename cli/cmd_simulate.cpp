@@ -116,6 +116,15 @@ std::string text_report(const nlohmann::ordered_json& report, const SimulateOpti
 
 int run_simulate(SimulateOptions options) {
   const Scene scene = load_scene(options.scene);
+  const bool has_robot =
+      std::any_of(scene.model->agents.begin(), scene.model->agents.end(),
+                  [](const AgentModel& agent) { return agent.kind == AgentModel::Kind::kRobot; });
+  if (!has_robot) {
+    SourcePlace place;
+    place.file = options.scene;
+    place.json_pointer = "/agents";
+    throw InputError({place, "the scene has no robot: there is nothing to simulate", ""});
+  }
   auto planner = std::make_shared<MotionPlanner>(scene.model, options.seed);
   ActionRegistry registry;
   register_builtin_actions(registry, planner);

@@ -21,7 +21,13 @@ int main(int argc, char** argv) {
     return status == 0 ? 0 : 2;
   }
   try {
-    return body ? body() : 2;
+    const int status = body ? body() : 2;
+    // Output that could not be written (a full disk, a closed pipe) is a failure, not a result.
+    if (!std::cout.flush()) {
+      std::cerr << "selfsim: error: cannot write the output (standard output failed)\n";
+      return 1;
+    }
+    return status;
   } catch (const selfsim::InputError& error) {
     std::cerr << error.what() << "\n";
     return 2;

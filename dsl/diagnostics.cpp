@@ -3,7 +3,43 @@
 
 #include <algorithm>
 
+#include "dsl/lexer.hpp"
+
 namespace selfsim {
+
+namespace {
+
+// The widest source line shown whole; a longer one is shown as a window around the caret.
+constexpr int kMaxShownLine = 160;
+
+// The source line as it is safe to print: bytes that are not UTF-8 and control characters
+// (a NUL would end the message, an escape would reach the terminal) become '?'; tabs stay, so
+// that the caret line can repeat them. `column` (1-based bytes) is moved with the window.
+std::string shown_line(const std::string& line, int& column) {
+  std::string out = line;
+  for (std::size_t bad = find_invalid_utf8(out); bad != std::string::npos;
+       bad = find_invalid_utf8(out, bad + 1)) {
+    out[bad] = '?';
+  }
+  for (char& c : out) {
+    const unsigned char byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\t') || byte == 0x7F) c = '?';
+  }
+  if (static_cast<int>(out.size()) <= kMaxShownLine) return out;
+  const auto continuation = [&](std::size_t i) {
+    return i < out.size() && (static_cast<unsigned char>(out[i]) & 0xC0) == 0x80;
+  };
+  std::size_t start = static_cast<std::size_t>(std::max(0, column - 1 - kMaxShownLine / 2));
+  while (continuation(start)) ++start;
+  std::size_t end = std::min(out.size(), start + kMaxShownLine);
+  while (continuation(end)) --end;
+  std::string window =
+      (start > 0 ? "..." : "") + out.substr(start, end - start) + (end < out.size() ? "..." : "");
+  column = column - static_cast<int>(start) + (start > 0 ? 3 : 0);
+  return window;
+}
+
+}  // namespace
 
 std::string format_diagnostic(const Diagnostic& diagnostic) {
   const SourcePlace& place = diagnostic.place;
@@ -19,12 +55,12 @@ std::string format_diagnostic(const Diagnostic& diagnostic) {
     text += ": error: " + diagnostic.message;
   }
   if (!diagnostic.source_line.empty()) {
-    text += "\n" + diagnostic.source_line + "\n";
     int caret = std::max(place.column, 1);
+    const std::string line = shown_line(diagnostic.source_line, caret);
+    text += "\n" + line + "\n";
     for (int i = 1; i < caret; ++i) {
       // Keep tabs so the caret lines up under the same character.
-      const bool tab = i - 1 < static_cast<int>(diagnostic.source_line.size()) &&
-                       diagnostic.source_line[i - 1] == '\t';
+      const bool tab = i - 1 < static_cast<int>(line.size()) && line[i - 1] == '\t';
       text += tab ? '\t' : ' ';
     }
     text += "^";

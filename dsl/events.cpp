@@ -238,6 +238,10 @@ Question parse_where(LineReader& reader, Question question) {
     }
     reader.take();
     question.path.push_back(std::move(name));
+    if (static_cast<int>(question.path.size()) > kMaxClauseDepth) {
+      reader.fail(reader.peek().column,
+                  "the question goes more than " + std::to_string(kMaxClauseDepth) + " minds deep");
+    }
   }
 }
 

@@ -198,6 +198,14 @@ class Inverter : public Node {
   Status on_tick(TickContext& context) override;
 };
 
+/// The deepest nesting of nodes a tree file may have (SubTrees inlined); deeper is an input error
+/// rather than a risk to the reader's stack.
+inline constexpr int kMaxTreeDepth = 200;
+
+/// The most attempts a Retry read from a file may make: a child that fails at once is retried
+/// within one tick, so the count bounds the work of a tick.
+inline constexpr int kMaxRetryAttempts = 1000;
+
 /// Re-runs a failing child up to `attempts` times in all (BehaviorTree.CPP's
 /// RetryUntilSuccessful); a child that fails at once is retried within the same tick.
 class Retry : public Node {

@@ -2,6 +2,8 @@
 #include "engine/bt_json.hpp"
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <set>
 
 #include "dsl/diagnostics.hpp"
@@ -14,9 +16,6 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 
 namespace {
-
-// Deeper trees are refused rather than risking the reader's stack.
-constexpr int kMaxTreeDepth = 200;
 
 ordered_json node_to_json(const Node& node) {
   ordered_json out;
@@ -108,10 +107,21 @@ class Reader {
 
   int int_at(const json& value, const std::string& pointer) const {
     if (!value.is_number_integer()) fail(pointer, "expected an integer, got " + describe(value));
+    // get<int>() would wrap 4294967297 to 1: check the range first.
+    const bool fits =
+        value.is_number_unsigned()
+            ? value.get<std::uint64_t>() <= std::uint64_t{INT_MAX}
+            : value.get<std::int64_t>() >= INT_MIN && value.get<std::int64_t>() <= INT_MAX;
+    if (!fits) fail(pointer, "the integer " + value.dump() + " is out of range");
     return value.get<int>();
   }
 
   static std::string describe(const json& value) {
+    // Arrays and objects by their size: dump() recurses and a deep value would overflow.
+    if ((value.is_array() || value.is_object()) && !value.empty()) {
+      return std::string(value.type_name()) + " of " + std::to_string(value.size()) +
+             (value.is_array() ? " items" : " keys");
+    }
     std::string text = value.dump();
     if (text.size() > 40) text = text.substr(0, 37) + "...";
     return std::string(value.type_name()) + " " + text;
@@ -184,7 +194,11 @@ class Reader {
       if (type == "Inverter") return std::make_unique<Inverter>(std::move(child));
       const int attempts =
           int_at(require(value, "attempts", pointer, "a Retry"), pointer + "/attempts");
-      if (attempts < 1) fail(pointer + "/attempts", "attempts must be at least 1");
+      if (attempts < 1 || attempts > kMaxRetryAttempts) {
+        fail(pointer + "/attempts", "attempts must be from 1 to " +
+                                        std::to_string(kMaxRetryAttempts) + ", got " +
+                                        std::to_string(attempts));
+      }
       return std::make_unique<Retry>(std::move(child), attempts);
     }
     if (type == "Condition") {

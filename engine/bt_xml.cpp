@@ -4,6 +4,9 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -115,11 +118,15 @@ class XmlReader {
   int int_attribute(const XMLElement* element, const char* key, int fallback) const {
     const char* text = element->Attribute(key);
     if (text == nullptr) return fallback;
-    int value = 0;
-    if (element->QueryIntAttribute(key, &value) != tinyxml2::XML_SUCCESS) {
+    // Strictly: the whole text an integer within int (tinyxml2's query reads "1.5" as 1 and
+    // wraps large values).
+    errno = 0;
+    char* end = nullptr;
+    const long long value = std::strtoll(text, &end, 10);
+    if (end == text || *end != '\0' || errno == ERANGE || value < INT_MIN || value > INT_MAX) {
       fail(element, std::string("attribute '") + key + "' must be an integer, got '" + text + "'");
     }
-    return value;
+    return static_cast<int>(value);
   }
 
   std::vector<std::unique_ptr<Node>> children(const XMLElement* element) {
@@ -146,7 +153,14 @@ class XmlReader {
       fail(element, "the tree has more than " + std::to_string(kMaxNodes) +
                         " nodes once its SubTrees are inlined");
     }
+    // Depth counts inlined SubTrees too: a chain of them nests as deep as one tree would.
+    if (depth_ >= kMaxTreeDepth) {
+      fail(element, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) +
+                        " nodes once its SubTrees are inlined");
+    }
+    ++depth_;  // an error ends the whole read: no need to unwind the count
     std::unique_ptr<Node> made = make(element);
+    --depth_;
     const char* name = element->Attribute("name");
     if (name != nullptr && made->name().empty()) made->set_name(name);
     return made;
@@ -206,7 +220,10 @@ class XmlReader {
         fail(element, "<RetryUntilSuccessful> needs num_attempts");
       }
       const int attempts = int_attribute(element, "num_attempts", 1);
-      if (attempts < 1) fail(element, "num_attempts must be at least 1 (no endless retries)");
+      if (attempts < 1 || attempts > kMaxRetryAttempts) {
+        fail(element, "num_attempts must be from 1 to " + std::to_string(kMaxRetryAttempts) +
+                          " (no endless retries), got " + std::to_string(attempts));
+      }
       return std::make_unique<Retry>(only_child(element), attempts);
     }
     if (tag == "Condition" || tag == kClauseConditionId) {
@@ -260,6 +277,7 @@ class XmlReader {
   const std::map<std::string, const XMLElement*>& trees_;
   std::vector<std::string> stack_;
   long nodes_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -71,6 +71,9 @@ namespace {
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
+  // nlohmann stops at a NUL as at the end of the input: whatever follows would be ignored.
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos) fail_at_byte(file, text, nul, "invalid JSON: a NUL byte");
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& error) {

@@ -415,6 +415,7 @@ bool Observer::advance(Task& task) {
 }
 
 void Observer::frame() {
+  ++frames_simulated_;
   try {
     for (std::size_t i = 0; i < tasks_.size();) {
       if (advance(tasks_[i])) {
@@ -481,9 +482,12 @@ std::vector<QuestionAnswer> Observer::replay(const EventScript& script,
     if (event.at_seconds) {
       const auto due =
           static_cast<std::int64_t>(std::llround(*event.at_seconds * scene_->frame_rate));
-      // Nothing moves while nothing runs: jump to the frame before the event's time.
-      if (tasks_.empty() && world_.frame < due - 1) world_.frame = due - 1;
-      while (world_.frame < due) frame();
+      // Nothing moves while nothing runs: once every earlier event has ended (perhaps only
+      // after some frames), jump to the frame before the event's time.
+      while (world_.frame < due) {
+        if (tasks_.empty() && world_.frame < due - 1) world_.frame = due - 1;
+        frame();
+      }
       const int actor = scene_->find_agent(event.actor.name);
       while (busy(actor)) frame();
     } else {

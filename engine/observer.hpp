@@ -51,6 +51,8 @@ class Observer {
   const Mind& root() const { return root_; }
   /// Seconds on the virtual clock.
   double time_seconds() const { return static_cast<double>(world_.frame) / scene_->frame_rate; }
+  /// Frames actually simulated so far (stretches where nothing runs are skipped, not simulated).
+  std::int64_t frames_simulated() const { return frames_simulated_; }
 
  private:
   /// One part of an event for one agent; walks take frames, the others one frame.
@@ -92,6 +94,7 @@ class Observer {
 
   std::shared_ptr<const SceneModel> scene_;
   WorldState world_;
+  std::int64_t frames_simulated_ = 0;
   Mind root_;
   std::vector<Task> tasks_;
   std::vector<Pose2> came_from_;  ///< per agent: where it stood before it last entered a region

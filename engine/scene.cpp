@@ -477,6 +477,21 @@ Scene load_scene(const std::string& path) {
       root_agent_value.fail("the root agent \"" + root_agent_name + "\" must be a robot");
     }
   }
+  // The mind tree grows as agents^depth and every frame updates all of it: refuse trees that
+  // could not be built, rather than run out of memory later. The observer's root models every
+  // agent; each modelled mind models the others.
+  const double agents = static_cast<double>(scene->agents.size());
+  double minds = 1;
+  double level = agents;
+  for (int d = 1; d <= scene->mind_depth; ++d, level *= agents - 1) minds += level;
+  if (minds > kMaxMinds) {
+    const JsonValue depth = root.has("settings") && root.at("settings").has("mind_depth")
+                                ? root.at("settings").at("mind_depth")
+                                : root;
+    depth.fail("a mind depth of " + std::to_string(scene->mind_depth) + " with " +
+               std::to_string(scene->agents.size()) + " agents makes " + format_number(minds) +
+               " minds, more than " + std::to_string(kMaxMinds) + ": lower the depth");
+  }
   out.initial.frame = 0;
   update_gazes(*scene, out.initial);
   apply_holding(*scene, out.initial);

@@ -102,6 +102,9 @@ double region_volume(const Region& region);
 /// The names a scene offers to goals (agents with their kinds, objects, kinds, regions).
 NameTable name_table(const SceneModel& scene);
 
+/// The most minds a scene's mind tree may hold (every agent modelled to `mind_depth`).
+inline constexpr int kMaxMinds = 10000;
+
 /// Reads a scene JSON file (and the robots' URDFs it names, relative to the file);
 /// throws InputError with line/column or JSON pointer on any problem.
 Scene load_scene(const std::string& path);

@@ -63,5 +63,14 @@ if command -v python3 >/dev/null; then
     { echo "FAIL one_set_json: not one goal set"; failures=$((failures + 1)); }
 fi
 
+# Output that cannot be written is a failure (exit 1), not a success.
+if [ -w /dev/full ]; then
+  status=0
+  "$binary" parse examples/competitive_game/game.goals >/dev/full 2>/dev/null || status=$?
+  if [ "$status" -ne 1 ]; then
+    echo "FAIL full_output: exit $status, expected 1"; failures=$((failures + 1))
+  fi
+fi
+
 echo "dsl_parse_command: $failures failures"
 [ "$failures" -eq 0 ]

@@ -45,4 +45,7 @@ expect_error "several goal sets; choose one with --goals-name \(seen, hidden\)" 
 expect_error "no-dir/trace.json.*cannot write" $game/scene.json $game/trees/carry_hidden.json \
   --trace "$tmp/no-dir/trace.json"
 [ ! -e "$tmp/no-dir" ] || { echo "a partial trace was left"; exit 1; }
+# A scene without a robot has nothing to simulate: an input error at its agents, not a crash.
+expect_error "false_belief/scene.json: error: at /agents: the scene has no robot: there is nothing to simulate" \
+  examples/false_belief/scene.json $game/trees/carry_open.json
 echo "ok"

@@ -218,3 +218,12 @@ TEST_CASE("bytes that are not UTF-8 and missing files are errors") {
           "/nonexistent/x.events: error: cannot read the event script: no such file");
   }
 }
+
+TEST_CASE("a where question longer than the clause depth limit is refused where it passes it") {
+  std::string question = "? where does sally think";
+  for (int i = 0; i < 300; ++i) question += " anne thinks";
+  question += " marble is\n";
+  CHECK_THAT(error_of(question),
+             Catch::Contains("t.events:1:") &&
+                 Catch::Contains("error: the question goes more than 200 minds deep"));
+}

@@ -61,6 +61,30 @@ TEST_CASE("numbers are accepted as parameter values and kept as their text", "[b
   REQUIRE(static_cast<const ActionNode&>(tree.root()).params().text("frames").value() == "2.5");
 }
 
+TEST_CASE("a deeply nested value of the wrong type is described by its size, not dumped",
+          "[bt][json]") {
+  // Dumping it would recurse 100000 levels deep.
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  REQUIRE(error_of("{\"id\": " + deep + ", \"root\": null}") ==
+          "tree.json: error: at /id: expected a string, got array of 1 items");
+}
+
+TEST_CASE("integers out of range are errors, never wrapped", "[bt][json]") {
+  const auto retry = [](const std::string& attempts) {
+    return error_of(wrap(R"({"type": "Retry", "attempts": )" + attempts +
+                         R"(, "child": {"type": "Sequence", "children": []}})"));
+  };
+  REQUIRE(retry("4294967297") ==
+          "tree.json: error: at /root/attempts: the integer 4294967297 is out of range");
+  REQUIRE(retry("-9223372036854775808") ==
+          "tree.json: error: at /root/attempts: the integer -9223372036854775808 is out of range");
+  REQUIRE(retry("1001") ==
+          "tree.json: error: at /root/attempts: attempts must be from 1 to 1000, got 1001");
+  REQUIRE(
+      error_of(wrap(R"({"type": "Parallel", "success_threshold": 4294967295, "children": []})")) ==
+      "tree.json: error: at /root/success_threshold: the integer 4294967295 is out of range");
+}
+
 TEST_CASE("malformed JSON is reported with line and column", "[bt][json]") {
   const std::string message = error_of("{\n  \"id\": \"t\",\n  \"root\": {\"type\": }\n}");
   REQUIRE_THAT(message, Catch::StartsWith("tree.json:3:20: error: invalid JSON"));
@@ -99,7 +123,7 @@ TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
   REQUIRE(
       error_of(wrap(
           R"({"type": "Retry", "attempts": 0, "child": {"type": "Sequence", "children": []}})")) ==
-      "tree.json: error: at /root/attempts: attempts must be at least 1");
+      "tree.json: error: at /root/attempts: attempts must be from 1 to 1000, got 0");
   REQUIRE(
       error_of(wrap(
           R"({"type": "Parallel", "success_threshold": 3, "children": [{"type": "Condition", "clause": "x in y"}]})")) ==

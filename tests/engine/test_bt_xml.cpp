@@ -96,6 +96,36 @@ TEST_CASE("an XML tree with bytes that are not UTF-8 is refused at the first of 
           "tree.xml:3:26: error: the file is not valid UTF-8");
 }
 
+TEST_CASE("a chain of SubTrees deeper than the tree limit is refused, not a stack overflow",
+          "[bt][xml]") {
+  // Each BehaviorTree is shallow, so tinyxml2's own nesting limit never applies; inlined, the
+  // chain nests one Inverter per tree.
+  std::string text = "<root BTCPP_format=\"4\" main_tree_to_execute=\"t0\">\n";
+  for (int i = 0; i < 300; ++i) {
+    text += "<BehaviorTree ID=\"t" + std::to_string(i) + "\"><Inverter><SubTree ID=\"t" +
+            std::to_string(i + 1) + "\"/></Inverter></BehaviorTree>\n";
+  }
+  text += "<BehaviorTree ID=\"t300\"><Sequence/></BehaviorTree>\n</root>";
+  REQUIRE_THAT(error_of(text),
+               Catch::EndsWith("error: the tree is nested deeper than 200 nodes once its SubTrees "
+                               "are inlined"));
+}
+
+TEST_CASE("XML integers are read strictly and Retry attempts are bounded", "[bt][xml]") {
+  const auto retry = [](const std::string& attempts) {
+    return error_of(v4("<RetryUntilSuccessful num_attempts=\"" + attempts +
+                       "\"><Sequence/></RetryUntilSuccessful>"));
+  };
+  // tinyxml2's own query would read 1.5 as 1 and wrap 4294967297 to 1.
+  REQUIRE(retry("1.5") ==
+          "tree.xml:3: error: attribute 'num_attempts' must be an integer, got '1.5'");
+  REQUIRE(retry("4294967297") ==
+          "tree.xml:3: error: attribute 'num_attempts' must be an integer, got '4294967297'");
+  REQUIRE(retry("1001") ==
+          "tree.xml:3: error: num_attempts must be from 1 to 1000 (no endless retries), got 1001");
+  REQUIRE(retry("1000") == "(no error)");
+}
+
 TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
   REQUIRE_THAT(error_of("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\n<Sequence>\n</root>"),
                Catch::StartsWith("tree.xml:") && Catch::Contains("malformed XML"));

@@ -80,6 +80,16 @@ TEST_CASE("events with times run alongside each other") {
   CHECK(late.time_seconds() == Approx(100).margin(0.05));
 }
 
+TEST_CASE("a late event time is skipped to once the earlier events end, not simulated") {
+  // Sally's walk takes a few seconds; the million seconds after it must cost nothing.
+  Observer observer = make_observer();
+  observer.replay(
+      parse_event_script("sally enters kitchen\nat 1000000: anne enters kitchen\n", "t.events"));
+  CHECK(observer.time_seconds() > 1000000);
+  CHECK(observer.frames_simulated() < 30 * 60);
+  CHECK(observer.ask("where is anne") == "kitchen");
+}
+
 TEST_CASE("a carried object is in its carrier's hand while it moves") {
   Observer observer = make_observer();
   observer.run_events("anne enters kitchen\nmarble is in basket\nanne picks up marble\n");

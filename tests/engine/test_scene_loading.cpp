@@ -286,6 +286,21 @@ TEST_CASE("a number beyond a million is refused at its pointer, before geometry 
             "to 1000000, got 1e+154");
 }
 
+TEST_CASE("a mind tree too large to build is refused at the mind depth") {
+  // 9 agents at depth 5: 1 + 9 + 9*8 + ... + 9*8^4 = 42130 minds.
+  CHECK(load_error(kBad + "too_many_minds.json") ==
+        kBad +
+            "too_many_minds.json: error: at /settings/mind_depth: a mind depth of 5 with 9 agents "
+            "makes 42130 minds, more than 10000: lower the depth");
+}
+
+TEST_CASE("a NUL byte in a JSON file is an error at its place, not the end of the file") {
+  // nlohmann would stop reading at the NUL and accept the file.
+  CHECK(load_error(kBad + "nul_byte.json") ==
+        kBad + "nul_byte.json:4:1: error: invalid JSON: a NUL byte\n?" +
+            " and whatever follows {{{\n^");
+}
+
 TEST_CASE("a name that is a word of the goal language is refused") {
   CHECK(load_error(kBad + "reserved_name.json") ==
         kBad +
