@@ -176,8 +176,11 @@ void Mind::update_objects(const SceneModel& scene, const WorldState& source,
       continue;
     }
     if (belief.holder == owner_) {
-      belief.holder = -1;  // its own hand let go of it: it stays where it was released
+      // Its own hand let go of it: it knows where it put it down, seen or not (the put is its
+      // own action), so the belief takes the place it was released to.
+      belief.holder = -1;
       belief.hand = -1;
+      if (embodied && truth.present && truth.holder < 0) belief.pose = truth.pose;
     }
     meta.how = belief.holder >= 0 ? Knowledge::kExpected : Knowledge::kMaintained;
   }

@@ -161,3 +161,13 @@ TEST_CASE("a robot named as the scene's root answers from its own eyes") {
   CHECK(observer.ask("where does human think cylinder is") == "unknown");
   CHECK(observer.ask("me knows cylinder in robot_repository") == "yes");
 }
+
+TEST_CASE("an agent knows where she put an object down, though she did not see it land") {
+  // The drop point is below sally's field of view: only her own action tells her where the
+  // marble went (before, her belief stayed at her hand's last pose, "kitchen").
+  Observer observer = make_observer();
+  observer.run_events("marble is in box\nsally moves marble to basket\n");
+  CHECK(observer.ask("where is marble") == "basket");
+  CHECK(observer.ask("where does sally think marble is") == "basket");
+  CHECK(observer.ask("sally believes marble in basket") == "yes");
+}
