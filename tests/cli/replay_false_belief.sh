@@ -39,7 +39,8 @@ where does sally think marble is: box
 where does anne think marble is: box
 where does anne think sally thinks marble is: basket
 anne believes sally believes marble in basket: yes
-anne knows sally believes marble in basket: no"
+anne knows sally believes marble in basket: no
+where does anne think sally is: outside"
 
 expect "third order, minds three deep" scene_depth3.json third_order.events "where is marble: box
 where does sally think marble is: box
