@@ -31,6 +31,7 @@ struct SimulateOptions {
   std::string trace;
   std::uint64_t seed = 1;
   bool timing = false;
+  std::int64_t max_frames = 30 * 600;
 };
 
 std::string fixed(double value, int digits = 3) {
@@ -66,16 +67,23 @@ std::string text_report(const nlohmann::ordered_json& report, const SimulateOpti
       << report["status"].get<std::string>() << " after " << report["frames"].get<long long>()
       << " frames (" << fixed(report["time_s"].get<double>()) << " s)\n";
   if (report.contains("reason")) out << "  reason: " << report["reason"].get<std::string>() << "\n";
+  if (report.contains("stopped_at_frame_limit")) {
+    out << "  stopped: still running at the frame limit of "
+        << report["stopped_at_frame_limit"].get<long long>() << " frames (--max-frames)\n";
+  }
   out << "actions:\n";
   for (const auto& action : report["actions"]) {
     std::string params;
     for (const auto& [key, value] : action["params"].items()) {
       params += " " + key + "=" + value.get<std::string>();
     }
-    out << "  " << fixed(action["start_s"].get<double>()) << " s .. "
-        << fixed(action["end_s"].get<double>()) << " s  (frames "
-        << action["start_frame"].get<long long>() << ".." << action["end_frame"].get<long long>()
-        << ")  " << action["action"].get<std::string>() << params << ": "
+    // An action still running has no end yet.
+    const long long end_frame = action["end_frame"].get<long long>();
+    const std::string end_s = end_frame < 0 ? "" : fixed(action["end_s"].get<double>()) + " s";
+    const std::string end = end_frame < 0 ? "" : std::to_string(end_frame);
+    out << "  " << fixed(action["start_s"].get<double>()) << " s .. " << end_s << "  (frames "
+        << action["start_frame"].get<long long>() << ".." << end << ")  "
+        << action["action"].get<std::string>() << params << ": "
         << action["outcome"].get<std::string>();
     if (action.contains("reason")) out << " (" << action["reason"].get<std::string>() << ")";
     out << "\n";
@@ -161,7 +169,7 @@ int run_simulate(SimulateOptions options) {
   }
 
   const auto started = std::chrono::steady_clock::now();
-  simulator.run_until_idle();
+  const RunStatus run = simulator.run_until_idle(options.max_frames);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   simulator.finish_goals();
@@ -170,7 +178,8 @@ int run_simulate(SimulateOptions options) {
               << " ms (" << fixed(simulator.frame() / wall_s, 0) << " frames/s)\n";
   }
 
-  const nlohmann::ordered_json report = simulator.report_json();
+  nlohmann::ordered_json report = simulator.report_json();
+  if (run == RunStatus::kFrameLimit) report["stopped_at_frame_limit"] = options.max_frames;
   if (!options.trace.empty()) write_file_atomically(options.trace, simulator.trace_json().dump());
   if (options.json) {
     std::cout << report.dump(2) << "\n";
@@ -196,6 +205,11 @@ void add_simulate_command(CLI::App& app, CommandBody& body) {
   command->add_flag("--json", options->json, "Print the report as JSON (docs/simulator.md)");
   command->add_option("--trace", options->trace, "Write every frame to this file (JSON)");
   command->add_option("--seed", options->seed, "Seed of the motion planner and actions");
+  command
+      ->add_option("--max-frames", options->max_frames,
+                   "Stop a tree still running after this many frames (default 18000: 10 "
+                   "minutes at 30 frames/s)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}));
   command->add_flag("--timing", options->timing, "Print the simulation speed to stderr");
   command->callback([&body, options] { body = [options] { return run_simulate(*options); }; });
 }

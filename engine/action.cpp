@@ -18,7 +18,8 @@ std::optional<double> parse_number(const std::string& text) {
   if (text.empty()) return std::nullopt;
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || !std::isfinite(value)) return std::nullopt;
+  // Within a million, as in scenes: 1e300 seconds would overflow the frame count.
+  if (end != text.c_str() + text.size() || !(std::abs(value) <= 1e6)) return std::nullopt;
   return value;
 }
 
@@ -210,15 +211,21 @@ std::string check_port_value(const PortSpec& spec, const std::string& value,
   switch (spec.type) {
     case PortType::kSeconds: {
       const std::optional<double> number = parse_number(value);
-      if (!number || *number < 0) return "expected seconds (a number >= 0), got '" + value + "'";
+      if (!number || *number < 0) {
+        return "expected seconds (a number from 0 to 1000000), got '" + value + "'";
+      }
       return "";
     }
     case PortType::kAngle:
     case PortType::kNumber:
-      if (!parse_number(value)) return "expected a number, got '" + value + "'";
+      if (!parse_number(value)) {
+        return "expected a number from -1000000 to 1000000, got '" + value + "'";
+      }
       return "";
     case PortType::kPose:
-      if (!parse_pose(value)) return "expected a pose 'X Y YAW_DEG', got '" + value + "'";
+      if (!parse_pose(value)) {
+        return "expected a pose 'X Y YAW_DEG' (numbers within 1000000), got '" + value + "'";
+      }
       return "";
     case PortType::kText:
       return "";

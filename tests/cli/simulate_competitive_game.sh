@@ -55,4 +55,17 @@ grep -q " posture hand=right posture=behind: success$" "$tmp/hidden.txt" || { ec
 grep -q "^  cylinder: in robot_goal at " "$tmp/hidden.txt" || { echo "text: no final cylinder"; exit 1; }
 grep -q "^  never human sees robot carries cylinder: satisfied (frame $frames)$" "$tmp/hidden.txt" \
   || { echo "text: no goal line"; cat "$tmp/hidden.txt"; exit 1; }
+# A tree still running at --max-frames stops there, says so, and exits 1.
+printf '{"id": "w", "root": {"type": "Action", "action": "wait", "params": {"seconds": "100"}}}' \
+  >"$tmp/wait.json"
+status=0
+"$selfsim" simulate $game/scene.json "$tmp/wait.json" --max-frames 60 >"$tmp/wait.txt" || status=$?
+[ "$status" -eq 1 ] || { echo "frame limit: exit $status, expected 1"; exit 1; }
+grep -q "^  stopped: still running at the frame limit of 60 frames (--max-frames)$" "$tmp/wait.txt" \
+  || { echo "frame limit: not reported"; cat "$tmp/wait.txt"; exit 1; }
+grep -q "running after 60 frames" "$tmp/wait.txt" || { echo "frame limit: not 60 frames"; exit 1; }
+status=0
+"$selfsim" simulate $game/scene.json "$tmp/wait.json" --max-frames 60 --json >"$tmp/wait.json.out" \
+  || status=$?
+grep -q '"stopped_at_frame_limit": 60' "$tmp/wait.json.out" || { echo "frame limit: not in JSON"; exit 1; }
 echo "ok"

@@ -81,7 +81,15 @@ TEST_CASE("parameter sets are checked against declared ports", "[action]") {
   // Without a scene only the syntax is checked.
   REQUIRE(check_params(ports, {{"object", "cube"}, {"hand", "left"}}, nullptr, -1) == "");
   REQUIRE(check_port_value(port("t", PortType::kSeconds, ""), "-1", nullptr, -1) ==
-          "expected seconds (a number >= 0), got '-1'");
+          "expected seconds (a number from 0 to 1000000), got '-1'");
+  // Finite but huge values would overflow frame counts downstream (wait 1e300 s).
+  REQUIRE(check_port_value(port("t", PortType::kSeconds, ""), "1e300", nullptr, -1) ==
+          "expected seconds (a number from 0 to 1000000), got '1e300'");
+  REQUIRE(check_port_value(port("a", PortType::kAngle, ""), "-2e6", nullptr, -1) ==
+          "expected a number from -1000000 to 1000000, got '-2e6'");
+  REQUIRE(check_port_value(port("p", PortType::kPose, ""), "1 2 1e9", nullptr, -1) ==
+          "expected a pose 'X Y YAW_DEG' (numbers within 1000000), got '1 2 1e9'");
+  REQUIRE(check_port_value(port("t", PortType::kSeconds, ""), "1000000", nullptr, -1).empty());
 }
 
 TEST_CASE("valid parameters list each free object for each free hand, lazily", "[action]") {
