@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <set>
 #include <sstream>
 
 #include "dsl/input_file.hpp"
@@ -68,14 +70,78 @@ namespace {
   throw InputError(diagnostic);
 }
 
+// Thrown by DuplicateKeyCheck out of the parser.
+struct DuplicateKey {
+  std::string object_pointer;
+  std::string key;
+};
+
+// A parser callback that refuses a key given twice in one object (nlohmann would keep the last
+// silently), tracking the JSON pointer of each open object and array.
+class DuplicateKeyCheck {
+ public:
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        enter_element();
+        open_.push_back({event == Event::array_start, -1, {}, {}});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        open_.pop_back();
+        break;
+      case Event::key: {
+        Open& object = open_.back();
+        object.key = parsed.get<std::string>();
+        if (!object.keys.insert(object.key).second) throw DuplicateKey{pointer(), object.key};
+        break;
+      }
+      case Event::value:
+        enter_element();  // a scalar (no value event follows a container's end)
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Open {
+    bool is_array;
+    int index;        // arrays: the element being read
+    std::string key;  // objects: the key being read
+    std::set<std::string> keys;
+  };
+
+  void enter_element() {
+    if (!open_.empty() && open_.back().is_array) ++open_.back().index;
+  }
+
+  // The pointer of the innermost open object (RFC 6901 escapes).
+  std::string pointer() const {
+    std::string out;
+    for (std::size_t i = 0; i + 1 < open_.size(); ++i) {
+      out += "/" + (open_[i].is_array ? std::to_string(open_[i].index)
+                                      : escape_pointer_token(open_[i].key));
+    }
+    return out;
+  }
+
+  std::vector<Open> open_;
+};
+
 }  // namespace
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
   // nlohmann stops at a NUL as at the end of the input: whatever follows would be ignored.
   const std::size_t nul = text.find('\0');
   if (nul != std::string::npos) fail_at_byte(file, text, nul, "invalid JSON: a NUL byte");
+  DuplicateKeyCheck duplicates;
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, std::ref(duplicates));
+  } catch (const DuplicateKey& duplicate) {
+    fail_at(file, duplicate.object_pointer.empty() ? "/" : duplicate.object_pointer,
+            "the key \"" + duplicate.key + "\" is given twice (JSON keeps only the last)");
   } catch (const nlohmann::json::parse_error& error) {
     // error.byte is the 1-based index of the last character read.
     fail_at_byte(file, text, error.byte == 0 ? 0 : error.byte - 1,

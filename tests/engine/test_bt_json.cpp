@@ -69,6 +69,13 @@ TEST_CASE("a deeply nested value of the wrong type is described by its size, not
           "tree.json: error: at /id: expected a string, got array of 1 items");
 }
 
+TEST_CASE("a key given twice in a tree is an error at its object", "[bt][json]") {
+  REQUIRE(error_of(wrap(
+              R"({"type": "Sequence", "children": [{"type": "Inverter", "type": "Retry"}]})")) ==
+          "tree.json: error: at /root/children/0: the key \"type\" is given twice (JSON keeps only "
+          "the last)");
+}
+
 TEST_CASE("integers out of range are errors, never wrapped", "[bt][json]") {
   const auto retry = [](const std::string& attempts) {
     return error_of(wrap(R"({"type": "Retry", "attempts": )" + attempts +

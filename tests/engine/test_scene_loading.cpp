@@ -301,6 +301,13 @@ TEST_CASE("a NUL byte in a JSON file is an error at its place, not the end of th
             " and whatever follows {{{\n^");
 }
 
+TEST_CASE("a key given twice in one object is an error at that object, not the last one winning") {
+  CHECK(load_error(kBad + "duplicate_key.json") ==
+        kBad +
+            "duplicate_key.json: error: at /agents/2: the key \"range\" is given twice (JSON keeps "
+            "only the last)");
+}
+
 TEST_CASE("a name that is a word of the goal language is refused") {
   CHECK(load_error(kBad + "reserved_name.json") ==
         kBad +
