@@ -50,6 +50,7 @@ void add_parse_command(CLI::App& app, CommandBody& body) {
   command->add_option("FILE", options->file, "The goal file (see docs/dsl.md)")->required();
   command->add_flag("--json", options->json, "Print the syntax tree as JSON");
   command->add_option("--goals", options->goals, "Print only the goal set called NAME")
+      ->check(non_empty())
       ->type_name("NAME");
   command->callback([&body, options] { body = [options] { return run_parse(*options); }; });
 }

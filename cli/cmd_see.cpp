@@ -152,7 +152,7 @@ void add_see_command(CLI::App& app, CommandBody& body) {
   CLI::App* command =
       app.add_subcommand("see", "Print what each agent (or one) sees in a scene's initial state");
   command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
-  command->add_option("--agent", options->agent, "Only this agent's view");
+  command->add_option("--agent", options->agent, "Only this agent's view")->check(non_empty());
   command->add_flag("--json", options->json, "JSON output (see docs/perception.md)");
   command->callback([&body, options] { body = [options] { return run_see(*options); }; });
 }

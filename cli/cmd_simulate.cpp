@@ -1,8 +1,11 @@
 // `selfsim simulate SCENE TREE`: runs a behaviour tree in the hypothetical robot and reports each
 // action's start and end, the final state and, with goals, each goal's status and frame.
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -123,6 +126,15 @@ std::string text_report(const nlohmann::ordered_json& report, const SimulateOpti
 }
 
 int run_simulate(SimulateOptions options) {
+  // The trace must not replace an input (a slip of the command line would destroy it).
+  for (const std::string& input : {options.scene, options.tree, options.goals}) {
+    std::error_code error;
+    if (!options.trace.empty() && !input.empty() &&
+        std::filesystem::equivalent(options.trace, input, error)) {
+      throw InputError(
+          {{options.trace, 0, 0, ""}, "cannot write the trace: it is the input file " + input, ""});
+    }
+  }
   const Scene scene = load_scene(options.scene);
   const bool has_robot =
       std::any_of(scene.model->agents.begin(), scene.model->agents.end(),
@@ -200,11 +212,28 @@ void add_simulate_command(CLI::App& app, CommandBody& body) {
   command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
   command->add_option("TREE", options->tree, "The tree: .json or BehaviorTree.CPP v4 .xml")
       ->required();
-  command->add_option("--goals", options->goals, "A goal file whose goals are followed");
-  command->add_option("--goals-name", options->goals_name, "Which goal set of the file");
+  CLI::Option* goals =
+      command->add_option("--goals", options->goals, "A goal file whose goals are followed")
+          ->check(non_empty());
+  command->add_option("--goals-name", options->goals_name, "Which goal set of the file")
+      ->check(non_empty())
+      ->needs(goals);
   command->add_flag("--json", options->json, "Print the report as JSON (docs/simulator.md)");
-  command->add_option("--trace", options->trace, "Write every frame to this file (JSON)");
-  command->add_option("--seed", options->seed, "Seed of the motion planner and actions");
+  command->add_option("--trace", options->trace, "Write every frame to this file (JSON)")
+      ->check(non_empty());
+  command->add_option("--seed", options->seed, "Seed of the motion planner and actions")
+      ->check(CLI::Validator(
+          [](std::string& value) {
+            errno = 0;
+            const bool digits =
+                !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+            if (digits) (void)std::strtoull(value.c_str(), nullptr, 10);
+            return digits && errno != ERANGE
+                       ? std::string()
+                       : "must be a whole number from 0 to 18446744073709551615, got '" + value +
+                             "'";
+          },
+          "", "SEED"));
   command
       ->add_option("--max-frames", options->max_frames,
                    "Stop a tree still running after this many frames (default 18000: 10 "

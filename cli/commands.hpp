@@ -17,6 +17,13 @@ void add_see_command(CLI::App& app, CommandBody& body);
 void add_replay_command(CLI::App& app, CommandBody& body);
 void add_simulate_command(CLI::App& app, CommandBody& body);
 
+/// Refuses an empty option value: `--agent ""` must not quietly mean "every agent".
+inline CLI::Validator non_empty() {
+  return CLI::Validator(
+      [](std::string& value) { return value.empty() ? std::string("must not be empty") : ""; }, "",
+      "NONEMPTY");
+}
+
 /// Writes `text` to `path` all at once (temporary file, then rename): never a half-written file.
 void write_file_atomically(const std::string& path, const std::string& text);
 

@@ -18,4 +18,5 @@ check() {  # check EXPECTED_MESSAGE_PART ARGS...
 check 'no agent "humna" in scene competitive_game; did you mean "human"?' \
   examples/competitive_game/scene.json --agent humna
 check 'error' tests/no_such_scene.json
+check '--agent: must not be empty' examples/competitive_game/scene.json --agent ""
 echo "ok"

@@ -48,4 +48,17 @@ expect_error "no-dir/trace.json.*cannot write" $game/scene.json $game/trees/carr
 # A scene without a robot has nothing to simulate: an input error at its agents, not a crash.
 expect_error "false_belief/scene.json: error: at /agents: the scene has no robot: there is nothing to simulate" \
   examples/false_belief/scene.json $game/trees/carry_open.json
+# Options: empty values, --goals-name without --goals, seeds that are not whole numbers.
+expect_error "--goals: must not be empty" $game/scene.json $game/trees/carry_open.json --goals ""
+expect_error "--goals-name requires --goals" $game/scene.json $game/trees/carry_open.json \
+  --goals-name hide
+expect_error "--seed: must be a whole number from 0 to 18446744073709551615, got '-1'" \
+  $game/scene.json $game/trees/carry_open.json --seed -1
+expect_error "--seed: must be a whole number .*, got '99999999999999999999999'" \
+  $game/scene.json $game/trees/carry_open.json --seed 99999999999999999999999
+# The trace may not replace an input file: the tree is left as it was.
+cp $game/trees/carry_open.json "$tmp/tree.json"
+expect_error "tree.json: error: cannot write the trace: it is the input file" \
+  $game/scene.json "$tmp/tree.json" --trace "$tmp/tree.json"
+cmp -s $game/trees/carry_open.json "$tmp/tree.json" || { echo "the trace replaced the tree"; exit 1; }
 echo "ok"
