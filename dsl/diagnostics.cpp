@@ -2,6 +2,7 @@
 #include "dsl/diagnostics.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "dsl/lexer.hpp"
 
@@ -93,6 +94,15 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 }  // namespace
 
+namespace {
+
+std::string lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+}  // namespace
+
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(1, word.size() / 3) + 1;
@@ -101,7 +111,9 @@ std::string closest_match(const std::string& word, const std::vector<std::string
     // huge words from costing quadratic time).
     const std::size_t longer = std::max(word.size(), candidate.size());
     if (longer - std::min(word.size(), candidate.size()) >= best_distance) continue;
-    const std::size_t distance = edit_distance(word, candidate);
+    // A word that differs only in case ("IN" for "in") is as close as a word can be.
+    const std::size_t distance =
+        lowercase(word) == lowercase(candidate) ? 0 : edit_distance(word, candidate);
     if (distance < best_distance) {
       best_distance = distance;
       best = candidate;

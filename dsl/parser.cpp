@@ -88,8 +88,9 @@ class Parser {
     if (bad != std::string::npos) {
       const std::size_t line_start = text.rfind('\n', bad == 0 ? 0 : bad - 1);
       const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + bad, '\n'));
-      const int column =
-          static_cast<int>(line_start == std::string::npos ? bad + 1 : bad - line_start);
+      int column = static_cast<int>(line_start == std::string::npos ? bad + 1 : bad - line_start);
+      // Columns count from after a byte order mark, as the lexer counts them.
+      if (line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) column -= 3;
       char byte[8];
       std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
       fail_at(line, column, std::string("the text is not UTF-8 (byte ") + byte + ")");
