@@ -61,6 +61,9 @@ std::string unexpected_character(const std::string& text, std::size_t i) {
   char code[16];
   std::snprintf(code, sizeof code, "U+%04X", value);
   const bool printable = value > 0x20 && value != 0x7F && !(value >= 0x80 && value < 0xA0);
+  if (value == '\r') {
+    return "a carriage return (U+000D) without a line feed: lines end with \\n or \\r\\n";
+  }
   if (!printable) return std::string("unexpected character ") + code;
   return "unexpected character `" + text.substr(i, length) + "` (" + code + ")";
 }
@@ -111,7 +114,7 @@ std::vector<Token> tokenize(const std::string& text) {
       ++i;
       ++line;
       column = 1;
-    } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+    } else if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {  // a lone \r is an error
       ++i;
       ++column;
     } else if (c == '\n') {
