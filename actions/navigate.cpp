@@ -46,8 +46,8 @@ std::optional<Pose2> stand_pose(const ActionContext& context, int region, double
 }
 
 PortList Navigate::ports() {
-  return {optional_port("region", PortType::kRegion, "the region to go and stand beside"),
-          optional_port("pose", PortType::kPose, "a floor pose to go to: \"X Y YAW_DEG\"")};
+  return {choice_port("target", "region", PortType::kRegion, "the region to go and stand beside"),
+          choice_port("target", "pose", PortType::kPose, "a floor pose to go to: \"X Y YAW_DEG\"")};
 }
 
 Applicability Navigate::applicable(const ActionContext& context) const {

@@ -19,8 +19,8 @@ double heading_to(const WorldState& world, int from, int to) {
 }  // namespace
 
 PortList Turn::ports() {
-  return {optional_port("heading", PortType::kAngle, "the heading to turn to (degrees)"),
-          optional_port("agent", PortType::kAgent, "an agent to turn and face")};
+  return {choice_port("target", "heading", PortType::kAngle, "the heading to turn to (degrees)"),
+          choice_port("target", "agent", PortType::kAgent, "an agent to turn and face")};
 }
 
 Applicability Turn::applicable(const ActionContext& context) const {

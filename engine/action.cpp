@@ -122,11 +122,15 @@ const char* port_type_name(PortType type) {
 }
 
 PortSpec port(std::string key, PortType type, std::string description) {
-  return PortSpec{std::move(key), type, std::move(description), true};
+  return PortSpec{std::move(key), type, std::move(description), true, ""};
 }
 
 PortSpec optional_port(std::string key, PortType type, std::string description) {
-  return PortSpec{std::move(key), type, std::move(description), false};
+  return PortSpec{std::move(key), type, std::move(description), false, ""};
+}
+
+PortSpec choice_port(std::string choice, std::string key, PortType type, std::string description) {
+  return PortSpec{std::move(key), type, std::move(description), false, std::move(choice)};
 }
 
 Expected<std::string> ActionParams::text(const std::string& key) const {
@@ -294,6 +298,27 @@ std::string check_params(const PortList& ports, const ActionParams& params, cons
     if (spec.required && !params.has(spec.key)) {
       return fail(spec.key, "missing parameter '" + spec.key + "' (" + port_type_name(spec.type) +
                                 ": " + spec.description + ")");
+    }
+  }
+  // Choices: exactly one port of each.
+  for (const PortSpec& spec : ports) {
+    if (spec.choice.empty()) continue;
+    std::vector<std::string> members;
+    int given = 0;
+    for (const PortSpec& other : ports) {
+      if (other.choice != spec.choice) continue;
+      members.push_back("'" + other.key + "'");
+      given += params.has(other.key) ? 1 : 0;
+    }
+    if (members.front() != "'" + spec.key + "'") continue;  // each choice once
+    if (given != 1) {
+      std::string list;
+      for (std::size_t i = 0; i < members.size(); ++i) {
+        list += (i == 0 ? "" : i + 1 == members.size() ? " and " : ", ") + members[i];
+      }
+      return fail(spec.key,
+                  "give exactly one of " + list +
+                      (given == 0 ? " (none given)" : " (" + std::to_string(given) + " given)"));
     }
   }
   return "";

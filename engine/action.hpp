@@ -63,6 +63,8 @@ struct PortSpec {
   PortType type = PortType::kText;
   std::string description;
   bool required = true;
+  /// Optional ports sharing a non-empty choice take exactly one of them ("region" or "pose").
+  std::string choice;
 };
 
 /// The declared parameters of an action type, in declaration order.
@@ -72,6 +74,9 @@ using PortList = std::vector<PortSpec>;
 PortSpec port(std::string key, PortType type, std::string description);
 /// An optional port.
 PortSpec optional_port(std::string key, PortType type, std::string description);
+/// An optional port of a choice: of the ports sharing `choice`, exactly one must be given
+/// (checked when a tree is read, like every other parameter).
+PortSpec choice_port(std::string choice, std::string key, PortType type, std::string description);
 
 /// An action's parameters: port key to its text value ("object" -> "cylinder"), ordered by key.
 class ActionParams {

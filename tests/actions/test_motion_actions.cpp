@@ -54,9 +54,17 @@ TEST_CASE("navigate to a pose inside the table fails with the reason and does no
   CHECK(game.world.agents[game.robot].base == before);
 }
 
-TEST_CASE("navigate with both or neither of region and pose fails") {
+TEST_CASE("navigate and turn take exactly one of their targets, checked when the node is made") {
+  // Choice ports: a tree with neither or both is refused when read, not when it runs.
   Game game;
-  CHECK(play(game, "navigate", {}).reason == "navigate: give exactly one of 'region' and 'pose'");
+  CHECK_THROWS_WITH(play(game, "navigate", {}),
+                    Catch::EndsWith("action 'navigate': give exactly one of 'region' and 'pose' "
+                                    "(none given)"));
+  CHECK_THROWS_WITH(play(game, "navigate", {{"region", "robot_goal"}, {"pose", "0 0 0"}}),
+                    Catch::EndsWith("give exactly one of 'region' and 'pose' (2 given)"));
+  CHECK_THROWS_WITH(play(game, "turn", {{"heading", "10"}, {"agent", "human"}}),
+                    Catch::EndsWith("give exactly one of 'heading' and 'agent' (2 given)"));
+  CHECK(play(game, "turn", {{"heading", "10"}}).status == bt::Status::kSuccess);
 }
 
 TEST_CASE("navigate offers every region but the room, and not where it stands") {
