@@ -42,6 +42,25 @@ std::string shown_line(const std::string& line, int& column) {
 
 }  // namespace
 
+SourcePlace place_at_byte(const std::string& file, const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  const std::size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;  // npos+1 = 0
+  SourcePlace place;
+  place.file = file;
+  place.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+  place.column = static_cast<int>(offset - line_start) + 1;
+  return place;
+}
+
+std::string line_at_byte(const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  const std::size_t start = offset == 0 ? 0 : text.rfind('\n', offset - 1) + 1;
+  std::size_t end = text.find('\n', start);
+  if (end == std::string::npos) end = text.size();
+  if (end > start && text[end - 1] == '\r') --end;
+  return text.substr(start, end - start);
+}
+
 std::string format_diagnostic(const Diagnostic& diagnostic) {
   const SourcePlace& place = diagnostic.place;
   std::string text = place.file.empty() ? std::string("<input>") : place.file;

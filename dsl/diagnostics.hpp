@@ -22,6 +22,12 @@ struct Diagnostic {
   std::string source_line;  ///< the offending line, printed with a caret under the column
 };
 
+/// The place of byte `offset` of `text` read from `file`: its line and column (1-based bytes).
+SourcePlace place_at_byte(const std::string& file, const std::string& text, std::size_t offset);
+
+/// The line of `text` holding byte `offset`, without its line end (`\n` or `\r\n`).
+std::string line_at_byte(const std::string& text, std::size_t offset);
+
 /// Renders a diagnostic: the first line, then the source line and a caret when known.
 std::string format_diagnostic(const Diagnostic& diagnostic);
 

@@ -81,20 +81,7 @@ std::string read_input_file(const std::string& path, const std::string& what) {
 void require_utf8(const std::string& text, const std::string& file) {
   const std::size_t invalid = find_invalid_utf8(text);
   if (invalid == std::string::npos) return;
-  int line = 1;
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i < invalid; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    }
-  }
-  Diagnostic diagnostic;
-  diagnostic.place.file = file;
-  diagnostic.place.line = line;
-  diagnostic.place.column = static_cast<int>(invalid - line_start) + 1;
-  diagnostic.message = "the file is not valid UTF-8";
-  throw InputError(diagnostic);
+  throw InputError({place_at_byte(file, text, invalid), "the file is not valid UTF-8", ""});
 }
 
 }  // namespace selfsim

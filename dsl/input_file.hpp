@@ -12,8 +12,8 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{64} << 20;
 
 /// Why `path` cannot be read as an input file, or "" if it looks readable: "no such file", "it
 /// is a directory", "it is not a regular file" (a device or a pipe: never read, so never a
-/// hang; /dev/null alone is read, as an empty file), "it is larger than 64 MiB", or the system's reason. Opening may still fail
-/// (permissions), which read_input_file reports.
+/// hang; /dev/null alone is read, as an empty file), "it is larger than 64 MiB", or the system's
+/// reason. Opening may still fail (permissions), which read_input_file reports.
 std::string input_file_problem(const std::string& path);
 
 /// Reads the whole of a regular file. `what` names it in errors ("the scene file"); throws

@@ -60,20 +60,6 @@ const std::string& verbs_and_relations() {
   return text;
 }
 
-// Replaces bytes that are not UTF-8, and control characters, so that a diagnostic never
-// prints them (tabs stay: the caret line repeats them to line up).
-std::string printable_line(std::string line) {
-  for (std::size_t bad = find_invalid_utf8(line); bad != std::string::npos;
-       bad = find_invalid_utf8(line, bad + 1)) {
-    line[bad] = '?';
-  }
-  for (char& c : line) {
-    const unsigned char byte = static_cast<unsigned char>(c);
-    if ((byte < 0x20 && c != '\t') || byte == 0x7F) c = '?';
-  }
-  return line;
-}
-
 class Parser {
  public:
   Parser(const std::string& text, std::string file, SourcePlace start, std::string start_line,
@@ -86,9 +72,9 @@ class Parser {
     if (!lines_.empty() && lines_[0].compare(0, 3, "\xEF\xBB\xBF") == 0) lines_[0].erase(0, 3);
     const std::size_t bad = find_invalid_utf8(text);
     if (bad != std::string::npos) {
-      const std::size_t line_start = text.rfind('\n', bad == 0 ? 0 : bad - 1);
-      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + bad, '\n'));
-      int column = static_cast<int>(line_start == std::string::npos ? bad + 1 : bad - line_start);
+      const SourcePlace place = place_at_byte(file_, text, bad);
+      const int line = place.line;
+      int column = place.column;
       // Columns count from after a byte order mark, as the lexer counts them.
       if (line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) column -= 3;
       char byte[8];
@@ -177,7 +163,7 @@ class Parser {
     if (line == 1 && start_.column > 1) {
       source = start_line_.empty() ? std::string(start_.column - 1, ' ') + source : start_line_;
     }
-    throw InputError({place_of(line, column), message, printable_line(source)});
+    throw InputError({place_of(line, column), message, source});
   }
 
   [[noreturn]] void fail(const Token& token, const std::string& message) const {

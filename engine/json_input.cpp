@@ -40,34 +40,10 @@ std::string parse_error_reason(const std::string& what) {
   return what.substr(start + 2);
 }
 
-}  // namespace
-
-namespace {
-
 // An InputError at byte `offset` of `text`: line, column and the line itself for the caret.
 [[noreturn]] void fail_at_byte(const std::string& file, const std::string& text, std::size_t offset,
                                const std::string& message) {
-  offset = std::min(offset, text.size());
-  int line = 1;
-  std::size_t line_start = 0;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    }
-  }
-  std::size_t line_end = text.find('\n', line_start);
-  if (line_end == std::string::npos) line_end = text.size();
-  Diagnostic diagnostic;
-  diagnostic.place.file = file;
-  diagnostic.place.line = line;
-  diagnostic.place.column = static_cast<int>(offset - line_start) + 1;
-  diagnostic.message = message;
-  diagnostic.source_line = text.substr(line_start, line_end - line_start);
-  if (!diagnostic.source_line.empty() && diagnostic.source_line.back() == '\r') {
-    diagnostic.source_line.pop_back();
-  }
-  throw InputError(diagnostic);
+  throw InputError({place_at_byte(file, text, offset), message, line_at_byte(text, offset)});
 }
 
 // Thrown by DuplicateKeyCheck out of the parser.

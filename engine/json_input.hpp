@@ -23,7 +23,8 @@ struct JsonDocument {
 /// becomes `FILE:LINE:COL: error: invalid JSON: ...` with the line and a caret.
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
 
-/// Reads (read_input_file; what: e.g. "the scene file") and parses a JSON file; a syntax error becomes `FILE:LINE:COL: error: invalid JSON: ...`.
+/// Reads (read_input_file; what: e.g. "the scene file") and parses a JSON file; a syntax error
+/// becomes `FILE:LINE:COL: error: invalid JSON: ...`.
 JsonDocument read_json_file(const std::string& path, const std::string& what);
 
 /// Throws InputError `FILE: error: at POINTER: MESSAGE`.
@@ -54,7 +55,7 @@ class JsonValue {
   [[noreturn]] void expected(const std::string& what) const;
 
   // Scalars and containers of this value itself.
-  double as_number() const;  ///< a number within +-kMaxJsonNumber
+  double as_number() const;    ///< a number within +-kMaxJsonNumber
   double as_positive() const;  ///< a number > 0
   int as_int() const;
   bool as_bool() const;

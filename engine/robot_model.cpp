@@ -52,11 +52,6 @@ std::string trim(std::string text) {
   return text.substr(start);
 }
 
-// The line (1-based) of byte `offset`.
-int line_at(const std::string& text, std::size_t offset) {
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
-}
-
 // TinyXML parses nested elements recursively: a deep enough file overflows the stack (and a
 // merely deep one takes quadratic time). A robot's tree is a few levels deep, so elements nested
 // deeper than kMaxXmlDepth are refused before TinyXML sees them. The scan only bounds the depth;
@@ -95,7 +90,7 @@ void check_xml_depth(const std::string& path, const std::string& text) {
       if (!empty_element && ++depth > kMaxXmlDepth) {
         Diagnostic diagnostic;
         diagnostic.place.file = path;
-        diagnostic.place.line = line_at(text, start);
+        diagnostic.place.line = place_at_byte(path, text, start).line;
         diagnostic.message =
             "invalid URDF: elements nested more than " + std::to_string(kMaxXmlDepth) + " deep";
         throw InputError(diagnostic);
@@ -111,7 +106,7 @@ void check_xml(const std::string& path, const std::string& text) {
     // TinyXML reads C strings: the rest of the file would silently vanish.
     Diagnostic diagnostic;
     diagnostic.place.file = path;
-    diagnostic.place.line = line_at(text, nul);
+    diagnostic.place.line = place_at_byte(path, text, nul).line;
     diagnostic.message = "invalid URDF: the file contains a NUL byte";
     throw InputError(diagnostic);
   }
@@ -301,8 +296,7 @@ void read_kinematics(RobotModel& model, const std::string& path) {
       const Vec3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
       if (j.type != RobotJoint::Type::kFixed) {
         if (axis.norm() < 1e-9) {
-          fail_urdf(path, text, "<joint name=\"" + joint.name + "\"",
-                    "joint \"" + joint.name + "\": zero axis");
+          fail_urdf(path, text, joint_needle, "joint \"" + joint.name + "\": zero axis");
         }
         j.axis = axis.normalized();
         if (joint.limits) {
@@ -322,7 +316,7 @@ void read_kinematics(RobotModel& model, const std::string& path) {
           j.lower = -INFINITY;
           j.upper = INFINITY;
         } else if (!(j.lower <= j.upper)) {
-          fail_urdf(path, text, "<joint name=\"" + joint.name + "\"",
+          fail_urdf(path, text, joint_needle,
                     "joint \"" + joint.name + "\": lower limit above upper limit");
         }
         j.q_index = model.dof_++;
