@@ -40,8 +40,8 @@ set(SELFSIM_WARNINGS -Wall -Wextra -Wpedantic)
 # file needs no edit here. Public headers are installed under include/selfsim/NAME/.
 function(selfsim_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS;PRIVATE_INCLUDES" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${name}/*.cpp)
-  file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${name}/*.hpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${name}/*.cpp)
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${name}/*.hpp)
   add_library(selfsim_${name} SHARED ${sources} ${headers})
   add_library(selfsim::${name} ALIAS selfsim_${name})
   set_target_properties(selfsim_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME selfsim_${name})
@@ -55,7 +55,11 @@ function(selfsim_module name)
   if(ARG_PRIVATE_INCLUDES)
     target_include_directories(selfsim_${name} SYSTEM PRIVATE ${ARG_PRIVATE_INCLUDES})
   endif()
-  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/selfsim/${name})
+  foreach(header ${headers})
+    file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${header})
+    get_filename_component(folder ${relative} DIRECTORY)
+    install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/selfsim/${folder})
+  endforeach()
   install(TARGETS selfsim_${name} EXPORT selfsimTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "engine/action.hpp"
+#include "engine/action/action.hpp"
 #include "planners/motion.hpp"
 
 namespace selfsim {

@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/bodies.hpp"
+#include "engine/model/bodies.hpp"
 
 namespace selfsim::actions {
 

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "engine/action.hpp"
+#include "engine/action/action.hpp"
 #include "planners/motion.hpp"
 #include "planners/trajectory.hpp"
 

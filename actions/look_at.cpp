@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "actions/reach.hpp"
-#include "engine/bodies.hpp"
+#include "engine/model/bodies.hpp"
 #include "planners/collision.hpp"
 
 namespace selfsim::actions {

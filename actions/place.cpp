@@ -6,7 +6,7 @@
 
 #include "actions/grab.hpp"
 #include "actions/reach.hpp"
-#include "engine/bodies.hpp"
+#include "engine/model/bodies.hpp"
 #include "planners/collision.hpp"
 
 namespace selfsim::actions {

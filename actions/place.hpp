@@ -6,7 +6,7 @@
 #include <string>
 
 #include "actions/follow.hpp"
-#include "engine/action.hpp"
+#include "engine/action/action.hpp"
 #include "planners/motion.hpp"
 
 namespace selfsim::actions {

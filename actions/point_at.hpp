@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "actions/follow.hpp"
-#include "engine/action.hpp"
+#include "engine/action/action.hpp"
 #include "planners/motion.hpp"
 
 namespace selfsim::actions {

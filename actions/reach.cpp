@@ -8,7 +8,7 @@
 #include <memory>
 #include <optional>
 
-#include "engine/robot_model.hpp"
+#include "engine/model/robot_model.hpp"
 #include "planners/collision.hpp"
 
 namespace selfsim::actions {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/action.hpp"
-#include "engine/geometry.hpp"
+#include "engine/action/action.hpp"
+#include "engine/model/geometry.hpp"
 
 namespace selfsim::actions {
 

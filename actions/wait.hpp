@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "engine/action.hpp"
+#include "engine/action/action.hpp"
 
 namespace selfsim::actions {
 

@@ -8,11 +8,11 @@
 #include <memory>
 #include <string>
 
-#include "engine/bodies.hpp"
-#include "engine/mind.hpp"
-#include "engine/perception.hpp"
-#include "engine/scene.hpp"
-#include "engine/sight.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/mind/mind.hpp"
+#include "engine/sight/perception.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sight/sight.hpp"
 
 using namespace selfsim;
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "dsl/diagnostics.hpp"
-#include "engine/bodies.hpp"
-#include "engine/robot_model.hpp"
-#include "engine/scene.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/model/robot_model.hpp"
+#include "engine/model/scene.hpp"
 #include "planners/collision.hpp"
 #include "planners/motion.hpp"
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/bodies.hpp"
-#include "engine/perception.hpp"
-#include "engine/scene.hpp"
-#include "engine/sight.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/sight/perception.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sight/sight.hpp"
 
 using selfsim::PlacedShape;
 using selfsim::Pose;

@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "actions/builtins.hpp"
-#include "engine/bt_io.hpp"
-#include "engine/simulator.hpp"
+#include "engine/bt/tree_io.hpp"
+#include "engine/sim/simulator.hpp"
 
 using namespace selfsim;
 

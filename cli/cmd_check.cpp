@@ -7,9 +7,9 @@
 #include "cli/commands.hpp"
 #include "dsl/names.hpp"
 #include "dsl/parser.hpp"
-#include "engine/goal_eval.hpp"
-#include "engine/json_input.hpp"
-#include "engine/scene.hpp"
+#include "engine/goals/goal_eval.hpp"
+#include "engine/model/json_input.hpp"
+#include "engine/model/scene.hpp"
 #include "planners/collision.hpp"
 
 namespace selfsim::cli {

@@ -5,8 +5,8 @@
 
 #include "cli/commands.hpp"
 #include "dsl/events.hpp"
-#include "engine/observer.hpp"
-#include "engine/scene.hpp"
+#include "engine/replay/replay.hpp"
+#include "engine/model/scene.hpp"
 
 namespace selfsim::cli {
 

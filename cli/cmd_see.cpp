@@ -8,9 +8,9 @@
 
 #include "cli/commands.hpp"
 #include "dsl/diagnostics.hpp"
-#include "engine/bodies.hpp"
-#include "engine/perception.hpp"
-#include "engine/scene.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/sight/perception.hpp"
+#include "engine/model/scene.hpp"
 
 namespace selfsim::cli {
 

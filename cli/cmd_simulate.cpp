@@ -15,10 +15,10 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/parser.hpp"
-#include "engine/bt_io.hpp"
-#include "engine/goal_eval.hpp"
-#include "engine/scene.hpp"
-#include "engine/simulator.hpp"
+#include "engine/bt/tree_io.hpp"
+#include "engine/goals/goal_eval.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/simulator.hpp"
 #include "planners/motion.hpp"
 
 namespace selfsim::cli {

@@ -8,7 +8,7 @@ endif()
 # that the fuzzer sees inside the parsers and loaders (the shared libraries are built without
 # it). Object libraries: each source is compiled once for all the targets.
 file(GLOB dsl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/dsl/*.cpp)
-file(GLOB engine_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.cpp)
+file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.cpp)
 add_library(fuzz_dsl OBJECT ${dsl_sources})
 target_include_directories(fuzz_dsl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fuzz_dsl PUBLIC nlohmann_json::nlohmann_json)

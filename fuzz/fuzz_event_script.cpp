@@ -6,8 +6,8 @@
 #include <string>
 
 #include "dsl/events.hpp"
-#include "engine/observer.hpp"
-#include "engine/scene.hpp"
+#include "engine/replay/replay.hpp"
+#include "engine/model/scene.hpp"
 
 namespace {
 

@@ -9,10 +9,10 @@
 #include <string>
 
 #include "dsl/diagnostics.hpp"
-#include "engine/bodies.hpp"
-#include "engine/perception.hpp"
-#include "engine/scene.hpp"
-#include "engine/sight.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/sight/perception.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sight/sight.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = [] {

@@ -9,13 +9,13 @@
 #include <string>
 
 #include "dsl/parser.hpp"
-#include "engine/action.hpp"
-#include "engine/bt_io.hpp"
-#include "engine/bt_json.hpp"
-#include "engine/bt_xml.hpp"
-#include "engine/goal_eval.hpp"
-#include "engine/scene.hpp"
-#include "tests/engine/test_bt_fixtures.hpp"
+#include "engine/action/action.hpp"
+#include "engine/bt/tree_io.hpp"
+#include "engine/bt/tree_json.hpp"
+#include "engine/bt/tree_xml.hpp"
+#include "engine/goals/goal_eval.hpp"
+#include "engine/model/scene.hpp"
+#include "tests/engine/bt/test_bt_fixtures.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <set>
 #include <utility>
 
-#include "engine/bodies.hpp"
-#include "engine/robot_model.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/model/robot_model.hpp"
 
 namespace selfsim {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/geometry.hpp"
-#include "engine/scene.hpp"
-#include "engine/world.hpp"
+#include "engine/model/geometry.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/model/world.hpp"
 
 namespace selfsim {
 

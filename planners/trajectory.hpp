@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "engine/geometry.hpp"
+#include "engine/model/geometry.hpp"
 
 namespace selfsim {
 

@@ -6,7 +6,7 @@ add_library(selfsim_catch_main OBJECT catch_main.cpp)
 target_link_libraries(selfsim_catch_main PUBLIC Catch2::Catch2)
 
 foreach(module dsl engine planners actions)
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(test_sources)
     add_executable(selfsim_${module}_tests ${test_sources} $<TARGET_OBJECTS:selfsim_catch_main>)
     target_link_libraries(selfsim_${module}_tests PRIVATE selfsim::${module} Catch2::Catch2)
@@ -37,3 +37,9 @@ if(NOT SELFSIM_UNIT_TESTS_ONLY)
     set_tests_properties("cli: ${test_name}" PROPERTIES LABELS cli)
   endforeach()
 endif()
+
+# The one-way rules of README.md's layout tables (modules and engine rooms).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "layers: includes follow README.md" COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties("layers: includes follow README.md" PROPERTIES LABELS unit)

@@ -10,9 +10,9 @@
 #include "actions/builtins.hpp"
 #include "actions/follow.hpp"
 #include "dsl/diagnostics.hpp"
-#include "engine/bt_io.hpp"
-#include "engine/scene.hpp"
-#include "engine/simulator.hpp"
+#include "engine/bt/tree_io.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/simulator.hpp"
 #include "planners/motion.hpp"
 
 namespace {

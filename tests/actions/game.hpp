@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "actions/builtins.hpp"
-#include "engine/bodies.hpp"
-#include "engine/bt.hpp"
-#include "engine/scene.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/bt/tree.hpp"
+#include "engine/model/scene.hpp"
 #include "planners/motion.hpp"
 
 namespace selfsim::test {

@@ -5,8 +5,8 @@
 
 #include "actions/builtins.hpp"
 #include "dsl/parser.hpp"
-#include "engine/bt_io.hpp"
-#include "engine/simulator.hpp"
+#include "engine/bt/tree_io.hpp"
+#include "engine/sim/simulator.hpp"
 
 using namespace selfsim;
 

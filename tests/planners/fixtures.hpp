@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/bodies.hpp"
-#include "engine/robot_model.hpp"
-#include "engine/scene.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/model/robot_model.hpp"
+#include "engine/model/scene.hpp"
 #include "planners/collision.hpp"
 #include "planners/trajectory.hpp"
 

@@ -1,0 +1,367 @@
+// Tick semantics of every behaviour-tree node, and trees as copyable values.
+#include "engine/bt/tree.hpp"
+
+#include <stdexcept>
+
+#include "dsl/diagnostics.hpp"
+#include "dsl/parser.hpp"
+
+namespace selfsim::bt {
+
+const char* status_name(Status status) {
+  switch (status) {
+    case Status::kIdle:
+      return "idle";
+    case Status::kRunning:
+      return "running";
+    case Status::kSuccess:
+      return "success";
+    case Status::kFailure:
+      return "failure";
+  }
+  return "?";
+}
+
+const char* kind_name(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::kSequence:
+      return "Sequence";
+    case NodeKind::kFallback:
+      return "Fallback";
+    case NodeKind::kReactiveSequence:
+      return "ReactiveSequence";
+    case NodeKind::kParallel:
+      return "Parallel";
+    case NodeKind::kInverter:
+      return "Inverter";
+    case NodeKind::kRetry:
+      return "Retry";
+    case NodeKind::kCondition:
+      return "Condition";
+    case NodeKind::kAction:
+      return "Action";
+  }
+  return "?";
+}
+
+Node::Node(std::vector<std::unique_ptr<Node>> children) : children_(std::move(children)) {
+  for (const std::unique_ptr<Node>& child : children_) {
+    if (!child) throw std::invalid_argument("behaviour tree: a child node is null");
+  }
+}
+
+Node::Node(const Node& other) : reason_(other.reason_), status_(other.status_), name_(other.name_) {
+  children_.reserve(other.children_.size());
+  for (const std::unique_ptr<Node>& child : other.children_) children_.push_back(child->clone());
+}
+
+Status Node::tick(TickContext& context) {
+  reason_.clear();
+  status_ = on_tick(context);
+  if (status_ == Status::kIdle) throw std::logic_error("a node's tick returned idle");
+  return status_;
+}
+
+void Node::halt(TickContext& context) {
+  if (status_ == Status::kRunning) on_halt(context);
+  halt_children(context);
+  on_reset();
+  status_ = Status::kIdle;
+}
+
+void Node::on_halt(TickContext& context) { (void)context; }
+
+void Node::halt_children(TickContext& context, std::size_t from) {
+  for (std::size_t i = from; i < children_.size(); ++i) children_[i]->halt(context);
+}
+
+Status Sequence::on_tick(TickContext& context) {
+  while (current_ < children_.size()) {
+    Node& child = *children_[current_];
+    const Status status = child.tick(context);
+    if (status == Status::kRunning) return Status::kRunning;
+    if (status == Status::kFailure) {
+      reason_ = child.failure_reason();
+      halt_children(context);
+      current_ = 0;
+      return Status::kFailure;
+    }
+    ++current_;
+  }
+  halt_children(context);
+  current_ = 0;
+  return Status::kSuccess;
+}
+
+Status Fallback::on_tick(TickContext& context) {
+  std::string last_reason;
+  while (current_ < children_.size()) {
+    Node& child = *children_[current_];
+    const Status status = child.tick(context);
+    if (status == Status::kRunning) return Status::kRunning;
+    if (status == Status::kSuccess) {
+      halt_children(context);
+      current_ = 0;
+      return Status::kSuccess;
+    }
+    last_reason = child.failure_reason();
+    ++current_;
+  }
+  reason_ = children_.empty() ? "a Fallback without children fails" : last_reason;
+  halt_children(context);
+  current_ = 0;
+  return Status::kFailure;
+}
+
+Status ReactiveSequence::on_tick(TickContext& context) {
+  for (std::size_t i = 0; i < children_.size(); ++i) {
+    Node& child = *children_[i];
+    const Status status = child.tick(context);
+    if (status == Status::kRunning) {
+      // Whatever ran behind this child is no longer reached: halt it.
+      halt_children(context, i + 1);
+      return Status::kRunning;
+    }
+    if (status == Status::kFailure) {
+      reason_ = child.failure_reason();
+      halt_children(context);
+      return Status::kFailure;
+    }
+  }
+  halt_children(context);
+  return Status::kSuccess;
+}
+
+Parallel::Parallel(std::vector<std::unique_ptr<Node>> children, int success_threshold,
+                   int failure_threshold)
+    : Node(std::move(children)),
+      success_threshold_(success_threshold),
+      failure_threshold_(failure_threshold) {
+  const int count = static_cast<int>(children_.size());
+  for (int threshold : {success_threshold, failure_threshold}) {
+    const int value = resolved(threshold);
+    if (count > 0 && (value < 1 || value > count)) {
+      throw std::invalid_argument("Parallel: threshold " + std::to_string(threshold) +
+                                  " does not fit " + std::to_string(count) + " children");
+    }
+  }
+}
+
+int Parallel::resolved(int threshold) const {
+  const int count = static_cast<int>(children_.size());
+  return threshold < 0 ? count + threshold + 1 : threshold;
+}
+
+Status Parallel::on_tick(TickContext& context) {
+  const int count = static_cast<int>(children_.size());
+  if (count == 0) return Status::kSuccess;
+  const int needed_successes = resolved(success_threshold_);
+  const int allowed_failures = resolved(failure_threshold_);
+  int successes = 0;
+  int failures = 0;
+  std::string reason;
+  for (const std::unique_ptr<Node>& child : children_) {
+    Status status = child->status();
+    // Children that finished earlier in this run keep their result and are not ticked again.
+    if (status != Status::kSuccess && status != Status::kFailure) status = child->tick(context);
+    if (status == Status::kSuccess) ++successes;
+    if (status == Status::kFailure) {
+      ++failures;
+      if (reason.empty()) reason = child->failure_reason();
+    }
+    if (successes >= needed_successes) {
+      halt_children(context);
+      return Status::kSuccess;
+    }
+    if (failures >= allowed_failures || failures > count - needed_successes) {
+      reason_ = reason;
+      halt_children(context);
+      return Status::kFailure;
+    }
+  }
+  return Status::kRunning;
+}
+
+Inverter::Inverter(std::unique_ptr<Node> child) : Node(nodes(std::move(child))) {}
+
+Status Inverter::on_tick(TickContext& context) {
+  const Status status = children_[0]->tick(context);
+  if (status == Status::kRunning) return Status::kRunning;
+  halt_children(context);
+  if (status == Status::kSuccess) {
+    reason_ = "Inverter: its child succeeded";
+    return Status::kFailure;
+  }
+  return Status::kSuccess;
+}
+
+Retry::Retry(std::unique_ptr<Node> child, int attempts)
+    : Node(nodes(std::move(child))), attempts_(attempts) {
+  if (attempts < 1) {
+    throw std::invalid_argument("Retry: attempts must be at least 1, got " +
+                                std::to_string(attempts));
+  }
+}
+
+Status Retry::on_tick(TickContext& context) {
+  Node& child = *children_[0];
+  while (true) {
+    const Status status = child.tick(context);
+    if (status == Status::kRunning) return Status::kRunning;
+    if (status == Status::kSuccess) {
+      halt_children(context);
+      failures_ = 0;
+      return Status::kSuccess;
+    }
+    ++failures_;
+    if (failures_ >= attempts_) {
+      reason_ = child.failure_reason() + " (after " + std::to_string(attempts_) + " attempts)";
+      halt_children(context);
+      failures_ = 0;
+      return Status::kFailure;
+    }
+    child.halt(context);
+  }
+}
+
+ConditionNode::ConditionNode(std::string clause)
+    : clause_(std::move(clause)), parsed_(parse_clause(clause_, SourcePlace{})) {}
+
+ConditionNode::ConditionNode(std::string clause, ClausePtr parsed)
+    : clause_(std::move(clause)), parsed_(std::move(parsed)) {
+  if (!parsed_) throw std::invalid_argument("ConditionNode: no parsed clause for " + clause_);
+}
+
+Status ConditionNode::on_tick(TickContext& context) {
+  if (context.conditions == nullptr) {
+    throw std::logic_error("a Condition node was ticked without a ConditionEvaluator: " + clause_);
+  }
+  if (context.conditions->holds(*this, context)) return Status::kSuccess;
+  reason_ = "condition does not hold: " + clause_;
+  return Status::kFailure;
+}
+
+ActionNode::ActionNode(const ActionRegistry& registry, std::string action, ActionParams params)
+    : action_(std::move(action)), params_(std::move(params)) {
+  const ActionType& type = registry.at(action_);
+  const std::string problem = check_params(type.ports, params_, nullptr, -1);
+  if (!problem.empty()) {
+    throw InputError(Diagnostic{SourcePlace{}, "action '" + action_ + "': " + problem, ""});
+  }
+  instance_ = registry.create(action_);
+}
+
+ActionNode::ActionNode(std::string action, ActionParams params, std::unique_ptr<Action> instance)
+    : action_(std::move(action)), params_(std::move(params)), instance_(std::move(instance)) {
+  if (!instance_) throw std::invalid_argument("ActionNode: no action instance for " + action_);
+}
+
+ActionNode::ActionNode(const ActionNode& other)
+    : Node(other),
+      action_(other.action_),
+      params_(other.params_),
+      instance_(other.instance_->clone()),
+      started_(other.started_) {}
+
+Status ActionNode::on_tick(TickContext& context) {
+  ActionContext& action_context = context.action;
+  if (!started_) {
+    started_ = true;
+    if (context.observer != nullptr) context.observer->action_started(*this, action_context);
+    const Applicability applicability = instance_->applicable(action_context);
+    if (!applicability.applicable) {
+      return finish(ActionResult::failure("cannot apply: " + applicability.reason), context);
+    }
+    const ActionResult result = instance_->start(action_context, params_);
+    if (result.status == ActionStatus::kRunning) return Status::kRunning;
+    return finish(result, context);
+  }
+  const ActionResult result = instance_->tick(action_context);
+  if (result.status == ActionStatus::kRunning) return Status::kRunning;
+  return finish(result, context);
+}
+
+Status ActionNode::finish(const ActionResult& result, TickContext& context) {
+  started_ = false;
+  ActionContext& action_context = context.action;
+  if (result.status == ActionStatus::kSuccess) {
+    for (const Expectation& expectation : instance_->expectations(action_context, params_)) {
+      apply_expectation(expectation, *action_context.world);
+    }
+  } else {
+    reason_ = action_ + ": " + result.reason;
+  }
+  if (context.observer != nullptr) context.observer->action_ended(*this, result, action_context);
+  return result.status == ActionStatus::kSuccess ? Status::kSuccess : Status::kFailure;
+}
+
+void ActionNode::on_halt(TickContext& context) {
+  if (!started_) return;
+  started_ = false;
+  instance_->halt(context.action);
+  if (context.observer != nullptr) context.observer->action_halted(*this, context.action);
+}
+
+Tree::Tree(std::string id, std::unique_ptr<Node> root)
+    : id_(std::move(id)), root_(std::move(root)) {}
+
+Tree::Tree(const Tree& other)
+    : id_(other.id_), root_(other.root_ ? other.root_->clone() : nullptr) {}
+
+Tree& Tree::operator=(const Tree& other) {
+  if (this != &other) {
+    id_ = other.id_;
+    root_ = other.root_ ? other.root_->clone() : nullptr;
+  }
+  return *this;
+}
+
+Status Tree::tick(TickContext& context) {
+  if (!root_) return Status::kSuccess;
+  return root_->tick(context);
+}
+
+void Tree::halt(TickContext& context) {
+  if (root_) root_->halt(context);
+}
+
+namespace {
+void collect_running(const Node& node, std::vector<const ActionNode*>& out) {
+  if (node.kind() == NodeKind::kAction && node.status() == Status::kRunning) {
+    out.push_back(static_cast<const ActionNode*>(&node));
+  }
+  for (const std::unique_ptr<Node>& child : node.children()) collect_running(*child, out);
+}
+}  // namespace
+
+std::vector<const ActionNode*> Tree::running_actions() const {
+  std::vector<const ActionNode*> running;
+  if (root_) collect_running(*root_, running);
+  return running;
+}
+
+std::string Tree::failure_reason() const { return root_ ? root_->failure_reason() : ""; }
+
+std::unique_ptr<Node> parallel(std::vector<std::unique_ptr<Node>> children, int success_threshold,
+                               int failure_threshold) {
+  return std::make_unique<Parallel>(std::move(children), success_threshold, failure_threshold);
+}
+
+std::unique_ptr<Node> inverter(std::unique_ptr<Node> child) {
+  return std::make_unique<Inverter>(std::move(child));
+}
+
+std::unique_ptr<Node> retry(std::unique_ptr<Node> child, int attempts) {
+  return std::make_unique<Retry>(std::move(child), attempts);
+}
+
+std::unique_ptr<Node> condition(std::string clause) {
+  return std::make_unique<ConditionNode>(std::move(clause));
+}
+
+std::unique_ptr<Node> action(const ActionRegistry& registry, std::string name,
+                             ActionParams params) {
+  return std::make_unique<ActionNode>(registry, std::move(name), std::move(params));
+}
+
+}  // namespace selfsim::bt

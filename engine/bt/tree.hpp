@@ -1,0 +1,339 @@
+// The behaviour-tree runtime: control nodes, decorators, clause conditions and action nodes.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dsl/ast.hpp"
+#include "engine/action/action.hpp"
+
+namespace selfsim::bt {
+
+/// A node's state: not yet ticked (or reset), still running, or finished.
+enum class Status { kIdle, kRunning, kSuccess, kFailure };
+
+/// "idle", "running", "success", "failure".
+const char* status_name(Status status);
+
+/// The kinds of node; their names are those of BehaviorTree.CPP v4 where one exists.
+enum class NodeKind {
+  kSequence,
+  kFallback,
+  kReactiveSequence,
+  kParallel,
+  kInverter,
+  kRetry,
+  kCondition,
+  kAction
+};
+
+/// "Sequence", "Fallback", "ReactiveSequence", "Parallel", "Inverter", "Retry", "Condition",
+/// "Action": the type names of the JSON format.
+const char* kind_name(NodeKind kind);
+
+class Node;
+class ConditionNode;
+class ActionNode;
+struct TickContext;
+
+/// Answers a Condition node: does its clause hold now on the robot's own mind? (goal_eval
+/// provides the real one; tests script their own.)
+class ConditionEvaluator {
+ public:
+  virtual ~ConditionEvaluator() = default;
+  /// True when the clause of `condition` holds now.
+  virtual bool holds(const ConditionNode& condition, const TickContext& context) = 0;
+};
+
+/// Told when an action node starts, ends or is halted (the simulator records its timeline).
+class ActionObserver {
+ public:
+  virtual ~ActionObserver() = default;
+  /// The action was started at context.frame() (before it advanced).
+  virtual void action_started(const ActionNode& node, const ActionContext& context) {
+    (void)node;
+    (void)context;
+  }
+  /// It finished (success or failure, with the reason) at context.frame().
+  virtual void action_ended(const ActionNode& node, const ActionResult& result,
+                            const ActionContext& context) {
+    (void)node;
+    (void)result;
+    (void)context;
+  }
+  /// It was halted while running.
+  virtual void action_halted(const ActionNode& node, const ActionContext& context) {
+    (void)node;
+    (void)context;
+  }
+};
+
+/// What a tick needs: the action context (scene, actor, believed world, clock), the condition
+/// evaluator (required when the tree has conditions) and an optional observer.
+struct TickContext {
+  ActionContext action;
+  ConditionEvaluator* conditions = nullptr;
+  ActionObserver* observer = nullptr;
+};
+
+/// A node of a tree. Nodes own their children; copying a node copies its whole subtree with
+/// its running state, so a tree is a value.
+class Node {
+ public:
+  virtual ~Node() = default;
+  virtual NodeKind kind() const = 0;
+  /// A deep copy, running state included.
+  virtual std::unique_ptr<Node> clone() const = 0;
+
+  /// Ticks once; returns running, success or failure and remembers it.
+  Status tick(TickContext& context);
+  /// Halts whatever runs below (actions are told) and resets this subtree to idle.
+  void halt(TickContext& context);
+  Status status() const { return status_; }
+  /// Why the last failure happened ("grab: both hands are full"); empty otherwise.
+  const std::string& failure_reason() const { return reason_; }
+
+  /// An optional label (BehaviorTree.CPP's `name` attribute).
+  const std::string& name() const { return name_; }
+  void set_name(std::string name) { name_ = std::move(name); }
+  const std::vector<std::unique_ptr<Node>>& children() const { return children_; }
+
+ protected:
+  Node() = default;
+  explicit Node(std::vector<std::unique_ptr<Node>> children);
+  Node(const Node& other);
+  Node& operator=(const Node&) = delete;
+
+  virtual Status on_tick(TickContext& context) = 0;
+  /// Called by halt() when this node is running; the default halts every child.
+  virtual void on_halt(TickContext& context);
+  /// Called by halt() after on_halt: forget progress (current child, attempts).
+  virtual void on_reset() {}
+  /// Halts every child (running ones are told; all are reset).
+  void halt_children(TickContext& context, std::size_t from = 0);
+
+  std::vector<std::unique_ptr<Node>> children_;
+  std::string reason_;
+
+ private:
+  Status status_ = Status::kIdle;
+  std::string name_;
+};
+
+/// Ticks children in order; fails at the first failure, runs while one runs (resuming there on
+/// the next tick), succeeds when all succeed. Empty: success.
+class Sequence : public Node {
+ public:
+  explicit Sequence(std::vector<std::unique_ptr<Node>> children) : Node(std::move(children)) {}
+  NodeKind kind() const override { return NodeKind::kSequence; }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<Sequence>(*this); }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+  void on_reset() override { current_ = 0; }
+
+ private:
+  std::size_t current_ = 0;
+};
+
+/// Tries children in order until one succeeds (resuming at a running one). Empty: failure.
+class Fallback : public Node {
+ public:
+  explicit Fallback(std::vector<std::unique_ptr<Node>> children) : Node(std::move(children)) {}
+  NodeKind kind() const override { return NodeKind::kFallback; }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<Fallback>(*this); }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+  void on_reset() override { current_ = 0; }
+
+ private:
+  std::size_t current_ = 0;
+};
+
+/// A sequence that re-ticks its children from the first on every tick, so an earlier condition
+/// that stops holding halts the running child behind it.
+class ReactiveSequence : public Node {
+ public:
+  explicit ReactiveSequence(std::vector<std::unique_ptr<Node>> children)
+      : Node(std::move(children)) {}
+  NodeKind kind() const override { return NodeKind::kReactiveSequence; }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<ReactiveSequence>(*this); }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+};
+
+/// Ticks every unfinished child each tick; succeeds once `success_threshold` children have
+/// succeeded, fails once `failure_threshold` have failed (halting the rest). A threshold of -1
+/// means all children (BehaviorTree.CPP's convention); defaults: -1 and 1.
+class Parallel : public Node {
+ public:
+  Parallel(std::vector<std::unique_ptr<Node>> children, int success_threshold = -1,
+           int failure_threshold = 1);
+  NodeKind kind() const override { return NodeKind::kParallel; }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<Parallel>(*this); }
+  int success_threshold() const { return success_threshold_; }
+  int failure_threshold() const { return failure_threshold_; }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+
+ private:
+  int resolved(int threshold) const;
+  int success_threshold_;
+  int failure_threshold_;
+};
+
+/// Swaps success and failure of its child; running stays running.
+class Inverter : public Node {
+ public:
+  explicit Inverter(std::unique_ptr<Node> child);
+  NodeKind kind() const override { return NodeKind::kInverter; }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<Inverter>(*this); }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+};
+
+/// The deepest nesting of nodes a tree file may have (SubTrees inlined); deeper is an input error
+/// rather than a risk to the reader's stack.
+inline constexpr int kMaxTreeDepth = 200;
+
+/// The most attempts a Retry read from a file may make: a child that fails at once is retried
+/// within one tick, so the count bounds the work of a tick.
+inline constexpr int kMaxRetryAttempts = 1000;
+
+/// Re-runs a failing child up to `attempts` times in all (BehaviorTree.CPP's
+/// RetryUntilSuccessful); a child that fails at once is retried within the same tick.
+class Retry : public Node {
+ public:
+  Retry(std::unique_ptr<Node> child, int attempts);
+  NodeKind kind() const override { return NodeKind::kRetry; }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<Retry>(*this); }
+  int attempts() const { return attempts_; }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+  void on_reset() override { failures_ = 0; }
+
+ private:
+  int attempts_;
+  int failures_ = 0;
+};
+
+/// A clause of the goal language, checked on the robot's own mind by the tick's evaluator;
+/// success when it holds, failure otherwise, never running.
+class ConditionNode : public Node {
+ public:
+  /// Parses `clause` (throws InputError, placed within the clause text, when it is not one).
+  explicit ConditionNode(std::string clause);
+  /// Takes a clause parsed elsewhere; `clause` is its text.
+  ConditionNode(std::string clause, ClausePtr parsed);
+  NodeKind kind() const override { return NodeKind::kCondition; }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<ConditionNode>(*this); }
+  /// The clause as written ("human sees robot carries football").
+  const std::string& clause() const { return clause_; }
+  /// The parsed clause, for evaluators.
+  const Clause& parsed() const { return *parsed_; }
+  const ClausePtr& parsed_ptr() const { return parsed_; }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+
+ private:
+  std::string clause_;
+  ClausePtr parsed_;
+};
+
+/// A registered action type with its parameters; starts the action on its first tick, advances
+/// it one frame per tick after that, and applies its expectations when it succeeds.
+class ActionNode : public Node {
+ public:
+  /// Makes the action through the registry; throws InputError for an unknown name.
+  ActionNode(const ActionRegistry& registry, std::string action, ActionParams params);
+  /// Wraps an instance made elsewhere (tests, the search).
+  ActionNode(std::string action, ActionParams params, std::unique_ptr<Action> instance);
+  ActionNode(const ActionNode& other);
+  NodeKind kind() const override { return NodeKind::kAction; }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<ActionNode>(*this); }
+
+  /// The registered type name ("grab").
+  const std::string& action() const { return action_; }
+  const ActionParams& params() const { return params_; }
+  /// The running instance (its state is part of the tree's value).
+  const Action& instance() const { return *instance_; }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+  void on_halt(TickContext& context) override;
+
+ private:
+  Status finish(const ActionResult& result, TickContext& context);
+  std::string action_;
+  ActionParams params_;
+  std::unique_ptr<Action> instance_;
+  bool started_ = false;
+};
+
+/// A whole tree: an id and a root. Copying copies every node with its running state.
+class Tree {
+ public:
+  Tree() = default;
+  Tree(std::string id, std::unique_ptr<Node> root);
+  Tree(const Tree& other);
+  Tree& operator=(const Tree& other);
+  Tree(Tree&&) = default;
+  Tree& operator=(Tree&&) = default;
+
+  /// Ticks the root once (an empty tree succeeds).
+  Status tick(TickContext& context);
+  /// Halts everything running and resets to idle.
+  void halt(TickContext& context);
+  Status status() const { return root_ ? root_->status() : Status::kIdle; }
+  bool empty() const { return !root_; }
+  const Node& root() const { return *root_; }
+  /// The BehaviorTree ID ("main" by default).
+  const std::string& id() const { return id_; }
+  /// The action nodes running now, in tree order.
+  std::vector<const ActionNode*> running_actions() const;
+  /// The deepest failure reason under the root, after a failure.
+  std::string failure_reason() const;
+
+ private:
+  std::string id_ = "main";
+  std::unique_ptr<Node> root_;
+};
+
+/// Children lists for the builders below.
+template <class... Children>
+std::vector<std::unique_ptr<Node>> nodes(Children&&... children) {
+  std::vector<std::unique_ptr<Node>> list;
+  (list.push_back(std::forward<Children>(children)), ...);
+  return list;
+}
+
+/// Builders for trees written in code: `sequence(condition("..."), action(r, "grab", {...}))`.
+template <class... Children>
+std::unique_ptr<Node> sequence(Children&&... children) {
+  return std::make_unique<Sequence>(nodes(std::forward<Children>(children)...));
+}
+template <class... Children>
+std::unique_ptr<Node> fallback(Children&&... children) {
+  return std::make_unique<Fallback>(nodes(std::forward<Children>(children)...));
+}
+template <class... Children>
+std::unique_ptr<Node> reactive_sequence(Children&&... children) {
+  return std::make_unique<ReactiveSequence>(nodes(std::forward<Children>(children)...));
+}
+std::unique_ptr<Node> parallel(std::vector<std::unique_ptr<Node>> children,
+                               int success_threshold = -1, int failure_threshold = 1);
+std::unique_ptr<Node> inverter(std::unique_ptr<Node> child);
+std::unique_ptr<Node> retry(std::unique_ptr<Node> child, int attempts);
+std::unique_ptr<Node> condition(std::string clause);
+std::unique_ptr<Node> action(const ActionRegistry& registry, std::string name,
+                             ActionParams params = {});
+
+}  // namespace selfsim::bt

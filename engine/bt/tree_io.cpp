@@ -1,0 +1,88 @@
+// Tree files by extension, file reading, and the action-node checks both formats share.
+#include "engine/bt/tree_io.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dsl/diagnostics.hpp"
+#include "dsl/input_file.hpp"
+#include "engine/bt/tree_json.hpp"
+#include "engine/bt/tree_xml.hpp"
+
+namespace selfsim::bt {
+
+std::string read_text_file(const std::string& path) {
+  return read_input_file(path, "the behaviour tree file");
+}
+
+Tree load_tree(const std::string& path, const TreeReadOptions& options) {
+  const auto ends_with = [&](const std::string& suffix) {
+    return path.size() >= suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with(".json")) return load_tree_json(read_text_file(path), path, options);
+  if (ends_with(".xml")) return load_tree_xml(read_text_file(path), path, options);
+  SourcePlace place;
+  place.file = path;
+  throw InputError(Diagnostic{
+      place, "a behaviour tree file must end in .json (selfsim) or .xml (BehaviorTree.CPP v4)",
+      ""});
+}
+
+std::string check_action_node(const TreeReadOptions& options, const std::string& action,
+                              const ActionParams& params, std::string* bad_key) {
+  if (options.registry == nullptr) {
+    throw std::invalid_argument("reading a behaviour tree needs an action registry");
+  }
+  const ActionType* type = options.registry->find(action);
+  if (type == nullptr) return options.registry->unknown_message(action);
+  const std::string problem =
+      check_params(type->ports, params, options.scene, options.agent, bad_key);
+  return problem.empty() ? "" : "action '" + action + "': " + problem;
+}
+
+NameTable goal_names(const SceneModel& scene) {
+  NameTable names;
+  for (const AgentModel& agent : scene.agents) {
+    names.agents.push_back(NameTable::Agent{agent.name, agent.kind == AgentModel::Kind::kRobot
+                                                            ? AgentKind::kRobot
+                                                            : AgentKind::kHuman});
+  }
+  for (const ObjectModel& object : scene.objects) {
+    names.objects.push_back(object.id);
+    if (!object.kind.empty() && std::find(names.object_kinds.begin(), names.object_kinds.end(),
+                                          object.kind) == names.object_kinds.end()) {
+      names.object_kinds.push_back(object.kind);
+    }
+  }
+  for (const Region& region : scene.regions) names.regions.push_back(region.name);
+  return names;
+}
+
+std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& options,
+                                                   const std::string& clause,
+                                                   std::string* problem) {
+  const auto placed = [&](const InputError& error) {
+    const Diagnostic& diagnostic = error.diagnostic();
+    return "in the clause '" + clause + "', column " + std::to_string(diagnostic.place.column) +
+           ": " + diagnostic.message;
+  };
+  std::unique_ptr<ConditionNode> node;
+  try {
+    node = std::make_unique<ConditionNode>(clause);
+    if (options.scene != nullptr) resolve_names(node->parsed(), goal_names(*options.scene), clause);
+  } catch (const InputError& error) {
+    *problem = placed(error);
+    return nullptr;
+  }
+  if (options.check_clause) {
+    const std::string extra = options.check_clause(clause);
+    if (!extra.empty()) {
+      *problem = "in the clause '" + clause + "': " + extra;
+      return nullptr;
+    }
+  }
+  return node;
+}
+
+}  // namespace selfsim::bt

@@ -1,0 +1,46 @@
+// Reading and writing behaviour trees: options shared by the JSON and BehaviorTree.CPP formats.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "dsl/names.hpp"
+#include "engine/action/action.hpp"
+#include "engine/bt/tree.hpp"
+#include "engine/model/scene.hpp"
+
+namespace selfsim::bt {
+
+/// Checks a Condition's clause text; returns the problem ("1:5: unknown word") or "" when fine.
+using ClauseChecker = std::function<std::string(const std::string& clause)>;
+
+/// What a tree reader needs: the registry for action names and ports, and optionally a scene
+/// (then names in ports and in Condition clauses must exist in it) and an extra clause check.
+struct TreeReadOptions {
+  const ActionRegistry* registry = nullptr;  ///< required
+  const SceneModel* scene = nullptr;         ///< optional: check names in ports
+  int agent = -1;                            ///< the acting agent, for hand and posture names
+  ClauseChecker check_clause;                ///< optional: check Condition clauses
+};
+
+/// Reads a tree from a file, by extension: `.json` (docs/behaviour-trees.md) or `.xml`
+/// (BehaviorTree.CPP v4). Throws InputError with the place on any problem.
+Tree load_tree(const std::string& path, const TreeReadOptions& options);
+
+/// The whole text of a file; throws InputError when it cannot be read.
+std::string read_text_file(const std::string& path);
+
+/// The problem with an action node's name and parameters under `options` ("" when fine);
+/// `bad_key` gets the offending parameter key, if any.
+std::string check_action_node(const TreeReadOptions& options, const std::string& action,
+                              const ActionParams& params, std::string* bad_key);
+
+/// A Condition node for `clause`, or null with `problem` set: a parse error ("column 7: ...")
+/// or, with a scene in `options`, a name it does not have, or what check_clause says.
+std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& options,
+                                                   const std::string& clause, std::string* problem);
+
+/// The names goals may use in `scene` (agents with their kind, objects, kinds, regions).
+NameTable goal_names(const SceneModel& scene);
+
+}  // namespace selfsim::bt

@@ -1,0 +1,288 @@
+// The JSON tree format: writing every node kind, reading it back with placed errors.
+#include "engine/bt/tree_json.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cstdint>
+#include <set>
+
+#include "dsl/diagnostics.hpp"
+#include "dsl/input_file.hpp"
+#include "engine/model/json_input.hpp"
+
+namespace selfsim::bt {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json node_to_json(const Node& node) {
+  ordered_json out;
+  out["type"] = kind_name(node.kind());
+  if (!node.name().empty()) out["name"] = node.name();
+  switch (node.kind()) {
+    case NodeKind::kParallel: {
+      const auto& parallel = static_cast<const Parallel&>(node);
+      out["success_threshold"] = parallel.success_threshold();
+      out["failure_threshold"] = parallel.failure_threshold();
+      break;
+    }
+    case NodeKind::kRetry:
+      out["attempts"] = static_cast<const Retry&>(node).attempts();
+      break;
+    case NodeKind::kCondition:
+      out["clause"] = static_cast<const ConditionNode&>(node).clause();
+      break;
+    case NodeKind::kAction: {
+      const auto& action = static_cast<const ActionNode&>(node);
+      out["action"] = action.action();
+      ordered_json params = ordered_json::object();
+      for (const auto& [key, value] : action.params().values()) params[key] = value;
+      out["params"] = params;
+      break;
+    }
+    default:
+      break;
+  }
+  switch (node.kind()) {
+    case NodeKind::kInverter:
+    case NodeKind::kRetry:
+      out["child"] = node_to_json(*node.children()[0]);
+      break;
+    case NodeKind::kSequence:
+    case NodeKind::kFallback:
+    case NodeKind::kReactiveSequence:
+    case NodeKind::kParallel: {
+      ordered_json children = ordered_json::array();
+      for (const std::unique_ptr<Node>& child : node.children()) {
+        children.push_back(node_to_json(*child));
+      }
+      out["children"] = children;
+      break;
+    }
+    default:
+      break;
+  }
+  return out;
+}
+
+// Reads nodes, throwing InputError at the JSON pointer of the problem.
+class Reader {
+ public:
+  Reader(const std::string& file, const TreeReadOptions& options)
+      : file_(file), options_(options) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
+    SourcePlace place;
+    place.file = file_;
+    place.json_pointer = pointer;
+    throw InputError(Diagnostic{place, message, ""});
+  }
+
+  void only_keys(const json& object, const std::string& pointer,
+                 const std::vector<std::string>& allowed, const std::string& what) const {
+    for (const auto& item : object.items()) {
+      if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) continue;
+      const std::string close = closest_match(item.key(), allowed);
+      std::string list;
+      for (const std::string& key : allowed) list += (list.empty() ? "" : ", ") + key;
+      fail(pointer + "/" + item.key(),
+           "unknown key '" + item.key() + "' in " + what +
+               (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; allowed: " + list);
+    }
+  }
+
+  const json& require(const json& object, const std::string& key, const std::string& pointer,
+                      const std::string& what) const {
+    const auto found = object.find(key);
+    if (found == object.end()) fail(pointer, what + " needs the key '" + key + "'");
+    return *found;
+  }
+
+  std::string string_at(const json& value, const std::string& pointer) const {
+    if (!value.is_string()) fail(pointer, "expected a string, got " + describe(value));
+    return value.get<std::string>();
+  }
+
+  int int_at(const json& value, const std::string& pointer) const {
+    if (!value.is_number_integer()) fail(pointer, "expected an integer, got " + describe(value));
+    // get<int>() would wrap 4294967297 to 1: check the range first.
+    const bool fits =
+        value.is_number_unsigned()
+            ? value.get<std::uint64_t>() <= std::uint64_t{INT_MAX}
+            : value.get<std::int64_t>() >= INT_MIN && value.get<std::int64_t>() <= INT_MAX;
+    if (!fits) fail(pointer, "the integer " + value.dump() + " is out of range");
+    return value.get<int>();
+  }
+
+  static std::string describe(const json& value) {
+    // Arrays and objects by their size: dump() recurses and a deep value would overflow.
+    if ((value.is_array() || value.is_object()) && !value.empty()) {
+      return std::string(value.type_name()) + " of " + std::to_string(value.size()) +
+             (value.is_array() ? " items" : " keys");
+    }
+    std::string text = value.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    return std::string(value.type_name()) + " " + text;
+  }
+
+  std::unique_ptr<Node> node(const json& value, const std::string& pointer) const {
+    if (!value.is_object()) fail(pointer, "expected a node object, got " + describe(value));
+    if (depth_ >= kMaxTreeDepth) {
+      fail(pointer, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) + " nodes");
+    }
+    const DepthGuard guard(depth_);
+    const std::string type =
+        string_at(require(value, "type", pointer, "a node"), pointer + "/type");
+    std::unique_ptr<Node> made = make(type, value, pointer);
+    if (value.contains("name")) made->set_name(string_at(value["name"], pointer + "/name"));
+    return made;
+  }
+
+  std::vector<std::unique_ptr<Node>> children(const json& value, const std::string& pointer,
+                                              const std::string& type) const {
+    const json& list = require(value, "children", pointer, "a " + type);
+    if (!list.is_array()) {
+      fail(pointer + "/children", "expected an array of nodes, got " + describe(list));
+    }
+    std::vector<std::unique_ptr<Node>> out;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      out.push_back(node(list[i], pointer + "/children/" + std::to_string(i)));
+    }
+    return out;
+  }
+
+  std::unique_ptr<Node> make(const std::string& type, const json& value,
+                             const std::string& pointer) const {
+    if (type == "Sequence" || type == "Fallback" || type == "ReactiveSequence") {
+      only_keys(value, pointer, {"type", "name", "children"}, "a " + type);
+      auto list = children(value, pointer, type);
+      if (type == "Sequence") return std::make_unique<Sequence>(std::move(list));
+      if (type == "Fallback") return std::make_unique<Fallback>(std::move(list));
+      return std::make_unique<ReactiveSequence>(std::move(list));
+    }
+    if (type == "Parallel") {
+      only_keys(value, pointer,
+                {"type", "name", "children", "success_threshold", "failure_threshold"},
+                "a Parallel");
+      auto list = children(value, pointer, type);
+      const int count = static_cast<int>(list.size());
+      int thresholds[2] = {-1, 1};
+      const char* keys[2] = {"success_threshold", "failure_threshold"};
+      for (int i = 0; i < 2; ++i) {
+        if (!value.contains(keys[i])) continue;
+        const std::string at = pointer + "/" + keys[i];
+        thresholds[i] = int_at(value[keys[i]], at);
+        const int resolved = thresholds[i] < 0 ? count + thresholds[i] + 1 : thresholds[i];
+        if (count > 0 && (resolved < 1 || resolved > count)) {
+          fail(at, "threshold " + std::to_string(thresholds[i]) + " does not fit " +
+                       std::to_string(count) + " children (use 1.." + std::to_string(count) +
+                       ", or -1 for all)");
+        }
+      }
+      return std::make_unique<Parallel>(std::move(list), thresholds[0], thresholds[1]);
+    }
+    if (type == "Inverter" || type == "Retry") {
+      if (type == "Inverter") {
+        only_keys(value, pointer, {"type", "name", "child"}, "an Inverter");
+      } else {
+        only_keys(value, pointer, {"type", "name", "child", "attempts"}, "a Retry");
+      }
+      std::unique_ptr<Node> child =
+          node(require(value, "child", pointer, "a " + type), pointer + "/child");
+      if (type == "Inverter") return std::make_unique<Inverter>(std::move(child));
+      const int attempts =
+          int_at(require(value, "attempts", pointer, "a Retry"), pointer + "/attempts");
+      if (attempts < 1 || attempts > kMaxRetryAttempts) {
+        fail(pointer + "/attempts", "attempts must be from 1 to " +
+                                        std::to_string(kMaxRetryAttempts) + ", got " +
+                                        std::to_string(attempts));
+      }
+      return std::make_unique<Retry>(std::move(child), attempts);
+    }
+    if (type == "Condition") {
+      only_keys(value, pointer, {"type", "name", "clause"}, "a Condition");
+      const std::string clause =
+          string_at(require(value, "clause", pointer, "a Condition"), pointer + "/clause");
+      std::string problem;
+      std::unique_ptr<ConditionNode> made = make_condition_node(options_, clause, &problem);
+      if (!made) fail(pointer + "/clause", problem);
+      return made;
+    }
+    if (type == "Action") {
+      only_keys(value, pointer, {"type", "name", "action", "params"}, "an Action");
+      const std::string name =
+          string_at(require(value, "action", pointer, "an Action"), pointer + "/action");
+      ActionParams params;
+      if (value.contains("params")) {
+        const json& object = value["params"];
+        if (!object.is_object()) {
+          fail(pointer + "/params", "expected an object of parameters, got " + describe(object));
+        }
+        for (const auto& item : object.items()) {
+          const json& param = item.value();
+          if (param.is_string()) {
+            params.set(item.key(), param.get<std::string>());
+          } else if (param.is_number()) {
+            params.set(item.key(), param.dump());
+          } else {
+            fail(pointer + "/params/" + item.key(),
+                 "expected a string or a number, got " + describe(param));
+          }
+        }
+      }
+      std::string bad_key;
+      const std::string problem = check_action_node(options_, name, params, &bad_key);
+      if (!problem.empty()) {
+        if (options_.registry->find(name) == nullptr) fail(pointer + "/action", problem);
+        fail(pointer + "/params" + (bad_key.empty() ? "" : "/" + bad_key), problem);
+      }
+      return std::make_unique<ActionNode>(*options_.registry, name, params);
+    }
+    const std::vector<std::string> types = {"Sequence", "Fallback", "ReactiveSequence", "Parallel",
+                                            "Inverter", "Retry",    "Condition",        "Action"};
+    const std::string close = closest_match(type, types);
+    fail(pointer + "/type", "unknown node type '" + type + "'" +
+                                (close.empty() ? "" : " (did you mean '" + close + "'?)") +
+                                "; node types: Sequence, Fallback, ReactiveSequence, Parallel, "
+                                "Inverter, Retry, Condition, Action");
+  }
+
+ private:
+  struct DepthGuard {
+    explicit DepthGuard(int& depth) : depth_(depth) { ++depth_; }
+    ~DepthGuard() { --depth_; }
+    int& depth_;
+  };
+  const std::string& file_;
+  const TreeReadOptions& options_;
+  mutable int depth_ = 0;
+};
+
+}  // namespace
+
+ordered_json tree_to_json(const Tree& tree) {
+  ordered_json out;
+  out["id"] = tree.id();
+  out["root"] = tree.empty() ? ordered_json(nullptr) : node_to_json(tree.root());
+  return out;
+}
+
+std::string save_tree_json(const Tree& tree) { return tree_to_json(tree).dump(2) + "\n"; }
+
+Tree load_tree_json(const std::string& text, const std::string& file,
+                    const TreeReadOptions& options) {
+  require_utf8(text, file);
+  const json document = parse_json_text(text, file);
+  const Reader reader(file, options);
+  if (!document.is_object()) reader.fail("", "expected a tree object {\"id\": ..., \"root\": ...}");
+  reader.only_keys(document, "", {"id", "root"}, "a tree");
+  std::string id = "main";
+  if (document.contains("id")) id = reader.string_at(document["id"], "/id");
+  const json& root = reader.require(document, "root", "", "a tree");
+  if (root.is_null()) return Tree(id, nullptr);
+  return Tree(id, reader.node(root, "/root"));
+}
+
+}  // namespace selfsim::bt

@@ -1,0 +1,393 @@
+// BehaviorTree.CPP v4 XML through tinyxml2: node kinds to element names, params to ports.
+#include "engine/bt/tree_xml.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include "dsl/diagnostics.hpp"
+#include "dsl/input_file.hpp"
+
+namespace selfsim::bt {
+
+namespace {
+
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+
+constexpr long kMaxNodes = 100000;
+
+const char* element_name(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::kRetry:
+      return "RetryUntilSuccessful";
+    default:
+      return kind_name(kind);
+  }
+}
+
+void collect_used(const Node& node, std::set<std::string>& actions, bool& conditions) {
+  if (node.kind() == NodeKind::kAction) {
+    actions.insert(static_cast<const ActionNode&>(node).action());
+  }
+  if (node.kind() == NodeKind::kCondition) conditions = true;
+  for (const std::unique_ptr<Node>& child : node.children()) {
+    collect_used(*child, actions, conditions);
+  }
+}
+
+XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
+  XMLElement* element = document.NewElement(element_name(node.kind()));
+  switch (node.kind()) {
+    case NodeKind::kAction: {
+      const auto& action = static_cast<const ActionNode&>(node);
+      element->SetAttribute("ID", action.action().c_str());
+      if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
+      for (const auto& [key, value] : action.params().values()) {
+        element->SetAttribute(key.c_str(), value.c_str());
+      }
+      return element;
+    }
+    case NodeKind::kCondition:
+      element->SetAttribute("ID", kClauseConditionId);
+      if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
+      element->SetAttribute("clause", static_cast<const ConditionNode&>(node).clause().c_str());
+      return element;
+    default:
+      break;
+  }
+  if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
+  if (node.kind() == NodeKind::kParallel) {
+    const auto& parallel = static_cast<const Parallel&>(node);
+    element->SetAttribute("success_count", parallel.success_threshold());
+    element->SetAttribute("failure_count", parallel.failure_threshold());
+  }
+  if (node.kind() == NodeKind::kRetry) {
+    element->SetAttribute("num_attempts", static_cast<const Retry&>(node).attempts());
+  }
+  for (const std::unique_ptr<Node>& child : node.children()) {
+    element->InsertEndChild(node_to_xml(document, *child));
+  }
+  return element;
+}
+
+// Reads elements into nodes, throwing InputError at FILE:LINE of the element.
+class XmlReader {
+ public:
+  XmlReader(const std::string& file, const TreeReadOptions& options,
+            const std::map<std::string, const XMLElement*>& trees)
+      : file_(file), options_(options), trees_(trees) {}
+
+  [[noreturn]] void fail(const XMLElement* element, const std::string& message) const {
+    SourcePlace place;
+    place.file = file_;
+    place.line = element != nullptr ? element->GetLineNum() : 0;
+    throw InputError(Diagnostic{place, message, ""});
+  }
+
+  std::unique_ptr<Node> tree_body(const XMLElement* tree) {
+    const XMLElement* first = tree->FirstChildElement();
+    if (first == nullptr) fail(tree, "BehaviorTree '" + id_of(tree) + "' has no root node");
+    if (first->NextSiblingElement() != nullptr) {
+      fail(first->NextSiblingElement(), "a BehaviorTree has exactly one root node");
+    }
+    return node(first);
+  }
+
+  static std::string id_of(const XMLElement* element) {
+    const char* id = element->Attribute("ID");
+    return id == nullptr ? "" : id;
+  }
+
+ private:
+  void only_attributes(const XMLElement* element, const std::vector<std::string>& allowed) const {
+    for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
+      const std::string key = a->Name();
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      const std::string close = closest_match(key, allowed);
+      fail(element, "unknown attribute '" + key + "' on <" + element->Name() + ">" +
+                        (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+    }
+  }
+
+  int int_attribute(const XMLElement* element, const char* key, int fallback) const {
+    const char* text = element->Attribute(key);
+    if (text == nullptr) return fallback;
+    // Strictly: the whole text an integer within int (tinyxml2's query reads "1.5" as 1 and
+    // wraps large values).
+    errno = 0;
+    char* end = nullptr;
+    const long long value = std::strtoll(text, &end, 10);
+    if (end == text || *end != '\0' || errno == ERANGE || value < INT_MIN || value > INT_MAX) {
+      fail(element, std::string("attribute '") + key + "' must be an integer, got '" + text + "'");
+    }
+    return static_cast<int>(value);
+  }
+
+  std::vector<std::unique_ptr<Node>> children(const XMLElement* element) {
+    std::vector<std::unique_ptr<Node>> out;
+    for (const XMLElement* child = element->FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
+      out.push_back(node(child));
+    }
+    return out;
+  }
+
+  std::unique_ptr<Node> only_child(const XMLElement* element) {
+    std::vector<std::unique_ptr<Node>> list = children(element);
+    if (list.size() != 1) {
+      fail(element, std::string("<") + element->Name() + "> needs exactly one child, has " +
+                        std::to_string(list.size()));
+    }
+    return std::move(list[0]);
+  }
+
+  std::unique_ptr<Node> node(const XMLElement* element) {
+    // SubTrees can multiply a small file into a huge tree: refuse beyond a bound.
+    if (++nodes_ > kMaxNodes) {
+      fail(element, "the tree has more than " + std::to_string(kMaxNodes) +
+                        " nodes once its SubTrees are inlined");
+    }
+    // Depth counts inlined SubTrees too: a chain of them nests as deep as one tree would.
+    if (depth_ >= kMaxTreeDepth) {
+      fail(element, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) +
+                        " nodes once its SubTrees are inlined");
+    }
+    ++depth_;  // an error ends the whole read: no need to unwind the count
+    std::unique_ptr<Node> made = make(element);
+    --depth_;
+    const char* name = element->Attribute("name");
+    if (name != nullptr && made->name().empty()) made->set_name(name);
+    return made;
+  }
+
+  std::unique_ptr<Node> action_node(const XMLElement* element, const std::string& action) {
+    ActionParams params;
+    for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
+      const std::string key = a->Name();
+      if (key == "ID" || key == "name") continue;
+      const std::string value = a->Value();
+      if (value.size() >= 2 && value.front() == '{' && value.back() == '}') {
+        fail(element, "port '" + key + "' refers to the blackboard (" + value +
+                          "); selfsim trees take literal values only");
+      }
+      params.set(key, value);
+    }
+    const std::string problem = check_action_node(options_, action, params, nullptr);
+    if (!problem.empty()) fail(element, problem);
+    if (element->FirstChildElement() != nullptr) {
+      fail(element, "an action node has no children");
+    }
+    return std::make_unique<ActionNode>(*options_.registry, action, params);
+  }
+
+  std::unique_ptr<Node> make(const XMLElement* element) {
+    const std::string tag = element->Name();
+    if (tag == "Sequence" || tag == "Fallback" || tag == "ReactiveSequence") {
+      only_attributes(element, {"name"});
+      auto list = children(element);
+      if (tag == "Sequence") return std::make_unique<Sequence>(std::move(list));
+      if (tag == "Fallback") return std::make_unique<Fallback>(std::move(list));
+      return std::make_unique<ReactiveSequence>(std::move(list));
+    }
+    if (tag == "Parallel") {
+      only_attributes(element, {"name", "success_count", "failure_count"});
+      auto list = children(element);
+      const int count = static_cast<int>(list.size());
+      const int success = int_attribute(element, "success_count", -1);
+      const int failure = int_attribute(element, "failure_count", 1);
+      for (int threshold : {success, failure}) {
+        const int resolved = threshold < 0 ? count + threshold + 1 : threshold;
+        if (count > 0 && (resolved < 1 || resolved > count)) {
+          fail(element, "threshold " + std::to_string(threshold) + " does not fit " +
+                            std::to_string(count) + " children");
+        }
+      }
+      return std::make_unique<Parallel>(std::move(list), success, failure);
+    }
+    if (tag == "Inverter") {
+      only_attributes(element, {"name"});
+      return std::make_unique<Inverter>(only_child(element));
+    }
+    if (tag == "RetryUntilSuccessful") {
+      only_attributes(element, {"name", "num_attempts"});
+      if (element->Attribute("num_attempts") == nullptr) {
+        fail(element, "<RetryUntilSuccessful> needs num_attempts");
+      }
+      const int attempts = int_attribute(element, "num_attempts", 1);
+      if (attempts < 1 || attempts > kMaxRetryAttempts) {
+        fail(element, "num_attempts must be from 1 to " + std::to_string(kMaxRetryAttempts) +
+                          " (no endless retries), got " + std::to_string(attempts));
+      }
+      return std::make_unique<Retry>(only_child(element), attempts);
+    }
+    if (tag == "Condition" || tag == kClauseConditionId) {
+      if (tag == "Condition" && id_of(element) != kClauseConditionId) {
+        fail(element, "unknown condition '" + id_of(element) + "'; selfsim conditions are <" +
+                          "Condition ID=\"" + kClauseConditionId + "\" clause=\"...\"/>");
+      }
+      only_attributes(element, {"ID", "name", "clause"});
+      const char* clause = element->Attribute("clause");
+      if (clause == nullptr) fail(element, "a Condition needs the attribute 'clause'");
+      std::string problem;
+      std::unique_ptr<ConditionNode> made = make_condition_node(options_, clause, &problem);
+      if (!made) fail(element, problem);
+      return made;
+    }
+    if (tag == "Action") {
+      const std::string id = id_of(element);
+      if (id.empty()) fail(element, "an <Action> needs an ID naming the action type");
+      return action_node(element, id);
+    }
+    if (tag == "SubTree") {
+      const std::string id = id_of(element);
+      const auto found = trees_.find(id);
+      if (found == trees_.end()) fail(element, "no BehaviorTree with ID '" + id + "'");
+      if (std::find(stack_.begin(), stack_.end(), id) != stack_.end()) {
+        fail(element, "SubTree '" + id + "' includes itself");
+      }
+      stack_.push_back(id);
+      std::unique_ptr<Node> body = tree_body(found->second);
+      stack_.pop_back();
+      return body;
+    }
+    if (options_.registry != nullptr && options_.registry->find(tag) != nullptr) {
+      return action_node(element, tag);  // the compact form <grab object="..."/>
+    }
+    std::vector<std::string> known = {"Sequence",  "Fallback", "ReactiveSequence",
+                                      "Parallel",  "Inverter", "RetryUntilSuccessful",
+                                      "Condition", "Action",   "SubTree"};
+    if (options_.registry != nullptr) {
+      for (const std::string& name : options_.registry->names()) known.push_back(name);
+    }
+    const std::string close = closest_match(tag, known);
+    fail(element, "unknown node <" + tag + ">" +
+                      (close.empty() ? "" : " (did you mean <" + close + ">?)") +
+                      "; selfsim reads Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
+                      "RetryUntilSuccessful, Condition, Action, SubTree and registered actions");
+  }
+
+  const std::string& file_;
+  const TreeReadOptions& options_;
+  const std::map<std::string, const XMLElement*>& trees_;
+  std::vector<std::string> stack_;
+  long nodes_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+std::string save_tree_xml(const Tree& tree, const ActionRegistry* registry) {
+  XMLDocument document;
+  document.InsertEndChild(document.NewDeclaration());
+  XMLElement* root = document.NewElement("root");
+  root->SetAttribute("BTCPP_format", "4");
+  root->SetAttribute("main_tree_to_execute", tree.id().c_str());
+  document.InsertEndChild(root);
+  XMLElement* behaviour = document.NewElement("BehaviorTree");
+  behaviour->SetAttribute("ID", tree.id().c_str());
+  root->InsertEndChild(behaviour);
+  if (!tree.empty()) behaviour->InsertEndChild(node_to_xml(document, tree.root()));
+  if (registry != nullptr && !tree.empty()) {
+    std::set<std::string> actions;
+    bool conditions = false;
+    collect_used(tree.root(), actions, conditions);
+    XMLElement* models = document.NewElement("TreeNodesModel");
+    for (const std::string& name : actions) {
+      const ActionType* type = registry->find(name);
+      if (type == nullptr) continue;
+      XMLElement* model = document.NewElement("Action");
+      model->SetAttribute("ID", name.c_str());
+      for (const PortSpec& spec : type->ports) {
+        XMLElement* port = document.NewElement("input_port");
+        port->SetAttribute("name", spec.key.c_str());
+        port->SetAttribute("type", "std::string");
+        std::string text = std::string(port_type_name(spec.type)) +
+                           (spec.required ? "" : ", optional") + ": " + spec.description;
+        port->SetText(text.c_str());
+        model->InsertEndChild(port);
+      }
+      models->InsertEndChild(model);
+    }
+    if (conditions) {
+      XMLElement* model = document.NewElement("Condition");
+      model->SetAttribute("ID", kClauseConditionId);
+      XMLElement* port = document.NewElement("input_port");
+      port->SetAttribute("name", "clause");
+      port->SetAttribute("type", "std::string");
+      port->SetText("a clause of the selfsim goal language");
+      model->InsertEndChild(port);
+      models->InsertEndChild(model);
+    }
+    root->InsertEndChild(models);
+  }
+  tinyxml2::XMLPrinter printer;
+  document.Print(&printer);
+  return printer.CStr();
+}
+
+Tree load_tree_xml(const std::string& text, const std::string& file,
+                   const TreeReadOptions& options) {
+  require_utf8(text, file);
+  XMLDocument document;
+  const auto fail = [&](int line, const std::string& message) {
+    SourcePlace place;
+    place.file = file;
+    place.line = line;
+    throw InputError(Diagnostic{place, message, ""});
+  };
+  if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    const char* detail = document.ErrorStr();
+    fail(document.ErrorLineNum(), std::string("malformed XML: ") + (detail ? detail : "?"));
+  }
+  const XMLElement* root = document.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "root") {
+    fail(root ? root->GetLineNum() : 1, "expected a BehaviorTree.CPP <root> element");
+  }
+  const char* format = root->Attribute("BTCPP_format");
+  if (format == nullptr || std::string(format) != "4") {
+    fail(root->GetLineNum(),
+         "only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got " +
+             std::string(format ? "BTCPP_format=\"" + std::string(format) + "\"" : "none"));
+  }
+  std::map<std::string, const XMLElement*> trees;
+  std::vector<std::string> order;
+  for (const XMLElement* child = root->FirstChildElement(); child;
+       child = child->NextSiblingElement()) {
+    const std::string tag = child->Name();
+    if (tag == "TreeNodesModel" || tag == "include") continue;
+    if (tag != "BehaviorTree") fail(child->GetLineNum(), "unexpected <" + tag + "> in <root>");
+    const std::string id = XmlReader::id_of(child);
+    if (id.empty()) fail(child->GetLineNum(), "a BehaviorTree needs an ID");
+    if (!trees.emplace(id, child).second) {
+      fail(child->GetLineNum(), "two BehaviorTrees with ID '" + id + "'");
+    }
+    order.push_back(id);
+  }
+  if (trees.empty()) fail(root->GetLineNum(), "no <BehaviorTree> in the file");
+  std::string main;
+  if (const char* named = root->Attribute("main_tree_to_execute")) {
+    main = named;
+    if (trees.count(main) == 0) {
+      fail(
+          root->GetLineNum(),
+          "main_tree_to_execute names '" + main + "', which is not a BehaviorTree here" + [&] {
+            const std::string close = closest_match(main, order);
+            return close.empty() ? std::string() : " (did you mean '" + close + "'?)";
+          }());
+    }
+  } else if (trees.size() == 1) {
+    main = order[0];
+  } else {
+    fail(root->GetLineNum(), "several BehaviorTrees and no main_tree_to_execute");
+  }
+  XmlReader reader(file, options, trees);
+  return Tree(main, reader.tree_body(trees.at(main)));
+}
+
+}  // namespace selfsim::bt

@@ -1,0 +1,108 @@
+// Minds that model minds: a believed world, how each belief is known, and models of others.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/sight/perception.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sight/sight.hpp"
+#include "engine/model/world.hpp"
+
+namespace selfsim {
+
+/// How a mind knows what it believes of one object or agent.
+enum class Knowledge : std::uint8_t {
+  kUnknown,     ///< not believed present anywhere (never seen, or seen to be gone)
+  kSeen,        ///< seen on this frame
+  kExpected,    ///< not seen, moved by an expectation (held: follows its holder's hand)
+  kMaintained,  ///< not seen, kept as last seen (belief maintenance)
+};
+
+/// The spelling of a knowledge value: `unknown`, `seen`, `expected`, `maintained`.
+const char* knowledge_name(Knowledge knowledge);
+
+/// What a mind records about one entity besides its believed state.
+struct BeliefMeta {
+  Knowledge how = Knowledge::kUnknown;
+  std::int64_t last_seen_frame = -1;  ///< -1: never seen
+};
+
+/// What a new mind (and every model in it) starts out believing.
+enum class InitialBeliefs {
+  kEverything,  ///< the parent's believed world (a shared, known start)
+  kOnlySelf,    ///< only its own body, where the parent believes it is; the rest is unknown
+};
+
+/// A mind: the world as its owner believes it, and a model of every other agent's mind, to a
+/// fixed depth. A plain value: copying copies the whole tree, independently. Every level runs
+/// the same code (`update`): perceive the source world from where it says the owner is, update
+/// beliefs (seen, expected, maintained, unknown), then re-imagine each modelled agent's
+/// percepts from this mind's believed world and recurse.
+class Mind {
+ public:
+  /// The all-seeing owner of the observer mode's root mind: it believes the truth.
+  static constexpr int kAllSeeing = -1;
+
+  Mind() = default;
+  /// A mind of `owner` (an agent index, or kAllSeeing) believing `world` (for kOnlySelf,
+  /// only `owner`'s own body in it), with `levels` levels of models below it (the scene's
+  /// mind_depth for a root). Models are built for every other agent of the scene.
+  Mind(const SceneModel& scene, int owner, const WorldState& world, int levels,
+       InitialBeliefs initial = InitialBeliefs::kEverything);
+
+  /// One frame, top down: perceive `source` (whose shapes `source_index` holds) from where it
+  /// says the owner is, update the beliefs, then update every model from this mind's beliefs.
+  /// An all-seeing mind simply believes `source`.
+  void update(const SceneModel& scene, const WorldState& source, const SightIndex& source_index);
+
+  /// The hypothetical robot's frame: the owner is cut off from sensors, its believed world is
+  /// changed directly (actions, expectations), and only the models are updated from it.
+  void update_models(const SceneModel& scene);
+
+  int owner() const { return owner_; }
+  /// Levels of models below this mind (0: it models nobody).
+  int levels() const { return levels_; }
+  /// The world as this mind believes it (absent entries: not believed to exist anywhere).
+  const WorldState& believed() const { return believed_; }
+  /// For the simulator: write the believed world directly (then call update_models).
+  WorldState& believed_for_writing() { return believed_; }
+  const BeliefMeta& object_meta(int object) const { return object_meta_[object]; }
+  const BeliefMeta& agent_meta(int agent) const { return agent_meta_[agent]; }
+  /// What the owner perceived on the last update (empty for the all-seeing mind).
+  const Percepts& percepts() const { return percepts_; }
+  /// Models of the other agents, in agent order (empty when levels() == 0).
+  const std::vector<Mind>& models() const { return models_; }
+  /// This mind's model of `agent`, or null (itself, or below the depth).
+  const Mind* model_of(int agent) const;
+  Mind* model_of(int agent);
+
+ private:
+  void believe_from(const SceneModel& scene, const WorldState& source,
+                    const SightIndex& source_index);
+  void update_agents(const SceneModel& scene, const WorldState& source,
+                     const SightIndex& source_index);
+  void update_objects(const SceneModel& scene, const WorldState& source,
+                      const SightIndex& source_index);
+  void follow_hands(const SceneModel& scene);
+  void sync_held_lists();
+  void update_models_from(const SceneModel& scene, const SightIndex& index);
+
+  int owner_ = kAllSeeing;
+  int levels_ = 0;
+  WorldState believed_;
+  std::vector<BeliefMeta> object_meta_;
+  std::vector<BeliefMeta> agent_meta_;
+  Percepts percepts_;
+  std::vector<Mind> models_;
+  /// Scratch space, rebuilt every frame: a copy of the mind does not copy it.
+  struct Scratch {
+    SightIndex imagined_index;  ///< this mind's believed world, for its models' percepts
+    Scratch() = default;
+    Scratch(const Scratch&) {}
+    Scratch& operator=(const Scratch&) { return *this; }
+  };
+  Scratch scratch_;
+};
+
+}  // namespace selfsim

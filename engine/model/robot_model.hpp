@@ -1,0 +1,109 @@
+// The robot's constant description: links, joints and collision primitives from URDF (urdfdom),
+// plus the sidecar (hands, eyes, named postures); forward kinematics with Eigen.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/model/geometry.hpp"
+
+namespace selfsim {
+
+/// A collision primitive attached to a link.
+struct LinkShape {
+  Shape shape;
+  Pose origin = Pose::Identity();  ///< link from shape
+};
+
+/// A rigid body of the robot.
+struct RobotLink {
+  std::string name;
+  int parent_joint = -1;  ///< joint whose child this link is; -1 for the root link
+  std::vector<LinkShape> shapes;
+};
+
+/// A joint; joints are stored parents first, so one forward pass computes every link.
+struct RobotJoint {
+  enum class Type { kFixed, kRevolute, kContinuous, kPrismatic };
+  std::string name;
+  Type type = Type::kFixed;
+  int parent_link = 0;
+  int child_link = 0;
+  Pose origin = Pose::Identity();  ///< parent link from joint frame at q = 0
+  Vec3 axis = Vec3::UnitZ();
+  double lower = 0, upper = 0;  ///< position limits (continuous: unbounded)
+  double max_velocity = 1;      ///< rad/s or m/s, from the URDF
+  int q_index = -1;             ///< index into the joint vector; -1 for fixed joints
+};
+
+/// A hand: the link it is on, the grasp frame in which a held object sits, and its arm's joints.
+struct RobotHand {
+  std::string name;  ///< e.g. "left", "right"
+  int link = 0;
+  Pose grasp = Pose::Identity();   ///< link from grasp frame
+  std::vector<int> arm_q_indices;  ///< joint-vector indices of this arm, shoulder first
+  double reach = 0.8;              ///< how far from the hand an object may be to be grabbed
+};
+
+/// A named arm posture for one hand: target values of that arm's joints.
+struct RobotPosture {
+  std::string name;  ///< e.g. "front", "side", "behind"
+  int hand = 0;
+  std::vector<double> arm_values;  ///< one per RobotHand::arm_q_indices
+};
+
+/// Where the robot sees from.
+struct RobotEyes {
+  int link = 0;
+  Pose offset = Pose::Identity();  ///< link from eye frame; the eye looks along its +x
+  double fov_horizontal_deg = 90;
+  double fov_vertical_deg = 70;
+  double range = 10;
+};
+
+/// The robot's kinematic and collision model. Constant once loaded; shared as shared_ptr<const>.
+class RobotModel {
+ public:
+  /// Reads a URDF (through urdfdom) and its sidecar JSON; throws InputError with the place.
+  static std::shared_ptr<const RobotModel> load(const std::string& urdf_path,
+                                                const std::string& sidecar_path);
+
+  const std::string& name() const { return name_; }
+  const std::vector<RobotLink>& links() const { return links_; }
+  const std::vector<RobotJoint>& joints() const { return joints_; }
+  const std::vector<RobotHand>& hands() const { return hands_; }
+  const std::vector<RobotPosture>& postures() const { return postures_; }
+  const RobotEyes& eyes() const { return eyes_; }
+  int dof() const { return dof_; }
+  const Eigen::VectorXd& home() const { return home_; }  ///< the sidecar's initial joint vector
+  /// Joint index of a moving joint by its q index, for limits and velocities.
+  const RobotJoint& joint_for_q(int q_index) const { return joints_[q_to_joint_[q_index]]; }
+  int find_link(const std::string& name) const;               ///< -1 if absent
+  int find_hand(const std::string& name) const;               ///< -1 if absent
+  int find_posture(int hand, const std::string& name) const;  ///< -1 if absent
+  /// Link pairs that never collide with each other (adjacent links and the sidecar's list).
+  const std::vector<std::pair<int, int>>& allowed_collisions() const { return allowed_; }
+
+  // Filled by the loader (and by tests that build a model by hand).
+  std::string name_;
+  std::vector<RobotLink> links_;
+  std::vector<RobotJoint> joints_;
+  std::vector<int> q_to_joint_;
+  std::vector<RobotHand> hands_;
+  std::vector<RobotPosture> postures_;
+  std::vector<std::pair<int, int>> allowed_;
+  RobotEyes eyes_;
+  int dof_ = 0;
+  Eigen::VectorXd home_;
+};
+
+/// Sets the arm joints of posture `posture` (an index into postures()) in the joint vector `q`.
+void apply_posture(const RobotModel& model, int posture, Eigen::VectorXd& q);
+
+/// World pose of every link for a base pose and joint vector (Pinocchio style: model in, data out).
+void forward_kinematics(const RobotModel& model, const Pose2& base, const Eigen::VectorXd& q,
+                        std::vector<Pose>& link_world);
+
+}  // namespace selfsim

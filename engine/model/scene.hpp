@@ -1,0 +1,112 @@
+// The scene's constant model (bodies, regions, objects, agents, settings) and its loading.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/names.hpp"
+#include "engine/model/geometry.hpp"
+#include "engine/model/robot_model.hpp"
+#include "engine/model/world.hpp"
+
+namespace selfsim {
+
+/// A fixed body that blocks sight and motion: walls, tables, occluders.
+struct StaticBody {
+  std::string name;
+  Shape shape;
+  Pose pose = Pose::Identity();
+};
+
+/// A named volume: a goal area, a repository, a room, or a container that holds objects.
+struct Region {
+  std::string name;
+  std::string kind;  ///< "area", "room", "container", ... (free text, documented)
+  Shape shape;       ///< the volume
+  Pose pose = Pose::Identity();
+  int parent = -1;  ///< the smallest region containing this one, or -1
+};
+
+/// A movable object's constant description.
+struct ObjectModel {
+  std::string id;
+  std::string kind;  ///< e.g. "cylinder", "football"
+  std::string colour;
+  Shape shape;
+  bool graspable = true;
+};
+
+/// A human's simple body: a torso cylinder standing on the floor and a head sphere on top.
+struct HumanBody {
+  double torso_radius = 0.2;
+  double torso_height = 1.45;
+  double head_radius = 0.12;
+  double eye_height = 1.6;  ///< above the floor
+};
+
+/// Where an agent looks: a fixed heading, or turning to track another agent.
+struct Gaze {
+  enum class Mode { kFixed, kTrack };
+  Mode mode = Mode::kFixed;
+  double yaw = 0;   ///< kFixed: world heading (radians)
+  int target = -1;  ///< kTrack: agent index
+};
+
+/// An agent's constant description.
+struct AgentModel {
+  enum class Kind { kRobot, kHuman };
+  std::string name;
+  Kind kind = Kind::kHuman;
+  std::shared_ptr<const RobotModel> robot;  ///< robots only
+  HumanBody body;                           ///< humans only
+  double fov_horizontal_deg = 120;          ///< humans (robots: RobotEyes)
+  double fov_vertical_deg = 90;
+  double range = 12;
+  Gaze gaze;
+  int hands = 2;  ///< how many things it can hold (robots: RobotModel hands)
+};
+
+/// The whole constant scene. Shared as std::shared_ptr<const SceneModel>.
+struct SceneModel {
+  std::string name;
+  std::string path;                   ///< the file it was loaded from
+  double frame_rate = 30;             ///< frames per second of the virtual clock
+  int mind_depth = 2;                 ///< levels of minds modelling minds
+  double visibility_threshold = 0.3;  ///< fraction of sample points that must be in sight
+  int root_agent = -1;                ///< observer mode: a robot whose mind is the root, or -1
+  std::vector<StaticBody> bodies;
+  std::vector<Region> regions;
+  std::vector<ObjectModel> objects;
+  std::vector<AgentModel> agents;
+
+  int find_object(const std::string& id) const;  ///< -1 if absent
+  int find_agent(const std::string& name) const;
+  int find_region(const std::string& name) const;
+  /// The most specific region containing `point` (containers before rooms), or -1.
+  int region_at(const Vec3& point) const;
+  /// Every name goals may use (objects, agents, regions, kinds), for "did you mean".
+  std::vector<std::string> names() const;
+};
+
+/// A loaded scene: the constant model and the initial world.
+struct Scene {
+  std::shared_ptr<const SceneModel> model;
+  WorldState initial;
+};
+
+/// The volume of a region's shape (m^3); the smallest region around a point is the most specific.
+double region_volume(const Region& region);
+
+/// The names a scene offers to goals (agents with their kinds, objects, kinds, regions).
+NameTable name_table(const SceneModel& scene);
+
+/// The most minds a scene's mind tree may hold (every agent modelled to `mind_depth`).
+inline constexpr int kMaxMinds = 10000;
+
+/// Reads a scene JSON file (and the robots' URDFs it names, relative to the file);
+/// throws InputError with line/column or JSON pointer on any problem.
+Scene load_scene(const std::string& path);
+
+}  // namespace selfsim

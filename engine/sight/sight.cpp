@@ -1,0 +1,255 @@
+// Sight lines: a bounding-box prefilter, then exact segment tests in each primitive's frame.
+#include "engine/sight/sight.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+
+namespace selfsim {
+
+namespace {
+
+// Shapes whose bounding boxes the prefilter tests at once (a multiple of the vector width).
+constexpr int kBlock = 16;
+
+// Where padding boxes sit: a point no segment of a scene of sane size reaches.
+constexpr float kFarAway = 1e30f;
+
+// How much a single-precision bounding box is widened so that rounding in the prefilter (float
+// arithmetic on coordinates up to a few kilometres) never rejects a shape the exact test would
+// accept. A false alarm only costs an exact test.
+inline float margin(double coordinate) { return float(1e-4 + 1e-6 * std::abs(coordinate)); }
+
+// Narrows [lo, hi] to the parameters t at which origin + t * delta lies strictly inside the
+// slab |x| < half on one axis. Returns false when that leaves nothing.
+inline bool clip_slab(double origin, double delta, double half, double& lo, double& hi) {
+  if (delta == 0) return std::abs(origin) < half;
+  const double inverse = 1.0 / delta;
+  double t0 = (-half - origin) * inverse;
+  double t1 = (half - origin) * inverse;
+  if (t0 > t1) std::swap(t0, t1);
+  lo = std::max(lo, t0);
+  hi = std::min(hi, t1);
+  return lo < hi;
+}
+
+// Narrows [lo, hi] to where the line is strictly inside the infinite cylinder x^2 + y^2 < r^2.
+inline bool clip_cylinder_side(const Vec3& origin, const Vec3& delta, double radius, double& lo,
+                               double& hi) {
+  const double a = delta.x() * delta.x() + delta.y() * delta.y();
+  const double b = origin.x() * delta.x() + origin.y() * delta.y();  // half the linear term
+  const double c = origin.x() * origin.x() + origin.y() * origin.y() - radius * radius;
+  if (a == 0) return c < 0;
+  const double discriminant = b * b - a * c;
+  if (discriminant <= 0) return false;
+  const double root = std::sqrt(discriminant);
+  lo = std::max(lo, (-b - root) / a);
+  hi = std::min(hi, (-b + root) / a);
+  return lo < hi;
+}
+
+// Does the segment origin + t * delta, t in [0, 1], come strictly closer than `radius` to
+// `centre`? (Its intersection with the open ball then has positive length.)
+inline bool segment_enters_ball(const Vec3& origin, const Vec3& delta, const Vec3& centre,
+                                double radius) {
+  const Vec3 offset = origin - centre;
+  const double length_squared = delta.squaredNorm();
+  double t = length_squared > 0 ? -offset.dot(delta) / length_squared : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return (offset + t * delta).squaredNorm() < radius * radius;
+}
+
+}  // namespace
+
+double bounding_radius(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.norm() / 2;
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCylinder:
+      return std::sqrt(shape.radius * shape.radius + shape.length * shape.length / 4);
+    case ShapeKind::kCapsule:
+      return shape.radius + shape.length / 2;
+  }
+  return 0;
+}
+
+bool SightIgnore::ignores(const ShapeOwner& owner) const {
+  for (int i = 0; i < count; ++i) {
+    const ShapeOwner& ignored = owners[i];
+    if (ignored.kind == owner.kind && ignored.index == owner.index &&
+        (whole_owner[i] || ignored.part == owner.part)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shapes)) {
+  std::vector<Aabb> boxes;
+  boxes.reserve(shapes_.size());
+  for (const PlacedShape& placed : shapes_) boxes.push_back(bounding_box(placed));
+  // Big shapes (walls, tables, torsos) block most lines; testing them first ends blocked
+  // queries sooner. The order never changes an answer, only how fast it comes.
+  std::vector<int> order(shapes_.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto volume = [&boxes](int i) { return (boxes[i].max - boxes[i].min).prod(); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double va = volume(a), vb = volume(b);
+    return va > vb || (va == vb && a < b);
+  });
+  padded_ = int((shapes_.size() + kBlock - 1) / kBlock * kBlock);
+  // Padding boxes sit far away as points: no segment of a sane scene reaches them.
+  bounds_.assign(6 * std::size_t(padded_), kFarAway);
+  prepared_.reserve(order.size());
+  for (std::size_t slot = 0; slot < order.size(); ++slot) {
+    const PlacedShape& placed = shapes_[order[slot]];
+    const Aabb& box = boxes[order[slot]];
+    for (int axis = 0; axis < 3; ++axis) {
+      bounds_[axis * padded_ + slot] = float(box.min[axis]) - margin(box.min[axis]);
+      bounds_[(axis + 3) * padded_ + slot] = float(box.max[axis]) + margin(box.max[axis]);
+    }
+    Prepared prepared;
+    prepared.shape_from_world_rotation = placed.pose.linear().transpose();
+    prepared.centre = placed.pose.translation();
+    prepared.kind = placed.shape.kind;
+    prepared.owner = placed.owner;
+    prepared.ball_radius = bounding_radius(placed.shape);
+    prepared.half = placed.shape.kind == ShapeKind::kBox
+                        ? Vec3(placed.shape.size / 2)
+                        : Vec3(placed.shape.radius, placed.shape.radius, placed.shape.length / 2);
+    prepared_.push_back(prepared);
+  }
+}
+
+bool SightIndex::blocks(const Prepared& shape, const Vec3& from, const Vec3& delta) const {
+  if (shape.kind == ShapeKind::kSphere) {
+    return segment_enters_ball(from, delta, shape.centre, shape.half.x());
+  }
+  const Vec3 origin = shape.shape_from_world_rotation * (from - shape.centre);
+  const Vec3 direction = shape.shape_from_world_rotation * delta;
+  double lo = 0;
+  double hi = 1;
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return clip_slab(origin.x(), direction.x(), shape.half.x(), lo, hi) &&
+             clip_slab(origin.y(), direction.y(), shape.half.y(), lo, hi) &&
+             clip_slab(origin.z(), direction.z(), shape.half.z(), lo, hi);
+    case ShapeKind::kCylinder:
+      return clip_slab(origin.z(), direction.z(), shape.half.z(), lo, hi) &&
+             clip_cylinder_side(origin, direction, shape.half.x(), lo, hi);
+    case ShapeKind::kCapsule: {
+      // A capsule is a cylinder between two balls; its interior is covered by theirs.
+      if (clip_slab(origin.z(), direction.z(), shape.half.z(), lo, hi) &&
+          clip_cylinder_side(origin, direction, shape.half.x(), lo, hi)) {
+        return true;
+      }
+      const Vec3 cap(0, 0, shape.half.z());
+      return segment_enters_ball(origin, direction, cap, shape.half.x()) ||
+             segment_enters_ball(origin, direction, -cap, shape.half.x());
+    }
+    case ShapeKind::kSphere:
+      break;
+  }
+  return false;
+}
+
+bool SightIndex::line_clear(const Vec3& from, const Vec3& to, const SightIgnore& ignore) const {
+  assert(from.allFinite() && to.allFinite());
+  const Vec3 delta = to - from;
+  // Tiny components get a tiny stand-in of the same sign, so the box test needs no branch per
+  // axis and never meets 0 * inf: an axis-parallel line gets huge slab parameters with the
+  // right signs. The stand-in moves the line by far less than the boxes' margin.
+  auto inverse = [](double d) {
+    constexpr double kTiny = 1e-20;
+    return float(1.0 / (std::abs(d) < kTiny ? std::copysign(kTiny, d) : d));
+  };
+  const float inv_x = inverse(delta.x());
+  const float inv_y = inverse(delta.y());
+  const float inv_z = inverse(delta.z());
+  const float fx = float(from.x()), fy = float(from.y()), fz = float(from.z());
+  const float* min_x = bounds_.data();
+  const float* min_y = min_x + padded_;
+  const float* min_z = min_y + padded_;
+  const float* max_x = min_z + padded_;
+  const float* max_y = max_x + padded_;
+  const float* max_z = max_y + padded_;
+  const int shape_count = int(prepared_.size());
+  for (int base = 0; base < padded_; base += kBlock) {
+    // A fixed-length loop without branches, which the compiler turns into vector code.
+    unsigned char touched[kBlock];
+    for (int j = 0; j < kBlock; ++j) {
+      const int i = base + j;
+      const float tx0 = (min_x[i] - fx) * inv_x, tx1 = (max_x[i] - fx) * inv_x;
+      const float ty0 = (min_y[i] - fy) * inv_y, ty1 = (max_y[i] - fy) * inv_y;
+      const float tz0 = (min_z[i] - fz) * inv_z, tz1 = (max_z[i] - fz) * inv_z;
+      const float lo = std::max(std::max(std::min(tx0, tx1), std::min(ty0, ty1)),
+                                std::max(std::min(tz0, tz1), 0.0f));
+      const float hi = std::min(std::min(std::max(tx0, tx1), std::max(ty0, ty1)),
+                                std::min(std::max(tz0, tz1), 1.0f));
+      touched[j] = lo <= hi;
+    }
+    const int end = std::min(base + kBlock, shape_count);
+    for (int i = base; i < end; ++i) {
+      if (!touched[i - base]) continue;
+      const Prepared& shape = prepared_[i];
+      if (ignore.count > 0 && ignore.ignores(shape.owner)) continue;
+      if (blocks(shape, from, delta)) return false;
+    }
+  }
+  return true;
+}
+
+void SightIndex::gather(const Vec3& from, const Vec3& centre, double radius,
+                        const SightIgnore& ignore, SightBundle& bundle) const {
+  bundle.from_ = from;
+  bundle.centre_ = centre;
+  bundle.radius_ = radius;
+  bundle.candidates_.clear();
+  // Every segment from `from` to a point p within `radius` of `centre` stays within `radius`
+  // of the segment from `from` to `centre` (its point at t is t * (p - centre) away), so a
+  // shape whose ball is farther than that can block none of them.
+  const Vec3 axis = centre - from;
+  const double axis_squared = axis.squaredNorm();
+  for (int i = 0; i < int(prepared_.size()); ++i) {
+    const Prepared& shape = prepared_[i];
+    if (ignore.count > 0 && ignore.ignores(shape.owner)) continue;
+    const Vec3 offset = shape.centre - from;
+    const double t = axis_squared > 0 ? std::clamp(offset.dot(axis) / axis_squared, 0.0, 1.0) : 0.0;
+    const double reach = shape.ball_radius + radius + 1e-9;
+    if ((offset - t * axis).squaredNorm() >= reach * reach) continue;
+    // Balls are loose around flat shapes (walls, table tops): also ask the shape's bounding box
+    // grown by `radius`, which holds every point within `radius` of the box.
+    double lo = 0;
+    double hi = 1;
+    bool touches = true;
+    for (int a = 0; a < 3 && touches; ++a) {
+      const double low = bounds_[a * padded_ + i] - radius;
+      const double high = bounds_[(a + 3) * padded_ + i] + radius;
+      if (axis[a] == 0) {
+        touches = from[a] >= low && from[a] <= high;
+        continue;
+      }
+      double t0 = (low - from[a]) / axis[a];
+      double t1 = (high - from[a]) / axis[a];
+      if (t0 > t1) std::swap(t0, t1);
+      lo = std::max(lo, t0);
+      hi = std::min(hi, t1);
+      touches = lo <= hi;
+    }
+    if (touches) bundle.candidates_.push_back(i);
+  }
+}
+
+bool SightIndex::line_clear(const SightBundle& bundle, const Vec3& to) const {
+  assert((to - bundle.centre_).norm() <= bundle.radius_ * (1 + 1e-9) + 1e-9);
+  const Vec3 delta = to - bundle.from_;
+  for (int i : bundle.candidates_) {
+    if (blocks(prepared_[i], bundle.from_, delta)) return false;
+  }
+  return true;
+}
+
+}  // namespace selfsim
