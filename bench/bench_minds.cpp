@@ -8,10 +8,10 @@
 #include <memory>
 #include <string>
 
-#include "engine/model/bodies.hpp"
 #include "engine/mind/mind.hpp"
-#include "engine/sight/perception.hpp"
+#include "engine/model/bodies.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/sight/perception.hpp"
 #include "engine/sight/sight.hpp"
 
 using namespace selfsim;

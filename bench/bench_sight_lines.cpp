@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "engine/model/bodies.hpp"
-#include "engine/sight/perception.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/sight/perception.hpp"
 #include "engine/sight/sight.hpp"
 
 using selfsim::PlacedShape;

@@ -5,8 +5,8 @@
 
 #include "cli/commands.hpp"
 #include "dsl/events.hpp"
-#include "engine/replay/replay.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/replay/replay.hpp"
 
 namespace selfsim::cli {
 

@@ -9,8 +9,8 @@
 #include "cli/commands.hpp"
 #include "dsl/diagnostics.hpp"
 #include "engine/model/bodies.hpp"
-#include "engine/sight/perception.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/sight/perception.hpp"
 
 namespace selfsim::cli {
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "dsl/events.hpp"
-#include "engine/replay/replay.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/replay/replay.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include "dsl/diagnostics.hpp"
 #include "engine/model/bodies.hpp"
-#include "engine/sight/perception.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/sight/perception.hpp"
 #include "engine/sight/sight.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

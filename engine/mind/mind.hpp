@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/sight/perception.hpp"
 #include "engine/model/scene.hpp"
-#include "engine/sight/sight.hpp"
 #include "engine/model/world.hpp"
+#include "engine/sight/perception.hpp"
+#include "engine/sight/sight.hpp"
 
 namespace selfsim {
 

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "engine/model/scene.hpp"
-#include "engine/sight/sight.hpp"
 #include "engine/model/world.hpp"
+#include "engine/sight/sight.hpp"
 
 namespace selfsim {
 

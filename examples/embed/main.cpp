@@ -1,7 +1,7 @@
 // A controller embedding selfsim's observer: events, then world snapshots, then questions.
 #include <iostream>
-#include <selfsim/engine/replay/replay.hpp>
 #include <selfsim/engine/model/scene.hpp>
+#include <selfsim/engine/replay/replay.hpp>
 #include <selfsim/selfsim.hpp>
 #include <string>
 

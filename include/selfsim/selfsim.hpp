@@ -12,21 +12,21 @@
 
 // engine: scenes, bodies, perception, minds, goals, behaviour trees, the simulator.
 #include "engine/action/action.hpp"
-#include "engine/model/bodies.hpp"
 #include "engine/bt/tree.hpp"
 #include "engine/bt/tree_io.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/bt/tree_xml.hpp"
-#include "engine/model/geometry.hpp"
 #include "engine/goals/goal_eval.hpp"
 #include "engine/mind/mind.hpp"
-#include "engine/replay/replay.hpp"
-#include "engine/sight/perception.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/model/geometry.hpp"
 #include "engine/model/robot_model.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/model/world.hpp"
+#include "engine/replay/replay.hpp"
+#include "engine/sight/perception.hpp"
 #include "engine/sight/sight.hpp"
 #include "engine/sim/simulator.hpp"
-#include "engine/model/world.hpp"
 
 // planners: motion planning (OMPL and FCL stay behind these headers).
 #include "planners/collision.hpp"

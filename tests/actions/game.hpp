@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "actions/builtins.hpp"
-#include "engine/model/bodies.hpp"
 #include "engine/bt/tree.hpp"
+#include "engine/model/bodies.hpp"
 #include "engine/model/scene.hpp"
 #include "planners/motion.hpp"
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/model/bodies.hpp"
 #include "engine/mind/mind.hpp"
+#include "engine/model/bodies.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sight/sight.hpp"
 

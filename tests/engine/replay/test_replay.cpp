@@ -3,8 +3,8 @@
 
 #include "dsl/events.hpp"
 #include "engine/model/bodies.hpp"
-#include "engine/replay/replay.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/replay/replay.hpp"
 
 using namespace selfsim;
 

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "engine/model/bodies.hpp"
-#include "engine/sight/perception.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/sight/perception.hpp"
 
 using namespace selfsim;
 
