@@ -13,12 +13,10 @@
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
 #include "dsl/diagnostics.hpp"
-#include "dsl/names.hpp"
-#include "dsl/parser.hpp"
-#include "engine/bt/tree_io.hpp"
-#include "engine/goals/goal_eval.hpp"
-#include "engine/model/scene.hpp"
+#include "engine/sim/action_log.hpp"
+#include "engine/sim/problem.hpp"
 #include "engine/sim/simulator.hpp"
+#include "engine/trace/trace.hpp"
 #include "planners/motion.hpp"
 
 namespace selfsim::cli {
@@ -41,27 +39,6 @@ std::string fixed(double value, int digits = 3) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", digits, value);
   return text;
-}
-
-// The goal set to follow: the one named, or the only one in the file.
-const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name) {
-  const SourcePlace place{file.file, 0, 0, ""};
-  if (name.empty()) {
-    if (file.sets.size() == 1) return file.sets.front();
-    std::string names;
-    for (const std::string& set : file.set_names()) names += (names.empty() ? "" : ", ") + set;
-    throw InputError(Diagnostic{
-        place, "the file has several goal sets; choose one with --goals-name (" + names + ")", ""});
-  }
-  const GoalSet* set = file.find(name);
-  if (set == nullptr) {
-    const std::string close = closest_match(name, file.set_names());
-    throw InputError(Diagnostic{
-        place,
-        "no goal set '" + name + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"),
-        ""});
-  }
-  return *set;
 }
 
 std::string text_report(const nlohmann::ordered_json& report, const SimulateOptions& options) {
@@ -135,50 +112,27 @@ int run_simulate(SimulateOptions options) {
           {{options.trace, 0, 0, ""}, "cannot write the trace: it is the input file " + input, ""});
     }
   }
-  const Scene scene = load_scene(options.scene);
-  const bool has_robot =
-      std::any_of(scene.model->agents.begin(), scene.model->agents.end(),
-                  [](const AgentModel& agent) { return agent.kind == AgentModel::Kind::kRobot; });
-  if (!has_robot) {
-    SourcePlace place;
-    place.file = options.scene;
-    place.json_pointer = "/agents";
-    throw InputError({place, "the scene has no robot: there is nothing to simulate", ""});
-  }
-  auto planner = std::make_shared<MotionPlanner>(scene.model, options.seed);
-  ActionRegistry registry;
-  register_builtin_actions(registry, planner);
-
   SimulatorOptions simulator_options;
   simulator_options.seed = options.seed;
-  simulator_options.record_trace = !options.trace.empty();
-  Simulator simulator = Simulator::from_scene(scene, simulator_options);
+  // The registry is filled once the planner exists, and the planner needs the scene.
+  ActionRegistry registry;
+  Problem problem = Problem::load(options.scene, registry, simulator_options);
+  auto planner = std::make_shared<MotionPlanner>(problem.scene().model, options.seed);
+  register_builtin_actions(registry, planner);
 
-  bt::TreeReadOptions read;
-  read.registry = &registry;
-  read.scene = scene.model.get();
-  read.agent = simulator.agent();
-  const SceneModel& model = *scene.model;
-  const int agent = simulator.agent();
-  read.check_clause = [&model, agent](const std::string& clause) -> std::string {
-    try {
-      compile_clause(*parse_clause(clause, SourcePlace{"condition", 1, 1, ""}), model, agent);
-      return "";
-    } catch (const InputError& error) {
-      return error.diagnostic().message;
-    }
-  };
-  simulator.set_tree(bt::load_tree(options.tree, read));
-
+  const bt::Tree tree = problem.load_tree(options.tree);
   if (!options.goals.empty()) {
-    const GoalFile file = load_goal_file(options.goals);
-    resolve_names(file, name_table(model));
-    const GoalSet& set = choose_goal_set(file, options.goals_name);
-    options.goals_name = set.name;
-    simulator.set_goals(GoalTracker(model, set.goals, agent));
+    problem.load_goals(options.goals, options.goals_name);
+    options.goals_name = problem.goal_set_name();
   } else if (!options.goals_name.empty()) {
     throw InputError(Diagnostic{SourcePlace{}, "--goals-name needs --goals FILE", ""});
   }
+  Simulator simulator = problem.simulator();
+  simulator.set_tree(tree);
+  ActionLog log;
+  TraceRecorder trace;
+  simulator.add_listener(&log);
+  if (!options.trace.empty()) simulator.add_listener(&trace);
 
   const auto started = std::chrono::steady_clock::now();
   const RunStatus run = simulator.run_until_idle(options.max_frames);
@@ -190,9 +144,11 @@ int run_simulate(SimulateOptions options) {
               << " ms (" << fixed(simulator.frame() / wall_s, 0) << " frames/s)\n";
   }
 
-  nlohmann::ordered_json report = simulator.report_json();
+  nlohmann::ordered_json report = report_json(simulator, log.records());
   if (run == RunStatus::kFrameLimit) report["stopped_at_frame_limit"] = options.max_frames;
-  if (!options.trace.empty()) write_file_atomically(options.trace, simulator.trace_json().dump());
+  if (!options.trace.empty()) {
+    write_file_atomically(options.trace, trace.trace_json(simulator, log.records()).dump());
+  }
   if (options.json) {
     std::cout << report.dump(2) << "\n";
   } else {

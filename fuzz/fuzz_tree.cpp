@@ -13,7 +13,9 @@
 #include "engine/bt/tree_io.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/bt/tree_xml.hpp"
-#include "engine/goals/goal_eval.hpp"
+#include "engine/goals/compile.hpp"
+#include "engine/goals/evaluate.hpp"
+#include "engine/goals/tracker.hpp"
 #include "engine/model/scene.hpp"
 #include "tests/engine/bt/test_bt_fixtures.hpp"
 

@@ -227,9 +227,24 @@ Status Retry::on_tick(TickContext& context) {
 ConditionNode::ConditionNode(std::string clause)
     : clause_(std::move(clause)), parsed_(parse_clause(clause_, SourcePlace{})) {}
 
-ConditionNode::ConditionNode(std::string clause, ClausePtr parsed)
-    : clause_(std::move(clause)), parsed_(std::move(parsed)) {
+ConditionNode::ConditionNode(std::string clause, ClausePtr parsed, CompiledClausePtr compiled)
+    : clause_(std::move(clause)), parsed_(std::move(parsed)), compiled_(std::move(compiled)) {
   if (!parsed_) throw std::invalid_argument("ConditionNode: no parsed clause for " + clause_);
+}
+
+void Tree::compile_conditions(const SceneModel& scene, int agent) {
+  if (root_) bt::compile_conditions(*root_, scene, agent);
+}
+
+void compile_conditions(Node& node, const SceneModel& scene, int agent) {
+  if (node.kind() == NodeKind::kCondition) {
+    auto& condition = static_cast<ConditionNode&>(node);
+    if (!condition.compiled_)
+      condition.compiled_ = compile_clause(*condition.parsed_, scene, agent);
+  }
+  for (const std::unique_ptr<Node>& child : node.children()) {
+    compile_conditions(*child, scene, agent);
+  }
 }
 
 Status ConditionNode::on_tick(TickContext& context) {

@@ -8,6 +8,7 @@
 
 #include "dsl/ast.hpp"
 #include "engine/action/action.hpp"
+#include "engine/goals/compile.hpp"
 
 namespace selfsim::bt {
 
@@ -230,8 +231,9 @@ class ConditionNode : public Node {
  public:
   /// Parses `clause` (throws InputError, placed within the clause text, when it is not one).
   explicit ConditionNode(std::string clause);
-  /// Takes a clause parsed elsewhere; `clause` is its text.
-  ConditionNode(std::string clause, ClausePtr parsed);
+  /// Takes a clause parsed elsewhere; `clause` is its text. `compiled` (optional) is the clause
+  /// resolved against the scene the tree runs in (tree readers given a scene compile it).
+  ConditionNode(std::string clause, ClausePtr parsed, CompiledClausePtr compiled = nullptr);
   NodeKind kind() const override { return NodeKind::kCondition; }
   std::unique_ptr<Node> clone() const override { return std::make_unique<ConditionNode>(*this); }
   /// The clause as written ("human sees robot carries football").
@@ -239,14 +241,24 @@ class ConditionNode : public Node {
   /// The parsed clause, for evaluators.
   const Clause& parsed() const { return *parsed_; }
   const ClausePtr& parsed_ptr() const { return parsed_; }
+  /// The clause resolved against the scene, or null when the tree was made without one
+  /// (constant once set, and shared by copies: a copy of the tree never recompiles).
+  const CompiledClausePtr& compiled() const { return compiled_; }
 
  protected:
   Status on_tick(TickContext& context) override;
 
  private:
+  friend void compile_conditions(Node& node, const SceneModel& scene, int agent);
   std::string clause_;
   ClausePtr parsed_;
+  CompiledClausePtr compiled_;
 };
+
+/// Compiles, against `scene` with `agent` as `me`, every Condition below `node` that was made
+/// without a scene (trees built in code); compiled ones are kept. Throws InputError as
+/// compile_clause does.
+void compile_conditions(Node& node, const SceneModel& scene, int agent);
 
 /// A registered action type with its parameters; starts the action on its first tick, advances
 /// it one frame per tick after that, and applies its expectations when it succeeds.
@@ -292,6 +304,8 @@ class Tree {
   Status tick(TickContext& context);
   /// Halts everything running and resets to idle.
   void halt(TickContext& context);
+  /// compile_conditions on the whole tree.
+  void compile_conditions(const SceneModel& scene, int agent);
   Status status() const { return root_ ? root_->status() : Status::kIdle; }
   bool empty() const { return !root_; }
   const Node& root() const { return *root_; }

@@ -75,6 +75,17 @@ std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& option
     *problem = placed(error);
     return nullptr;
   }
+  if (options.scene != nullptr && options.agent >= 0) {
+    // Compiled once, here: the node keeps the resolved clause, so running it never compiles.
+    try {
+      node = std::make_unique<ConditionNode>(
+          clause, node->parsed_ptr(),
+          compile_clause(node->parsed(), *options.scene, options.agent));
+    } catch (const InputError& error) {
+      *problem = "in the clause '" + clause + "': " + error.diagnostic().message;
+      return nullptr;
+    }
+  }
   if (options.check_clause) {
     const std::string extra = options.check_clause(clause);
     if (!extra.empty()) {

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "dsl/events.hpp"
-#include "engine/goals/goal_eval.hpp"
+#include "engine/goals/compile.hpp"
+#include "engine/goals/evaluate.hpp"
+#include "engine/goals/tracker.hpp"
 #include "engine/mind/mind.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sight/sight.hpp"

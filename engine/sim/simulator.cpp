@@ -1,79 +1,57 @@
 // The hypothetical robot's frame loop, its action timeline, and snapshots as values.
 #include "engine/sim/simulator.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
+#include "engine/goals/evaluate.hpp"
 #include "engine/model/bodies.hpp"
 
 namespace selfsim {
 
 namespace {
 
-// Condition nodes answered on the hypothetical robot's own mind, clauses compiled once.
+// Condition nodes answered on the hypothetical robot's own mind, by the clause each node keeps
+// compiled (set_tree compiles those made without a scene).
 class MindConditions : public bt::ConditionEvaluator {
  public:
-  MindConditions(const SceneModel& scene, const Mind& mind, int agent,
-                 std::map<std::string, CompiledClausePtr>& compiled)
-      : scene_(scene), mind_(mind), agent_(agent), compiled_(compiled) {}
+  MindConditions(const SceneModel& scene, const Mind& mind) : scene_(scene), mind_(mind) {}
 
   bool holds(const bt::ConditionNode& condition, const bt::TickContext& context) override {
     (void)context;
-    auto found = compiled_.find(condition.clause());
-    if (found == compiled_.end()) {
-      found =
-          compiled_.emplace(condition.clause(), compile_clause(condition.parsed(), scene_, agent_))
-              .first;
-    }
-    return selfsim::holds(*found->second, scene_, mind_);
+    return selfsim::holds(*condition.compiled(), scene_, mind_);
   }
 
  private:
   const SceneModel& scene_;
   const Mind& mind_;
-  int agent_;
-  std::map<std::string, CompiledClausePtr>& compiled_;
 };
 
-// Writes each action's start and end into the simulator's timeline.
-class Timeline : public bt::ActionObserver {
+// Tells the simulator's listeners what the tree's action nodes do.
+class ListenerRelay : public bt::ActionObserver {
  public:
-  explicit Timeline(std::vector<ActionRecord>& records) : records_(records) {}
+  ListenerRelay(const Simulator& simulator, const std::vector<SimulationListener*>& listeners)
+      : simulator_(simulator), listeners_(listeners) {}
 
   void action_started(const bt::ActionNode& node, const ActionContext& context) override {
-    ActionRecord record;
-    record.action = node.action();
-    record.params = node.params();
-    record.start_frame = context.frame();
-    record.start_s = context.time();
-    records_.push_back(std::move(record));
+    (void)context;
+    for (SimulationListener* listener : listeners_) listener->action_started(simulator_, node);
   }
   void action_ended(const bt::ActionNode& node, const ActionResult& result,
                     const ActionContext& context) override {
-    close(node, context,
-          result.status == ActionStatus::kSuccess ? ActionRecord::Outcome::kSuccess
-                                                  : ActionRecord::Outcome::kFailure,
-          result.reason);
+    (void)context;
+    for (SimulationListener* listener : listeners_) {
+      listener->action_ended(simulator_, node, result);
+    }
   }
   void action_halted(const bt::ActionNode& node, const ActionContext& context) override {
-    close(node, context, ActionRecord::Outcome::kHalted, "halted");
+    (void)context;
+    for (SimulationListener* listener : listeners_) listener->action_halted(simulator_, node);
   }
 
  private:
-  void close(const bt::ActionNode& node, const ActionContext& context,
-             ActionRecord::Outcome outcome, const std::string& reason) {
-    for (auto record = records_.rbegin(); record != records_.rend(); ++record) {
-      if (record->end_frame >= 0 || record->action != node.action() ||
-          record->params != node.params()) {
-        continue;
-      }
-      record->end_frame = context.frame();
-      record->end_s = context.time();
-      record->outcome = outcome;
-      record->reason = reason;
-      return;
-    }
-  }
-  std::vector<ActionRecord>& records_;
+  const Simulator& simulator_;
+  const std::vector<SimulationListener*>& listeners_;
 };
 
 // SplitMix64: a well-spread seed for each frame from the simulation's seed.
@@ -89,20 +67,6 @@ bool finished(bt::Status status) {
 }
 
 }  // namespace
-
-const char* outcome_name(ActionRecord::Outcome outcome) {
-  switch (outcome) {
-    case ActionRecord::Outcome::kRunning:
-      return "running";
-    case ActionRecord::Outcome::kSuccess:
-      return "success";
-    case ActionRecord::Outcome::kFailure:
-      return "failure";
-    case ActionRecord::Outcome::kHalted:
-      return "halted";
-  }
-  return "?";
-}
 
 const char* run_status_name(RunStatus status) {
   switch (status) {
@@ -121,9 +85,7 @@ const char* run_status_name(RunStatus status) {
 }
 
 Simulator::Simulator(std::shared_ptr<const SceneModel> scene, Mind root, SimulatorOptions options)
-    : scene_(std::move(scene)),
-      options_(options),
-      compiled_(std::make_shared<std::map<std::string, CompiledClausePtr>>()) {
+    : scene_(std::move(scene)), options_(options) {
   if (!scene_) throw std::invalid_argument("Simulator: no scene");
   if (!(scene_->frame_rate > 0)) {
     throw std::invalid_argument("Simulator: frame rate must be positive, got " +
@@ -149,16 +111,22 @@ Simulator Simulator::from_scene(const Scene& scene, SimulatorOptions options) {
   return Simulator(scene.model, Mind(model, agent, scene.initial, model.mind_depth), options);
 }
 
+bt::TickContext Simulator::tick_context(WorldState& world, std::uint64_t seed) {
+  bt::TickContext context;
+  context.action.scene = scene_;
+  context.action.agent = agent_;
+  context.action.world = &world;
+  context.action.dt = dt_;
+  context.action.seed = seed;
+  return context;
+}
+
 void Simulator::set_tree(bt::Tree tree) {
+  tree.compile_conditions(*scene_, agent_);
   if (!state_.tree.empty() && state_.tree.status() == bt::Status::kRunning) {
-    WorldState& world = state_.mind.believed_for_writing();
-    bt::TickContext context;
-    context.action.scene = scene_;
-    context.action.agent = agent_;
-    context.action.world = &world;
-    context.action.dt = dt_;
-    Timeline timeline(state_.actions);
-    context.observer = &timeline;
+    bt::TickContext context = tick_context(state_.mind.believed_for_writing(), 0);
+    ListenerRelay relay(*this, listeners_);
+    context.observer = &relay;
     state_.tree.halt(context);
   }
   state_.tree = std::move(tree);
@@ -186,16 +154,11 @@ bt::Status Simulator::step() {
   // 1. The tree: the running action samples its motion for this frame.
   bt::Status status = state_.tree.status();
   if (!state_.tree.empty() && !finished(status)) {
-    bt::TickContext context;
-    context.action.scene = scene_;
-    context.action.agent = agent_;
-    context.action.world = &world;
-    context.action.dt = dt_;
-    context.action.seed = mix(options_.seed, world.frame);
-    MindConditions conditions(*scene_, state_.mind, agent_, *compiled_);
-    Timeline timeline(state_.actions);
+    bt::TickContext context = tick_context(world, mix(options_.seed, world.frame));
+    MindConditions conditions(*scene_, state_.mind);
+    ListenerRelay relay(*this, listeners_);
     context.conditions = &conditions;
-    context.observer = &timeline;
+    context.observer = &relay;
     status = state_.tree.tick(context);
   }
   // 2. Bodies: link poses follow from the joints on demand; gazes turn to their targets.
@@ -206,7 +169,9 @@ bt::Status Simulator::step() {
   state_.mind.update_models(*scene_);
   // 5. Goals on this frame.
   if (!state_.goals_finished) state_.goals.observe(*scene_, state_.mind, world.frame);
-  if (options_.record_trace) state_.trace.push_back(frame_json());
+  for (SimulationListener* listener : listeners_) {
+    if (!listener->frame_done(*this)) stop_requested_ = true;
+  }
   for (const FrameHook& hook : hooks_) {
     if (!hook(*this)) stop_requested_ = true;
   }
@@ -235,5 +200,14 @@ Simulator::Snapshot Simulator::snapshot() const { return state_; }
 void Simulator::restore(const Snapshot& snapshot) { state_ = snapshot; }
 
 void Simulator::add_frame_hook(FrameHook hook) { hooks_.push_back(std::move(hook)); }
+
+void Simulator::add_listener(SimulationListener* listener) {
+  if (listener == nullptr) throw std::invalid_argument("Simulator::add_listener: null listener");
+  listeners_.push_back(listener);
+}
+
+void Simulator::remove_listener(SimulationListener* listener) {
+  listeners_.erase(std::remove(listeners_.begin(), listeners_.end(), listener), listeners_.end());
+}
 
 }  // namespace selfsim

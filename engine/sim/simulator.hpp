@@ -3,41 +3,23 @@
 
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "engine/action/action.hpp"
 #include "engine/bt/tree.hpp"
-#include "engine/goals/goal_eval.hpp"
+#include "engine/goals/tracker.hpp"
 #include "engine/mind/mind.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/sim/listener.hpp"
 
 namespace selfsim {
 
-/// How one action of a simulation went: what, with which parameters, when, and how it ended.
-struct ActionRecord {
-  enum class Outcome { kRunning, kSuccess, kFailure, kHalted };
-  std::string action;
-  ActionParams params;
-  std::int64_t start_frame = 0;
-  std::int64_t end_frame = -1;  ///< -1 while running
-  double start_s = 0;           ///< start_frame / frame rate
-  double end_s = 0;
-  Outcome outcome = Outcome::kRunning;
-  std::string reason;  ///< why it failed
-};
-
-/// "running", "success", "failure", "halted".
-const char* outcome_name(ActionRecord::Outcome outcome);
-
 /// Settings of a simulation.
 struct SimulatorOptions {
-  int agent = -1;             ///< the acting robot; -1: the root mind's owner
-  bool record_trace = false;  ///< keep every frame for trace_json() (snapshots then copy it)
-  std::uint64_t seed = 1;     ///< mixed with the frame into each action's ActionContext::seed
+  int agent = -1;          ///< the acting robot; -1: the root mind's owner
+  std::uint64_t seed = 1;  ///< mixed with the frame into each action's ActionContext::seed
   std::int64_t max_frames = 30 * 600;  ///< run_until_idle's default limit (frames)
 };
 
@@ -61,8 +43,9 @@ const char* run_status_name(RunStatus status);
 ///   2. forward kinematics and gazes of the bodies in the believed world;
 ///   3. expectations: held objects follow their hands (apply_holding);
 ///   4. minds, top down: the root's models re-imagine their percepts (Mind::update_models);
-///   5. goals: the GoalTracker observes this frame; then the frame hooks run.
-/// Its whole state is a value: snapshot() and restore() are copies.
+///   5. goals: the GoalTracker observes this frame; then the listeners and frame hooks run.
+/// Its whole state is a value: snapshot() and restore() are copies. What watches it from
+/// outside (the action log, the trace, a search) attaches as a listener, outside that value.
 class Simulator {
  public:
   /// A frame hook: runs after every step; return false to stop run_until_idle.
@@ -74,8 +57,6 @@ class Simulator {
     bt::Tree tree;
     GoalTracker goals;
     bool goals_finished = false;
-    std::vector<ActionRecord> actions;
-    std::vector<nlohmann::ordered_json> trace;
   };
 
   /// Starts from a copy of `root` (the robot's own mind). Throws std::invalid_argument when the
@@ -86,7 +67,8 @@ class Simulator {
   /// first robot) with a fresh mind of the scene's depth believing the initial world.
   static Simulator from_scene(const Scene& scene, SimulatorOptions options = {});
 
-  /// Runs `tree` from now on (a running tree is halted first).
+  /// Runs `tree` from now on (a running tree is halted first). Conditions made without a scene
+  /// are compiled against this one now (throws InputError for a name it does not have).
   void set_tree(bt::Tree tree);
   /// Runs one action from now on (a one-node tree); throws InputError for a bad name or params.
   void start_action(const ActionRegistry& registry, const std::string& action,
@@ -109,6 +91,10 @@ class Simulator {
 
   /// Adds a hook run after every frame (not part of snapshots).
   void add_frame_hook(FrameHook hook);
+  /// Attaches a listener (not owned, not part of snapshots; it must outlive the runs it hears).
+  void add_listener(SimulationListener* listener);
+  /// Detaches a listener attached before.
+  void remove_listener(SimulationListener* listener);
 
   const SceneModel& scene() const { return *scene_; }
   const std::shared_ptr<const SceneModel>& scene_ptr() const { return scene_; }
@@ -118,28 +104,14 @@ class Simulator {
   /// The world as the hypothetical robot believes it: the only world it has.
   const WorldState& world() const { return state_.mind.believed(); }
   const GoalTracker& goals() const { return state_.goals; }
+  /// Whether finish_goals() has decided every goal.
+  bool goals_finished() const { return state_.goals_finished; }
   const bt::Tree& tree() const { return state_.tree; }
   std::int64_t frame() const { return world().frame; }
   double dt() const { return dt_; }
   double time() const { return static_cast<double>(frame()) * dt_; }
-  /// Every action started so far, in start order.
-  const std::vector<ActionRecord>& actions() const { return state_.actions; }
   /// Why the tree failed, after it did.
   std::string failure_reason() const { return state_.tree.failure_reason(); }
-
-  /// The whole state as JSON (clock, world, every mind down the tree with its beliefs and
-  /// percepts, goals, actions, the tree's statuses): two simulators in the same state give the
-  /// same text.
-  nlohmann::ordered_json state_json() const;
-  /// One frame of the trace (docs/simulator.md): shapes in world coordinates, holdings, what
-  /// each modelled agent sees, goal statuses.
-  nlohmann::ordered_json frame_json() const;
-  /// The recorded trace (options.record_trace): static shapes once, then every frame.
-  nlohmann::ordered_json trace_json() const;
-  /// How the run went (docs/simulator.md, what `selfsim simulate --json` prints): each action's
-  /// start and end, the final state (where each object is, who holds it, where agents stand),
-  /// and each goal's status with the frame it was decided on.
-  nlohmann::ordered_json report_json() const;
 
  private:
   std::shared_ptr<const SceneModel> scene_;
@@ -147,9 +119,10 @@ class Simulator {
   int agent_ = -1;
   double dt_ = 1.0 / 30;
   Snapshot state_;
+  /// A tick's context for the tree: the acting body in the believed world, the clock.
+  bt::TickContext tick_context(WorldState& world, std::uint64_t seed);
   std::vector<FrameHook> hooks_;
-  /// Clauses of Condition nodes compiled once (constant; shared by copies).
-  std::shared_ptr<std::map<std::string, CompiledClausePtr>> compiled_;
+  std::vector<SimulationListener*> listeners_;
   bool stop_requested_ = false;
 };
 

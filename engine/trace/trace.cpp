@@ -1,249 +1,33 @@
-// The simulator's state and trace as JSON (docs/simulator.md): for comparisons and re-rendering.
-#include <Eigen/Geometry>
+// The simulator's state, frames, report and trace as JSON (docs/simulator.md).
+#include "engine/trace/trace.hpp"
 
+#include "engine/goals/evaluate.hpp"
 #include "engine/model/bodies.hpp"
-#include "engine/sim/simulator.hpp"
+#include "engine/trace/json_parts.hpp"
 
 namespace selfsim {
 
 using nlohmann::ordered_json;
 
-namespace {
-
-ordered_json position_json(const Pose& pose) {
-  const Vec3 p = pose.translation();
-  return ordered_json::array({p.x(), p.y(), p.z()});
-}
-
-// Unit quaternion [w, x, y, z] of the pose's rotation.
-ordered_json rotation_json(const Pose& pose) {
-  const Eigen::Quaterniond q(pose.rotation());
-  return ordered_json::array({q.w(), q.x(), q.y(), q.z()});
-}
-
-std::string agent_name(const SceneModel& scene, int agent) {
-  if (agent < 0 || agent >= static_cast<int>(scene.agents.size())) return "";
-  return scene.agents[agent].name;
-}
-
-std::string object_name(const SceneModel& scene, int object) {
-  if (object < 0 || object >= static_cast<int>(scene.objects.size())) return "";
-  return scene.objects[object].id;
-}
-
-std::string hand_name(const SceneModel& scene, int agent, int hand) {
-  if (agent < 0 || agent >= static_cast<int>(scene.agents.size()) || hand < 0) return "";
-  const AgentModel& model = scene.agents[agent];
-  if (model.robot) {
-    if (hand >= static_cast<int>(model.robot->hands().size())) return std::to_string(hand);
-    return model.robot->hands()[hand].name;
-  }
-  return hand == 0 ? "left" : hand == 1 ? "right" : std::to_string(hand);
-}
-
-ordered_json owner_json(const SceneModel& scene, const ShapeOwner& owner) {
+ordered_json state_json(const Simulator& simulator) {
   ordered_json out;
-  switch (owner.kind) {
-    case ShapeOwner::Kind::kStatic:
-      out["kind"] = "static";
-      out["name"] = owner.index < static_cast<int>(scene.bodies.size())
-                        ? scene.bodies[owner.index].name
-                        : std::to_string(owner.index);
-      break;
-    case ShapeOwner::Kind::kObject:
-      out["kind"] = "object";
-      out["name"] = object_name(scene, owner.index);
-      break;
-    case ShapeOwner::Kind::kAgent: {
-      out["kind"] = "agent";
-      out["name"] = agent_name(scene, owner.index);
-      const AgentModel& model = scene.agents[owner.index];
-      if (model.robot && owner.part < static_cast<int>(model.robot->links().size())) {
-        out["part"] = model.robot->links()[owner.part].name;
-      } else {
-        out["part"] = owner.part == 0 ? "torso" : "head";
-      }
-      break;
-    }
-  }
+  out["frame"] = simulator.frame();
+  out["time_s"] = simulator.time();
+  out["agent"] = agent_name(simulator.scene(), simulator.agent());
+  out["mind"] = mind_json(simulator.scene(), simulator.mind());
+  out["goals"] = goals_json(simulator.goals());
+  out["goals_finished"] = simulator.goals_finished();
+  out["tree"] =
+      simulator.tree().empty() ? ordered_json(nullptr) : statuses_json(simulator.tree().root());
   return out;
 }
 
-ordered_json shape_json(const SceneModel& scene, const PlacedShape& placed) {
-  ordered_json out;
-  out["owner"] = owner_json(scene, placed.owner);
-  out["primitive"] = shape_kind_name(placed.shape.kind);
-  switch (placed.shape.kind) {
-    case ShapeKind::kBox:
-      out["size"] = ordered_json::array(
-          {placed.shape.size.x(), placed.shape.size.y(), placed.shape.size.z()});
-      break;
-    case ShapeKind::kSphere:
-      out["radius"] = placed.shape.radius;
-      break;
-    case ShapeKind::kCylinder:
-    case ShapeKind::kCapsule:
-      out["radius"] = placed.shape.radius;
-      out["length"] = placed.shape.length;
-      break;
-  }
-  out["position"] = position_json(placed.pose);
-  out["rotation"] = rotation_json(placed.pose);
-  return out;
-}
-
-ordered_json world_json(const SceneModel& scene, const WorldState& world) {
+ordered_json frame_json(const Simulator& simulator) {
+  const SceneModel& scene = simulator.scene();
+  const WorldState& world = simulator.world();
   ordered_json out;
   out["frame"] = world.frame;
-  ordered_json objects = ordered_json::array();
-  for (std::size_t i = 0; i < world.objects.size(); ++i) {
-    const ObjectState& object = world.objects[i];
-    objects.push_back({{"id", object_name(scene, static_cast<int>(i))},
-                       {"present", object.present},
-                       {"position", position_json(object.pose)},
-                       {"rotation", rotation_json(object.pose)},
-                       {"holder", agent_name(scene, object.holder)},
-                       {"hand", hand_name(scene, object.holder, object.hand)}});
-  }
-  out["objects"] = objects;
-  ordered_json agents = ordered_json::array();
-  for (std::size_t i = 0; i < world.agents.size(); ++i) {
-    const AgentState& agent = world.agents[i];
-    ordered_json joints = ordered_json::array();
-    for (Eigen::Index j = 0; j < agent.joints.size(); ++j) joints.push_back(agent.joints[j]);
-    agents.push_back({{"name", agent_name(scene, static_cast<int>(i))},
-                      {"present", agent.present},
-                      {"base", {agent.base.x, agent.base.y, agent.base.yaw}},
-                      {"joints", joints},
-                      {"gaze_yaw", agent.gaze_yaw},
-                      {"held", agent.held}});
-  }
-  out["agents"] = agents;
-  return out;
-}
-
-ordered_json percepts_json(const SceneModel& scene, const Percepts& percepts) {
-  ordered_json objects = ordered_json::array();
-  for (const SeenObject& seen : percepts.objects) {
-    objects.push_back(
-        {{"object", object_name(scene, seen.object)}, {"visible_fraction", seen.visible_fraction}});
-  }
-  ordered_json agents = ordered_json::array();
-  for (const SeenAgent& seen : percepts.agents) {
-    agents.push_back(
-        {{"agent", agent_name(scene, seen.agent)}, {"visible_fraction", seen.visible_fraction}});
-  }
-  ordered_json carries = ordered_json::array();
-  for (const SeenHolding& seen : percepts.holdings) {
-    carries.push_back({{"agent", agent_name(scene, seen.agent)},
-                       {"hand", hand_name(scene, seen.agent, seen.hand)},
-                       {"object", object_name(scene, seen.object)}});
-  }
-  return {{"objects", objects}, {"agents", agents}, {"carries", carries}};
-}
-
-ordered_json meta_json(const BeliefMeta& meta) {
-  return {{"how", knowledge_name(meta.how)}, {"last_seen_frame", meta.last_seen_frame}};
-}
-
-ordered_json mind_json(const SceneModel& scene, const Mind& mind) {
-  ordered_json out;
-  out["owner"] = mind.owner() == Mind::kAllSeeing ? "" : agent_name(scene, mind.owner());
-  out["levels"] = mind.levels();
-  out["believed"] = world_json(scene, mind.believed());
-  ordered_json objects = ordered_json::array();
-  for (std::size_t i = 0; i < mind.believed().objects.size(); ++i) {
-    objects.push_back(meta_json(mind.object_meta(static_cast<int>(i))));
-  }
-  out["object_beliefs"] = objects;
-  ordered_json agents = ordered_json::array();
-  for (std::size_t i = 0; i < mind.believed().agents.size(); ++i) {
-    agents.push_back(meta_json(mind.agent_meta(static_cast<int>(i))));
-  }
-  out["agent_beliefs"] = agents;
-  out["percepts"] = percepts_json(scene, mind.percepts());
-  ordered_json models = ordered_json::array();
-  for (const Mind& model : mind.models()) models.push_back(mind_json(scene, model));
-  out["models"] = models;
-  return out;
-}
-
-// What every modelled agent sees, each with its path from the root.
-void sees_json(const SceneModel& scene, const Mind& mind, ordered_json path, ordered_json& out) {
-  for (const Mind& model : mind.models()) {
-    ordered_json here = path;
-    here.push_back(agent_name(scene, model.owner()));
-    ordered_json entry = {{"path", here}};
-    entry.update(percepts_json(scene, model.percepts()));
-    out.push_back(entry);
-    sees_json(scene, model, here, out);
-  }
-}
-
-ordered_json goals_json(const GoalTracker& goals) {
-  ordered_json out = ordered_json::array();
-  for (const GoalProgress& goal : goals.goals()) {
-    out.push_back({{"goal", goal.text},
-                   {"status", goal_status_name(goal.status)},
-                   {"frame", goal.frame},
-                   {"holds_now", goal.holds_now}});
-  }
-  return out;
-}
-
-ordered_json record_json(const ActionRecord& record) {
-  ordered_json params = ordered_json::object();
-  for (const auto& [key, value] : record.params.values()) params[key] = value;
-  ordered_json out = {{"action", record.action},
-                      {"params", params},
-                      {"start_frame", record.start_frame},
-                      {"end_frame", record.end_frame},
-                      {"start_s", record.start_s},
-                      {"end_s", record.end_s},
-                      {"outcome", outcome_name(record.outcome)}};
-  if (!record.reason.empty() && record.outcome == ActionRecord::Outcome::kFailure) {
-    out["reason"] = record.reason;
-  }
-  return out;
-}
-
-ordered_json statuses_json(const bt::Node& node) {
-  ordered_json out = {{"type", bt::kind_name(node.kind())},
-                      {"status", bt::status_name(node.status())}};
-  if (!node.children().empty()) {
-    ordered_json children = ordered_json::array();
-    for (const std::unique_ptr<bt::Node>& child : node.children()) {
-      children.push_back(statuses_json(*child));
-    }
-    out["children"] = children;
-  }
-  return out;
-}
-
-}  // namespace
-
-ordered_json Simulator::state_json() const {
-  ordered_json out;
-  out["frame"] = frame();
-  out["time_s"] = time();
-  out["agent"] = agent_name(*scene_, agent_);
-  out["mind"] = mind_json(*scene_, state_.mind);
-  out["goals"] = goals_json(state_.goals);
-  out["goals_finished"] = state_.goals_finished;
-  ordered_json actions = ordered_json::array();
-  for (const ActionRecord& record : state_.actions) actions.push_back(record_json(record));
-  out["actions"] = actions;
-  out["tree"] = state_.tree.empty() ? ordered_json(nullptr) : statuses_json(state_.tree.root());
-  out["trace_frames"] = state_.trace.size();
-  return out;
-}
-
-ordered_json Simulator::frame_json() const {
-  const SceneModel& scene = *scene_;
-  const WorldState& world = this->world();
-  ordered_json out;
-  out["frame"] = world.frame;
-  out["time_s"] = time();
+  out["time_s"] = simulator.time();
   ordered_json shapes = ordered_json::array();
   for (std::size_t i = 0; i < world.objects.size(); ++i) {
     if (!world.objects[i].present) continue;
@@ -265,29 +49,29 @@ ordered_json Simulator::frame_json() const {
   }
   out["holding"] = holding;
   ordered_json sees = ordered_json::array();
-  sees_json(scene, state_.mind, ordered_json::array(), sees);
+  sees_json(scene, simulator.mind(), ordered_json::array(), sees);
   out["sees"] = sees;
-  out["goals"] = goals_json(state_.goals);
+  out["goals"] = goals_json(simulator.goals());
   ordered_json running = ordered_json::array();
-  for (const bt::ActionNode* node : state_.tree.running_actions()) {
+  for (const bt::ActionNode* node : simulator.tree().running_actions()) {
     running.push_back({{"action", node->action()}, {"params", node->params().to_string()}});
   }
   out["running"] = running;
   return out;
 }
 
-ordered_json Simulator::report_json() const {
-  const SceneModel& scene = *scene_;
-  const WorldState& world = this->world();
+ordered_json report_json(const Simulator& simulator, const std::vector<ActionRecord>& actions) {
+  const SceneModel& scene = simulator.scene();
+  const WorldState& world = simulator.world();
   ordered_json out;
-  const bt::Status status = state_.tree.status();
-  out["status"] = state_.tree.empty() ? "no_tree" : bt::status_name(status);
-  if (status == bt::Status::kFailure) out["reason"] = state_.tree.failure_reason();
+  const bt::Status status = simulator.tree().status();
+  out["status"] = simulator.tree().empty() ? "no_tree" : bt::status_name(status);
+  if (status == bt::Status::kFailure) out["reason"] = simulator.tree().failure_reason();
   out["frames"] = world.frame;
-  out["time_s"] = time();
-  ordered_json actions = ordered_json::array();
-  for (const ActionRecord& record : state_.actions) actions.push_back(record_json(record));
-  out["actions"] = actions;
+  out["time_s"] = simulator.time();
+  ordered_json records = ordered_json::array();
+  for (const ActionRecord& record : actions) records.push_back(record_json(record));
+  out["actions"] = records;
   ordered_json objects = ordered_json::array();
   for (std::size_t i = 0; i < world.objects.size(); ++i) {
     const ObjectState& object = world.objects[i];
@@ -309,18 +93,26 @@ ordered_json Simulator::report_json() const {
                       {"base", {agent.base.x, agent.base.y, agent.base.yaw}}});
   }
   out["final"] = {{"objects", objects}, {"agents", agents}};
-  out["goals"] = goals_json(state_.goals);
+  out["goals"] = goals_json(simulator.goals());
   return out;
 }
 
-ordered_json Simulator::trace_json() const {
-  const SceneModel& scene = *scene_;
+void TraceRecorder::clear() { frames_.clear(); }
+
+bool TraceRecorder::frame_done(const Simulator& simulator) {
+  frames_.push_back(frame_json(simulator));
+  return true;
+}
+
+ordered_json TraceRecorder::trace_json(const Simulator& simulator,
+                                       const std::vector<ActionRecord>& actions) const {
+  const SceneModel& scene = simulator.scene();
   ordered_json out;
   out["format"] = "selfsim-trace";
   out["version"] = 1;
   out["scene"] = scene.name;
   out["frame_rate"] = scene.frame_rate;
-  out["agent"] = agent_name(scene, agent_);
+  out["agent"] = agent_name(scene, simulator.agent());
   ordered_json statics = ordered_json::array();
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     PlacedShape placed;
@@ -330,10 +122,10 @@ ordered_json Simulator::trace_json() const {
     statics.push_back(shape_json(scene, placed));
   }
   out["static_shapes"] = statics;
-  ordered_json actions = ordered_json::array();
-  for (const ActionRecord& record : state_.actions) actions.push_back(record_json(record));
-  out["actions"] = actions;
-  out["frames"] = state_.trace;
+  ordered_json records = ordered_json::array();
+  for (const ActionRecord& record : actions) records.push_back(record_json(record));
+  out["actions"] = records;
+  out["frames"] = frames_;
   return out;
 }
 

@@ -10,8 +10,8 @@
 #include "actions/builtins.hpp"
 #include "actions/follow.hpp"
 #include "dsl/diagnostics.hpp"
-#include "engine/bt/tree_io.hpp"
-#include "engine/model/scene.hpp"
+#include "engine/sim/action_log.hpp"
+#include "engine/sim/problem.hpp"
 #include "engine/sim/simulator.hpp"
 #include "planners/motion.hpp"
 
@@ -96,20 +96,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const Scene scene = load_scene(argv[1]);
-    auto planner = std::make_shared<MotionPlanner>(scene.model, 1);
     ActionRegistry registry;
+    const Problem problem = Problem::load(argv[1], registry);
+    auto planner = std::make_shared<MotionPlanner>(problem.scene().model, 1);
     register_builtin_actions(registry, planner);
     registry.add<Wave>("wave", [planner] { return std::make_unique<Wave>(planner); });  // one line
 
-    Simulator simulator = Simulator::from_scene(scene);
-    bt::TreeReadOptions read;
-    read.registry = &registry;
-    read.scene = scene.model.get();
-    read.agent = simulator.agent();
-    simulator.set_tree(bt::load_tree(argv[2], read));
+    Simulator simulator = problem.simulator();
+    simulator.set_tree(problem.load_tree(argv[2]));
+    ActionLog log;
+    simulator.add_listener(&log);
     const RunStatus status = simulator.run_until_idle();
-    for (const ActionRecord& record : simulator.actions()) {
+    for (const ActionRecord& record : log.records()) {
       std::printf("%6.3f s .. %6.3f s  %s %s: %s\n", record.start_s, record.end_s,
                   record.action.c_str(), record.params.to_string().c_str(),
                   outcome_name(record.outcome));

@@ -6,6 +6,7 @@
 #include "actions/builtins.hpp"
 #include "dsl/parser.hpp"
 #include "engine/bt/tree_io.hpp"
+#include "engine/sim/action_log.hpp"
 #include "engine/sim/simulator.hpp"
 
 using namespace selfsim;
@@ -14,8 +15,10 @@ namespace {
 
 const std::string kGame = std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/";
 
-// Runs trees/NAME with goals `goals` from the start of the game; returns the finished simulator.
-Simulator run_tree(const std::string& name, const std::string& goals) {
+// Runs trees/NAME with goals `goals` from the start of the game; returns the finished simulator
+// and, in `first_end`, the frame its first action ended on.
+Simulator run_tree(const std::string& name, const std::string& goals,
+                   std::int64_t* first_end = nullptr) {
   const Scene scene = load_scene(kGame + "scene.json");
   auto planner = std::make_shared<MotionPlanner>(scene.model, 1);
   ActionRegistry registry;
@@ -28,21 +31,26 @@ Simulator run_tree(const std::string& name, const std::string& goals) {
   simulator.set_tree(bt::load_tree(kGame + "trees/" + name, read));
   const GoalFile file = parse_goal_file("goals g { " + goals + " }", "test.goals");
   simulator.set_goals(GoalTracker(simulator.scene(), file.sets[0].goals, simulator.agent()));
+  ActionLog log;
+  simulator.add_listener(&log);
   REQUIRE(simulator.run_until_idle() == RunStatus::kSucceeded);
+  simulator.remove_listener(&log);
   simulator.finish_goals();
+  if (first_end != nullptr) *first_end = log.records().front().end_frame;
   return simulator;
 }
 
 }  // namespace
 
 TEST_CASE("carried openly from the repository to the goal, the cylinder is seen carried") {
-  const Simulator simulator =
-      run_tree("carry_open.json", "cylinder in robot_goal; human sees robot carries cylinder");
+  std::int64_t grab_end = -1;
+  const Simulator simulator = run_tree(
+      "carry_open.json", "cylinder in robot_goal; human sees robot carries cylinder", &grab_end);
   const std::vector<GoalProgress>& goals = simulator.goals().goals();
   CHECK(goals[0].status == GoalStatus::kSatisfied);
   CHECK(goals[1].status == GoalStatus::kSatisfied);
   // Seen once the carry has begun, not before the grab ended.
-  CHECK(goals[1].frame > simulator.actions().front().end_frame);
+  CHECK(goals[1].frame > grab_end);
 }
 
 TEST_CASE("carried behind the back, the cylinder is never seen carried, yet the robot is") {

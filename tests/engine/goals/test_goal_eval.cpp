@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include "dsl/parser.hpp"
-#include "engine/goals/goal_eval.hpp"
+#include "engine/goals/compile.hpp"
+#include "engine/goals/evaluate.hpp"
+#include "engine/goals/tracker.hpp"
 #include "tests/engine/mind/mind_fixture.hpp"
 
 using namespace selfsim;

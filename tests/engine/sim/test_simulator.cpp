@@ -3,7 +3,9 @@
 
 #include "dsl/parser.hpp"
 #include "engine/model/bodies.hpp"
+#include "engine/sim/action_log.hpp"
 #include "engine/sim/simulator.hpp"
+#include "engine/trace/trace.hpp"
 #include "tests/engine/bt/test_bt_fixtures.hpp"
 
 using namespace selfsim;
@@ -116,12 +118,24 @@ Scene two_people() {
   return scene;
 }
 
-Simulator make_simulator(bool trace = false) {
+Simulator make_simulator() {
   SimulatorOptions options;
   options.agent = 0;
-  options.record_trace = trace;
   return Simulator::from_scene(two_people(), options);
 }
+
+// A simulator with its action log and trace recorder attached (they point into this value).
+struct Watched {
+  Simulator simulator = make_simulator();
+  ActionLog log;
+  TraceRecorder trace;
+  Watched() {
+    simulator.add_listener(&log);
+    simulator.add_listener(&trace);
+  }
+  Watched(const Watched&) = delete;
+  Watched& operator=(const Watched&) = delete;
+};
 
 bt::Tree carry_tree() {
   using namespace selfsim::bt;
@@ -141,14 +155,15 @@ GoalTracker goals(const Simulator& simulator, const std::string& text) {
 
 TEST_CASE("the virtual clock advances one frame per step and records each action's times",
           "[simulator]") {
-  Simulator simulator = make_simulator();
+  Watched watched;
+  Simulator& simulator = watched.simulator;
   using namespace selfsim::bt;
   simulator.set_tree(Tree("t", sequence(action(registry(), "scripted", {{"frames", "2"}}),
                                         action(registry(), "scripted", {{"frames", "3"}}))));
   REQUIRE(simulator.run_until_idle() == RunStatus::kSucceeded);
   REQUIRE(simulator.frame() == 6);  // started on frame 1, 2 + 3 frames of motion
   REQUIRE(simulator.time() == Approx(6.0 / 30));
-  const std::vector<ActionRecord>& actions = simulator.actions();
+  const std::vector<ActionRecord>& actions = watched.log.records();
   REQUIRE(actions.size() == 2);
   REQUIRE(actions[0].start_frame == 1);
   REQUIRE(actions[0].end_frame == 3);
@@ -175,20 +190,27 @@ TEST_CASE("a grabbed object follows the hand and stays where it is put down", "[
 }
 
 TEST_CASE("a restored snapshot gives a simulator equal to the saved one", "[simulator]") {
-  Simulator simulator = make_simulator(true);
+  Watched watched;
+  Simulator& simulator = watched.simulator;
   simulator.set_tree(carry_tree());
   simulator.set_goals(goals(simulator, "goals g { cylinder in robot_goal }"));
   for (int i = 0; i < 10; ++i) simulator.step();  // in the middle of the drive
   const Simulator::Snapshot saved = simulator.snapshot();
-  const std::string at_snapshot = simulator.state_json().dump();
+  const std::string at_snapshot = state_json(simulator).dump();
   REQUIRE(simulator.run_until_idle() == RunStatus::kSucceeded);
-  const std::string first_end = simulator.state_json().dump();
+  const std::string first_end = state_json(simulator).dump();
+  const std::size_t end_frame = static_cast<std::size_t>(simulator.frame());
   REQUIRE(first_end != at_snapshot);
   simulator.restore(saved);
-  REQUIRE(simulator.state_json().dump() == at_snapshot);
+  REQUIRE(state_json(simulator).dump() == at_snapshot);
   REQUIRE(simulator.run_until_idle() == RunStatus::kSucceeded);
-  REQUIRE(simulator.state_json().dump() == first_end);  // the running drive resumed exactly
-  REQUIRE(simulator.trace_json()["frames"].size() == static_cast<std::size_t>(simulator.frame()));
+  REQUIRE(state_json(simulator).dump() == first_end);  // the running drive resumed exactly
+  // The listeners are outside the snapshot: restoring did not rewind what they heard, so the
+  // trace holds the first run's frames and then the second's from frame 11 on.
+  REQUIRE(watched.trace.frames().size() == end_frame + (end_frame - 10));
+  REQUIRE(watched.trace.frames()[end_frame]["frame"] == 11);
+  // The drive resumed (it does not start again); the drop is heard a second time.
+  REQUIRE(watched.log.records().size() == 3 + 1);
 }
 
 TEST_CASE("a snapshot is a value: running on does not change it", "[simulator]") {
@@ -200,7 +222,6 @@ TEST_CASE("a snapshot is a value: running on does not change it", "[simulator]")
   REQUIRE(saved.mind.believed().frame == 1);
   REQUIRE(saved.mind.believed().objects[0].holder == -1);
   REQUIRE(saved.tree.status() == bt::Status::kRunning);
-  REQUIRE(saved.actions.size() == 1);
 }
 
 TEST_CASE("the models of others are updated from the hypothetical robot's world", "[simulator]") {
@@ -255,22 +276,24 @@ TEST_CASE("frame hooks run after every frame and can stop the run", "[simulator]
 }
 
 TEST_CASE("a new tree halts the running one and the timeline says so", "[simulator]") {
-  Simulator simulator = make_simulator();
+  Watched watched;
+  Simulator& simulator = watched.simulator;
   simulator.set_tree(carry_tree());
   for (int i = 0; i < 6; ++i) simulator.step();
   simulator.start_action(registry(), "scripted", {{"frames", "1"}});
-  REQUIRE(simulator.actions()[1].action == "drive");
-  REQUIRE(simulator.actions()[1].outcome == ActionRecord::Outcome::kHalted);
+  REQUIRE(watched.log.records()[1].action == "drive");
+  REQUIRE(watched.log.records()[1].outcome == ActionRecord::Outcome::kHalted);
   REQUIRE(simulator.run_until_idle() == RunStatus::kSucceeded);
-  REQUIRE(simulator.actions().back().action == "scripted");
+  REQUIRE(watched.log.records().back().action == "scripted");
 }
 
 TEST_CASE("the trace holds every frame's shapes, holdings, sight and goals", "[simulator]") {
-  Simulator simulator = make_simulator(true);
+  Watched watched;
+  Simulator& simulator = watched.simulator;
   simulator.set_tree(carry_tree());
   simulator.set_goals(goals(simulator, "goals g { watcher sees actor carries cylinder }"));
   simulator.run_until_idle();
-  const nlohmann::ordered_json trace = simulator.trace_json();
+  const nlohmann::ordered_json trace = watched.trace.trace_json(simulator, watched.log.records());
   REQUIRE(trace["format"] == "selfsim-trace");
   REQUIRE(trace["frames"].size() == static_cast<std::size_t>(simulator.frame()));
   const nlohmann::ordered_json& frame = trace["frames"][10];
@@ -291,12 +314,13 @@ TEST_CASE("the trace holds every frame's shapes, holdings, sight and goals", "[s
 
 TEST_CASE("the report gives each action's times, where things ended up, and the goals",
           "[simulator]") {
-  Simulator simulator = make_simulator();
+  Watched watched;
+  Simulator& simulator = watched.simulator;
   simulator.set_tree(carry_tree());
   simulator.set_goals(goals(simulator, "goals g { cylinder in robot_goal }"));
   simulator.run_until_idle();
   simulator.finish_goals();
-  const nlohmann::ordered_json report = simulator.report_json();
+  const nlohmann::ordered_json report = report_json(simulator, watched.log.records());
   REQUIRE(report["status"] == "success");
   REQUIRE(report["actions"].size() == 3);
   REQUIRE(report["actions"][1]["action"] == "drive");
@@ -311,10 +335,10 @@ TEST_CASE("the report gives each action's times, where things ended up, and the 
 TEST_CASE("the same tree from the same state gives the same trace, byte for byte", "[simulator]") {
   std::string traces[2];
   for (std::string& trace : traces) {
-    Simulator simulator = make_simulator(true);
-    simulator.set_tree(carry_tree());
-    simulator.run_until_idle();
-    trace = simulator.trace_json().dump();
+    Watched watched;
+    watched.simulator.set_tree(carry_tree());
+    watched.simulator.run_until_idle();
+    trace = watched.trace.trace_json(watched.simulator, watched.log.records()).dump();
   }
   REQUIRE(traces[0] == traces[1]);
 }

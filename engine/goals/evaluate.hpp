@@ -1,0 +1,31 @@
+// Compiled clauses evaluated on a tree of minds: facts in believed worlds, attitudes in models.
+#pragma once
+
+#include <vector>
+
+#include "engine/goals/compile.hpp"
+#include "engine/mind/mind.hpp"
+#include "engine/model/scene.hpp"
+
+namespace selfsim {
+
+/// Does the clause hold in `mind` (facts: in its believed world; attitudes: in its models)?
+/// `knows C` = the model believes C and C holds in `mind`; `sees` asks the model's percepts.
+bool holds(const CompiledClause& clause, const SceneModel& scene, const Mind& mind);
+
+/// The most specific region holding the entity in `world` (objects: their position; agents:
+/// their place on the floor), or -1 when it is absent or in no region.
+int region_of(const SceneModel& scene, const WorldState& world, EntityRef entity);
+
+/// The most specific region holding where `mind` believes the object or agent is, or -1 when
+/// it is believed nowhere (unknown).
+int believed_region(const SceneModel& scene, const Mind& mind, EntityRef entity);
+
+/// Is the believed entity inside region `region` (or one of the regions inside it)?
+bool believed_in(const SceneModel& scene, const Mind& mind, EntityRef entity, int region);
+
+/// The model reached from `mind` by one agent after another (an agent's own name stays in its
+/// own mind), or null when the path leaves the depth of the minds.
+const Mind* follow_path(const Mind& mind, const std::vector<int>& agents);
+
+}  // namespace selfsim

@@ -1,0 +1,49 @@
+// The action log: every action a simulation started, when it ended and how, kept by a listener.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/action/action.hpp"
+#include "engine/sim/listener.hpp"
+
+namespace selfsim {
+
+/// How one action of a simulation went: what, with which parameters, when, and how it ended.
+struct ActionRecord {
+  enum class Outcome { kRunning, kSuccess, kFailure, kHalted };
+  std::string action;
+  ActionParams params;
+  std::int64_t start_frame = 0;
+  std::int64_t end_frame = -1;  ///< -1 while running
+  double start_s = 0;           ///< start_frame / frame rate
+  double end_s = 0;
+  Outcome outcome = Outcome::kRunning;
+  std::string reason;  ///< why it failed
+};
+
+/// "running", "success", "failure", "halted".
+const char* outcome_name(ActionRecord::Outcome outcome);
+
+/// Records each action's start and end while attached to a simulator (Simulator::add_listener).
+/// It lives outside the simulator's state: restoring a snapshot does not rewind it, so a
+/// search that branches keeps one log per branch it wants to report (or re-runs the plan).
+class ActionLog : public SimulationListener {
+ public:
+  void action_started(const Simulator& simulator, const bt::ActionNode& node) override;
+  void action_ended(const Simulator& simulator, const bt::ActionNode& node,
+                    const ActionResult& result) override;
+  void action_halted(const Simulator& simulator, const bt::ActionNode& node) override;
+
+  /// Every action started so far, in start order.
+  const std::vector<ActionRecord>& records() const { return records_; }
+  void clear() { records_.clear(); }
+
+ private:
+  void close(const Simulator& simulator, const bt::ActionNode& node, ActionRecord::Outcome outcome,
+             const std::string& reason);
+  std::vector<ActionRecord> records_;
+};
+
+}  // namespace selfsim

@@ -1,0 +1,69 @@
+// The problem: scene, action types, goals and settings in; a ready simulator (or search) out.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dsl/ast.hpp"
+#include "engine/action/action.hpp"
+#include "engine/bt/tree.hpp"
+#include "engine/bt/tree_io.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/simulator.hpp"
+
+namespace selfsim {
+
+/// What the hypothetical robot is asked: a loaded scene, the action types it may use, the goals
+/// to follow and the simulation's settings. The command line and library users build their
+/// simulators the same way: `Problem::load`, then `load_goals` / `load_tree`, then `simulator()`.
+class Problem {
+ public:
+  /// A problem on a loaded scene whose acting robot is `options.agent` (-1: the scene's root
+  /// agent, else its first robot). Throws InputError, at the scene's `/agents`, when the scene
+  /// has no robot. `registry` must outlive the problem.
+  Problem(Scene scene, const ActionRegistry& registry, SimulatorOptions options = {},
+          std::string scene_file = "");
+  /// Loads the scene file (InputError with the place on any problem) as the constructor does.
+  static Problem load(const std::string& scene_file, const ActionRegistry& registry,
+                      SimulatorOptions options = {});
+
+  /// Follows goal set `name` of the goal file at `path` ("": the file's only set). Throws
+  /// InputError with the place for a bad file, a name the scene lacks, or a set not there.
+  void load_goals(const std::string& path, const std::string& name = "");
+  /// Follows `goals` (their names are resolved against the scene: InputError at the name).
+  void set_goals(std::vector<Goal> goals, std::string set_name = "");
+
+  /// How trees are read for this problem: its registry, and names checked (and Condition
+  /// clauses compiled) against its scene for its robot.
+  bt::TreeReadOptions tree_options() const;
+  /// Reads a tree file (.json or BehaviorTree.CPP .xml) for this problem.
+  bt::Tree load_tree(const std::string& path) const;
+
+  /// A simulator at the scene's initial state: the robot's mind at the scene's depth,
+  /// following the goals (if any).
+  Simulator simulator() const;
+
+  const Scene& scene() const { return scene_; }
+  const SceneModel& model() const { return *scene_.model; }
+  const ActionRegistry& registry() const { return *registry_; }
+  const SimulatorOptions& options() const { return options_; }
+  /// The acting robot's index in the scene.
+  int agent() const { return options_.agent; }
+  const std::vector<Goal>& goals() const { return goals_; }
+  /// The goal set's name ("" when the goals were given without one).
+  const std::string& goal_set_name() const { return goal_set_name_; }
+
+ private:
+  Scene scene_;
+  const ActionRegistry* registry_;
+  SimulatorOptions options_;
+  std::string scene_file_;
+  std::vector<Goal> goals_;
+  std::string goal_set_name_;
+};
+
+/// The goal set named `name` in `file`, or its only one when `name` is empty. Throws InputError
+/// naming the sets to choose from (several and none chosen) or the closest name (not found).
+const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name);
+
+}  // namespace selfsim
