@@ -40,6 +40,6 @@ endif()
 
 # The one-way rules of README.md's layout tables (modules and engine rooms).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME "layers: includes follow README.md" COMMAND ${Python3_EXECUTABLE}
+add_test(NAME "layout: includes follow README.md, files under 500 lines" COMMAND ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
-set_tests_properties("layers: includes follow README.md" PROPERTIES LABELS unit)
+set_tests_properties("layout: includes follow README.md, files under 500 lines" PROPERTIES LABELS unit)

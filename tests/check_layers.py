@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Checks the one-way rules of README.md's layout: the top-level modules in their order, and each
-engine room including only the rooms its row lists. Prints every include that breaks a rule."""
+"""Checks the layout rules of README.md: the top-level modules in their order, each engine room
+including only the rooms its row lists, and no source file over 500 lines (STYLE.md). Prints
+every breach."""
 import pathlib
 import re
 import sys
@@ -55,6 +56,14 @@ for module_index, module in enumerate(modules):
             if room and parts[0] == "engine" and len(parts) > 2 and parts[1] != room:
                 if parts[1] not in rooms.get(room, set()):
                     errors.append(f"{relative}:{line}: engine room {room} may not use {parts[1]} ({target})")
+
+MAX_LINES = 500
+for folder in modules + ["bench", "fuzz", "tests", "examples", "include"]:
+    for path in sorted((root / folder).rglob("*")):
+        if path.suffix in (".hpp", ".cpp") and "build" not in path.parts:
+            lines = path.read_text(encoding="utf-8").count("\n")
+            if lines > MAX_LINES:
+                errors.append(f"{path.relative_to(root)}: {lines} lines, over {MAX_LINES}: split it")
 
 for error in errors:
     print(error)
