@@ -268,7 +268,7 @@ Status ActionNode::on_tick(TickContext& context) {
   if (!started_) {
     started_ = true;
     if (context.observer != nullptr) context.observer->action_started(*this, action_context);
-    const Applicability applicability = instance_->applicable(action_context);
+    const Applicability applicability = instance_->applicable(action_context.query());
     if (!applicability.applicable) {
       return finish(ActionResult::failure("cannot apply: " + applicability.reason), context);
     }
@@ -285,7 +285,7 @@ Status ActionNode::finish(const ActionResult& result, TickContext& context) {
   started_ = false;
   ActionContext& action_context = context.action;
   if (result.status == ActionStatus::kSuccess) {
-    for (const Expectation& expectation : instance_->expectations(action_context, params_)) {
+    for (const Expectation& expectation : instance_->expectations(action_context.query(), params_)) {
       apply_expectation(expectation, *action_context.world);
     }
   } else {

@@ -8,6 +8,7 @@
 
 #include "dsl/ast.hpp"
 #include "engine/action/action.hpp"
+#include "engine/action/registry.hpp"
 
 namespace selfsim::bt {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "dsl/names.hpp"
-#include "engine/action/action.hpp"
+#include "engine/action/registry.hpp"
 #include "engine/bt/tree.hpp"
 #include "engine/model/scene.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "engine/action/action.hpp"
+#include "engine/action/registry.hpp"
 #include "engine/bt/tree.hpp"
 #include "engine/bt/tree_io.hpp"
 

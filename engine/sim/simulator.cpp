@@ -157,6 +157,7 @@ void Simulator::set_tree(bt::Tree tree) {
     context.action.agent = agent_;
     context.action.world = &world;
     context.action.dt = dt_;
+    context.action.services = &services_;
     Timeline timeline(state_.actions);
     context.observer = &timeline;
     state_.tree.halt(context);
@@ -191,6 +192,7 @@ bt::Status Simulator::step() {
     context.action.agent = agent_;
     context.action.world = &world;
     context.action.dt = dt_;
+    context.action.services = &services_;
     context.action.seed = mix(options_.seed, world.frame);
     MindConditions conditions(*scene_, state_.mind, agent_, *compiled_);
     Timeline timeline(state_.actions);

@@ -107,6 +107,13 @@ class Simulator {
   Snapshot snapshot() const;
   void restore(const Snapshot& snapshot);
 
+  /// The services actions ask for through their context (the motion planner): non-owning
+  /// pointers the caller keeps alive, not part of snapshots, so each branch can have its own.
+  ActionServices& services() { return services_; }
+  const ActionServices& services() const { return services_; }
+  /// The current state as actions' query side sees it (applicability, parameters, expectations).
+  ActionQuery action_query() const { return ActionQuery{scene_, agent_, &world(), dt_, &services_}; }
+
   /// Adds a hook run after every frame (not part of snapshots).
   void add_frame_hook(FrameHook hook);
 
@@ -148,6 +155,7 @@ class Simulator {
   double dt_ = 1.0 / 30;
   Snapshot state_;
   std::vector<FrameHook> hooks_;
+  ActionServices services_;
   /// Clauses of Condition nodes compiled once (constant; shared by copies).
   std::shared_ptr<std::map<std::string, CompiledClausePtr>> compiled_;
   bool stop_requested_ = false;
