@@ -12,15 +12,15 @@
 
 namespace selfsim {
 
-void register_builtin_actions(ActionRegistry& registry, std::shared_ptr<MotionPlanner> planner) {
+void register_builtin_actions(ActionRegistry& registry) {
   using namespace actions;
-  registry.add<Navigate>("navigate", [planner] { return std::make_unique<Navigate>(planner); });
-  registry.add<Turn>("turn", [planner] { return std::make_unique<Turn>(planner); });
-  registry.add<Grab>("grab", [planner] { return std::make_unique<Grab>(planner); });
-  registry.add<Place>("place", [planner] { return std::make_unique<Place>(planner); });
-  registry.add<Posture>("posture", [planner] { return std::make_unique<Posture>(planner); });
-  registry.add<LookAt>("look_at", [planner] { return std::make_unique<LookAt>(planner); });
-  registry.add<PointAt>("point_at", [planner] { return std::make_unique<PointAt>(planner); });
+  registry.add<Navigate>("navigate");
+  registry.add<Turn>("turn");
+  registry.add<Grab>("grab");
+  registry.add<Place>("place");
+  registry.add<Posture>("posture");
+  registry.add<LookAt>("look_at");
+  registry.add<PointAt>("point_at");
   registry.add<Wait>("wait");
 }
 

@@ -30,12 +30,12 @@ void TrajectoryFollower::clear() {
   elapsed_ = 0;
 }
 
-Applicability robot_applicability(const ActionContext& context) {
-  if (!context.scene || context.world == nullptr) return Applicability::no("no scene or world");
-  if (context.agent < 0 || context.agent >= static_cast<int>(context.scene->agents.size())) {
+Applicability robot_applicability(const ActionQuery& query) {
+  if (!query.scene || query.world == nullptr) return Applicability::no("no scene or world");
+  if (query.agent < 0 || query.agent >= static_cast<int>(query.scene->agents.size())) {
     return Applicability::no("no acting agent");
   }
-  const AgentModel& agent = context.scene->agents[context.agent];
+  const AgentModel& agent = query.scene->agents[query.agent];
   if (agent.kind != AgentModel::Kind::kRobot || !agent.robot) {
     return Applicability::no("'" + agent.name + "' is not a robot");
   }
@@ -48,27 +48,27 @@ std::string motion_failure(const std::string& what, const MotionResult& result) 
   return text;
 }
 
-Vec3 grasp_point(const ActionContext& context, int hand) {
-  return hand_pose(*context.scene, *context.world, context.agent, hand).translation();
+Vec3 grasp_point(const ActionQuery& query, int hand) {
+  return hand_pose(*query.scene, *query.world, query.agent, hand).translation();
 }
 
-Vec3 shoulder_point(const ActionContext& context, int hand) {
-  const RobotModel& robot = *context.scene->agents[context.agent].robot;
-  const AgentState& state = context.world->agents[context.agent];
+Vec3 shoulder_point(const ActionQuery& query, int hand) {
+  const RobotModel& robot = *query.scene->agents[query.agent].robot;
+  const AgentState& state = query.world->agents[query.agent];
   std::vector<Pose> links;
   forward_kinematics(robot, state.base, state.joints, links);
   const RobotJoint& shoulder = robot.joint_for_q(robot.hands()[hand].arm_q_indices.front());
   return links[shoulder.child_link].translation();
 }
 
-std::string hand_name(const ActionContext& context, int hand) {
-  return context.scene->agents[context.agent].robot->hands()[hand].name;
+std::string hand_name(const ActionQuery& query, int hand) {
+  return query.scene->agents[query.agent].robot->hands()[hand].name;
 }
 
-std::vector<int> free_hands(const ActionContext& context) {
+std::vector<int> free_hands(const ActionQuery& query) {
   std::vector<int> hands;
-  const AgentState& state = context.world->agents[context.agent];
-  const int count = static_cast<int>(context.scene->agents[context.agent].robot->hands().size());
+  const AgentState& state = query.world->agents[query.agent];
+  const int count = static_cast<int>(query.scene->agents[query.agent].robot->hands().size());
   for (int hand = 0; hand < count; ++hand) {
     const bool holds = hand < static_cast<int>(state.held.size()) && state.held[hand] >= 0;
     if (!holds) hands.push_back(hand);

@@ -1,4 +1,5 @@
-// Following a planned trajectory one frame at a time, and small helpers the built-in actions share.
+// Following a planned trajectory one frame at a time, and small helpers the built-in actions share
+// (the readers take the const query side of a state).
 #pragma once
 
 #include <Eigen/Core>
@@ -30,21 +31,21 @@ class TrajectoryFollower {
 };
 
 /// Applicability of a motion action: the acting agent must be a robot of the scene.
-Applicability robot_applicability(const ActionContext& context);
+Applicability robot_applicability(const ActionQuery& query);
 
 /// "no motion found (goal_invalid): goal: link 'x' touches static body 'table'", for failures.
 std::string motion_failure(const std::string& what, const MotionResult& result);
 
 /// The world position of hand `hand`'s grasp frame.
-Vec3 grasp_point(const ActionContext& context, int hand);
+Vec3 grasp_point(const ActionQuery& query, int hand);
 
 /// The world position of the first joint (the shoulder) of `hand`'s arm.
-Vec3 shoulder_point(const ActionContext& context, int hand);
+Vec3 shoulder_point(const ActionQuery& query, int hand);
 
 /// A robot's hand name ("left"), for messages and parameters.
-std::string hand_name(const ActionContext& context, int hand);
+std::string hand_name(const ActionQuery& query, int hand);
 
 /// The hands of the acting agent that hold nothing, in hand order.
-std::vector<int> free_hands(const ActionContext& context);
+std::vector<int> free_hands(const ActionQuery& query);
 
 }  // namespace selfsim::actions

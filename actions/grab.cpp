@@ -47,11 +47,11 @@ double grasp_lift(const Shape& shape) {
   return std::max(0.0, bounding_radius(shape) - half_height(shape)) + kClearance;
 }
 
-std::string grab_problem(const ActionContext& context, int object, int hand) {
-  const SceneModel& scene = *context.scene;
-  const WorldState& world = *context.world;
-  const AgentState& me = world.agents[context.agent];
-  const RobotHand& robot_hand = scene.agents[context.agent].robot->hands()[hand];
+std::string grab_problem(const ActionQuery& query, int object, int hand) {
+  const SceneModel& scene = *query.scene;
+  const WorldState& world = *query.world;
+  const AgentState& me = world.agents[query.agent];
+  const RobotHand& robot_hand = scene.agents[query.agent].robot->hands()[hand];
   if (hand < static_cast<int>(me.held.size()) && me.held[hand] >= 0) {
     return "the " + robot_hand.name + " hand is full (it holds " + scene.objects[me.held[hand]].id +
            ")";
@@ -61,7 +61,7 @@ std::string grab_problem(const ActionContext& context, int object, int hand) {
   if (!model.graspable) return model.id + " is not graspable";
   if (!state.present) return model.id + " is not here";
   if (state.holder >= 0) return model.id + " is held by " + scene.agents[state.holder].name;
-  const double distance = (state.pose.translation() - grasp_point(context, hand)).norm();
+  const double distance = (state.pose.translation() - grasp_point(query, hand)).norm();
   if (distance > robot_hand.reach) {
     char text[160];
     std::snprintf(text, sizeof text,
@@ -77,77 +77,66 @@ PortList Grab::ports() {
           port("hand", PortType::kHand, "the free hand to take it with")};
 }
 
-Applicability Grab::applicable(const ActionContext& context) const {
-  const Applicability robot = robot_applicability(context);
-  if (!robot.applicable) return robot;
-  const std::vector<int> hands = free_hands(context);
+Applicability Grab::applicable_to_robot(const ActionQuery& query) const {
+  const std::vector<int> hands = free_hands(query);
   if (hands.empty()) return Applicability::no("every hand is full");
   for (int hand : hands) {
-    for (int object = 0; object < static_cast<int>(context.scene->objects.size()); ++object) {
-      if (grab_problem(context, object, hand).empty()) return Applicability::yes();
+    for (int object = 0; object < static_cast<int>(query.scene->objects.size()); ++object) {
+      if (grab_problem(query, object, hand).empty()) return Applicability::yes();
     }
   }
   return Applicability::no("no graspable object within reach of a free hand");
 }
 
-void Grab::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
-  if (!robot_applicability(context).applicable) return;
-  for (int hand : free_hands(context)) {
-    for (int object = 0; object < static_cast<int>(context.scene->objects.size()); ++object) {
-      if (!grab_problem(context, object, hand).empty()) continue;
-      if (!visit(ActionParams{{"hand", hand_name(context, hand)},
-                              {"object", context.scene->objects[object].id}})) {
+void Grab::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
+  if (!motion_ready(query).applicable) return;
+  for (int hand : free_hands(query)) {
+    for (int object = 0; object < static_cast<int>(query.scene->objects.size()); ++object) {
+      if (!grab_problem(query, object, hand).empty()) continue;
+      if (!visit(ActionParams{{"hand", hand_name(query, hand)},
+                              {"object", query.scene->objects[object].id}})) {
         return;
       }
     }
   }
 }
 
-ActionResult Grab::start(ActionContext& context, const ActionParams& params) {
-  follower_.clear();
-  const SceneModel& scene = *context.scene;
+ActionResult Grab::plan(ActionContext& context, const ActionParams& params,
+                        MotionPlanner& planner) {
+  const ActionQuery query = context.query();
+  const SceneModel& scene = *query.scene;
   const Expected<int> object = params.object("object", scene);
   if (!object.ok()) return ActionResult::failure(object.error());
-  const Expected<int> hand = params.hand("hand", scene, context.agent);
+  const Expected<int> hand = params.hand("hand", scene, query.agent);
   if (!hand.ok()) return ActionResult::failure(hand.error());
-  const std::string problem = grab_problem(context, object.value(), hand.value());
+  const std::string problem = grab_problem(query, object.value(), hand.value());
   if (!problem.empty()) return ActionResult::failure(problem);
 
-  const ObjectState& state = context.world->objects[object.value()];
+  const ObjectState& state = query.world->objects[object.value()];
   const Vec3 target =
       state.pose.translation() + Vec3(0, 0, grasp_lift(scene.objects[object.value()].shape));
   ReachOptions options;
-  options.padding = planner_->settings().padding;
+  options.padding = planner.settings().padding;
   options.ignored = {ShapeOwner{ShapeOwner::Kind::kObject, object.value(), 0}};
-  const Expected<std::vector<double>> arm = solve_reach(context, hand.value(), target, options);
+  const Expected<std::vector<double>> arm = solve_reach(query, hand.value(), target, options);
   if (!arm.ok())
     return ActionResult::failure(scene.objects[object.value()].id + ": " + arm.error());
   MotionRequest request;
   request.ignored = options.ignored;
   MotionResult motion =
-      planner_->plan_arm(*context.world, context.agent, hand.value(), arm.value(), request);
+      planner.plan_arm(*query.world, query.agent, hand.value(), arm.value(), request);
   if (!motion.solved()) {
     return ActionResult::failure(motion_failure("to " + scene.objects[object.value()].id, motion));
   }
-  follower_.start(std::move(motion.trajectory));
-  return ActionResult::running();
+  return follow(std::move(motion.trajectory));
 }
 
-ActionResult Grab::tick(ActionContext& context) {
-  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
-}
-
-void Grab::halt(ActionContext& context) {
-  (void)context;
-  follower_.clear();
-}
-
-std::vector<Expectation> Grab::expectations(const ActionContext& context,
+std::vector<Expectation> Grab::expectations(const ActionQuery& query,
                                             const ActionParams& params) const {
-  const Expected<int> object = params.object("object", *context.scene);
-  const Expected<int> hand = params.hand("hand", *context.scene, context.agent);
+  const Expected<int> object = params.object("object", *query.scene);
+  const Expected<int> hand = params.hand("hand", *query.scene, query.agent);
   if (!object.ok() || !hand.ok()) return {};
-  return {Expectation::held(object.value(), context.agent, hand.value())};
+  return {Expectation::held(object.value(), query.agent, hand.value())};
 }
 
 }  // namespace selfsim::actions

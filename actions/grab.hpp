@@ -1,12 +1,10 @@
 // grab: take a graspable object within reach into a free hand (an OMPL arm motion to it).
 #pragma once
 
-#include <memory>
 #include <string>
+#include <vector>
 
-#include "actions/follow.hpp"
-#include "engine/action/action.hpp"
-#include "planners/motion.hpp"
+#include "actions/motion_action.hpp"
 
 namespace selfsim::actions {
 
@@ -16,30 +14,23 @@ double grasp_lift(const Shape& shape);
 
 /// Why `object` cannot be grabbed with `hand` now (held, not graspable, out of reach, hand
 /// full), or "" when it can.
-std::string grab_problem(const ActionContext& context, int object, int hand);
+std::string grab_problem(const ActionQuery& query, int object, int hand);
 
 /// Ports: `object`, `hand`. Applies to a robot with a free hand and a graspable object within
 /// that hand's reach. Valid parameters: each such object for each free hand (hand order, then
 /// object order). Moves the arm so the grasp frame reaches the object; expectation: held(object,
 /// agent, hand).
-class Grab : public ClonableAction<Grab> {
+class Grab : public ClonableAction<Grab, MotionAction> {
  public:
-  explicit Grab(std::shared_ptr<MotionPlanner> planner) : planner_(std::move(planner)) {}
   static PortList ports();
-
-  Applicability applicable(const ActionContext& context) const override;
-  void valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const override;
-  ActionResult start(ActionContext& context, const ActionParams& params) override;
-  ActionResult tick(ActionContext& context) override;
-  void halt(ActionContext& context) override;
-  std::vector<Expectation> expectations(const ActionContext& context,
+  void valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const override;
+  std::vector<Expectation> expectations(const ActionQuery& query,
                                         const ActionParams& params) const override;
-  /// The arm trajectory being followed.
-  const Trajectory& trajectory() const { return follower_.trajectory(); }
 
- private:
-  std::shared_ptr<MotionPlanner> planner_;
-  TrajectoryFollower follower_;
+ protected:
+  Applicability applicable_to_robot(const ActionQuery& query) const override;
+  ActionResult plan(ActionContext& context, const ActionParams& params,
+                    MotionPlanner& planner) override;
 };
 
 }  // namespace selfsim::actions

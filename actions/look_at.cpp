@@ -17,9 +17,9 @@ constexpr double kCheckStep = 3.14159265358979323846 / 180;  // one degree
 
 }  // namespace
 
-Expected<Vec3> target_point(const ActionContext& context, const std::string& name) {
-  const SceneModel& scene = *context.scene;
-  const WorldState& world = *context.world;
+Expected<Vec3> target_point(const ActionQuery& query, const std::string& name) {
+  const SceneModel& scene = *query.scene;
+  const WorldState& world = *query.world;
   const int object = scene.find_object(name);
   if (object >= 0) {
     if (!world.objects[object].present) return Unexpected{name + " is not here"};
@@ -39,40 +39,37 @@ PortList LookAt::ports() {
   return {port("target", PortType::kTarget, "the object, agent or region to look at")};
 }
 
-Applicability LookAt::applicable(const ActionContext& context) const {
-  return robot_applicability(context);
-}
-
-void LookAt::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
-  if (!applicable(context).applicable) return;
-  const SceneModel& scene = *context.scene;
+void LookAt::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
+  if (!applicable(query).applicable) return;
+  const SceneModel& scene = *query.scene;
   for (int object = 0; object < static_cast<int>(scene.objects.size()); ++object) {
-    if (!context.world->objects[object].present) continue;
+    if (!query.world->objects[object].present) continue;
     if (!visit(ActionParams{{"target", scene.objects[object].id}})) return;
   }
   for (int agent = 0; agent < static_cast<int>(scene.agents.size()); ++agent) {
-    if (agent == context.agent || !context.world->agents[agent].present) continue;
+    if (agent == query.agent || !query.world->agents[agent].present) continue;
     if (!visit(ActionParams{{"target", scene.agents[agent].name}})) return;
   }
 }
 
-ActionResult LookAt::start(ActionContext& context, const ActionParams& params) {
-  follower_.clear();
+ActionResult LookAt::plan(ActionContext& context, const ActionParams& params,
+                          MotionPlanner& planner) {
+  const ActionQuery query = context.query();
   const Expected<std::string> name = params.text("target");
   if (!name.ok()) return ActionResult::failure(name.error());
-  const Expected<Vec3> target = target_point(context, name.value());
+  const Expected<Vec3> target = target_point(query, name.value());
   if (!target.ok()) return ActionResult::failure(target.error());
-  const Expected<Eigen::VectorXd> goal = solve_gaze(context, target.value());
+  const Expected<Eigen::VectorXd> goal = solve_gaze(query, target.value());
   if (!goal.ok()) return ActionResult::failure(goal.error());
-  const AgentState& state = context.world->agents[context.agent];
+  const AgentState& state = query.world->agents[query.agent];
   const Eigen::VectorXd& start = state.joints;
   const double largest = (goal.value() - start).cwiseAbs().maxCoeff();
   if (largest < 1e-6) return ActionResult::success();
   // A straight joint-space motion is a real one here only because every state along it is
   // checked, densely, against the same collision world the planners use.
   CollisionOptions options;
-  options.padding = planner_->settings().padding;
-  CollisionWorld world(context.scene, *context.world, context.agent, options);
+  options.padding = planner.settings().padding;
+  CollisionWorld world(query.scene, *query.world, query.agent, options);
   const int steps = std::max(1, static_cast<int>(std::ceil(largest / kCheckStep)));
   for (int k = 0; k <= steps; ++k) {
     const Eigen::VectorXd q = start + (goal.value() - start) * (static_cast<double>(k) / steps);
@@ -82,18 +79,8 @@ ActionResult LookAt::start(ActionContext& context, const ActionParams& params) {
                                    contact->description);
     }
   }
-  follower_.start(time_parameterise({state.base, state.base}, {start, goal.value()},
-                                    planner_->speed_limits(context.agent)));
-  return ActionResult::running();
-}
-
-ActionResult LookAt::tick(ActionContext& context) {
-  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
-}
-
-void LookAt::halt(ActionContext& context) {
-  (void)context;
-  follower_.clear();
+  return follow(time_parameterise({state.base, state.base}, {start, goal.value()},
+                                  planner.speed_limits(query.agent)));
 }
 
 }  // namespace selfsim::actions

@@ -19,13 +19,13 @@ bool near(const Pose2& a, const Pose2& b) {
 
 }  // namespace
 
-std::optional<Pose2> stand_pose(const ActionContext& context, int region, double padding) {
-  const AgentState& state = context.world->agents[context.agent];
+std::optional<Pose2> stand_pose(const ActionQuery& query, int region, double padding) {
+  const AgentState& state = query.world->agents[query.agent];
   CollisionOptions options;
   options.padding = padding;
-  CollisionWorld world(context.scene, *context.world, context.agent, options);
+  CollisionWorld world(query.scene, *query.world, query.agent, options);
   world.fix_joints(state.joints);
-  const Vec3 centre = context.scene->regions[region].pose.translation();
+  const Vec3 centre = query.scene->regions[region].pose.translation();
   for (double ring : kRings) {
     std::optional<Pose2> best;
     double best_distance = 1e300;
@@ -50,24 +50,22 @@ PortList Navigate::ports() {
           choice_port("target", "pose", PortType::kPose, "a floor pose to go to: \"X Y YAW_DEG\"")};
 }
 
-Applicability Navigate::applicable(const ActionContext& context) const {
-  return robot_applicability(context);
-}
-
-void Navigate::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
-  if (!applicable(context).applicable) return;
-  const SceneModel& scene = *context.scene;
+void Navigate::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
+  if (!applicable(query).applicable) return;
+  const SceneModel& scene = *query.scene;
+  const double padding = motion_planner(query)->settings().padding;
   for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
     if (scene.regions[region].kind == "room") continue;
-    const std::optional<Pose2> pose = stand_pose(context, region, planner_->settings().padding);
-    if (!pose || near(*pose, context.world->agents[context.agent].base)) continue;
+    const std::optional<Pose2> pose = stand_pose(query, region, padding);
+    if (!pose || near(*pose, query.world->agents[query.agent].base)) continue;
     if (!visit(ActionParams{{"region", scene.regions[region].name}})) return;
   }
 }
 
-ActionResult Navigate::start(ActionContext& context, const ActionParams& params) {
-  follower_.clear();
-  const SceneModel& scene = *context.scene;
+ActionResult Navigate::plan(ActionContext& context, const ActionParams& params,
+                            MotionPlanner& planner) {
+  const ActionQuery query = context.query();
+  const SceneModel& scene = *query.scene;
   if (params.has("region") == params.has("pose")) {
     return ActionResult::failure("give exactly one of 'region' and 'pose'");
   }
@@ -76,8 +74,7 @@ ActionResult Navigate::start(ActionContext& context, const ActionParams& params)
   if (params.has("region")) {
     const Expected<int> region = params.region("region", scene);
     if (!region.ok()) return ActionResult::failure(region.error());
-    const std::optional<Pose2> pose =
-        stand_pose(context, region.value(), planner_->settings().padding);
+    const std::optional<Pose2> pose = stand_pose(query, region.value(), planner.settings().padding);
     if (!pose) {
       return ActionResult::failure("no free place to stand beside region '" +
                                    scene.regions[region.value()].name + "'");
@@ -90,20 +87,10 @@ ActionResult Navigate::start(ActionContext& context, const ActionParams& params)
     goal = pose.value();
     what = "to pose " + params.text("pose").value();
   }
-  if (near(goal, context.world->agents[context.agent].base)) return ActionResult::success();
-  MotionResult motion = planner_->plan_base(*context.world, context.agent, goal);
+  if (near(goal, query.world->agents[query.agent].base)) return ActionResult::success();
+  MotionResult motion = planner.plan_base(*query.world, query.agent, goal);
   if (!motion.solved()) return ActionResult::failure(motion_failure(what, motion));
-  follower_.start(std::move(motion.trajectory));
-  return ActionResult::running();
-}
-
-ActionResult Navigate::tick(ActionContext& context) {
-  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
-}
-
-void Navigate::halt(ActionContext& context) {
-  (void)context;
-  follower_.clear();
+  return follow(std::move(motion.trajectory));
 }
 
 }  // namespace selfsim::actions

@@ -29,9 +29,9 @@ double half_extent(const Shape& shape, int axis) {
 
 }  // namespace
 
-std::optional<Pose> resting_pose(const ActionContext& context, int object, int region) {
-  const SceneModel& scene = *context.scene;
-  const WorldState& world = *context.world;
+std::optional<Pose> resting_pose(const ActionQuery& query, int object, int region) {
+  const SceneModel& scene = *query.scene;
+  const WorldState& world = *query.world;
   const Region& area = scene.regions[region];
   const Shape& shape = scene.objects[object].shape;
   const double floor = -half_extent(area.shape, 2) + half_extent(shape, 2);
@@ -63,17 +63,17 @@ PortList Place::ports() {
           port("region", PortType::kRegion, "the region to put it in")};
 }
 
-std::string Place::problem(const ActionContext& context, int object, int region) const {
-  const SceneModel& scene = *context.scene;
-  const ObjectState& state = context.world->objects[object];
-  if (state.holder != context.agent || state.hand < 0) {
+std::string Place::problem(const ActionQuery& query, int object, int region) const {
+  const SceneModel& scene = *query.scene;
+  const ObjectState& state = query.world->objects[object];
+  if (state.holder != query.agent || state.hand < 0) {
     return scene.objects[object].id + " is not in the robot's hands";
   }
-  const std::optional<Pose> pose = resting_pose(context, object, region);
+  const std::optional<Pose> pose = resting_pose(query, object, region);
   if (!pose)
     return "no free spot for " + scene.objects[object].id + " in " + scene.regions[region].name;
-  const RobotHand& hand = scene.agents[context.agent].robot->hands()[state.hand];
-  const double distance = (pose->translation() - grasp_point(context, state.hand)).norm();
+  const RobotHand& hand = scene.agents[query.agent].robot->hands()[state.hand];
+  const double distance = (pose->translation() - grasp_point(query, state.hand)).norm();
   if (distance > hand.reach) {
     char text[200];
     std::snprintf(text, sizeof text,
@@ -84,22 +84,20 @@ std::string Place::problem(const ActionContext& context, int object, int region)
   return "";
 }
 
-Applicability Place::applicable(const ActionContext& context) const {
-  const Applicability robot = robot_applicability(context);
-  if (!robot.applicable) return robot;
-  for (int object : context.world->agents[context.agent].held) {
+Applicability Place::applicable_to_robot(const ActionQuery& query) const {
+  for (int object : query.world->agents[query.agent].held) {
     if (object >= 0) return Applicability::yes();
   }
   return Applicability::no("the robot holds nothing");
 }
 
-void Place::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
-  if (!applicable(context).applicable) return;
-  const SceneModel& scene = *context.scene;
-  for (int object : context.world->agents[context.agent].held) {
+void Place::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
+  if (!applicable(query).applicable) return;
+  const SceneModel& scene = *query.scene;
+  for (int object : query.world->agents[query.agent].held) {
     if (object < 0) continue;
     for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
-      if (scene.regions[region].kind == "room" || !problem(context, object, region).empty()) {
+      if (scene.regions[region].kind == "room" || !problem(query, object, region).empty()) {
         continue;
       }
       if (!visit(ActionParams{{"object", scene.objects[object].id},
@@ -110,54 +108,43 @@ void Place::valid_parameters(const ActionContext& context, const ParameterVisito
   }
 }
 
-ActionResult Place::start(ActionContext& context, const ActionParams& params) {
-  follower_.clear();
-  resting_.reset();
-  const SceneModel& scene = *context.scene;
+ActionResult Place::plan(ActionContext& context, const ActionParams& params,
+                         MotionPlanner& planner) {
+  const ActionQuery query = context.query();
+  const SceneModel& scene = *query.scene;
   const Expected<int> object = params.object("object", scene);
   if (!object.ok()) return ActionResult::failure(object.error());
   const Expected<int> region = params.region("region", scene);
   if (!region.ok()) return ActionResult::failure(region.error());
-  const std::string why = problem(context, object.value(), region.value());
+  const std::string why = problem(query, object.value(), region.value());
   if (!why.empty()) return ActionResult::failure(why);
 
-  const int hand = context.world->objects[object.value()].hand;
-  const Pose rest = *resting_pose(context, object.value(), region.value());
+  const int hand = query.world->objects[object.value()].hand;
+  const Pose rest = *resting_pose(query, object.value(), region.value());
   const Vec3 target =
       rest.translation() + Vec3(0, 0, grasp_lift(scene.objects[object.value()].shape));
   ReachOptions options;
-  options.padding = planner_->settings().padding;
-  const Expected<std::vector<double>> arm = solve_reach(context, hand, target, options);
+  options.padding = planner.settings().padding;
+  const Expected<std::vector<double>> arm = solve_reach(query, hand, target, options);
   if (!arm.ok())
     return ActionResult::failure(scene.regions[region.value()].name + ": " + arm.error());
-  MotionResult motion = planner_->plan_arm(*context.world, context.agent, hand, arm.value());
+  MotionResult motion = planner.plan_arm(*query.world, query.agent, hand, arm.value());
   if (!motion.solved()) {
     return ActionResult::failure(
         motion_failure("to " + scene.regions[region.value()].name, motion));
   }
   resting_ = rest;
-  follower_.start(std::move(motion.trajectory));
-  return ActionResult::running();
+  return follow(std::move(motion.trajectory));
 }
 
-ActionResult Place::tick(ActionContext& context) {
-  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
-}
-
-void Place::halt(ActionContext& context) {
-  (void)context;
-  follower_.clear();
-  resting_.reset();
-}
-
-std::vector<Expectation> Place::expectations(const ActionContext& context,
+std::vector<Expectation> Place::expectations(const ActionQuery& query,
                                              const ActionParams& params) const {
-  const Expected<int> object = params.object("object", *context.scene);
-  const Expected<int> region = params.region("region", *context.scene);
+  const Expected<int> object = params.object("object", *query.scene);
+  const Expected<int> region = params.region("region", *query.scene);
   if (!object.ok() || !region.ok()) return {};
-  // Before start (a planner asking ahead), the spot it would choose now.
+  // Before start (a search asking ahead), the spot it would choose in the queried state.
   const std::optional<Pose> pose =
-      resting_ ? resting_ : resting_pose(context, object.value(), region.value());
+      resting_ ? resting_ : resting_pose(query, object.value(), region.value());
   if (!pose) return {};
   return {Expectation::placed(object.value(), region.value(), *pose)};
 }

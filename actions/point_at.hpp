@@ -1,33 +1,22 @@
 // point_at: stretch an arm toward an object (an OMPL arm motion), so others see what is meant.
 #pragma once
 
-#include <memory>
-
-#include "actions/follow.hpp"
-#include "engine/action/action.hpp"
-#include "planners/motion.hpp"
+#include "actions/motion_action.hpp"
 
 namespace selfsim::actions {
 
 /// Ports: `object`, optional `hand` (default: the free hand whose shoulder is nearest the object,
-/// else the nearest hand). Applies to robots. Valid parameters: each present object not held by
-/// the robot, with its default hand. No expectations.
-class PointAt : public ClonableAction<PointAt> {
+/// else the nearest hand). Applies to robots with hands. Valid parameters: each present object
+/// not held by the robot, with its default hand. No expectations.
+class PointAt : public ClonableAction<PointAt, MotionAction> {
  public:
-  explicit PointAt(std::shared_ptr<MotionPlanner> planner) : planner_(std::move(planner)) {}
   static PortList ports();
+  void valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const override;
 
-  Applicability applicable(const ActionContext& context) const override;
-  void valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const override;
-  ActionResult start(ActionContext& context, const ActionParams& params) override;
-  ActionResult tick(ActionContext& context) override;
-  void halt(ActionContext& context) override;
-  /// The arm trajectory being followed.
-  const Trajectory& trajectory() const { return follower_.trajectory(); }
-
- private:
-  std::shared_ptr<MotionPlanner> planner_;
-  TrajectoryFollower follower_;
+ protected:
+  Applicability applicable_to_robot(const ActionQuery& query) const override;
+  ActionResult plan(ActionContext& context, const ActionParams& params,
+                    MotionPlanner& planner) override;
 };
 
 }  // namespace selfsim::actions

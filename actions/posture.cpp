@@ -7,9 +7,9 @@ namespace selfsim::actions {
 
 namespace {
 
-bool in_posture(const ActionContext& context, const RobotPosture& posture) {
-  const RobotModel& robot = *context.scene->agents[context.agent].robot;
-  const Eigen::VectorXd& q = context.world->agents[context.agent].joints;
+bool in_posture(const ActionQuery& query, const RobotPosture& posture) {
+  const RobotModel& robot = *query.scene->agents[query.agent].robot;
+  const Eigen::VectorXd& q = query.world->agents[query.agent].joints;
   const std::vector<int>& indices = robot.hands()[posture.hand].arm_q_indices;
   for (std::size_t k = 0; k < indices.size(); ++k) {
     if (std::abs(q[indices[k]] - posture.arm_values[k]) > 1e-6) return false;
@@ -24,21 +24,19 @@ PortList Posture::ports() {
           port("posture", PortType::kPosture, "the named posture: front, side, behind, home, ...")};
 }
 
-Applicability Posture::applicable(const ActionContext& context) const {
-  const Applicability robot = robot_applicability(context);
-  if (!robot.applicable) return robot;
-  if (context.scene->agents[context.agent].robot->postures().empty()) {
+Applicability Posture::applicable_to_robot(const ActionQuery& query) const {
+  if (query.scene->agents[query.agent].robot->postures().empty()) {
     return Applicability::no("the robot has no named postures");
   }
   return Applicability::yes();
 }
 
-void Posture::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
-  if (!applicable(context).applicable) return;
-  const RobotModel& robot = *context.scene->agents[context.agent].robot;
+void Posture::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
+  if (!applicable(query).applicable) return;
+  const RobotModel& robot = *query.scene->agents[query.agent].robot;
   for (int hand = 0; hand < static_cast<int>(robot.hands().size()); ++hand) {
     for (const RobotPosture& posture : robot.postures()) {
-      if (posture.hand != hand || in_posture(context, posture)) continue;
+      if (posture.hand != hand || in_posture(query, posture)) continue;
       if (!visit(ActionParams{{"hand", robot.hands()[hand].name}, {"posture", posture.name}})) {
         return;
       }
@@ -46,32 +44,23 @@ void Posture::valid_parameters(const ActionContext& context, const ParameterVisi
   }
 }
 
-ActionResult Posture::start(ActionContext& context, const ActionParams& params) {
-  follower_.clear();
-  const SceneModel& scene = *context.scene;
-  const Expected<int> hand = params.hand("hand", scene, context.agent);
+ActionResult Posture::plan(ActionContext& context, const ActionParams& params,
+                           MotionPlanner& planner) {
+  const ActionQuery query = context.query();
+  const SceneModel& scene = *query.scene;
+  const Expected<int> hand = params.hand("hand", scene, query.agent);
   if (!hand.ok()) return ActionResult::failure(hand.error());
-  const Expected<int> index = params.posture("posture", scene, context.agent, hand.value());
+  const Expected<int> index = params.posture("posture", scene, query.agent, hand.value());
   if (!index.ok()) return ActionResult::failure(index.error());
-  const RobotPosture& posture = scene.agents[context.agent].robot->postures()[index.value()];
-  if (in_posture(context, posture)) return ActionResult::success();
+  const RobotPosture& posture = scene.agents[query.agent].robot->postures()[index.value()];
+  if (in_posture(query, posture)) return ActionResult::success();
   MotionResult motion =
-      planner_->plan_arm(*context.world, context.agent, hand.value(), posture.arm_values);
+      planner.plan_arm(*query.world, query.agent, hand.value(), posture.arm_values);
   if (!motion.solved()) {
     return ActionResult::failure(motion_failure(
-        "of the " + hand_name(context, hand.value()) + " arm to '" + posture.name + "'", motion));
+        "of the " + hand_name(query, hand.value()) + " arm to '" + posture.name + "'", motion));
   }
-  follower_.start(std::move(motion.trajectory));
-  return ActionResult::running();
-}
-
-ActionResult Posture::tick(ActionContext& context) {
-  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
-}
-
-void Posture::halt(ActionContext& context) {
-  (void)context;
-  follower_.clear();
+  return follow(std::move(motion.trajectory));
 }
 
 }  // namespace selfsim::actions

@@ -59,12 +59,12 @@ std::string metres(double value) {
 }
 
 // Tries each seed of the arm in turn; the first converged, collision-free solution wins.
-Expected<std::vector<double>> search_arm(const ActionContext& context, int hand,
+Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
                                          const ReachOptions& options, const Vec3& target,
                                          const char* verb) {
-  const RobotModel& robot = *context.scene->agents[context.agent].robot;
+  const RobotModel& robot = *query.scene->agents[query.agent].robot;
   const RobotHand& robot_hand = robot.hands()[hand];
-  const AgentState& state = context.world->agents[context.agent];
+  const AgentState& state = query.world->agents[query.agent];
   std::vector<Pose> links;
   const auto error = [&](const Eigen::VectorXd& q) -> Eigen::Vector3d {
     forward_kinematics(robot, state.base, q, links);
@@ -80,7 +80,7 @@ Expected<std::vector<double>> search_arm(const ActionContext& context, int hand,
   CollisionOptions collision;
   collision.padding = options.padding;
   collision.ignored = options.ignored;
-  CollisionWorld world(context.scene, *context.world, context.agent, collision);
+  CollisionWorld world(query.scene, *query.world, query.agent, collision);
   double closest = 1e300;
   std::string contact;
   for (const std::vector<double>& seed : seeds) {
@@ -108,16 +108,16 @@ Expected<std::vector<double>> search_arm(const ActionContext& context, int hand,
 
 }  // namespace
 
-Expected<std::vector<double>> solve_reach(const ActionContext& context, int hand,
+Expected<std::vector<double>> solve_reach(const ActionQuery& query, int hand,
                                           const Vec3& target, const ReachOptions& options) {
-  return search_arm(context, hand, options, target, "reach there");
+  return search_arm(query, hand, options, target, "reach there");
 }
 
-Expected<std::vector<double>> solve_point(const ActionContext& context, int hand,
+Expected<std::vector<double>> solve_point(const ActionQuery& query, int hand,
                                           const Vec3& target, const ReachOptions& options) {
-  const RobotModel& robot = *context.scene->agents[context.agent].robot;
+  const RobotModel& robot = *query.scene->agents[query.agent].robot;
   const RobotHand& robot_hand = robot.hands()[hand];
-  const AgentState& state = context.world->agents[context.agent];
+  const AgentState& state = query.world->agents[query.agent];
   std::vector<Pose> links;
   forward_kinematics(robot, state.base, state.joints, links);
   const RobotJoint& first = robot.joint_for_q(robot_hand.arm_q_indices.front());
@@ -133,12 +133,12 @@ Expected<std::vector<double>> solve_point(const ActionContext& context, int hand
   const Vec3 point = shoulder + direction.normalized() * std::min(direction.norm(), 0.9 * length);
   ReachOptions relaxed = options;
   relaxed.tolerance = std::max(options.tolerance, 0.03);
-  return search_arm(context, hand, relaxed, point, "point there");
+  return search_arm(query, hand, relaxed, point, "point there");
 }
 
-Expected<Eigen::VectorXd> solve_gaze(const ActionContext& context, const Vec3& target) {
-  const RobotModel& robot = *context.scene->agents[context.agent].robot;
-  const AgentState& state = context.world->agents[context.agent];
+Expected<Eigen::VectorXd> solve_gaze(const ActionQuery& query, const Vec3& target) {
+  const RobotModel& robot = *query.scene->agents[query.agent].robot;
+  const AgentState& state = query.world->agents[query.agent];
   std::vector<int> indices;  // the moving joints from the eye link up to the root
   for (int link = robot.eyes().link; link >= 0;) {
     const int joint = robot.links()[link].parent_joint;

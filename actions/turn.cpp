@@ -23,28 +23,25 @@ PortList Turn::ports() {
           choice_port("target", "agent", PortType::kAgent, "an agent to turn and face")};
 }
 
-Applicability Turn::applicable(const ActionContext& context) const {
-  return robot_applicability(context);
-}
-
-void Turn::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
-  if (!applicable(context).applicable) return;
-  const WorldState& world = *context.world;
-  for (int agent = 0; agent < static_cast<int>(context.scene->agents.size()); ++agent) {
-    if (agent == context.agent || !world.agents[agent].present) continue;
+void Turn::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
+  if (!applicable(query).applicable) return;
+  const WorldState& world = *query.world;
+  for (int agent = 0; agent < static_cast<int>(query.scene->agents.size()); ++agent) {
+    if (agent == query.agent || !world.agents[agent].present) continue;
     const double change =
-        wrap_angle(heading_to(world, context.agent, agent) - world.agents[context.agent].base.yaw);
+        wrap_angle(heading_to(world, query.agent, agent) - world.agents[query.agent].base.yaw);
     if (std::abs(change) < kAlreadyFacing) continue;
-    if (!visit(ActionParams{{"agent", context.scene->agents[agent].name}})) return;
+    if (!visit(ActionParams{{"agent", query.scene->agents[agent].name}})) return;
   }
 }
 
-ActionResult Turn::start(ActionContext& context, const ActionParams& params) {
-  follower_.clear();
+ActionResult Turn::plan(ActionContext& context, const ActionParams& params,
+                        MotionPlanner& planner) {
+  const ActionQuery query = context.query();
   if (params.has("heading") == params.has("agent")) {
     return ActionResult::failure("give exactly one of 'heading' and 'agent'");
   }
-  const Pose2 base = context.world->agents[context.agent].base;
+  const Pose2 base = query.world->agents[query.agent].base;
   double heading = 0;
   std::string what;
   if (params.has("heading")) {
@@ -53,30 +50,19 @@ ActionResult Turn::start(ActionContext& context, const ActionParams& params) {
     heading = wrap_angle(degrees.value() * kPi / 180);
     what = "to heading " + params.text("heading").value();
   } else {
-    const Expected<int> agent = params.agent("agent", *context.scene);
+    const Expected<int> agent = params.agent("agent", *query.scene);
     if (!agent.ok()) return ActionResult::failure(agent.error());
-    if (agent.value() == context.agent) return ActionResult::failure("an agent cannot face itself");
-    if (!context.world->agents[agent.value()].present) {
+    if (agent.value() == query.agent) return ActionResult::failure("an agent cannot face itself");
+    if (!query.world->agents[agent.value()].present) {
       return ActionResult::failure("agent '" + params.text("agent").value() + "' is not here");
     }
-    heading = heading_to(*context.world, context.agent, agent.value());
+    heading = heading_to(*query.world, query.agent, agent.value());
     what = "to face " + params.text("agent").value();
   }
   if (std::abs(wrap_angle(heading - base.yaw)) < kAlreadyFacing) return ActionResult::success();
-  MotionResult motion =
-      planner_->plan_base(*context.world, context.agent, Pose2{base.x, base.y, heading});
+  MotionResult motion = planner.plan_base(*query.world, query.agent, Pose2{base.x, base.y, heading});
   if (!motion.solved()) return ActionResult::failure(motion_failure(what, motion));
-  follower_.start(std::move(motion.trajectory));
-  return ActionResult::running();
-}
-
-ActionResult Turn::tick(ActionContext& context) {
-  return follower_.advance(context) ? ActionResult::success() : ActionResult::running();
-}
-
-void Turn::halt(ActionContext& context) {
-  (void)context;
-  follower_.clear();
+  return follow(std::move(motion.trajectory));
 }
 
 }  // namespace selfsim::actions

@@ -7,13 +7,13 @@ namespace selfsim::actions {
 
 PortList Wait::ports() { return {port("seconds", PortType::kSeconds, "how long to wait")}; }
 
-Applicability Wait::applicable(const ActionContext& context) const {
-  (void)context;
+Applicability Wait::applicable(const ActionQuery& query) const {
+  (void)query;
   return Applicability::yes();
 }
 
-void Wait::valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const {
-  (void)context;
+void Wait::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
+  (void)query;
   visit(ActionParams{{"seconds", "1"}});
 }
 

@@ -13,8 +13,8 @@ class Wait : public ClonableAction<Wait> {
  public:
   static PortList ports();
 
-  Applicability applicable(const ActionContext& context) const override;
-  void valid_parameters(const ActionContext& context, const ParameterVisitor& visit) const override;
+  Applicability applicable(const ActionQuery& query) const override;
+  void valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const override;
   ActionResult start(ActionContext& context, const ActionParams& params) override;
   ActionResult tick(ActionContext& context) override;
   /// Frames still to wait.

@@ -1,137 +1,38 @@
-// Motion planning: OMPL RRTConnect and path simplification, seeded per query, over FCL validity.
+// Motion planning: one query skeleton (cache, checks, search, timing) shared by base and arm
+// queries, which differ only in their key, their checks and their space.
 #include "planners/motion.hpp"
 
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/StateSampler.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/datastructures/NearestNeighborsLinear.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <sstream>
 
 #include "planners/motion_cache.hpp"
+#include "planners/motion_search.hpp"
 
 namespace selfsim {
 namespace {
 
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
+using motion_search::Path;
+using motion_search::SearchEnd;
+using motion_search::SearchOutcome;
+using motion_search::SearchSpace;
 
-using Path = std::vector<std::vector<double>>;
-
-// A uniform sampler over a box of reals (the SE(2) position and yaw, or joint values), whose
-// random numbers come from a locally seeded engine rather than OMPL's process-wide seed.
-class SeededSampler : public ob::StateSampler {
- public:
-  SeededSampler(const ob::StateSpace* space, std::vector<double> lower, std::vector<double> upper,
-                std::uint32_t seed)
-      : ob::StateSampler(space), lower_(std::move(lower)), upper_(std::move(upper)) {
-    rng_.setLocalSeed(seed);
-    values_.resize(lower_.size());
-  }
-  void sampleUniform(ob::State* state) override {
-    for (std::size_t i = 0; i < values_.size(); ++i)
-      values_[i] = rng_.uniformReal(lower_[i], upper_[i]);
-    space_->copyFromReals(state, values_);
-    space_->enforceBounds(state);
-  }
-  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
-    space_->copyToReals(values_, near);
-    for (double& v : values_) v += rng_.uniformReal(-distance, distance);
-    space_->copyFromReals(state, values_);
-    space_->enforceBounds(state);
-  }
-  void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
-    space_->copyToReals(values_, mean);
-    for (double& v : values_) v = rng_.gaussian(v, std_dev);
-    space_->copyFromReals(state, values_);
-    space_->enforceBounds(state);
-  }
-
- private:
-  std::vector<double> lower_, upper_, values_;
+// One query, base or arm, as the shared skeleton plans it.
+struct Query {
+  MotionKey key;
+  std::vector<double> start, goal;  // the snapped ends the search plans between
+  Path direct;                      // the path when the snapped ends coincide (the exact ends)
+  std::string what;                 // "base path", "path for arm 'right'", for messages
+  // After a cache miss: builds the collision world, checks start and goal in it and describes
+  // the space to search; the failure when a check fails.
+  std::function<std::optional<MotionResult>(SearchSpace&)> prepare;
+  // A planned path as the trajectory from the exact start to the exact goal.
+  std::function<Trajectory(const Path&)> timed;
 };
-
-// RRTConnect with its own generator seeded locally and an exact, order-stable nearest-neighbour
-// structure, so that a query's result depends only on its inputs and seed.
-class SeededRRTConnect : public og::RRTConnect {
- public:
-  SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTConnect(si) {
-    rng_.setLocalSeed(seed);
-    setNearestNeighbors<ompl::NearestNeighborsLinear>();
-  }
-};
-
-// The path simplifier with a locally seeded generator.
-class SeededSimplifier : public og::PathSimplifier {
- public:
-  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::PathSimplifier(si) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-// OMPL's local seeds are 32-bit and must not be zero.
-std::uint32_t seed32(std::uint64_t mixed) {
-  const auto folded = static_cast<std::uint32_t>(mixed ^ (mixed >> 32));
-  return folded == 0 ? 1u : folded;
-}
-
-struct PlanOutcome {
-  bool solved = false;
-  Path path;
-};
-
-// One OMPL query: RRTConnect to an exact solution within the limit, then simplification. The
-// sampler, planner and simplifier each get a seed derived from `seed`.
-PlanOutcome run_ompl(const ob::StateSpacePtr& space, const std::vector<double>& lower,
-                     const std::vector<double>& upper, const ob::StateValidityCheckerFn& valid,
-                     double resolution, const std::vector<double>& start,
-                     const std::vector<double>& goal, std::uint64_t seed, double time_limit,
-                     double range_fraction) {
-  const std::uint32_t sampler_seed = seed32(seed * 3 + 1);
-  space->setStateSamplerAllocator([lower, upper, sampler_seed](const ob::StateSpace* s) {
-    return std::make_shared<SeededSampler>(s, lower, upper, sampler_seed);
-  });
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(valid);
-  si->setStateValidityCheckingResolution(resolution);
-  si->setup();
-  ob::ScopedState<> start_state(space), goal_state(space);
-  space->copyFromReals(start_state.get(), start);
-  space->copyFromReals(goal_state.get(), goal);
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(start_state, goal_state);
-  auto planner = std::make_shared<SeededRRTConnect>(si, seed32(seed * 3 + 2));
-  // Long extensions: measured about twice as fast as OMPL's default (0.2 of the extent) in the
-  // competitive game, where most of the space is free (docs/motion.md).
-  planner->setRange(range_fraction * si->getMaximumExtent());
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(time_limit));
-  PlanOutcome outcome;
-  // PlannerStatus converts to true for approximate solutions too: insist on an exact one.
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return outcome;
-  og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-  SeededSimplifier simplifier(si, seed32(seed * 3 + 3));
-  // Vertex reduction only: random shortcuts between points inside edges cost several times the
-  // planning itself at our check resolution (docs/motion.md).
-  simplifier.reduceVertices(path);
-  outcome.solved = true;  // the planner and the simplifier keep every edge valid
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-    std::vector<double> reals;
-    space->copyToReals(reals, path.getState(i));
-    outcome.path.push_back(std::move(reals));
-  }
-  return outcome;
-}
 
 std::string format_number(double v) {
   std::ostringstream out;
@@ -185,8 +86,10 @@ const char* motion_status_name(MotionStatus status) {
       return "start_invalid";
     case MotionStatus::kGoalInvalid:
       return "goal_invalid";
-    case MotionStatus::kNoPathWithinLimit:
-      return "no_path_within_limit";
+    case MotionStatus::kNoPathWithinBudget:
+      return "no_path_within_budget";
+    case MotionStatus::kSafetyTimeLimit:
+      return "safety_time_limit";
   }
   return "?";
 }
@@ -224,7 +127,54 @@ struct MotionPlanner::Impl {
   }
 
   SpeedLimits limits(int agent) const;
+  MotionResult solve(const Query& query, const MotionRequest& request);
 };
+
+MotionResult MotionPlanner::Impl::solve(const Query& query, const MotionRequest& request) {
+  const auto finish = [&query](const Path& path, bool from_cache, const MotionWork& work) {
+    MotionResult result;
+    result.status = MotionStatus::kSolved;
+    result.from_cache = from_cache;
+    result.work = work;
+    result.trajectory = query.timed(path);
+    return result;
+  };
+  const long long budget = request.budget.max_validity_checks;
+  if (settings.use_cache) {
+    if (auto hit = cache.find(query.key, budget)) return finish(hit->path, true, {});
+  }
+  SearchSpace space;
+  if (std::optional<MotionResult> failed = query.prepare(space)) return *failed;
+  CachedMotion solved{query.direct, 0};
+  MotionWork work;
+  if (query.start != query.goal) {
+    SearchOutcome outcome = motion_search::search_path(space, query.start, query.goal,
+                                                       query.key.mix(seed), request.budget,
+                                                       settings.range_fraction);
+    if (outcome.end == SearchEnd::kSafetyTime) {
+      MotionResult result = failure(
+          MotionStatus::kSafetyTimeLimit,
+          "the safety time limit of " + format_number(request.budget.safety_time_s) +
+              " s ended the search for a " + query.what + " after " +
+              std::to_string(outcome.work.search_checks) + " of its " + std::to_string(budget) +
+              " validity checks (this outcome depends on the machine's load)");
+      result.work = outcome.work;
+      return result;
+    }
+    if (outcome.end == SearchEnd::kBudget) {
+      MotionResult result =
+          failure(MotionStatus::kNoPathWithinBudget, "no collision-free " + query.what +
+                                                         " found within " +
+                                                         std::to_string(budget) + " validity checks");
+      result.work = outcome.work;
+      return result;
+    }
+    solved = CachedMotion{std::move(outcome.path), outcome.budget_needed};
+    work = outcome.work;
+  }
+  if (settings.use_cache) cache.store(query.key, solved);
+  return finish(solved.path, false, work);
+}
 
 SpeedLimits MotionPlanner::Impl::limits(int agent) const {
   SpeedLimits limits;
@@ -281,88 +231,66 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
   const Pose2 snapped_start{snap(start.x, qm), snap(start.y, qm), wrap_angle(snap(start.yaw, qr))};
   const Pose2 snapped_goal{snap(goal.x, qm), snap(goal.y, qm), wrap_angle(snap(goal.yaw, qr))};
 
-  MotionKey key;
-  key.add(0);
-  key.add(agent);
-  for (double v : {start.x, start.y, goal.x, goal.y}) key.add_cell(v, qm);
-  for (double v : {snapped_start.yaw, snapped_goal.yaw}) key.add_cell(v, qr);
-  for (Eigen::Index q = 0; q < me.joints.size(); ++q) key.add_exact(me.joints[q]);
-  add_context(key, world, agent, request);
+  Query query;
+  query.key.add(0);
+  query.key.add(agent);
+  for (double v : {start.x, start.y, goal.x, goal.y}) query.key.add_cell(v, qm);
+  for (double v : {snapped_start.yaw, snapped_goal.yaw}) query.key.add_cell(v, qr);
+  for (Eigen::Index q = 0; q < me.joints.size(); ++q) query.key.add_exact(me.joints[q]);
+  add_context(query.key, world, agent, request);
+  query.start = {snapped_start.x, snapped_start.y, snapped_start.yaw};
+  query.goal = {snapped_goal.x, snapped_goal.y, snapped_goal.yaw};
+  query.direct = {{start.x, start.y, start.yaw}, {goal.x, goal.y, goal.yaw}};
+  query.what = "base path";
 
-  auto finish = [&](const Path& path, bool from_cache) {
-    std::vector<Pose2> bases;
-    for (const auto& p : path) bases.push_back(Pose2{p[0], p[1], p[2]});
-    bases.front() = start;  // the path was planned between the snapped ends
-    bases.back() = goal;
-    MotionResult result;
-    result.status = MotionStatus::kSolved;
-    result.from_cache = from_cache;
-    result.trajectory = time_parameterise(
-        bases, std::vector<Eigen::VectorXd>(bases.size(), me.joints), m.limits(agent));
-    return result;
-  };
-  if (m.settings.use_cache) {
-    if (auto hit = m.cache.find(key)) return finish(*hit, true);
-  }
-
-  CollisionWorld collision(m.scene, world, agent, m.collision_options(request, true));
-  if (auto contact = collision.first_contact(start, me.joints))
-    return failure(MotionStatus::kStartInvalid, "start: " + contact->description);
-  collision.fix_joints(me.joints);
-  const double radius = std::max(collision.fixed_radius(), 0.05);
-  Aabb bounds = m.extent;
-  bounds.extend(Aabb{Vec3(start.x, start.y, 0), Vec3(start.x, start.y, 0)});
-  const double lo_x = bounds.min.x() - radius, hi_x = bounds.max.x() + radius;
-  const double lo_y = bounds.min.y() - radius, hi_y = bounds.max.y() + radius;
-  if (goal.x < lo_x || goal.x > hi_x || goal.y < lo_y || goal.y > hi_y)
-    return failure(MotionStatus::kGoalInvalid,
-                   "goal (" + format_number(goal.x) + ", " + format_number(goal.y) +
-                       ") is outside the scene's extent [" + format_number(lo_x) + ", " +
-                       format_number(hi_x) + "] x [" + format_number(lo_y) + ", " +
-                       format_number(hi_y) + "]");
-  if (auto contact = collision.first_contact(goal, me.joints))
-    return failure(MotionStatus::kGoalInvalid, "goal: " + contact->description);
-  if (!collision.is_valid_base(snapped_start))
-    return failure(MotionStatus::kStartInvalid, "start: within the cache grid of a contact");
-  if (!collision.is_valid_base(snapped_goal))
-    return failure(MotionStatus::kGoalInvalid, "goal: within the cache grid of a contact");
-
-  Path path;
-  if (snapped_start == snapped_goal) {
-    path = {{start.x, start.y, start.yaw}, {goal.x, goal.y, goal.yaw}};
-  } else {
-    auto space = std::make_shared<ob::SE2StateSpace>();
-    ob::RealVectorBounds xy(2);
-    xy.setLow(0, lo_x);
-    xy.setHigh(0, hi_x);
-    xy.setLow(1, lo_y);
-    xy.setHigh(1, hi_y);
-    space->setBounds(xy);
+  std::optional<CollisionWorld> collision;
+  query.prepare = [&](SearchSpace& space) -> std::optional<MotionResult> {
+    collision.emplace(m.scene, world, agent, m.collision_options(request, true));
+    if (auto contact = collision->first_contact(start, me.joints))
+      return failure(MotionStatus::kStartInvalid, "start: " + contact->description);
+    collision->fix_joints(me.joints);
+    const double radius = std::max(collision->fixed_radius(), 0.05);
+    Aabb bounds = m.extent;
+    bounds.extend(Aabb{Vec3(start.x, start.y, 0), Vec3(start.x, start.y, 0)});
+    const double lo_x = bounds.min.x() - radius, hi_x = bounds.max.x() + radius;
+    const double lo_y = bounds.min.y() - radius, hi_y = bounds.max.y() + radius;
+    if (goal.x < lo_x || goal.x > hi_x || goal.y < lo_y || goal.y > hi_y)
+      return failure(MotionStatus::kGoalInvalid,
+                     "goal (" + format_number(goal.x) + ", " + format_number(goal.y) +
+                         ") is outside the scene's extent [" + format_number(lo_x) + ", " +
+                         format_number(hi_x) + "] x [" + format_number(lo_y) + ", " +
+                         format_number(hi_y) + "]");
+    if (auto contact = collision->first_contact(goal, me.joints))
+      return failure(MotionStatus::kGoalInvalid, "goal: " + contact->description);
+    if (!collision->is_valid_base(snapped_start))
+      return failure(MotionStatus::kStartInvalid, "start: within the cache grid of a contact");
+    if (!collision->is_valid_base(snapped_goal))
+      return failure(MotionStatus::kGoalInvalid, "goal: within the cache grid of a contact");
+    space.kind = SearchSpace::Kind::kBase;
+    space.lower = {lo_x, lo_y, -M_PI};
+    space.upper = {hi_x, hi_y, M_PI};
     // Weigh turning by the robot's radius, so that distance bounds how far any point moves.
-    space->setSubspaceWeight(1, radius);
+    space.turn_weight = radius;
     // OMPL counts check steps per subspace: translation and turning each move a point by at most
     // half a check step between two checks.
     const double step = m.settings.base_check_step;
     const double extent_xy = std::hypot(hi_x - lo_x, hi_y - lo_y);
-    const double fraction = std::min(step / 2 / extent_xy, step / 2 / radius / M_PI);
-    const CollisionWorld* checker = &collision;
-    const ob::StateValidityCheckerFn valid = [checker](const ob::State* state) {
-      const auto* s = state->as<ob::SE2StateSpace::StateType>();
-      return checker->is_valid_base(Pose2{s->getX(), s->getY(), s->getYaw()});
+    space.resolution = std::min(step / 2 / extent_xy, step / 2 / radius / M_PI);
+    const CollisionWorld* checker = &*collision;
+    space.valid = [checker](const double* c) {
+      return checker->is_valid_base(Pose2{c[0], c[1], c[2]});
     };
-    const PlanOutcome outcome =
-        run_ompl(space, {lo_x, lo_y, -M_PI}, {hi_x, hi_y, M_PI}, valid, fraction,
-                 {snapped_start.x, snapped_start.y, snapped_start.yaw},
-                 {snapped_goal.x, snapped_goal.y, snapped_goal.yaw}, key.mix(m.seed),
-                 request.time_limit_s, m.settings.range_fraction);
-    if (!outcome.solved)
-      return failure(
-          MotionStatus::kNoPathWithinLimit,
-          "no collision-free base path found within " + format_number(request.time_limit_s) + " s");
-    path = outcome.path;
-  }
-  if (m.settings.use_cache) m.cache.store(key, path);
-  return finish(path, false);
+    return std::nullopt;
+  };
+  query.timed = [&](const Path& path) {
+    std::vector<Pose2> bases;
+    for (const auto& p : path) bases.push_back(Pose2{p[0], p[1], p[2]});
+    bases.front() = start;  // the path was planned between the snapped ends
+    bases.back() = goal;
+    return time_parameterise(bases, std::vector<Eigen::VectorXd>(bases.size(), me.joints),
+                             m.limits(agent));
+  };
+  return m.solve(query, request);
 }
 
 MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int hand,
@@ -411,87 +339,64 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     snapped_goal[i] = std::clamp(snapped_goal[i], lower[i], upper[i]);
   }
 
-  MotionKey key;
-  key.add(1);
-  key.add(agent);
-  key.add(hand);
-  for (double v : start) key.add_cell(v, qr);
-  for (double v : goal_values) key.add_cell(v, qr);
-  key.add_exact(me.base.x);
-  key.add_exact(me.base.y);
-  key.add_exact(me.base.yaw);
+  Query query;
+  query.key.add(1);
+  query.key.add(agent);
+  query.key.add(hand);
+  for (double v : start) query.key.add_cell(v, qr);
+  for (double v : goal_values) query.key.add_cell(v, qr);
+  query.key.add_exact(me.base.x);
+  query.key.add_exact(me.base.y);
+  query.key.add_exact(me.base.yaw);
   for (Eigen::Index q = 0; q < me.joints.size(); ++q) {
     if (std::find(h.arm_q_indices.begin(), h.arm_q_indices.end(), q) == h.arm_q_indices.end())
-      key.add_exact(me.joints[q]);
+      query.key.add_exact(me.joints[q]);
   }
-  add_context(key, world, agent, request);
+  add_context(query.key, world, agent, request);
+  query.start = snapped_start;
+  query.goal = snapped_goal;
+  query.direct = {start, goal_values};
+  query.what = "path for arm '" + h.name + "'";
 
-  auto finish = [&](const Path& path, bool from_cache) {
+  std::optional<CollisionWorld> collision;
+  Eigen::VectorXd probe = me.joints;
+  query.prepare = [&](SearchSpace& space) -> std::optional<MotionResult> {
+    collision.emplace(m.scene, world, agent, m.collision_options(request, false));
+    if (auto contact = collision->first_contact(me.base, me.joints))
+      return failure(MotionStatus::kStartInvalid, "start: " + contact->description);
+    if (auto contact = collision->first_contact(me.base, goal_q))
+      return failure(MotionStatus::kGoalInvalid, "goal: " + contact->description);
+    collision->fix_base_for_arm(me.base, me.joints, hand);
+    const CollisionWorld* checker = &*collision;
+    space.valid = [checker, &probe, &h, n](const double* values) {
+      for (std::size_t i = 0; i < n; ++i) probe[h.arm_q_indices[i]] = values[i];
+      return checker->is_valid_arm(probe);
+    };
+    if (!space.valid(snapped_start.data()))
+      return failure(MotionStatus::kStartInvalid, "start: within the cache grid of a contact");
+    if (!space.valid(snapped_goal.data()))
+      return failure(MotionStatus::kGoalInvalid, "goal: within the cache grid of a contact");
+    space.kind = SearchSpace::Kind::kArm;
+    space.lower = lower;
+    space.upper = upper;
+    // A joint step of d (Euclidean) moves a point by at most lever * sqrt(n) * d.
+    const double lever = std::max(collision->arm_lever(), 0.05);
+    const double joint_step = m.settings.check_step / (lever * std::sqrt(static_cast<double>(n)));
+    double extent = 0;
+    for (std::size_t i = 0; i < n; ++i) extent += (upper[i] - lower[i]) * (upper[i] - lower[i]);
+    extent = std::max(std::sqrt(extent), 1e-9);
+    space.resolution = std::min(1.0, joint_step / extent);
+    return std::nullopt;
+  };
+  query.timed = [&](const Path& path) {
     std::vector<Eigen::VectorXd> joints(path.size(), me.joints);
     for (std::size_t k = 0; k < path.size(); ++k)
       for (std::size_t i = 0; i < n; ++i) joints[k][h.arm_q_indices[i]] = path[k][i];
     joints.front() = me.joints;  // the path was planned between the snapped ends
     joints.back() = goal_q;
-    MotionResult result;
-    result.status = MotionStatus::kSolved;
-    result.from_cache = from_cache;
-    result.trajectory =
-        time_parameterise(std::vector<Pose2>(path.size(), me.base), joints, m.limits(agent));
-    return result;
+    return time_parameterise(std::vector<Pose2>(path.size(), me.base), joints, m.limits(agent));
   };
-  if (m.settings.use_cache) {
-    if (auto hit = m.cache.find(key)) return finish(*hit, true);
-  }
-
-  CollisionWorld collision(m.scene, world, agent, m.collision_options(request, false));
-  if (auto contact = collision.first_contact(me.base, me.joints))
-    return failure(MotionStatus::kStartInvalid, "start: " + contact->description);
-  if (auto contact = collision.first_contact(me.base, goal_q))
-    return failure(MotionStatus::kGoalInvalid, "goal: " + contact->description);
-  collision.fix_base_for_arm(me.base, me.joints, hand);
-  Eigen::VectorXd probe = me.joints;
-  auto valid_arm = [&](const std::vector<double>& values) {
-    for (std::size_t i = 0; i < n; ++i) probe[h.arm_q_indices[i]] = values[i];
-    return collision.is_valid_arm(probe);
-  };
-  if (!valid_arm(snapped_start))
-    return failure(MotionStatus::kStartInvalid, "start: within the cache grid of a contact");
-  if (!valid_arm(snapped_goal))
-    return failure(MotionStatus::kGoalInvalid, "goal: within the cache grid of a contact");
-
-  Path path;
-  if (snapped_start == snapped_goal) {
-    path = {start, goal_values};
-  } else {
-    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
-    ob::RealVectorBounds bounds(static_cast<unsigned>(n));
-    for (std::size_t i = 0; i < n; ++i) {
-      bounds.setLow(static_cast<unsigned>(i), lower[i]);
-      bounds.setHigh(static_cast<unsigned>(i), upper[i]);
-    }
-    space->setBounds(bounds);
-    // A joint step of d (Euclidean) moves a point by at most lever * sqrt(n) * d.
-    const double lever = std::max(collision.arm_lever(), 0.05);
-    const double joint_step = m.settings.check_step / (lever * std::sqrt(static_cast<double>(n)));
-    double extent = 0;
-    for (std::size_t i = 0; i < n; ++i) extent += (upper[i] - lower[i]) * (upper[i] - lower[i]);
-    extent = std::max(std::sqrt(extent), 1e-9);
-    const ob::StateValidityCheckerFn valid = [&, n](const ob::State* state) {
-      const double* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-      for (std::size_t i = 0; i < n; ++i) probe[h.arm_q_indices[i]] = values[i];
-      return collision.is_valid_arm(probe);
-    };
-    const PlanOutcome outcome =
-        run_ompl(space, lower, upper, valid, std::min(1.0, joint_step / extent), snapped_start,
-                 snapped_goal, key.mix(m.seed), request.time_limit_s, m.settings.range_fraction);
-    if (!outcome.solved)
-      return failure(MotionStatus::kNoPathWithinLimit,
-                     "no collision-free path for arm '" + h.name + "' found within " +
-                         format_number(request.time_limit_s) + " s");
-    path = outcome.path;
-  }
-  if (m.settings.use_cache) m.cache.store(key, path);
-  return finish(path, false);
+  return m.solve(query, request);
 }
 
 }  // namespace selfsim

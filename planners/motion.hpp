@@ -1,5 +1,6 @@
 // Motion planning with OMPL (behind a pimpl): the base in SE(2) and each arm in its joint space,
-// validity by the FCL collision world, deterministic per seed, with a cache of solved motions.
+// validity by the FCL collision world, ended by a budget of work, deterministic per seed, with a
+// cache of solved motions.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,11 +23,33 @@ enum class MotionStatus {
   kInvalidRequest,     ///< not a robot, no such hand, wrong number of arm values, ...
   kStartInvalid,       ///< the current state is in collision or outside the limits
   kGoalInvalid,        ///< the goal is in collision or outside the limits or the scene
-  kNoPathWithinLimit,  ///< no exact path found within the time limit (never approximated)
+  kNoPathWithinBudget,  ///< no exact path within the work budget (never approximated): the same
+                        ///< on any machine, busy or not
+  kSafetyTimeLimit,     ///< the wall-time safety limit ended the search before the budget did:
+                        ///< this outcome depends on the machine's load, so it is told apart
 };
 
-/// "solved", "invalid_request", "start_invalid", "goal_invalid", "no_path_within_limit".
+/// "solved", "invalid_request", "start_invalid", "goal_invalid", "no_path_within_budget",
+/// "safety_time_limit".
 const char* motion_status_name(MotionStatus status);
+
+/// How much one query may do. The budget counts work, so the outcome of a query depends only on
+/// its inputs and seed; the wall time only guards against a runaway query (docs/motion.md).
+struct MotionBudget {
+  /// Validity checks (states checked for collision) the search may make; it stops at the first
+  /// iteration that begins with this many made.
+  long long max_validity_checks = 200000;
+  /// A safety limit on the search's wall time (s), meant never to be reached before the budget.
+  double safety_time_s = 10.0;
+};
+
+/// The work one query did, in the units its budget counts (zero for cache hits and for queries
+/// that needed no search).
+struct MotionWork {
+  long long search_checks = 0;    ///< validity checks of the search (what the budget bounds)
+  long long iterations = 0;       ///< the search's rounds (evaluations of its stop condition)
+  long long simplify_checks = 0;  ///< validity checks of the path simplification after it
+};
 
 /// The outcome of one query.
 struct MotionResult {
@@ -34,12 +57,13 @@ struct MotionResult {
   std::string reason;     ///< why it failed, naming the touching parts; empty when solved
   Trajectory trajectory;  ///< empty unless solved
   bool from_cache = false;
+  MotionWork work;  ///< what the search did, also when it failed
   bool solved() const { return status == MotionStatus::kSolved; }
 };
 
 /// Per-query options (FCL style: a request struct rather than many arguments).
 struct MotionRequest {
-  double time_limit_s = 1.0;        ///< planner time; on expiry the query fails, never approximates
+  MotionBudget budget;              ///< on exhaustion the query fails, never approximates
   std::vector<ShapeOwner> ignored;  ///< left out of the collision world (see CollisionOptions)
   bool check_held_objects = true;   ///< attach held objects to their hands and check them
 };
@@ -72,9 +96,10 @@ struct MotionCacheStats {
 };
 
 /// Plans motions of robots in one scene. The same seed and inputs give the same trajectory, byte
-/// for byte, whatever was planned before (each query seeds OMPL's samplers, planner and
-/// simplifier from the seed and the query). Start and goal are snapped to the cache grid before
-/// planning, and the trajectory then runs from the exact start to the exact goal. Not
+/// for byte, whatever was planned before and however busy the machine is (each query seeds
+/// OMPL's samplers, planner and simplifier from the seed and the query, and ends by its budget). Start and goal are snapped to the cache grid before
+/// planning, and the trajectory then runs from the exact start to the exact goal. A mutable
+/// service (its cache changes): actions reach it through ActionServices, never hold it. Not
 /// thread-safe: use one planner per thread.
 class MotionPlanner {
  public:

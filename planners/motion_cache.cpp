@@ -32,9 +32,9 @@ std::uint64_t MotionKey::mix(std::uint64_t seed) const {
 
 double snap(double value, double quantum) { return std::llround(value / quantum) * quantum; }
 
-std::optional<std::vector<std::vector<double>>> MotionCache::find(const MotionKey& key) {
+std::optional<CachedMotion> MotionCache::find(const MotionKey& key, long long budget) {
   const auto it = entries_.find(key);
-  if (it == entries_.end()) {
+  if (it == entries_.end() || it->second.budget_needed > budget) {
     ++misses_;
     return std::nullopt;
   }
@@ -42,10 +42,10 @@ std::optional<std::vector<std::vector<double>>> MotionCache::find(const MotionKe
   return it->second;
 }
 
-void MotionCache::store(const MotionKey& key, std::vector<std::vector<double>> path) {
+void MotionCache::store(const MotionKey& key, CachedMotion motion) {
   // Results never depend on what the cache holds, so emptying it whole is harmless.
   if (entries_.size() >= capacity_) entries_.clear();
-  entries_[key] = std::move(path);
+  entries_[key] = std::move(motion);
 }
 
 }  // namespace selfsim

@@ -28,13 +28,21 @@ class MotionKey {
 /// Snaps a value onto the grid of step `quantum` (the centre used for planning).
 double snap(double value, double quantum);
 
-/// Solved paths (each waypoint a flat vector of planned coordinates), with hit counters.
+/// A solved path (each waypoint a flat vector of planned coordinates) and the smallest budget of
+/// validity checks with which the search finds it, so that a smaller budget is not served it.
+struct CachedMotion {
+  std::vector<std::vector<double>> path;
+  long long budget_needed = 0;
+};
+
+/// Solved paths by key, with hit counters.
 class MotionCache {
  public:
   explicit MotionCache(std::size_t capacity) : capacity_(capacity) {}
-  /// The stored path for `key`, counting a hit or a miss.
-  std::optional<std::vector<std::vector<double>>> find(const MotionKey& key);
-  void store(const MotionKey& key, std::vector<std::vector<double>> path);
+  /// The stored motion for `key` if its search fits within `budget` checks, counting a hit or a
+  /// miss.
+  std::optional<CachedMotion> find(const MotionKey& key, long long budget);
+  void store(const MotionKey& key, CachedMotion motion);
   void clear() { entries_.clear(); }
   long long hits() const { return hits_; }
   long long misses() const { return misses_; }
@@ -42,7 +50,7 @@ class MotionCache {
 
  private:
   std::size_t capacity_;
-  std::map<MotionKey, std::vector<std::vector<double>>> entries_;
+  std::map<MotionKey, CachedMotion> entries_;
   long long hits_ = 0;
   long long misses_ = 0;
 };

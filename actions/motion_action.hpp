@@ -1,0 +1,52 @@
+// The base of the motion actions: the planner taken from the context, a planned trajectory
+// followed one frame per tick, halting; each motion action holds only what differs.
+#pragma once
+
+#include "actions/follow.hpp"
+#include "engine/action/action.hpp"
+#include "planners/motion.hpp"
+#include "planners/trajectory.hpp"
+
+namespace selfsim::actions {
+
+/// The motion planner the query's services provide, or nullptr.
+MotionPlanner* motion_planner(const ActionQuery& query);
+
+/// Applicability every motion action shares: the acting agent is a robot of the scene and the
+/// context provides a motion planner.
+Applicability motion_ready(const ActionQuery& query);
+
+/// A motion action: start() takes the planner from the context and asks plan() for a motion,
+/// tick() follows it frame by frame, halt() forgets it. Derive as
+/// `class Turn : public ClonableAction<Turn, MotionAction>`; the planner is never held, so a copy
+/// (a simulator snapshot) shares nothing mutable with the original.
+class MotionAction : public Action {
+ public:
+  /// motion_ready, then what applicable_to_robot() asks.
+  Applicability applicable(const ActionQuery& query) const override;
+  /// Forgets any earlier motion, then plans; fails when the context provides no planner.
+  ActionResult start(ActionContext& context, const ActionParams& params) override;
+  /// One frame along the trajectory; success at its end.
+  ActionResult tick(ActionContext& context) override;
+  /// Forgets the motion (and what plan() decided besides it).
+  void halt(ActionContext& context) override;
+  /// The trajectory being followed (empty before start, after a halt, or when nothing moved).
+  const Trajectory& trajectory() const { return follower_.trajectory(); }
+
+ protected:
+  /// What this type needs beyond motion_ready to apply; the default: nothing.
+  virtual Applicability applicable_to_robot(const ActionQuery& query) const;
+  /// Decides the motion for `params`: `return follow(trajectory)`, success when there is nothing
+  /// to do, or failure with the reason.
+  virtual ActionResult plan(ActionContext& context, const ActionParams& params,
+                            MotionPlanner& planner) = 0;
+  /// Forgets what plan() decided besides the trajectory (start and halt call it).
+  virtual void forget() {}
+  /// Starts following `trajectory`: what plan() returns once it has a motion.
+  ActionResult follow(Trajectory trajectory);
+
+ private:
+  TrajectoryFollower follower_;
+};
+
+}  // namespace selfsim::actions

@@ -1,0 +1,186 @@
+// The path search: OMPL RRTConnect and path simplification, seeded per query, ended by a budget
+// that counts validity checks, with OMPL's timed condition only as a safety net.
+#include "planners/motion_search.hpp"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include <memory>
+#include <utility>
+
+namespace selfsim::motion_search {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+// A uniform sampler over a box of reals (the SE(2) position and yaw, or joint values), whose
+// random numbers come from a locally seeded engine rather than OMPL's process-wide seed.
+class SeededSampler : public ob::StateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::vector<double> lower, std::vector<double> upper,
+                std::uint32_t seed)
+      : ob::StateSampler(space), lower_(std::move(lower)), upper_(std::move(upper)) {
+    rng_.setLocalSeed(seed);
+    values_.resize(lower_.size());
+  }
+  void sampleUniform(ob::State* state) override {
+    for (std::size_t i = 0; i < values_.size(); ++i)
+      values_[i] = rng_.uniformReal(lower_[i], upper_[i]);
+    space_->copyFromReals(state, values_);
+    space_->enforceBounds(state);
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    space_->copyToReals(values_, near);
+    for (double& v : values_) v += rng_.uniformReal(-distance, distance);
+    space_->copyFromReals(state, values_);
+    space_->enforceBounds(state);
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override {
+    space_->copyToReals(values_, mean);
+    for (double& v : values_) v = rng_.gaussian(v, std_dev);
+    space_->copyFromReals(state, values_);
+    space_->enforceBounds(state);
+  }
+
+ private:
+  std::vector<double> lower_, upper_, values_;
+};
+
+// RRTConnect with its own generator seeded locally and an exact, order-stable nearest-neighbour
+// structure, so that a query's result depends only on its inputs and seed.
+class SeededRRTConnect : public og::RRTConnect {
+ public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+    setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  }
+};
+
+// The path simplifier with a locally seeded generator.
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+// OMPL's local seeds are 32-bit and must not be zero.
+std::uint32_t seed32(std::uint64_t mixed) {
+  const auto folded = static_cast<std::uint32_t>(mixed ^ (mixed >> 32));
+  return folded == 0 ? 1u : folded;
+}
+
+ob::StateSpacePtr make_space(const SearchSpace& described) {
+  const std::size_t n = described.lower.size();
+  if (described.kind == SearchSpace::Kind::kBase) {
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds xy(2);
+    for (unsigned i = 0; i < 2; ++i) {
+      xy.setLow(i, described.lower[i]);
+      xy.setHigh(i, described.upper[i]);
+    }
+    space->setBounds(xy);
+    space->setSubspaceWeight(1, described.turn_weight);
+    return space;
+  }
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    bounds.setLow(static_cast<unsigned>(i), described.lower[i]);
+    bounds.setHigh(static_cast<unsigned>(i), described.upper[i]);
+  }
+  space->setBounds(bounds);
+  return space;
+}
+
+}  // namespace
+
+SearchOutcome search_path(const SearchSpace& described, const std::vector<double>& start,
+                          const std::vector<double>& goal, std::uint64_t seed,
+                          const MotionBudget& budget, double range_fraction) {
+  SearchOutcome outcome;
+  const ob::StateSpacePtr space = make_space(described);
+  const std::uint32_t sampler_seed = seed32(seed * 3 + 1);
+  const std::vector<double>& lower = described.lower;
+  const std::vector<double>& upper = described.upper;
+  space->setStateSamplerAllocator([lower, upper, sampler_seed](const ob::StateSpace* s) {
+    return std::make_shared<SeededSampler>(s, lower, upper, sampler_seed);
+  });
+  // Every check is counted, into the search's count until it ends and the simplifier's after.
+  long long* checks = &outcome.work.search_checks;
+  const bool base = described.kind == SearchSpace::Kind::kBase;
+  const auto& valid = described.valid;
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&checks, &valid, base](const ob::State* state) {
+    ++*checks;
+    if (base) {
+      const auto* s = state->as<ob::SE2StateSpace::StateType>();
+      const double coordinates[3] = {s->getX(), s->getY(), s->getYaw()};
+      return valid(coordinates);
+    }
+    return valid(state->as<ob::RealVectorStateSpace::StateType>()->values);
+  });
+  si->setStateValidityCheckingResolution(described.resolution);
+  si->setup();
+  ob::ScopedState<> start_state(space), goal_state(space);
+  space->copyFromReals(start_state.get(), start);
+  space->copyFromReals(goal_state.get(), goal);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start_state, goal_state);
+  auto planner = std::make_shared<SeededRRTConnect>(si, seed32(seed * 3 + 2));
+  // Long extensions: measured about twice as fast as OMPL's default (0.2 of the extent) in the
+  // competitive game, where most of the space is free (docs/motion.md).
+  planner->setRange(range_fraction * si->getMaximumExtent());
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  // The budget decides, counting work, so a busy machine ends the search where an idle one does;
+  // OMPL's timed condition is evaluated after it, as a safety net only.
+  MotionWork& work = outcome.work;
+  long long& needed = outcome.budget_needed;
+  const ob::PlannerTerminationCondition within_budget([&work, &budget, &needed] {
+    ++work.iterations;
+    needed = work.search_checks + 1;
+    return work.search_checks >= budget.max_validity_checks;
+  });
+  const ob::PlannerTerminationCondition timed =
+      ob::timedPlannerTerminationCondition(budget.safety_time_s);
+  bool out_of_time = false;
+  const ob::PlannerTerminationCondition safety([&timed, &out_of_time] {
+    out_of_time = out_of_time || timed();
+    return out_of_time;
+  });
+  const ob::PlannerTerminationCondition stop =
+      ob::plannerOrTerminationCondition(within_budget, safety);
+  const ob::PlannerStatus status = planner->solve(stop);
+  checks = &outcome.work.simplify_checks;
+  // PlannerStatus converts to true for approximate solutions too: insist on an exact one.
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
+    const bool spent = work.search_checks >= budget.max_validity_checks;
+    outcome.end = !spent && out_of_time ? SearchEnd::kSafetyTime : SearchEnd::kBudget;
+    return outcome;
+  }
+  og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+  SeededSimplifier simplifier(si, seed32(seed * 3 + 3));
+  // Vertex reduction only: random shortcuts between points inside edges cost several times the
+  // planning itself at our check resolution (docs/motion.md).
+  simplifier.reduceVertices(path);
+  outcome.end = SearchEnd::kSolved;  // the planner and the simplifier keep every edge valid
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    std::vector<double> reals;
+    space->copyToReals(reals, path.getState(i));
+    outcome.path.push_back(std::move(reals));
+  }
+  return outcome;
+}
+
+}  // namespace selfsim::motion_search
