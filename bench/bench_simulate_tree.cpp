@@ -2,11 +2,11 @@
 // built-in actions (motion planning included), against the same simulator stepping with no tree.
 #include <chrono>
 #include <cstdio>
-#include <memory>
 
 #include "actions/builtins.hpp"
 #include "engine/bt/tree_io.hpp"
 #include "engine/sim/simulator.hpp"
+#include "planners/motion.hpp"
 
 using namespace selfsim;
 
@@ -22,13 +22,14 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 int main() {
   const Scene scene = load_scene(kGame + "scene.json");
-  auto planner = std::make_shared<MotionPlanner>(scene.model, 1);
+  MotionPlanner planner(scene.model, 1);
   ActionRegistry registry;
-  register_builtin_actions(registry, planner);
+  register_builtin_actions(registry);
   bt::TreeReadOptions read;
   read.registry = &registry;
   read.scene = scene.model.get();
-  const Simulator start = Simulator::from_scene(scene);
+  Simulator start = Simulator::from_scene(scene);
+  start.services().provide(&planner);  // copies of `start` share the pointer, not a planner
   read.agent = start.agent();
   const bt::Tree tree = bt::load_tree(kGame + "trees/carry_hidden.json", read);
 
@@ -37,7 +38,7 @@ int main() {
   long long tree_frames = 0;
   double cold_s = 0, warm_s = 0;
   for (int run = 0; run < runs; ++run) {
-    if (run == 0) planner->clear_cache();
+    if (run == 0) planner.clear_cache();
     Simulator simulator = start;
     simulator.set_tree(tree);
     const auto t0 = std::chrono::steady_clock::now();

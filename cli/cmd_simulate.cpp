@@ -145,14 +145,15 @@ int run_simulate(SimulateOptions options) {
     place.json_pointer = "/agents";
     throw InputError({place, "the scene has no robot: there is nothing to simulate", ""});
   }
-  auto planner = std::make_shared<MotionPlanner>(scene.model, options.seed);
+  MotionPlanner planner(scene.model, options.seed);
   ActionRegistry registry;
-  register_builtin_actions(registry, planner);
+  register_builtin_actions(registry);
 
   SimulatorOptions simulator_options;
   simulator_options.seed = options.seed;
   simulator_options.record_trace = !options.trace.empty();
   Simulator simulator = Simulator::from_scene(scene, simulator_options);
+  simulator.services().provide(&planner);
 
   bt::TreeReadOptions read;
   read.registry = &registry;

@@ -4,11 +4,10 @@
 //   custom_action_example SCENE TREE   (e.g. examples/competitive_game/scene.json wave.json)
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <vector>
 
 #include "actions/builtins.hpp"
-#include "actions/follow.hpp"
+#include "actions/motion_action.hpp"
 #include "dsl/diagnostics.hpp"
 #include "engine/bt/tree_io.hpp"
 #include "engine/model/scene.hpp"
@@ -19,29 +18,35 @@ namespace {
 
 using namespace selfsim;
 
-/// Raises `hand`'s arm, swings it `times` times and lowers it back to where it was.
-class Wave : public ClonableAction<Wave> {
+/// Raises `hand`'s arm, swings it `times` times and lowers it back to where it was. A motion
+/// action: the base takes the planner from the context and follows each planned trajectory;
+/// Wave says only which motions, and plans the next one each time the last ends.
+class Wave : public ClonableAction<Wave, actions::MotionAction> {
  public:
-  explicit Wave(std::shared_ptr<MotionPlanner> planner) : planner_(std::move(planner)) {}
-
   static PortList ports() {
     return {port("hand", PortType::kHand, "the hand that waves"),
             optional_port("times", PortType::kNumber, "how many swings (default 2)")};
   }
 
-  Applicability applicable(const ActionContext& context) const override {
-    return actions::robot_applicability(context);
-  }
-
-  void valid_parameters(const ActionContext& context,
-                        const ParameterVisitor& visit) const override {
-    if (!applicable(context).applicable) return;
-    for (const RobotHand& hand : context.scene_model().agents[context.agent].robot->hands()) {
+  // The query side: asked of a const state (a search asks it of states it branches from).
+  void valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const override {
+    if (!applicable(query).applicable) return;
+    for (const RobotHand& hand : query.scene_model().agents[query.agent].robot->hands()) {
       if (!visit(ActionParams{{"hand", hand.name}})) return;
     }
   }
 
-  ActionResult start(ActionContext& context, const ActionParams& params) override {
+  ActionResult tick(ActionContext& context) override {
+    const ActionResult arrived = MotionAction::tick(context);
+    if (arrived.status != ActionStatus::kSuccess || next_ == goals_.size()) return arrived;
+    MotionPlanner* planner = actions::motion_planner(context.query());
+    if (planner == nullptr) return ActionResult::failure("the motion planner was withdrawn");
+    return plan_next(context, *planner);
+  }
+
+ protected:
+  ActionResult plan(ActionContext& context, const ActionParams& params,
+                    MotionPlanner& planner) override {
     const Expected<int> hand = params.hand("hand", context.scene_model(), context.agent);
     if (!hand.ok()) return ActionResult::failure(hand.error());
     const int times = params.has("times") ? static_cast<int>(params.number("times").value()) : 2;
@@ -61,28 +66,19 @@ class Wave : public ClonableAction<Wave> {
     goals_.push_back(raised);
     goals_.push_back(rest);
     next_ = 0;
-    return plan_next(context);
-  }
-
-  ActionResult tick(ActionContext& context) override {
-    if (!follower_.advance(context)) return ActionResult::running();
-    if (next_ == goals_.size()) return ActionResult::success();
-    return plan_next(context);
+    return plan_next(context, planner);
   }
 
  private:
   // Each swing is planned from where the arm is, so a swing that would hit something fails the
   // action with the planner's reason instead of passing through it.
-  ActionResult plan_next(ActionContext& context) {
+  ActionResult plan_next(ActionContext& context, MotionPlanner& planner) {
     MotionResult motion =
-        planner_->plan_arm(context.believed(), context.agent, hand_, goals_[next_++]);
+        planner.plan_arm(context.believed(), context.agent, hand_, goals_[next_++]);
     if (!motion.solved()) return ActionResult::failure(actions::motion_failure("to wave", motion));
-    follower_.start(std::move(motion.trajectory));
-    return ActionResult::running();
+    return follow(std::move(motion.trajectory));
   }
 
-  std::shared_ptr<MotionPlanner> planner_;
-  actions::TrajectoryFollower follower_;
   std::vector<std::vector<double>> goals_;
   std::size_t next_ = 0;
   int hand_ = 0;
@@ -97,12 +93,15 @@ int main(int argc, char** argv) {
   }
   try {
     const Scene scene = load_scene(argv[1]);
-    auto planner = std::make_shared<MotionPlanner>(scene.model, 1);
     ActionRegistry registry;
-    register_builtin_actions(registry, planner);
-    registry.add<Wave>("wave", [planner] { return std::make_unique<Wave>(planner); });  // one line
+    register_builtin_actions(registry);
+    registry.add<Wave>("wave");  // one line
 
+    // The planner is a mutable service: the simulator hands it to actions through their context
+    // and never copies it into a snapshot.
+    MotionPlanner planner(scene.model, 1);
     Simulator simulator = Simulator::from_scene(scene);
+    simulator.services().provide(&planner);
     bt::TreeReadOptions read;
     read.registry = &registry;
     read.scene = scene.model.get();

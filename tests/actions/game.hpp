@@ -1,5 +1,6 @@
-// The competitive game for action tests: the scene, a seeded planner, the built-in registry, and a
-// runner that plays one action the way the behaviour-tree runtime does (frame by frame).
+// The competitive game for action tests: the scene, a seeded planner provided as a service, the
+// built-in registry, and a runner that plays one action the way the behaviour-tree runtime does
+// (frame by frame).
 #pragma once
 
 #include <memory>
@@ -21,19 +22,24 @@ struct Game {
         load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
     scene = loaded.model;
     world = loaded.initial;
-    planner = std::make_shared<MotionPlanner>(scene, seed);
-    register_builtin_actions(registry, planner);
+    planner = std::make_unique<MotionPlanner>(scene, seed);
+    services.provide(planner.get());
+    register_builtin_actions(registry);
     robot = scene->find_agent("robot");
     human = scene->find_agent("human");
   }
   int object(const std::string& id) const { return scene->find_object(id); }
   int region(const std::string& name) const { return scene->find_region(name); }
   int hand(const std::string& name) const { return scene->agents[robot].robot->find_hand(name); }
-  ActionContext context() { return ActionContext{scene, robot, &world, 1.0 / 30, 0}; }
+  /// The acting side: the robot acting in `world`, the planner in its services.
+  ActionContext context() { return ActionContext{scene, robot, &world, 1.0 / 30, 0, &services}; }
+  /// The query side of the same state.
+  ActionQuery query() const { return ActionQuery{scene, robot, &world, 1.0 / 30, &services}; }
 
   std::shared_ptr<const SceneModel> scene;
   WorldState world;
-  std::shared_ptr<MotionPlanner> planner;
+  std::unique_ptr<MotionPlanner> planner;
+  ActionServices services;
   ActionRegistry registry;
   int robot = -1;
   int human = -1;

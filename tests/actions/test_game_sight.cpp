@@ -7,6 +7,7 @@
 #include "dsl/parser.hpp"
 #include "engine/bt/tree_io.hpp"
 #include "engine/sim/simulator.hpp"
+#include "planners/motion.hpp"
 
 using namespace selfsim;
 
@@ -17,10 +18,11 @@ const std::string kGame = std::string(SELFSIM_SOURCE_DIR) + "/examples/competiti
 // Runs trees/NAME with goals `goals` from the start of the game; returns the finished simulator.
 Simulator run_tree(const std::string& name, const std::string& goals) {
   const Scene scene = load_scene(kGame + "scene.json");
-  auto planner = std::make_shared<MotionPlanner>(scene.model, 1);
+  MotionPlanner planner(scene.model, 1);
   ActionRegistry registry;
-  register_builtin_actions(registry, planner);
+  register_builtin_actions(registry);
   Simulator simulator = Simulator::from_scene(scene);
+  simulator.services().provide(&planner);
   bt::TreeReadOptions read;
   read.registry = &registry;
   read.scene = scene.model.get();
@@ -30,6 +32,7 @@ Simulator run_tree(const std::string& name, const std::string& goals) {
   simulator.set_goals(GoalTracker(simulator.scene(), file.sets[0].goals, simulator.agent()));
   REQUIRE(simulator.run_until_idle() == RunStatus::kSucceeded);
   simulator.finish_goals();
+  simulator.services().provide<MotionPlanner>(nullptr);  // the planner dies with this scope
   return simulator;
 }
 

@@ -22,9 +22,9 @@ bool contains(const std::vector<ActionParams>& list, const ActionParams& params)
 TEST_CASE("grab enumerates each graspable object in reach for each free hand") {
   Game game;
   const std::unique_ptr<Action> grab = game.registry.create("grab");
-  const ActionContext context = game.context();
-  REQUIRE(grab->applicable(context).applicable);
-  const std::vector<ActionParams> valid = all_valid_parameters(*grab, context);
+  const ActionQuery query = game.query();
+  REQUIRE(grab->applicable(query).applicable);
+  const std::vector<ActionParams> valid = all_valid_parameters(*grab, query);
   // Every listed pair is truly within the hand's reach, and the human's objects across the table
   // (more than a metre from either hand) are never listed.
   for (const ActionParams& params : valid) {
@@ -46,7 +46,7 @@ TEST_CASE("after a grab only the other hand is offered, and the held object no m
   REQUIRE(play(game, "grab", {{"object", "cylinder"}, {"hand", "right"}}).status ==
           bt::Status::kSuccess);
   const std::vector<ActionParams> valid =
-      all_valid_parameters(*game.registry.create("grab"), game.context());
+      all_valid_parameters(*game.registry.create("grab"), game.query());
   REQUIRE_FALSE(valid.empty());
   for (const ActionParams& params : valid) {
     CHECK(params.text("hand").value() == "left");
@@ -57,7 +57,7 @@ TEST_CASE("after a grab only the other hand is offered, and the held object no m
 TEST_CASE("grab states that the object ends up in that hand") {
   Game game;
   const std::vector<Expectation> expected = game.registry.create("grab")->expectations(
-      game.context(), {{"object", "cylinder"}, {"hand", "left"}});
+      game.query(), {{"object", "cylinder"}, {"hand", "left"}});
   REQUIRE(expected.size() == 1);
   CHECK(expected[0].kind == Expectation::Kind::kHeld);
   CHECK(expected[0].object == game.object("cylinder"));
@@ -71,10 +71,10 @@ TEST_CASE("grab is refused with both hands full") {
   apply_expectation(Expectation::held(game.object("football"), game.robot, 1), game.world);
   apply_holding(*game.scene, game.world);
   const std::unique_ptr<Action> grab = game.registry.create("grab");
-  const Applicability applicability = grab->applicable(game.context());
+  const Applicability applicability = grab->applicable(game.query());
   CHECK_FALSE(applicability.applicable);
   CHECK(applicability.reason == "every hand is full");
-  CHECK(all_valid_parameters(*grab, game.context()).empty());
+  CHECK(all_valid_parameters(*grab, game.query()).empty());
   const test::Played played = play(game, "grab", {{"object", "human_cylinder"}, {"hand", "left"}});
   CHECK(played.status == bt::Status::kFailure);
   CHECK(played.reason == "grab: cannot apply: every hand is full");
@@ -93,11 +93,11 @@ TEST_CASE("grab is refused with nothing in reach, and says how far the object is
   Game game;
   game.world.agents[game.robot].base = Pose2{0, 2.5, 0};  // two metres from the table
   const std::unique_ptr<Action> grab = game.registry.create("grab");
-  const Applicability applicability = grab->applicable(game.context());
+  const Applicability applicability = grab->applicable(game.query());
   CHECK_FALSE(applicability.applicable);
   CHECK(applicability.reason == "no graspable object within reach of a free hand");
-  CHECK(all_valid_parameters(*grab, game.context()).empty());
-  const std::string problem = actions::grab_problem(game.context(), game.object("cylinder"), 0);
+  CHECK(all_valid_parameters(*grab, game.query()).empty());
+  const std::string problem = actions::grab_problem(game.query(), game.object("cylinder"), 0);
   CHECK_THAT(problem, Catch::StartsWith("cylinder is out of reach of the left hand ("));
   const Pose2 before = game.world.agents[game.robot].base;
   CHECK(play(game, "grab", {{"object", "cylinder"}, {"hand", "left"}}).status ==
@@ -108,6 +108,6 @@ TEST_CASE("grab is refused with nothing in reach, and says how far the object is
 TEST_CASE("an object held by another agent cannot be grabbed") {
   Game game;
   apply_expectation(Expectation::held(game.object("cylinder"), game.human, 0), game.world);
-  CHECK(actions::grab_problem(game.context(), game.object("cylinder"), 0) ==
+  CHECK(actions::grab_problem(game.query(), game.object("cylinder"), 0) ==
         "cylinder is held by human");
 }

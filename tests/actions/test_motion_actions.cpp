@@ -70,7 +70,7 @@ TEST_CASE("navigate and turn take exactly one of their targets, checked when the
 TEST_CASE("navigate offers every region but the room, and not where it stands") {
   Game game;
   for (const ActionParams& params :
-       all_valid_parameters(*game.registry.create("navigate"), game.context())) {
+       all_valid_parameters(*game.registry.create("navigate"), game.query())) {
     CHECK(params.text("region").value() != "room");
   }
 }
@@ -116,7 +116,7 @@ TEST_CASE("posture moves the arm to the sidecar's values, and is offered only wh
   const RobotModel& robot = *game.scene->agents[game.robot].robot;
   const int left = game.hand("left");
   const std::vector<ActionParams> offered =
-      all_valid_parameters(*game.registry.create("posture"), game.context());
+      all_valid_parameters(*game.registry.create("posture"), game.query());
   // Both arms start in `home`: the other three postures of each hand are offered.
   CHECK(offered.size() == 6);
   for (const ActionParams& params : offered) CHECK(params.text("posture").value() != "home");
@@ -168,8 +168,8 @@ TEST_CASE("point_at stretches an arm along the line to the object") {
   const Vec3 target = game.world.objects[game.object("human_football")].pose.translation();
   bool along = false;
   for (int hand = 0; hand < 2; ++hand) {
-    const Vec3 shoulder = actions::shoulder_point(game.context(), hand);
-    const Vec3 grasp = actions::grasp_point(game.context(), hand);
+    const Vec3 shoulder = actions::shoulder_point(game.query(), hand);
+    const Vec3 grasp = actions::grasp_point(game.query(), hand);
     along |= (grasp - shoulder).normalized().dot((target - shoulder).normalized()) >
              std::cos(5 * M_PI / 180);
   }

@@ -134,21 +134,6 @@ TEST_CASE("a base goal outside the scene fails as invalid", "[motion]") {
   CHECK(r.reason.find("outside the scene") != std::string::npos);
 }
 
-TEST_CASE("an enclosed goal fails after the time limit, not with a straight line", "[motion]") {
-  test::TestScene t = test::make_room();
-  t.add_body("pen_w", Shape::box(0.1, 2.2, 2), Vec3(3.4, -1.5, 1));
-  t.add_body("pen_e", Shape::box(0.1, 2.2, 2), Vec3(5.6, -1.5, 1));
-  t.add_body("pen_s", Shape::box(2.3, 0.1, 2), Vec3(4.5, -2.6, 1));
-  t.add_body("pen_n", Shape::box(2.3, 0.1, 2), Vec3(4.5, -0.4, 1));
-  MotionPlanner planner(t.model, 1);
-  MotionRequest request;
-  request.time_limit_s = 0.3;
-  const MotionResult r = planner.plan_base(t.world, 0, Pose2{4.5, -1.5, 0}, request);
-  CHECK(r.status == MotionStatus::kNoPathWithinLimit);
-  CHECK(r.reason.find("within 0.3 s") != std::string::npos);
-  CHECK(r.trajectory.empty());
-}
-
 TEST_CASE("a start in collision fails as start invalid", "[motion]") {
   test::TestScene t = divided_room();
   t.world.agents[0].base = Pose2{2, -1, 0};
@@ -176,8 +161,9 @@ TEST_CASE("requests that name no robot arm are invalid", "[motion]") {
   CHECK(planner.plan_base(t.world, 1, Pose2{1, 1, 0}).status == MotionStatus::kInvalidRequest);
   CHECK(planner.plan_arm(t.world, 0, 1, {0.0, 0.0}).status == MotionStatus::kInvalidRequest);
   CHECK(planner.plan_arm(t.world, 0, 0, {0.0}).status == MotionStatus::kInvalidRequest);
-  CHECK(std::string(motion_status_name(MotionStatus::kNoPathWithinLimit)) ==
-        "no_path_within_limit");
+  CHECK(std::string(motion_status_name(MotionStatus::kNoPathWithinBudget)) ==
+        "no_path_within_budget");
+  CHECK(std::string(motion_status_name(MotionStatus::kSafetyTimeLimit)) == "safety_time_limit");
 }
 
 TEST_CASE("the same seed gives the same trajectory byte for byte, whatever ran before",

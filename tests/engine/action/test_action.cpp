@@ -3,6 +3,8 @@
 
 #include "dsl/diagnostics.hpp"
 #include "engine/action/action.hpp"
+#include "engine/action/registry.hpp"
+#include "engine/action/services.hpp"
 #include "tests/engine/bt/test_bt_fixtures.hpp"
 
 using namespace selfsim;
@@ -95,19 +97,19 @@ TEST_CASE("parameter sets are checked against declared ports", "[action]") {
 TEST_CASE("valid parameters list each free object for each free hand, lazily", "[action]") {
   const auto scene = selfsim::testing::toy_scene();
   WorldState world = selfsim::testing::toy_world();
-  ActionContext context;
-  context.scene = scene;
-  context.agent = 0;
-  context.world = &world;
+  ActionQuery query;
+  query.scene = scene;
+  query.agent = 0;
+  query.world = &world;
   ToyGrab grab;
-  REQUIRE(all_valid_parameters(grab, context).size() == 4);
-  REQUIRE(all_valid_parameters(grab, context, 1).size() == 1);  // the visitor stopped it
+  REQUIRE(all_valid_parameters(grab, query).size() == 4);
+  REQUIRE(all_valid_parameters(grab, query, 1).size() == 1);  // the visitor stopped it
   apply_expectation(Expectation::held(0, 0, 0), world);
-  const std::vector<ActionParams> left = all_valid_parameters(grab, context);
+  const std::vector<ActionParams> left = all_valid_parameters(grab, query);
   REQUIRE(left == std::vector<ActionParams>{{{"object", "football"}, {"hand", "right"}}});
   apply_expectation(Expectation::held(1, 0, 1), world);
-  REQUIRE(grab.applicable(context).reason == "both hands are full");
-  REQUIRE(all_valid_parameters(grab, context).empty());
+  REQUIRE(grab.applicable(query).reason == "both hands are full");
+  REQUIRE(all_valid_parameters(grab, query).empty());
 }
 
 TEST_CASE("expectations move objects between hands and places", "[action]") {
@@ -145,4 +147,56 @@ TEST_CASE("a cloned running action keeps its progress", "[action]") {
   REQUIRE(copy->tick(context).status == ActionStatus::kSuccess);
   // The original is independent of the copy.
   REQUIRE(action.tick(context).status == ActionStatus::kRunning);
+}
+
+namespace {
+// Two unrelated services, as a planner and a user's own helper would be.
+struct Counter {
+  int count = 0;
+};
+struct Clock {
+  double now = 0;
+};
+}  // namespace
+
+TEST_CASE("services are found by type, withdrawn by null, and copied as pointers", "[action]") {
+  Counter counter;
+  Clock clock;
+  ActionServices services;
+  REQUIRE(services.find<Counter>() == nullptr);
+  services.provide(&counter);
+  services.provide(&clock);
+  REQUIRE(services.find<Counter>() == &counter);
+  REQUIRE(services.find<Clock>() == &clock);
+  // A copy points at the same service: what one branch writes through it, the other sees, so a
+  // search hands each branch its own set rather than copying a service inside a value.
+  const ActionServices copy = services;
+  copy.find<Counter>()->count = 3;
+  REQUIRE(counter.count == 3);
+  Counter other;
+  services.provide(&other);
+  REQUIRE(services.find<Counter>() == &other);
+  REQUIRE(copy.find<Counter>() == &counter);
+  services.provide<Counter>(nullptr);
+  REQUIRE(services.find<Counter>() == nullptr);
+  REQUIRE(services.find<Clock>() == &clock);
+}
+
+TEST_CASE("an acting context offers the same state read-only to the query side", "[action]") {
+  const auto scene = selfsim::testing::toy_scene();
+  WorldState world = selfsim::testing::toy_world();
+  world.frame = 45;
+  Counter counter;
+  ActionServices services;
+  services.provide(&counter);
+  const ActionContext context{scene, 0, &world, 1.0 / 30, 9, &services};
+  const ActionQuery query = context.query();
+  REQUIRE(query.world == &world);
+  REQUIRE(query.agent == 0);
+  REQUIRE(query.time() == Approx(1.5));
+  REQUIRE(query.service<Counter>() == &counter);
+  REQUIRE(query.service<Clock>() == nullptr);
+  REQUIRE(ActionQuery{}.service<Counter>() == nullptr);  // no services at all
+  static_assert(std::is_same_v<decltype(query.world), const WorldState*>,
+                "the query side cannot write the world");
 }

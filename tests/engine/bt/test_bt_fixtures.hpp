@@ -19,8 +19,8 @@ class ScriptedAction : public ClonableAction<ScriptedAction> {
             optional_port("outcome", PortType::kText, "success or failure"),
             optional_port("label", PortType::kText, "a name for the log")};
   }
-  Applicability applicable(const ActionContext&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionContext&, const ParameterVisitor& visit) const override {
+  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
+  void valid_parameters(const ActionQuery&, const ParameterVisitor& visit) const override {
     visit(ActionParams{{"frames", "1"}});
   }
   ActionResult start(ActionContext&, const ActionParams& params) override {
@@ -51,17 +51,17 @@ class ToyGrab : public ClonableAction<ToyGrab> {
     return {port("object", PortType::kObject, "the object to take"),
             port("hand", PortType::kHand, "the hand to take it with")};
   }
-  Applicability applicable(const ActionContext& context) const override {
-    for (int held : context.believed().agents[context.agent].held) {
+  Applicability applicable(const ActionQuery& query) const override {
+    for (int held : query.believed().agents[query.agent].held) {
       if (held < 0) return Applicability::yes();
     }
     return Applicability::no("both hands are full");
   }
-  void valid_parameters(const ActionContext& context,
+  void valid_parameters(const ActionQuery& query,
                         const ParameterVisitor& visit) const override {
-    const SceneModel& scene = context.scene_model();
-    const WorldState& world = context.believed();
-    const std::vector<int>& held = world.agents[context.agent].held;
+    const SceneModel& scene = query.scene_model();
+    const WorldState& world = query.believed();
+    const std::vector<int>& held = world.agents[query.agent].held;
     const char* hands[] = {"left", "right"};
     for (std::size_t object = 0; object < scene.objects.size(); ++object) {
       if (world.objects[object].holder >= 0) continue;
@@ -82,11 +82,11 @@ class ToyGrab : public ClonableAction<ToyGrab> {
   ActionResult tick(ActionContext&) override {
     return --frames_left_ <= 0 ? ActionResult::success() : ActionResult::running();
   }
-  std::vector<Expectation> expectations(const ActionContext& context,
+  std::vector<Expectation> expectations(const ActionQuery& query,
                                         const ActionParams& params) const override {
-    const SceneModel& scene = context.scene_model();
-    return {Expectation::held(params.object("object", scene).value(), context.agent,
-                              params.hand("hand", scene, context.agent).value())};
+    const SceneModel& scene = query.scene_model();
+    return {Expectation::held(params.object("object", scene).value(), query.agent,
+                              params.hand("hand", scene, query.agent).value())};
   }
 
  private:

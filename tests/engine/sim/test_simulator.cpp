@@ -21,8 +21,8 @@ class Drive : public ClonableAction<Drive> {
     return {port("pose", PortType::kPose, "where to go"),
             port("frames", PortType::kNumber, "how many frames it takes")};
   }
-  Applicability applicable(const ActionContext&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionContext&, const ParameterVisitor&) const override {}
+  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
+  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
   ActionResult start(ActionContext& context, const ActionParams& params) override {
     from_ = context.believed().agents[context.agent].base;
     to_ = params.pose("pose").value();
@@ -53,13 +53,13 @@ class Drop : public ClonableAction<Drop> {
     return {port("object", PortType::kObject, "what to put down"),
             port("region", PortType::kRegion, "where")};
   }
-  Applicability applicable(const ActionContext&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionContext&, const ParameterVisitor&) const override {}
+  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
+  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
   ActionResult start(ActionContext&, const ActionParams&) override {
     return ActionResult::success();
   }
   ActionResult tick(ActionContext&) override { return ActionResult::success(); }
-  std::vector<Expectation> expectations(const ActionContext& context,
+  std::vector<Expectation> expectations(const ActionQuery& context,
                                         const ActionParams& params) const override {
     const SceneModel& scene = context.scene_model();
     const int region = params.region("region", scene).value();

@@ -16,13 +16,13 @@ class Take : public ClonableAction<Take> {
     return {port("object", PortType::kObject, "what to take"),
             port("hand", PortType::kHand, "which hand")};
   }
-  Applicability applicable(const ActionContext&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionContext&, const ParameterVisitor&) const override {}
+  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
+  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
   ActionResult start(ActionContext&, const ActionParams&) override {
     return ActionResult::success();
   }
   ActionResult tick(ActionContext&) override { return ActionResult::success(); }
-  std::vector<Expectation> expectations(const ActionContext& context,
+  std::vector<Expectation> expectations(const ActionQuery& context,
                                         const ActionParams& params) const override {
     const SceneModel& scene = context.scene_model();
     return {Expectation::held(params.object("object", scene).value(), context.agent,
@@ -37,8 +37,8 @@ class Posture : public ClonableAction<Posture> {
     return {port("hand", PortType::kHand, "the arm's hand"),
             port("posture", PortType::kPosture, "the named posture")};
   }
-  Applicability applicable(const ActionContext&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionContext&, const ParameterVisitor&) const override {}
+  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
+  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
   ActionResult start(ActionContext& context, const ActionParams& params) override {
     const SceneModel& scene = context.scene_model();
     const int hand = params.hand("hand", scene, context.agent).value();
@@ -68,8 +68,8 @@ class Posture : public ClonableAction<Posture> {
 class Slide : public ClonableAction<Slide> {
  public:
   static PortList ports() { return {port("x", PortType::kNumber, "where along the table")}; }
-  Applicability applicable(const ActionContext&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionContext&, const ParameterVisitor&) const override {}
+  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
+  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
   ActionResult start(ActionContext& context, const ActionParams& params) override {
     from_ = context.believed().agents[context.agent].base.x;
     to_ = params.number("x").value();
