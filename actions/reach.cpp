@@ -108,13 +108,13 @@ Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
 
 }  // namespace
 
-Expected<std::vector<double>> solve_reach(const ActionQuery& query, int hand,
-                                          const Vec3& target, const ReachOptions& options) {
+Expected<std::vector<double>> solve_reach(const ActionQuery& query, int hand, const Vec3& target,
+                                          const ReachOptions& options) {
   return search_arm(query, hand, options, target, "reach there");
 }
 
-Expected<std::vector<double>> solve_point(const ActionQuery& query, int hand,
-                                          const Vec3& target, const ReachOptions& options) {
+Expected<std::vector<double>> solve_point(const ActionQuery& query, int hand, const Vec3& target,
+                                          const ReachOptions& options) {
   const RobotModel& robot = *query.scene->agents[query.agent].robot;
   const RobotHand& robot_hand = robot.hands()[hand];
   const AgentState& state = query.world->agents[query.agent];

@@ -20,13 +20,13 @@ struct ReachOptions {
 /// Arm values (one per RobotHand::arm_q_indices of `hand`) that bring the acting robot's grasp
 /// frame of `hand` to `target` without collision, searched from the current arm values, then
 /// from each named posture of that hand. The error says how close it came, or what collides.
-Expected<std::vector<double>> solve_reach(const ActionQuery& query, int hand,
-                                          const Vec3& target, const ReachOptions& options = {});
+Expected<std::vector<double>> solve_reach(const ActionQuery& query, int hand, const Vec3& target,
+                                          const ReachOptions& options = {});
 
 /// Arm values that make `hand` point at `target`: the arm stretched along the line from its
 /// shoulder to the target, as far as it reaches (same search and checks as solve_reach).
-Expected<std::vector<double>> solve_point(const ActionQuery& query, int hand,
-                                          const Vec3& target, const ReachOptions& options = {});
+Expected<std::vector<double>> solve_point(const ActionQuery& query, int hand, const Vec3& target,
+                                          const ReachOptions& options = {});
 
 /// Joint values of the acting robot that turn its eyes to look at `target` (the revolute joints
 /// between the robot's root and its eye link), or the error why not.

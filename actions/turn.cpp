@@ -60,7 +60,8 @@ ActionResult Turn::plan(ActionContext& context, const ActionParams& params,
     what = "to face " + params.text("agent").value();
   }
   if (std::abs(wrap_angle(heading - base.yaw)) < kAlreadyFacing) return ActionResult::success();
-  MotionResult motion = planner.plan_base(*query.world, query.agent, Pose2{base.x, base.y, heading});
+  MotionResult motion =
+      planner.plan_base(*query.world, query.agent, Pose2{base.x, base.y, heading});
   if (!motion.solved()) return ActionResult::failure(motion_failure(what, motion));
   return follow(std::move(motion.trajectory));
 }

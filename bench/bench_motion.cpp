@@ -1,5 +1,6 @@
-// Motion planning speed in the competitive game: median arm and base motions, cache hit speed-up,
-// and one full collision check as the baseline measured in the same run.
+// Motion planning speed in the competitive game: median arm and base motions, the work each did
+// (validity checks, what the planner's budget counts), cache hit speed-up, and one full collision
+// check as the baseline measured in the same run.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -140,8 +141,8 @@ int main(int argc, char** argv) {
   std::printf("# bench_motion: %s, %d runs per motion (seeds 1..%d), cache off unless noted\n",
               path.c_str(), runs, runs);
   std::printf("baseline: one full collision check (world + self) %.2f us\n\n", check_us);
-  std::printf("%-50s %9s %9s %8s %8s %9s %9s\n", "motion", "median", "max", "target", "checks",
-              "hit", "speed-up");
+  std::printf("%-50s %9s %9s %8s %8s %8s %9s %9s\n", "motion", "median", "max", "target", "checks",
+              "work", "hit", "speed-up");
   bool all_met = true;
   MotionSettings no_cache;
   no_cache.use_cache = false;
@@ -151,12 +152,13 @@ int main(int argc, char** argv) {
       MotionPlanner warm_up(scene.model, 0, no_cache);  // first-call costs are not measured
       c.plan(warm_up, world);
     }
-    std::vector<double> times;
+    std::vector<double> times, work;
     for (int seed = 1; seed <= runs; ++seed) {
       MotionPlanner planner(scene.model, static_cast<std::uint64_t>(seed), no_cache);
       const double t0 = now_ms();
       const MotionResult r = c.plan(planner, world);
       times.push_back(now_ms() - t0);
+      work.push_back(static_cast<double>(r.work.search_checks));
       if (!r.solved()) {
         std::printf("%-50s FAILED: %s: %s\n", c.name.c_str(), motion_status_name(r.status),
                     r.reason.c_str());
@@ -175,11 +177,13 @@ int main(int argc, char** argv) {
     }
     const double med = median(times);
     all_met = all_met && med <= c.target_ms;
-    std::printf("%-50s %7.3fms %7.3fms %6.0fms %8.0f %7.2fus %8.0fx\n", c.name.c_str(), med,
+    std::printf("%-50s %7.3fms %7.3fms %6.0fms %8.0f %8.0f %7.2fus %8.0fx\n", c.name.c_str(), med,
                 *std::max_element(times.begin(), times.end()), c.target_ms, med * 1000 / check_us,
-                median(hits) * 1000, med / median(hits));
+                median(work), median(hits) * 1000, med / median(hits));
   }
-  std::printf("\n(checks: the median motion time in units of the baseline check)\n");
+  std::printf(
+      "\n(checks: the median motion time in units of the baseline check; work: the median "
+      "validity checks of the search, the same on any machine)\n");
   std::printf("targets %s\n", all_met ? "met" : "NOT met");
   return 0;
 }

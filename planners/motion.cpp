@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <optional>
 #include <sstream>
 
@@ -21,17 +20,11 @@ using motion_search::SearchEnd;
 using motion_search::SearchOutcome;
 using motion_search::SearchSpace;
 
-// One query, base or arm, as the shared skeleton plans it.
-struct Query {
-  MotionKey key;
+// What a query plans between, worked out only after a cache miss (a hit needs just the key).
+struct QueryEnds {
   std::vector<double> start, goal;  // the snapped ends the search plans between
   Path direct;                      // the path when the snapped ends coincide (the exact ends)
   std::string what;                 // "base path", "path for arm 'right'", for messages
-  // After a cache miss: builds the collision world, checks start and goal in it and describes
-  // the space to search; the failure when a check fails.
-  std::function<std::optional<MotionResult>(SearchSpace&)> prepare;
-  // A planned path as the trajectory from the exact start to the exact goal.
-  std::function<Trajectory(const Path&)> timed;
 };
 
 std::string format_number(double v) {
@@ -127,52 +120,58 @@ struct MotionPlanner::Impl {
   }
 
   SpeedLimits limits(int agent) const;
-  MotionResult solve(const Query& query, const MotionRequest& request);
+  // The skeleton of every query: the cache, then `prepare(space, ends)` (builds the collision
+  // world, checks start and goal, describes the space; the failure if a check fails), the
+  // search, and `timed(path)`, which makes the trajectory from the exact start to the goal.
+  template <class Prepare, class Timed>
+  MotionResult solve(const MotionKey& key, const MotionRequest& request, Prepare&& prepare,
+                     Timed&& timed);
 };
 
-MotionResult MotionPlanner::Impl::solve(const Query& query, const MotionRequest& request) {
-  const auto finish = [&query](const Path& path, bool from_cache, const MotionWork& work) {
+template <class Prepare, class Timed>
+MotionResult MotionPlanner::Impl::solve(const MotionKey& key, const MotionRequest& request,
+                                        Prepare&& prepare, Timed&& timed) {
+  const auto finish = [&timed](const Path& path, bool from_cache, const MotionWork& work) {
     MotionResult result;
     result.status = MotionStatus::kSolved;
     result.from_cache = from_cache;
     result.work = work;
-    result.trajectory = query.timed(path);
+    result.trajectory = timed(path);
     return result;
   };
   const long long budget = request.budget.max_validity_checks;
   if (settings.use_cache) {
-    if (auto hit = cache.find(query.key, budget)) return finish(hit->path, true, {});
+    if (auto hit = cache.find(key, budget)) return finish(hit->path, true, {});
   }
   SearchSpace space;
-  if (std::optional<MotionResult> failed = query.prepare(space)) return *failed;
-  CachedMotion solved{query.direct, 0};
+  QueryEnds ends;
+  if (std::optional<MotionResult> failed = prepare(space, ends)) return *failed;
+  CachedMotion solved{ends.direct, 0};
   MotionWork work;
-  if (query.start != query.goal) {
-    SearchOutcome outcome = motion_search::search_path(space, query.start, query.goal,
-                                                       query.key.mix(seed), request.budget,
-                                                       settings.range_fraction);
+  if (ends.start != ends.goal) {
+    SearchOutcome outcome = motion_search::search_path(space, ends.start, ends.goal, key.mix(seed),
+                                                       request.budget, settings.range_fraction);
     if (outcome.end == SearchEnd::kSafetyTime) {
       MotionResult result = failure(
           MotionStatus::kSafetyTimeLimit,
           "the safety time limit of " + format_number(request.budget.safety_time_s) +
-              " s ended the search for a " + query.what + " after " +
+              " s ended the search for a " + ends.what + " after " +
               std::to_string(outcome.work.search_checks) + " of its " + std::to_string(budget) +
               " validity checks (this outcome depends on the machine's load)");
       result.work = outcome.work;
       return result;
     }
     if (outcome.end == SearchEnd::kBudget) {
-      MotionResult result =
-          failure(MotionStatus::kNoPathWithinBudget, "no collision-free " + query.what +
-                                                         " found within " +
-                                                         std::to_string(budget) + " validity checks");
+      MotionResult result = failure(MotionStatus::kNoPathWithinBudget,
+                                    "no collision-free " + ends.what + " found within " +
+                                        std::to_string(budget) + " validity checks");
       result.work = outcome.work;
       return result;
     }
     solved = CachedMotion{std::move(outcome.path), outcome.budget_needed};
     work = outcome.work;
   }
-  if (settings.use_cache) cache.store(query.key, solved);
+  if (settings.use_cache) cache.store(key, solved);
   return finish(solved.path, false, work);
 }
 
@@ -231,20 +230,20 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
   const Pose2 snapped_start{snap(start.x, qm), snap(start.y, qm), wrap_angle(snap(start.yaw, qr))};
   const Pose2 snapped_goal{snap(goal.x, qm), snap(goal.y, qm), wrap_angle(snap(goal.yaw, qr))};
 
-  Query query;
-  query.key.add(0);
-  query.key.add(agent);
-  for (double v : {start.x, start.y, goal.x, goal.y}) query.key.add_cell(v, qm);
-  for (double v : {snapped_start.yaw, snapped_goal.yaw}) query.key.add_cell(v, qr);
-  for (Eigen::Index q = 0; q < me.joints.size(); ++q) query.key.add_exact(me.joints[q]);
-  add_context(query.key, world, agent, request);
-  query.start = {snapped_start.x, snapped_start.y, snapped_start.yaw};
-  query.goal = {snapped_goal.x, snapped_goal.y, snapped_goal.yaw};
-  query.direct = {{start.x, start.y, start.yaw}, {goal.x, goal.y, goal.yaw}};
-  query.what = "base path";
+  MotionKey key;
+  key.add(0);
+  key.add(agent);
+  for (double v : {start.x, start.y, goal.x, goal.y}) key.add_cell(v, qm);
+  for (double v : {snapped_start.yaw, snapped_goal.yaw}) key.add_cell(v, qr);
+  for (Eigen::Index q = 0; q < me.joints.size(); ++q) key.add_exact(me.joints[q]);
+  add_context(key, world, agent, request);
 
   std::optional<CollisionWorld> collision;
-  query.prepare = [&](SearchSpace& space) -> std::optional<MotionResult> {
+  const auto prepare = [&](SearchSpace& space, QueryEnds& ends) -> std::optional<MotionResult> {
+    ends.start = {snapped_start.x, snapped_start.y, snapped_start.yaw};
+    ends.goal = {snapped_goal.x, snapped_goal.y, snapped_goal.yaw};
+    ends.direct = {{start.x, start.y, start.yaw}, {goal.x, goal.y, goal.yaw}};
+    ends.what = "base path";
     collision.emplace(m.scene, world, agent, m.collision_options(request, true));
     if (auto contact = collision->first_contact(start, me.joints))
       return failure(MotionStatus::kStartInvalid, "start: " + contact->description);
@@ -282,7 +281,7 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
     };
     return std::nullopt;
   };
-  query.timed = [&](const Path& path) {
+  const auto timed = [&](const Path& path) {
     std::vector<Pose2> bases;
     for (const auto& p : path) bases.push_back(Pose2{p[0], p[1], p[2]});
     bases.front() = start;  // the path was planned between the snapped ends
@@ -290,7 +289,7 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
     return time_parameterise(bases, std::vector<Eigen::VectorXd>(bases.size(), me.joints),
                              m.limits(agent));
   };
-  return m.solve(query, request);
+  return m.solve(key, request, prepare, timed);
 }
 
 MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int hand,
@@ -339,28 +338,28 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     snapped_goal[i] = std::clamp(snapped_goal[i], lower[i], upper[i]);
   }
 
-  Query query;
-  query.key.add(1);
-  query.key.add(agent);
-  query.key.add(hand);
-  for (double v : start) query.key.add_cell(v, qr);
-  for (double v : goal_values) query.key.add_cell(v, qr);
-  query.key.add_exact(me.base.x);
-  query.key.add_exact(me.base.y);
-  query.key.add_exact(me.base.yaw);
+  MotionKey key;
+  key.add(1);
+  key.add(agent);
+  key.add(hand);
+  for (double v : start) key.add_cell(v, qr);
+  for (double v : goal_values) key.add_cell(v, qr);
+  key.add_exact(me.base.x);
+  key.add_exact(me.base.y);
+  key.add_exact(me.base.yaw);
   for (Eigen::Index q = 0; q < me.joints.size(); ++q) {
     if (std::find(h.arm_q_indices.begin(), h.arm_q_indices.end(), q) == h.arm_q_indices.end())
-      query.key.add_exact(me.joints[q]);
+      key.add_exact(me.joints[q]);
   }
-  add_context(query.key, world, agent, request);
-  query.start = snapped_start;
-  query.goal = snapped_goal;
-  query.direct = {start, goal_values};
-  query.what = "path for arm '" + h.name + "'";
+  add_context(key, world, agent, request);
 
   std::optional<CollisionWorld> collision;
   Eigen::VectorXd probe = me.joints;
-  query.prepare = [&](SearchSpace& space) -> std::optional<MotionResult> {
+  const auto prepare = [&](SearchSpace& space, QueryEnds& ends) -> std::optional<MotionResult> {
+    ends.start = snapped_start;
+    ends.goal = snapped_goal;
+    ends.direct = {start, goal_values};
+    ends.what = "path for arm '" + h.name + "'";
     collision.emplace(m.scene, world, agent, m.collision_options(request, false));
     if (auto contact = collision->first_contact(me.base, me.joints))
       return failure(MotionStatus::kStartInvalid, "start: " + contact->description);
@@ -388,7 +387,7 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     space.resolution = std::min(1.0, joint_step / extent);
     return std::nullopt;
   };
-  query.timed = [&](const Path& path) {
+  const auto timed = [&](const Path& path) {
     std::vector<Eigen::VectorXd> joints(path.size(), me.joints);
     for (std::size_t k = 0; k < path.size(); ++k)
       for (std::size_t i = 0; i < n; ++i) joints[k][h.arm_q_indices[i]] = path[k][i];
@@ -396,7 +395,7 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     joints.back() = goal_q;
     return time_parameterise(std::vector<Pose2>(path.size(), me.base), joints, m.limits(agent));
   };
-  return m.solve(query, request);
+  return m.solve(key, request, prepare, timed);
 }
 
 }  // namespace selfsim

@@ -19,10 +19,10 @@ namespace selfsim {
 
 /// How a planning query ended. Only kSolved carries a trajectory.
 enum class MotionStatus {
-  kSolved,             ///< an exact, collision-free, simplified and timed motion
-  kInvalidRequest,     ///< not a robot, no such hand, wrong number of arm values, ...
-  kStartInvalid,       ///< the current state is in collision or outside the limits
-  kGoalInvalid,        ///< the goal is in collision or outside the limits or the scene
+  kSolved,              ///< an exact, collision-free, simplified and timed motion
+  kInvalidRequest,      ///< not a robot, no such hand, wrong number of arm values, ...
+  kStartInvalid,        ///< the current state is in collision or outside the limits
+  kGoalInvalid,         ///< the goal is in collision or outside the limits or the scene
   kNoPathWithinBudget,  ///< no exact path within the work budget (never approximated): the same
                         ///< on any machine, busy or not
   kSafetyTimeLimit,     ///< the wall-time safety limit ended the search before the budget did:
@@ -97,10 +97,10 @@ struct MotionCacheStats {
 
 /// Plans motions of robots in one scene. The same seed and inputs give the same trajectory, byte
 /// for byte, whatever was planned before and however busy the machine is (each query seeds
-/// OMPL's samplers, planner and simplifier from the seed and the query, and ends by its budget). Start and goal are snapped to the cache grid before
-/// planning, and the trajectory then runs from the exact start to the exact goal. A mutable
-/// service (its cache changes): actions reach it through ActionServices, never hold it. Not
-/// thread-safe: use one planner per thread.
+/// OMPL's samplers, planner and simplifier from the seed and the query, and ends by its budget).
+/// Start and goal are snapped to the cache grid before planning, and the trajectory then runs from
+/// the exact start to the exact goal. A mutable service (its cache changes): actions reach it
+/// through ActionServices, never hold it. Not thread-safe: use one planner per thread.
 class MotionPlanner {
  public:
   MotionPlanner(std::shared_ptr<const SceneModel> scene, std::uint64_t seed,

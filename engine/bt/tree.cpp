@@ -285,7 +285,8 @@ Status ActionNode::finish(const ActionResult& result, TickContext& context) {
   started_ = false;
   ActionContext& action_context = context.action;
   if (result.status == ActionStatus::kSuccess) {
-    for (const Expectation& expectation : instance_->expectations(action_context.query(), params_)) {
+    for (const Expectation& expectation :
+         instance_->expectations(action_context.query(), params_)) {
       apply_expectation(expectation, *action_context.world);
     }
   } else {

@@ -112,7 +112,9 @@ class Simulator {
   ActionServices& services() { return services_; }
   const ActionServices& services() const { return services_; }
   /// The current state as actions' query side sees it (applicability, parameters, expectations).
-  ActionQuery action_query() const { return ActionQuery{scene_, agent_, &world(), dt_, &services_}; }
+  ActionQuery action_query() const {
+    return ActionQuery{scene_, agent_, &world(), dt_, &services_};
+  }
 
   /// Adds a hook run after every frame (not part of snapshots).
   void add_frame_hook(FrameHook hook);

@@ -1,8 +1,8 @@
 // The motion planner's budget: work, not wall time, ends a search, so a busy machine gives the
 // same outcome as an idle one; the wall-time safety limit is reported as such; the cache keeps to
 // the budget.
-#include <catch2/catch.hpp>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cstring>
 #include <thread>
 #include <vector>

@@ -57,8 +57,7 @@ class ToyGrab : public ClonableAction<ToyGrab> {
     }
     return Applicability::no("both hands are full");
   }
-  void valid_parameters(const ActionQuery& query,
-                        const ParameterVisitor& visit) const override {
+  void valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const override {
     const SceneModel& scene = query.scene_model();
     const WorldState& world = query.believed();
     const std::vector<int>& held = world.agents[query.agent].held;
