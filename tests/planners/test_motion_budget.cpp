@@ -1,6 +1,7 @@
 // The motion planner's budget: work, not wall time, ends a search, so a busy machine gives the
 // same outcome as an idle one; the wall-time safety limit is reported as such; the cache keeps to
 // the budget.
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cstring>
