@@ -114,11 +114,11 @@ int run_simulate(SimulateOptions options) {
   }
   SimulatorOptions simulator_options;
   simulator_options.seed = options.seed;
-  // The registry is filled once the planner exists, and the planner needs the scene.
   ActionRegistry registry;
+  register_builtin_actions(registry);
   Problem problem = Problem::load(options.scene, registry, simulator_options);
-  auto planner = std::make_shared<MotionPlanner>(problem.scene().model, options.seed);
-  register_builtin_actions(registry, planner);
+  MotionPlanner planner(problem.scene().model, options.seed);
+  problem.services().provide(&planner);
 
   const bt::Tree tree = problem.load_tree(options.tree);
   if (!options.goals.empty()) {

@@ -77,6 +77,7 @@ bt::Tree Problem::load_tree(const std::string& path) const {
 
 Simulator Problem::simulator() const {
   Simulator simulator = Simulator::from_scene(scene_, options_);
+  simulator.services() = services_;
   if (!goals_.empty()) simulator.set_goals(GoalTracker(model(), goals_, agent()));
   return simulator;
 }

@@ -6,6 +6,8 @@
 
 #include "dsl/ast.hpp"
 #include "engine/action/action.hpp"
+#include "engine/action/registry.hpp"
+#include "engine/action/services.hpp"
 #include "engine/bt/tree.hpp"
 #include "engine/bt/tree_io.hpp"
 #include "engine/model/scene.hpp"
@@ -39,8 +41,13 @@ class Problem {
   /// Reads a tree file (.json or BehaviorTree.CPP .xml) for this problem.
   bt::Tree load_tree(const std::string& path) const;
 
+  /// The services its simulators hand to actions (the motion planner: `services().provide(
+  /// &planner)`); non-owning, so whoever provides one keeps it alive while simulators run.
+  ActionServices& services() { return services_; }
+  const ActionServices& services() const { return services_; }
+
   /// A simulator at the scene's initial state: the robot's mind at the scene's depth,
-  /// following the goals (if any).
+  /// following the goals (if any), with the problem's services.
   Simulator simulator() const;
 
   const Scene& scene() const { return scene_; }
@@ -60,6 +67,7 @@ class Problem {
   std::string scene_file_;
   std::vector<Goal> goals_;
   std::string goal_set_name_;
+  ActionServices services_;
 };
 
 /// The goal set named `name` in `file`, or its only one when `name` is empty. Throws InputError

@@ -118,6 +118,7 @@ bt::TickContext Simulator::tick_context(WorldState& world, std::uint64_t seed) {
   context.action.world = &world;
   context.action.dt = dt_;
   context.action.seed = seed;
+  context.action.services = &services_;
   return context;
 }
 

@@ -89,6 +89,15 @@ class Simulator {
   Snapshot snapshot() const;
   void restore(const Snapshot& snapshot);
 
+  /// The services actions ask for through their context (the motion planner): non-owning
+  /// pointers the caller keeps alive, not part of snapshots, so each branch can have its own.
+  ActionServices& services() { return services_; }
+  const ActionServices& services() const { return services_; }
+  /// The current state as actions' query side sees it (applicability, parameters, expectations).
+  ActionQuery action_query() const {
+    return ActionQuery{scene_, agent_, &world(), dt_, &services_};
+  }
+
   /// Adds a hook run after every frame (not part of snapshots).
   void add_frame_hook(FrameHook hook);
   /// Attaches a listener (not owned, not part of snapshots; it must outlive the runs it hears).
@@ -123,6 +132,7 @@ class Simulator {
   bt::TickContext tick_context(WorldState& world, std::uint64_t seed);
   std::vector<FrameHook> hooks_;
   std::vector<SimulationListener*> listeners_;
+  ActionServices services_;
   bool stop_requested_ = false;
 };
 

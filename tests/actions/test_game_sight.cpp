@@ -8,6 +8,7 @@
 #include "engine/bt/tree_io.hpp"
 #include "engine/sim/action_log.hpp"
 #include "engine/sim/simulator.hpp"
+#include "planners/motion.hpp"
 
 using namespace selfsim;
 
@@ -20,10 +21,11 @@ const std::string kGame = std::string(SELFSIM_SOURCE_DIR) + "/examples/competiti
 Simulator run_tree(const std::string& name, const std::string& goals,
                    std::int64_t* first_end = nullptr) {
   const Scene scene = load_scene(kGame + "scene.json");
-  auto planner = std::make_shared<MotionPlanner>(scene.model, 1);
+  MotionPlanner planner(scene.model, 1);
   ActionRegistry registry;
-  register_builtin_actions(registry, planner);
+  register_builtin_actions(registry);
   Simulator simulator = Simulator::from_scene(scene);
+  simulator.services().provide(&planner);
   bt::TreeReadOptions read;
   read.registry = &registry;
   read.scene = scene.model.get();
@@ -37,6 +39,7 @@ Simulator run_tree(const std::string& name, const std::string& goals,
   simulator.remove_listener(&log);
   simulator.finish_goals();
   if (first_end != nullptr) *first_end = log.records().front().end_frame;
+  simulator.services().provide<MotionPlanner>(nullptr);  // the planner dies with this scope
   return simulator;
 }
 
