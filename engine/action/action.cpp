@@ -3,18 +3,6 @@
 
 namespace selfsim {
 
-const char* action_status_name(ActionStatus status) {
-  switch (status) {
-    case ActionStatus::kRunning:
-      return "running";
-    case ActionStatus::kSuccess:
-      return "success";
-    case ActionStatus::kFailure:
-      return "failure";
-  }
-  return "?";
-}
-
 std::vector<ActionParams> all_valid_parameters(const Action& action, const ActionQuery& query,
                                                std::size_t limit) {
   std::vector<ActionParams> all;

@@ -14,24 +14,19 @@
 #include "engine/action/expected.hpp"
 #include "engine/action/ports.hpp"
 #include "engine/action/services.hpp"
+#include "engine/action/status.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/world.hpp"
 
 namespace selfsim {
 
-/// What an action's start or tick says: still running, done, or failed with the reason.
-enum class ActionStatus { kRunning, kSuccess, kFailure };
-
-/// Name of a status: "running", "success", "failure".
-const char* action_status_name(ActionStatus status);
-
 /// An action's answer to start() and tick(): an explicit status with the reason on failure.
 struct ActionResult {
-  ActionStatus status = ActionStatus::kRunning;
+  Status status = Status::kRunning;  ///< running, success or failure
   std::string reason;  ///< why it failed; empty otherwise
-  static ActionResult running() { return {ActionStatus::kRunning, {}}; }
-  static ActionResult success() { return {ActionStatus::kSuccess, {}}; }
-  static ActionResult failure(std::string why) { return {ActionStatus::kFailure, std::move(why)}; }
+  static ActionResult running() { return {Status::kRunning, {}}; }
+  static ActionResult success() { return {Status::kSuccess, {}}; }
+  static ActionResult failure(std::string why) { return {Status::kFailure, std::move(why)}; }
 };
 
 /// Whether an action type can apply in a state, and why not.

@@ -8,20 +8,6 @@
 
 namespace selfsim::bt {
 
-const char* status_name(Status status) {
-  switch (status) {
-    case Status::kIdle:
-      return "idle";
-    case Status::kRunning:
-      return "running";
-    case Status::kSuccess:
-      return "success";
-    case Status::kFailure:
-      return "failure";
-  }
-  return "?";
-}
-
 const char* kind_name(NodeKind kind) {
   switch (kind) {
     case NodeKind::kSequence:
@@ -288,18 +274,18 @@ Status ActionNode::on_tick(TickContext& context) {
       return finish(ActionResult::failure("cannot apply: " + applicability.reason), context);
     }
     const ActionResult result = instance_->start(action_context, params_);
-    if (result.status == ActionStatus::kRunning) return Status::kRunning;
+    if (result.status == Status::kRunning) return Status::kRunning;
     return finish(result, context);
   }
   const ActionResult result = instance_->tick(action_context);
-  if (result.status == ActionStatus::kRunning) return Status::kRunning;
+  if (result.status == Status::kRunning) return Status::kRunning;
   return finish(result, context);
 }
 
 Status ActionNode::finish(const ActionResult& result, TickContext& context) {
   started_ = false;
   ActionContext& action_context = context.action;
-  if (result.status == ActionStatus::kSuccess) {
+  if (result.status == Status::kSuccess) {
     for (const Expectation& expectation :
          instance_->expectations(action_context.query(), params_)) {
       apply_expectation(expectation, *action_context.world);
@@ -308,7 +294,7 @@ Status ActionNode::finish(const ActionResult& result, TickContext& context) {
     reason_ = action_ + ": " + result.reason;
   }
   if (context.observer != nullptr) context.observer->action_ended(*this, result, action_context);
-  return result.status == ActionStatus::kSuccess ? Status::kSuccess : Status::kFailure;
+  return result.status == Status::kSuccess ? Status::kSuccess : Status::kFailure;
 }
 
 void ActionNode::on_halt(TickContext& context) {

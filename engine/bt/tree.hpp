@@ -13,11 +13,10 @@
 
 namespace selfsim::bt {
 
-/// A node's state: not yet ticked (or reset), still running, or finished.
-enum class Status { kIdle, kRunning, kSuccess, kFailure };
-
-/// "idle", "running", "success", "failure".
-const char* status_name(Status status);
+/// A node's state: not yet ticked (or reset), still running, or finished (the one vocabulary
+/// of engine/action/status.hpp).
+using selfsim::Status;
+using selfsim::status_name;
 
 /// The kinds of node; their names are those of BehaviorTree.CPP v4 where one exists.
 enum class NodeKind {

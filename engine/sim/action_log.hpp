@@ -12,19 +12,15 @@ namespace selfsim {
 
 /// How one action of a simulation went: what, with which parameters, when, and how it ended.
 struct ActionRecord {
-  enum class Outcome { kRunning, kSuccess, kFailure, kHalted };
   std::string action;
   ActionParams params;
   std::int64_t start_frame = 0;
   std::int64_t end_frame = -1;  ///< -1 while running
   double start_s = 0;           ///< start_frame / frame rate
   double end_s = 0;
-  Outcome outcome = Outcome::kRunning;
-  std::string reason;  ///< why it failed
+  Status outcome = Status::kRunning;  ///< running, success, failure or halted
+  std::string reason;                 ///< why it failed
 };
-
-/// "running", "success", "failure", "halted".
-const char* outcome_name(ActionRecord::Outcome outcome);
 
 /// Records each action's start and end while attached to a simulator (Simulator::add_listener).
 /// It lives outside the simulator's state: restoring a snapshot does not rewind it, so a
@@ -41,7 +37,7 @@ class ActionLog : public SimulationListener {
   void clear() { records_.clear(); }
 
  private:
-  void close(const Simulator& simulator, const bt::ActionNode& node, ActionRecord::Outcome outcome,
+  void close(const Simulator& simulator, const bt::ActionNode& node, Status outcome,
              const std::string& reason);
   std::vector<ActionRecord> records_;
 };

@@ -62,10 +62,6 @@ std::uint64_t mix(std::uint64_t seed, std::int64_t frame) {
   return z ^ (z >> 31);
 }
 
-bool finished(bt::Status status) {
-  return status == bt::Status::kSuccess || status == bt::Status::kFailure;
-}
-
 }  // namespace
 
 const char* run_status_name(RunStatus status) {

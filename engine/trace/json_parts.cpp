@@ -197,8 +197,8 @@ ordered_json record_json(const ActionRecord& record) {
                       {"end_frame", record.end_frame},
                       {"start_s", record.start_s},
                       {"end_s", record.end_s},
-                      {"outcome", outcome_name(record.outcome)}};
-  if (!record.reason.empty() && record.outcome == ActionRecord::Outcome::kFailure) {
+                      {"outcome", status_name(record.outcome)}};
+  if (!record.reason.empty() && record.outcome == Status::kFailure) {
     out["reason"] = record.reason;
   }
   return out;

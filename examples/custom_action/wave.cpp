@@ -38,7 +38,7 @@ class Wave : public ClonableAction<Wave, actions::MotionAction> {
 
   ActionResult tick(ActionContext& context) override {
     const ActionResult arrived = MotionAction::tick(context);
-    if (arrived.status != ActionStatus::kSuccess || next_ == goals_.size()) return arrived;
+    if (arrived.status != Status::kSuccess || next_ == goals_.size()) return arrived;
     MotionPlanner* planner = actions::motion_planner(context.query());
     if (planner == nullptr) return ActionResult::failure("the motion planner was withdrawn");
     return plan_next(context, *planner);
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
     for (const ActionRecord& record : log.records()) {
       std::printf("%6.3f s .. %6.3f s  %s %s: %s\n", record.start_s, record.end_s,
                   record.action.c_str(), record.params.to_string().c_str(),
-                  outcome_name(record.outcome));
+                  status_name(record.outcome));
     }
     std::printf("%s after %lld frames\n", run_status_name(status),
                 static_cast<long long>(simulator.frame()));

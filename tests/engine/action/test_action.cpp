@@ -140,13 +140,13 @@ TEST_CASE("a cloned running action keeps its progress", "[action]") {
   context.agent = 0;
   context.world = &world;
   selfsim::testing::ScriptedAction action;
-  REQUIRE(action.start(context, {{"frames", "3"}}).status == ActionStatus::kRunning);
-  REQUIRE(action.tick(context).status == ActionStatus::kRunning);
+  REQUIRE(action.start(context, {{"frames", "3"}}).status == Status::kRunning);
+  REQUIRE(action.tick(context).status == Status::kRunning);
   std::unique_ptr<Action> copy = action.clone();
-  REQUIRE(copy->tick(context).status == ActionStatus::kRunning);
-  REQUIRE(copy->tick(context).status == ActionStatus::kSuccess);
+  REQUIRE(copy->tick(context).status == Status::kRunning);
+  REQUIRE(copy->tick(context).status == Status::kSuccess);
   // The original is independent of the copy.
-  REQUIRE(action.tick(context).status == ActionStatus::kRunning);
+  REQUIRE(action.tick(context).status == Status::kRunning);
 }
 
 namespace {

@@ -137,7 +137,7 @@ class RecordingObserver : public bt::ActionObserver {
   }
   void action_ended(const bt::ActionNode& node, const ActionResult& result,
                     const ActionContext&) override {
-    log.push_back("end " + label(node) + " " + action_status_name(result.status));
+    log.push_back("end " + label(node) + " " + status_name(result.status));
   }
   void action_halted(const bt::ActionNode& node, const ActionContext&) override {
     log.push_back("halt " + label(node));

@@ -170,7 +170,7 @@ TEST_CASE("the virtual clock advances one frame per step and records each action
   REQUIRE(actions[1].start_frame == 3);  // no idle frame between actions
   REQUIRE(actions[1].end_frame == 6);
   REQUIRE(actions[1].end_s == Approx(6.0 / 30));
-  REQUIRE(actions[1].outcome == ActionRecord::Outcome::kSuccess);
+  REQUIRE(actions[1].outcome == Status::kSuccess);
 }
 
 TEST_CASE("a grabbed object follows the hand and stays where it is put down", "[simulator]") {
@@ -282,7 +282,7 @@ TEST_CASE("a new tree halts the running one and the timeline says so", "[simulat
   for (int i = 0; i < 6; ++i) simulator.step();
   simulator.start_action(registry(), "scripted", {{"frames", "1"}});
   REQUIRE(watched.log.records()[1].action == "drive");
-  REQUIRE(watched.log.records()[1].outcome == ActionRecord::Outcome::kHalted);
+  REQUIRE(watched.log.records()[1].outcome == Status::kHalted);
   REQUIRE(simulator.run_until_idle() == RunStatus::kSucceeded);
   REQUIRE(watched.log.records().back().action == "scripted");
 }
