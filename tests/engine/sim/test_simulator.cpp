@@ -9,66 +9,14 @@
 #include "tests/engine/bt/test_bt_fixtures.hpp"
 
 using namespace selfsim;
+using selfsim::testing::Drive;
+using selfsim::testing::Drop;
 using selfsim::testing::ScriptedAction;
 using selfsim::testing::ToyGrab;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Moves the actor's base in a straight line to `pose` over `frames` frames (no planning).
-class Drive : public ClonableAction<Drive> {
- public:
-  static PortList ports() {
-    return {port("pose", PortType::kPose, "where to go"),
-            port("frames", PortType::kNumber, "how many frames it takes")};
-  }
-  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
-  ActionResult start(ActionContext& context, const ActionParams& params) override {
-    from_ = context.believed().agents[context.agent].base;
-    to_ = params.pose("pose").value();
-    frames_ = static_cast<int>(params.number("frames").value());
-    done_ = 0;
-    return ActionResult::running();
-  }
-  ActionResult tick(ActionContext& context) override {
-    ++done_;
-    const double s = static_cast<double>(done_) / frames_;
-    Pose2& base = context.believed().agents[context.agent].base;
-    base.x = from_.x + s * (to_.x - from_.x);
-    base.y = from_.y + s * (to_.y - from_.y);
-    base.yaw = from_.yaw + s * wrap_angle(to_.yaw - from_.yaw);
-    return done_ >= frames_ ? ActionResult::success() : ActionResult::running();
-  }
-
- private:
-  Pose2 from_, to_;
-  int frames_ = 1;
-  int done_ = 0;
-};
-
-// Puts `object` down at the centre of `region` at once.
-class Drop : public ClonableAction<Drop> {
- public:
-  static PortList ports() {
-    return {port("object", PortType::kObject, "what to put down"),
-            port("region", PortType::kRegion, "where")};
-  }
-  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
-  ActionResult start(ActionContext&, const ActionParams&) override {
-    return ActionResult::success();
-  }
-  ActionResult tick(ActionContext&) override { return ActionResult::success(); }
-  std::vector<Expectation> expectations(const ActionQuery& context,
-                                        const ActionParams& params) const override {
-    const SceneModel& scene = context.scene_model();
-    const int region = params.region("region", scene).value();
-    return {Expectation::placed(params.object("object", scene).value(), region,
-                                scene.regions[region].pose)};
-  }
-};
 
 const ActionRegistry& registry() {
   static const ActionRegistry instance = [] {

@@ -1,98 +1,24 @@
 // The competitive game in the hypothetical robot: carried openly the cylinder is seen, behind
 // the back it is not (scripted actions, the real scene, minds and perception).
 #include <catch2/catch.hpp>
+#include <cstdio>
 
 #include "dsl/parser.hpp"
 #include "engine/sim/simulator.hpp"
+#include "tests/engine/test_actions.hpp"
 
 using namespace selfsim;
 
 namespace {
 
-// Takes `object` into `hand` at once (the reach is not this test's concern).
-class Take : public ClonableAction<Take> {
- public:
-  static PortList ports() {
-    return {port("object", PortType::kObject, "what to take"),
-            port("hand", PortType::kHand, "which hand")};
-  }
-  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
-  ActionResult start(ActionContext&, const ActionParams&) override {
-    return ActionResult::success();
-  }
-  ActionResult tick(ActionContext&) override { return ActionResult::success(); }
-  std::vector<Expectation> expectations(const ActionQuery& context,
-                                        const ActionParams& params) const override {
-    const SceneModel& scene = context.scene_model();
-    return {Expectation::held(params.object("object", scene).value(), context.agent,
-                              params.hand("hand", scene, context.agent).value())};
-  }
-};
-
-// Moves one arm to a named posture over 15 frames, joint by joint in a straight line.
-class Posture : public ClonableAction<Posture> {
- public:
-  static PortList ports() {
-    return {port("hand", PortType::kHand, "the arm's hand"),
-            port("posture", PortType::kPosture, "the named posture")};
-  }
-  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
-  ActionResult start(ActionContext& context, const ActionParams& params) override {
-    const SceneModel& scene = context.scene_model();
-    const int hand = params.hand("hand", scene, context.agent).value();
-    const RobotModel& robot = *scene.agents[context.agent].robot;
-    const RobotPosture& posture =
-        robot.postures()[params.posture("posture", scene, context.agent, hand).value()];
-    from_ = context.believed().agents[context.agent].joints;
-    to_ = from_;
-    const std::vector<int>& indices = robot.hands()[hand].arm_q_indices;
-    for (std::size_t i = 0; i < indices.size(); ++i) to_[indices[i]] = posture.arm_values[i];
-    done_ = 0;
-    return ActionResult::running();
-  }
-  ActionResult tick(ActionContext& context) override {
-    ++done_;
-    const double s = done_ / 15.0;
-    context.believed().agents[context.agent].joints = from_ + s * (to_ - from_);
-    return done_ >= 15 ? ActionResult::success() : ActionResult::running();
-  }
-
- private:
-  Eigen::VectorXd from_, to_;
-  int done_ = 0;
-};
-
-// Slides the base to `x` along its line over 90 frames, keeping its heading (facing the table).
-class Slide : public ClonableAction<Slide> {
- public:
-  static PortList ports() { return {port("x", PortType::kNumber, "where along the table")}; }
-  Applicability applicable(const ActionQuery&) const override { return Applicability::yes(); }
-  void valid_parameters(const ActionQuery&, const ParameterVisitor&) const override {}
-  ActionResult start(ActionContext& context, const ActionParams& params) override {
-    from_ = context.believed().agents[context.agent].base.x;
-    to_ = params.number("x").value();
-    done_ = 0;
-    return ActionResult::running();
-  }
-  ActionResult tick(ActionContext& context) override {
-    ++done_;
-    context.believed().agents[context.agent].base.x = from_ + (to_ - from_) * done_ / 90.0;
-    return done_ >= 90 ? ActionResult::success() : ActionResult::running();
-  }
-
- private:
-  double from_ = 0, to_ = 0;
-  int done_ = 0;
-};
+constexpr double kPi = 3.14159265358979323846;
 
 const ActionRegistry& registry() {
   static const ActionRegistry instance = [] {
     ActionRegistry r;
-    r.add<Take>("take");
-    r.add<Posture>("posture");
-    r.add<Slide>("slide");
+    r.add<testing::ToyGrab>("take", [] { return std::make_unique<testing::ToyGrab>(0); });
+    r.add<testing::JointPosture>("posture");
+    r.add<testing::Drive>("drive");
     return r;
   }();
   return instance;
@@ -103,11 +29,16 @@ Simulator carry(const std::string& posture) {
   const Scene scene =
       load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
   Simulator simulator = Simulator::from_scene(scene);
+  // Along the table to x = 0.95 over 90 frames, keeping the start's y and heading
+  // (a pose port's yaw is in degrees).
+  const Pose2& start = scene.initial.agents[simulator.agent()].base;
+  char pose[96];
+  std::snprintf(pose, sizeof pose, "0.95 %.17g %.17g", start.y, start.yaw * 180 / kPi);
   using namespace selfsim::bt;
   simulator.set_tree(Tree(
       "carry", sequence(action(registry(), "take", {{"object", "cylinder"}, {"hand", "left"}}),
                         action(registry(), "posture", {{"hand", "left"}, {"posture", posture}}),
-                        action(registry(), "slide", {{"x", "0.95"}}))));
+                        action(registry(), "drive", {{"pose", pose}, {"frames", "90"}}))));
   const GoalFile goals = parse_goal_file(
       "goals g { human not-sees robot carries cylinder; human sees robot }", "game.goals");
   simulator.set_goals(GoalTracker(simulator.scene(), goals.sets[0].goals, simulator.agent()));
