@@ -13,34 +13,6 @@ namespace {
 
 constexpr double kClearance = 0.02;  // m above the resting surface while held
 
-double half_height(const Shape& shape) {
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-      return shape.size.z() / 2;
-    case ShapeKind::kCylinder:
-      return shape.length / 2;
-    case ShapeKind::kSphere:
-      return shape.radius;
-    case ShapeKind::kCapsule:
-      return shape.length / 2 + shape.radius;
-  }
-  return 0;
-}
-
-double bounding_radius(const Shape& shape) {
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-      return shape.size.norm() / 2;
-    case ShapeKind::kCylinder:
-      return std::hypot(shape.length / 2, shape.radius);
-    case ShapeKind::kSphere:
-      return shape.radius;
-    case ShapeKind::kCapsule:
-      return shape.length / 2 + shape.radius;
-  }
-  return 0;
-}
-
 }  // namespace
 
 double grasp_lift(const Shape& shape) {

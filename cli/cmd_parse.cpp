@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "dsl/parser.hpp"
 #include "dsl/printer.hpp"
+#include "dsl/names.hpp"
 
 namespace selfsim::cli {
 
@@ -22,12 +23,9 @@ int run_parse(const ParseOptions& options) {
   if (!options.goals.empty()) {
     only = file.find(options.goals);
     if (!only) {
-      std::string message = "no goal set `" + options.goals + "` in the file";
-      const std::string suggestion = closest_match(options.goals, file.set_names());
-      if (!suggestion.empty()) message += "; did you mean `" + suggestion + "`?";
       Diagnostic diagnostic;
       diagnostic.place.file = options.file;
-      diagnostic.message = message;
+      diagnostic.message = look_up_goal_set(file, options.goals).problem;
       throw InputError(diagnostic);
     }
   }

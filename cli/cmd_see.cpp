@@ -8,6 +8,8 @@
 
 #include "cli/commands.hpp"
 #include "dsl/diagnostics.hpp"
+#include "dsl/names.hpp"
+#include "dsl/numbers.hpp"
 #include "engine/model/bodies.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sight/perception.hpp"
@@ -25,20 +27,6 @@ struct SeeOptions {
 // Fractions are ratios of small counts; four decimals show them exactly enough and keep the
 // output short.
 double rounded(double value) { return std::round(value * 1e4) / 1e4; }
-
-std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
-
-std::string hand_name(const SceneModel& scene, int agent, int hand) {
-  const AgentModel& model = scene.agents[agent];
-  if (model.robot && hand >= 0 && hand < int(model.robot->hands().size())) {
-    return model.robot->hands()[hand].name;
-  }
-  return hand == 0 ? "left" : hand == 1 ? "right" : std::to_string(hand);
-}
 
 // One observer's view of the initial world: every present object and other agent with its
 // visible fraction, whether that reaches the threshold, and the holdings seen.
@@ -71,7 +59,7 @@ nlohmann::json observe(const SceneModel& scene, const WorldState& world, const S
   view["holdings"] = nlohmann::json::array();
   for (const SeenHolding& holding : percepts.holdings) {
     view["holdings"].push_back({{"agent", scene.agents[holding.agent].name},
-                                {"hand", hand_name(scene, holding.agent, holding.hand)},
+                                {"hand", scene.hand_name(holding.agent, holding.hand)},
                                 {"object", scene.objects[holding.object].id}});
   }
   return view;
@@ -119,19 +107,16 @@ int run_see(const SeeOptions& options) {
       if (scene.initial.agents[agent].present) observers.push_back(agent);
     }
   } else {
-    const int agent = model.find_agent(options.agent);
-    if (agent < 0) {
-      std::vector<std::string> names;
-      for (const AgentModel& candidate : model.agents) names.push_back(candidate.name);
-      std::string message = "no agent \"" + options.agent + "\" in scene " + model.name;
-      const std::string suggestion = closest_match(options.agent, names);
-      if (!suggestion.empty()) message += "; did you mean \"" + suggestion + "\"?";
+    const NameLookup agent =
+        look_up_name(options.agent, model.agent_names(), "agent",
+                     "no agent " + quoted(options.agent) + " in scene " + model.name);
+    if (!agent.found()) {
       Diagnostic diagnostic;
       diagnostic.place.file = "selfsim see --agent";
-      diagnostic.message = message;
+      diagnostic.message = agent.problem;
       throw InputError(diagnostic);
     }
-    observers.push_back(agent);
+    observers.push_back(agent.index);
   }
   const SightIndex index(world_shapes(model, scene.initial));
   nlohmann::json report;

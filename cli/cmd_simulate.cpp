@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
+#include "dsl/numbers.hpp"
 #include "dsl/parser.hpp"
 #include "engine/bt/tree_io.hpp"
 #include "engine/goals/goal_eval.hpp"
@@ -37,12 +38,6 @@ struct SimulateOptions {
   std::int64_t max_frames = 30 * 600;
 };
 
-std::string fixed(double value, int digits = 3) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
-
 // The goal set to follow: the one named, or the only one in the file.
 const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name) {
   const SourcePlace place{file.file, 0, 0, ""};
@@ -53,22 +48,16 @@ const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name) {
     throw InputError(Diagnostic{
         place, "the file has several goal sets; choose one with --goals-name (" + names + ")", ""});
   }
-  const GoalSet* set = file.find(name);
-  if (set == nullptr) {
-    const std::string close = closest_match(name, file.set_names());
-    throw InputError(Diagnostic{
-        place,
-        "no goal set '" + name + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"),
-        ""});
-  }
-  return *set;
+  const NameLookup set = look_up_goal_set(file, name);
+  if (!set.found()) throw InputError(Diagnostic{place, set.problem, ""});
+  return file.sets[set.index];
 }
 
 std::string text_report(const nlohmann::ordered_json& report, const SimulateOptions& options) {
   std::ostringstream out;
   out << "simulate " << options.tree << " in " << options.scene << ": "
       << report["status"].get<std::string>() << " after " << report["frames"].get<long long>()
-      << " frames (" << fixed(report["time_s"].get<double>()) << " s)\n";
+      << " frames (" << fixed(report["time_s"].get<double>(), 3) << " s)\n";
   if (report.contains("reason")) out << "  reason: " << report["reason"].get<std::string>() << "\n";
   if (report.contains("stopped_at_frame_limit")) {
     out << "  stopped: still running at the frame limit of "
@@ -82,9 +71,9 @@ std::string text_report(const nlohmann::ordered_json& report, const SimulateOpti
     }
     // An action still running has no end yet.
     const long long end_frame = action["end_frame"].get<long long>();
-    const std::string end_s = end_frame < 0 ? "" : fixed(action["end_s"].get<double>()) + " s";
+    const std::string end_s = end_frame < 0 ? "" : fixed(action["end_s"].get<double>(), 3) + " s";
     const std::string end = end_frame < 0 ? "" : std::to_string(end_frame);
-    out << "  " << fixed(action["start_s"].get<double>()) << " s .. " << end_s << "  (frames "
+    out << "  " << fixed(action["start_s"].get<double>(), 3) << " s .. " << end_s << "  (frames "
         << action["start_frame"].get<long long>() << ".." << end << ")  "
         << action["action"].get<std::string>() << params << ": "
         << action["outcome"].get<std::string>();

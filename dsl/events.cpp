@@ -8,6 +8,7 @@
 
 #include "dsl/input_file.hpp"
 #include "dsl/lexer.hpp"
+#include "dsl/names.hpp"
 #include "dsl/parser.hpp"
 
 namespace selfsim {
@@ -196,11 +197,9 @@ Event parse_event(LineReader& reader) {
     reader.keyword("in", "puts " + event.object.name);
     event.region = reader.name("a region name", "in");
   } else {
-    std::string message = "unknown event '" + verb.text +
-                          "' (expected enters, exits, is in, moves, picks up or puts)";
-    const std::string suggestion = closest_match(verb.text, event_verbs());
-    if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
-    reader.fail(verb.column, message);
+    reader.fail(verb.column, "unknown event " + quoted(verb.text) +
+                                 " (expected enters, exits, is in, moves, picks up or puts)" +
+                                 did_you_mean(verb.text, event_verbs()));
   }
   reader.finish("the event");
   event.text = join_words(reader, start);

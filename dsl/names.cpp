@@ -1,4 +1,4 @@
-// Checking the names of goals against a scene's names, with "did you mean" suggestions.
+// Quoting and "did you mean" for every message, name look-ups, and goals' names checked.
 #include "dsl/names.hpp"
 
 #include <algorithm>
@@ -6,6 +6,33 @@
 #include "dsl/lexer.hpp"
 
 namespace selfsim {
+
+std::string quoted(const std::string& name) { return "`" + name + "`"; }
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string closest = closest_match(word, candidates);
+  return closest.empty() ? std::string() : "; did you mean " + quoted(closest) + "?";
+}
+
+std::string unknown_name(const std::string& kind, const std::string& name) {
+  return "unknown " + kind + " " + quoted(name);
+}
+
+NameLookup look_up_name(const std::string& name, const std::vector<std::string>& names,
+                        const std::string& kind, const std::string& missing) {
+  const auto found = std::find(names.begin(), names.end(), name);
+  if (found != names.end()) return {static_cast<int>(found - names.begin()), ""};
+  return {-1, (missing.empty() ? unknown_name(kind, name) : missing) + did_you_mean(name, names)};
+}
+
+NameLookup look_up_goal_set(const GoalFile& file, const std::string& name) {
+  return look_up_name(name, file.set_names(), "goal set",
+                      "no goal set " + quoted(name) + " in the file");
+}
+
+std::string with_article(const std::string& noun) {
+  return (noun[0] == 'a' || noun[0] == 'o' ? "an " : "a ") + noun;
+}
 
 namespace {
 
@@ -55,10 +82,6 @@ std::string role_name(NameRole role) {
   return "name";
 }
 
-std::string with_article(const std::string& noun) {
-  return (noun[0] == 'a' || noun[0] == 'o' ? "an " : "a ") + noun;
-}
-
 class Resolver {
  public:
   Resolver(const NameTable& names, const std::string& source)
@@ -101,12 +124,10 @@ class Resolver {
     std::string message;
     if (agent || object || region) {
       const std::string what = agent ? "an agent" : object ? "an object" : "a region";
-      message = "`" + use.name + "` is " + what + ", but " + with_article(role_name(use.role)) +
-                " is needed here";
+      message = quoted(use.name) + " is " + what + ", but " +
+                with_article(role_name(use.role)) + " is needed here";
     } else {
-      message = "unknown " + role_name(use.role) + " `" + use.name + "`";
-      const std::string suggestion = closest_match(use.name, candidates);
-      if (!suggestion.empty()) message += "; did you mean `" + suggestion + "`?";
+      message = unknown_name(role_name(use.role), use.name) + did_you_mean(use.name, candidates);
     }
     std::string line;
     if (use.place.line >= 1 && use.place.line <= static_cast<int>(lines_.size())) {

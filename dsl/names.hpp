@@ -1,4 +1,5 @@
-// Name resolution of goals against the names a scene offers (the scene itself is not known here).
+// Names: the one quoting style and "did you mean" of every message, the one look-up of a name
+// among those of a kind, and the resolution of goals against the names a scene offers.
 #pragma once
 
 #include <string>
@@ -7,6 +8,35 @@
 #include "dsl/ast.hpp"
 
 namespace selfsim {
+
+/// A name as every message quotes it: `name` (backticks, as in the goal language's errors).
+std::string quoted(const std::string& name);
+
+/// The end of a message about an unknown `word`: "; did you mean `CLOSEST`?", or "" when no
+/// candidate is close. Every "did you mean" of selfsim is built here.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+
+/// The usual message for a name not found: "unknown KIND `name`".
+std::string unknown_name(const std::string& kind, const std::string& name);
+
+/// A kind's noun with its article as messages write it: "an agent", "a region".
+std::string with_article(const std::string& noun);
+
+/// A name looked up among the names of one kind: its index, or the problem to report.
+struct NameLookup {
+  int index = -1;       ///< the name's index, or -1 when it is not there
+  std::string problem;  ///< when not found: the message, with its "did you mean"
+  /// True when the name was found.
+  bool found() const { return index >= 0; }
+};
+
+/// Finds `name` among `names` (the first equal one). When it is absent, `problem` is `missing`
+/// (default: unknown_name(kind, name)) followed by did_you_mean; the caller places the error.
+NameLookup look_up_name(const std::string& name, const std::vector<std::string>& names,
+                        const std::string& kind, const std::string& missing = "");
+
+/// The goal set `name` of `file` by index, or "no goal set `NAME` in the file" and "did you mean".
+NameLookup look_up_goal_set(const GoalFile& file, const std::string& name);
 
 /// The names goals may use, as a scene lists them.
 struct NameTable {

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "dsl/lexer.hpp"
+#include "dsl/names.hpp"
 #include "dsl/printer.hpp"
 
 namespace selfsim {
@@ -102,8 +103,8 @@ class Parser {
         result.sets.push_back(std::move(set));
       } else if (token.kind == TokenKind::kRightBrace) {
         fail(token, "unexpected `}`: no goal set is open");
-      } else if (token.kind == TokenKind::kWord && !closest_match(token.text, {"goals"}).empty()) {
-        fail(token, "unknown word `" + token.text + "`; did you mean `goals`?");
+      } else if (token.kind == TokenKind::kWord && !did_you_mean(token.text, {"goals"}).empty()) {
+        fail(token, "unknown word " + quoted(token.text) + did_you_mean(token.text, {"goals"}));
       } else {
         fail(token, "expected a goal set (`goals NAME { ... }`), found " + describe_token(token));
       }
@@ -255,9 +256,9 @@ class Parser {
   [[noreturn]] void expect_clause_end(const Token& token, const std::string& expected) {
     if (token.kind == TokenKind::kRightParen) fail(token, "unexpected `)`: no `(` is open");
     if (token.kind == TokenKind::kWord && !reserved(token.text)) {
-      const std::string suggestion = closest_match(token.text, {"and", "or"});
+      const std::string suggestion = did_you_mean(token.text, {"and", "or"});
       if (!suggestion.empty() && token.text.size() > 1) {
-        fail(token, "unknown word `" + token.text + "`; did you mean `" + suggestion + "`?");
+        fail(token, "unknown word " + quoted(token.text) + suggestion);
       }
     }
     fail(token, "expected `and`, `or` or " + expected + " after the clause, found " +
@@ -344,17 +345,17 @@ class Parser {
     }
     if (is_word_among(next, kRelations)) return fact();
     if (next.kind == TokenKind::kWord && position_ == statement_start_) {
-      const std::string modality = closest_match(word, kModalities);
+      const std::string modality = did_you_mean(word, kModalities);
       if (!modality.empty()) {
-        fail(token, "unknown word `" + word + "`; did you mean `" + modality + "`?");
+        fail(token, "unknown word " + quoted(word) + modality);
       }
     }
     if (next.kind == TokenKind::kWord && !reserved(next.text)) {
       std::vector<std::string> words = kVerbs;
       words.insert(words.end(), kRelations.begin(), kRelations.end());
-      const std::string suggestion = closest_match(next.text, words);
+      const std::string suggestion = did_you_mean(next.text, words);
       if (!suggestion.empty()) {
-        fail(next, "unknown word `" + next.text + "`; did you mean `" + suggestion + "`?");
+        fail(next, "unknown word " + quoted(next.text) + suggestion);
       }
     }
     fail(next, "expected " + verbs_and_relations() + " after `" + word + "`, found " +
@@ -366,9 +367,9 @@ class Parser {
     const Token kind = peek();
     if (kind.kind != TokenKind::kWord || !among(kind.text, kKinds)) {
       const std::string suggestion =
-          kind.kind == TokenKind::kWord ? closest_match(kind.text, kKinds) : "";
+          kind.kind == TokenKind::kWord ? did_you_mean(kind.text, kKinds) : "";
       if (!suggestion.empty()) {
-        fail(kind, "unknown kind of agent `" + kind.text + "`; did you mean `" + suggestion + "`?");
+        fail(kind, "unknown kind of agent " + quoted(kind.text) + suggestion);
       }
       fail(kind, "expected a kind of agent (" + quoted_list(kKinds) + ") after `" +
                      quantifier.text + "`, found " + describe_token(kind));
@@ -382,9 +383,9 @@ class Parser {
     const Token& verb = peek();
     if (!is_word_among(verb, kVerbs)) {
       const std::string suggestion =
-          verb.kind == TokenKind::kWord ? closest_match(verb.text, kVerbs) : "";
+          verb.kind == TokenKind::kWord ? did_you_mean(verb.text, kVerbs) : "";
       if (!suggestion.empty() && !reserved(verb.text)) {
-        fail(verb, "unknown word `" + verb.text + "`; did you mean `" + suggestion + "`?");
+        fail(verb, "unknown word " + quoted(verb.text) + suggestion);
       }
       fail(verb, "expected a verb (" + quoted_list(kVerbs) + ") after `" + agent.text() +
                      "`, found " + describe_token(verb));

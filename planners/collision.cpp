@@ -33,21 +33,6 @@ Geometry make_geometry(const Shape& shape, double padding) {
   return nullptr;
 }
 
-// Radius of a sphere around the shape's centre that holds the whole shape.
-double bounding_radius(const Shape& shape) {
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-      return shape.size.norm() / 2;
-    case ShapeKind::kCylinder:
-      return std::hypot(shape.radius, shape.length / 2);
-    case ShapeKind::kSphere:
-      return shape.radius;
-    case ShapeKind::kCapsule:
-      return shape.radius + shape.length / 2;
-  }
-  return 0;
-}
-
 bool owner_ignored(const std::vector<ShapeOwner>& ignored, const ShapeOwner& owner) {
   for (const ShapeOwner& o : ignored) {
     if (o.kind == owner.kind && o.index == owner.index) return true;

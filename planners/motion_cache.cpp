@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "engine/model/seeds.hpp"
+
 namespace selfsim {
 
 void MotionKey::add_exact(double value) {
@@ -19,11 +21,7 @@ void MotionKey::add_cell(double value, double quantum) {
 std::uint64_t MotionKey::mix(std::uint64_t seed) const {
   std::uint64_t h = seed;
   auto step = [&h](std::uint64_t v) {
-    h += 0x9e3779b97f4a7c15ULL + v;
-    std::uint64_t z = h;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    h = z ^ (z >> 31);
+    h = splitmix64(h + v);
   };
   for (std::int64_t v : values_) step(static_cast<std::uint64_t>(v));
   step(values_.size());

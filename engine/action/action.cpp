@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/names.hpp"
 
 namespace selfsim {
 
@@ -40,55 +41,11 @@ std::optional<Pose2> parse_pose(const std::string& text) {
   return Pose2{numbers[0], numbers[1], wrap_angle(numbers[2] * kPi / 180.0)};
 }
 
-std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string close = closest_match(word, candidates);
-  return close.empty() ? std::string() : " (did you mean '" + close + "'?)";
-}
-
-std::vector<std::string> object_names(const SceneModel& scene) {
-  std::vector<std::string> names;
-  for (const ObjectModel& object : scene.objects) names.push_back(object.id);
-  return names;
-}
-
-std::vector<std::string> region_names(const SceneModel& scene) {
-  std::vector<std::string> names;
-  for (const Region& region : scene.regions) names.push_back(region.name);
-  return names;
-}
-
-std::vector<std::string> agent_names(const SceneModel& scene) {
-  std::vector<std::string> names;
-  for (const AgentModel& agent : scene.agents) names.push_back(agent.name);
-  return names;
-}
-
-// Hands of a robot by name; a human's hands are "left" (0) and "right" (1).
-std::vector<std::string> hand_names(const SceneModel& scene, int agent) {
-  std::vector<std::string> names;
-  if (agent < 0 || agent >= static_cast<int>(scene.agents.size())) return names;
-  const AgentModel& model = scene.agents[agent];
-  if (model.robot) {
-    for (const RobotHand& hand : model.robot->hands()) names.push_back(hand.name);
-  } else {
-    const char* human[] = {"left", "right"};
-    for (int i = 0; i < model.hands && i < 2; ++i) names.push_back(human[i]);
-  }
-  return names;
-}
-
-int index_of(const std::vector<std::string>& names, const std::string& name) {
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return static_cast<int>(i);
-  }
-  return -1;
-}
-
 Expected<int> resolve(const std::string& kind, const std::string& name,
                       const std::vector<std::string>& names) {
-  const int index = index_of(names, name);
-  if (index >= 0) return index;
-  return Unexpected{"no " + kind + " '" + name + "'" + suggestion(name, names)};
+  const NameLookup found = look_up_name(name, names, kind, "no " + kind + " " + quoted(name));
+  if (found.found()) return found.index;
+  return Unexpected{found.problem};
 }
 
 }  // namespace
@@ -162,25 +119,25 @@ Expected<Pose2> ActionParams::pose(const std::string& key) const {
 Expected<int> ActionParams::object(const std::string& key, const SceneModel& scene) const {
   const Expected<std::string> value = text(key);
   if (!value.ok()) return Unexpected{value.error()};
-  return resolve("object", value.value(), object_names(scene));
+  return resolve("object", value.value(), scene.object_names());
 }
 
 Expected<int> ActionParams::region(const std::string& key, const SceneModel& scene) const {
   const Expected<std::string> value = text(key);
   if (!value.ok()) return Unexpected{value.error()};
-  return resolve("region", value.value(), region_names(scene));
+  return resolve("region", value.value(), scene.region_names());
 }
 
 Expected<int> ActionParams::agent(const std::string& key, const SceneModel& scene) const {
   const Expected<std::string> value = text(key);
   if (!value.ok()) return Unexpected{value.error()};
-  return resolve("agent", value.value(), agent_names(scene));
+  return resolve("agent", value.value(), scene.agent_names());
 }
 
 Expected<int> ActionParams::hand(const std::string& key, const SceneModel& scene, int agent) const {
   const Expected<std::string> value = text(key);
   if (!value.ok()) return Unexpected{value.error()};
-  return resolve("hand", value.value(), hand_names(scene, agent));
+  return resolve("hand", value.value(), scene.hand_names(agent));
 }
 
 Expected<int> ActionParams::posture(const std::string& key, const SceneModel& scene, int agent,
@@ -197,8 +154,8 @@ Expected<int> ActionParams::posture(const std::string& key, const SceneModel& sc
     if (postures[i].name == value.value()) return static_cast<int>(i);
     names.push_back(postures[i].name);
   }
-  return Unexpected{"no posture '" + value.value() + "' for this hand" +
-                    suggestion(value.value(), names)};
+  return Unexpected{"no posture " + quoted(value.value()) + " for this hand" +
+                    did_you_mean(value.value(), names)};
 }
 
 std::string ActionParams::to_string() const {
@@ -244,14 +201,14 @@ std::string check_port_value(const PortSpec& spec, const std::string& value,
   };
   switch (spec.type) {
     case PortType::kObject:
-      return check("object", object_names(*scene));
+      return check("object", scene->object_names());
     case PortType::kRegion:
-      return check("region", region_names(*scene));
+      return check("region", scene->region_names());
     case PortType::kAgent:
-      return check("agent", agent_names(*scene));
+      return check("agent", scene->agent_names());
     case PortType::kHand:
       if (agent < 0) return "";
-      return check("hand", hand_names(*scene, agent));
+      return check("hand", scene->hand_names(agent));
     case PortType::kPosture: {
       if (agent < 0 || agent >= static_cast<int>(scene->agents.size()) ||
           !scene->agents[agent].robot) {
@@ -259,14 +216,14 @@ std::string check_port_value(const PortSpec& spec, const std::string& value,
       }
       std::vector<std::string> names;
       for (const RobotPosture& posture : scene->agents[agent].robot->postures()) {
-        if (index_of(names, posture.name) < 0) names.push_back(posture.name);
+        if (!look_up_name(posture.name, names, "").found()) names.push_back(posture.name);
       }
       return check("posture", names);
     }
     case PortType::kTarget: {
-      std::vector<std::string> names = object_names(*scene);
-      for (const std::string& name : agent_names(*scene)) names.push_back(name);
-      for (const std::string& name : region_names(*scene)) names.push_back(name);
+      std::vector<std::string> names = scene->object_names();
+      for (const std::string& name : scene->agent_names()) names.push_back(name);
+      for (const std::string& name : scene->region_names()) names.push_back(name);
       return check("object, agent or region", names);
     }
     default:
@@ -283,13 +240,15 @@ std::string check_params(const PortList& ports, const ActionParams& params, cons
     return message;
   };
   for (const auto& [key, value] : params.values()) {
-    const int index = index_of(keys, key);
-    if (index < 0) {
+    const NameLookup found = look_up_name(key, keys, "parameter");
+    const int index = found.index;
+    if (!found.found()) {
       std::string known;
       for (const std::string& k : keys) known += (known.empty() ? "" : ", ") + k;
-      return fail(
-          key, "unknown parameter '" + key + "'" + suggestion(key, keys) +
-                   (known.empty() ? "; this action takes none" : "; this action takes: " + known));
+      return fail(key, unknown_name("parameter", key) +
+                           (known.empty() ? " (this action takes none)"
+                                          : " (this action takes: " + known + ")") +
+                           did_you_mean(key, keys));
     }
     const std::string problem = check_port_value(ports[index], value, scene, agent);
     if (!problem.empty()) return fail(key, "parameter '" + key + "': " + problem);
@@ -411,7 +370,7 @@ std::string describe(const Expectation& expectation, const SceneModel& scene) {
   if (expectation.kind == Expectation::Kind::kHeld) {
     const std::string agent =
         name_of(scene.agents, expectation.agent, [](const AgentModel& a) { return a.name; });
-    const std::vector<std::string> hands = hand_names(scene, expectation.agent);
+    const std::vector<std::string> hands = scene.hand_names(expectation.agent);
     const std::string hand =
         expectation.hand >= 0 && expectation.hand < static_cast<int>(hands.size())
             ? hands[expectation.hand]
@@ -453,11 +412,11 @@ const ActionType* ActionRegistry::find(const std::string& name) const {
 
 std::string ActionRegistry::unknown_message(const std::string& name) const {
   const std::vector<std::string> known = names();
-  std::string message = "unknown action '" + name + "'" + suggestion(name, known);
   std::string list;
   for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-  message += list.empty() ? "; no actions are registered" : "; known actions: " + list;
-  return message;
+  return unknown_name("action", name) +
+         (list.empty() ? " (no actions are registered)" : " (known actions: " + list + ")") +
+         did_you_mean(name, known);
 }
 
 const ActionType& ActionRegistry::at(const std::string& name) const {

@@ -9,6 +9,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
 #include "engine/model/json_input.hpp"
+#include "dsl/names.hpp"
 
 namespace selfsim::bt {
 
@@ -84,12 +85,11 @@ class Reader {
                  const std::vector<std::string>& allowed, const std::string& what) const {
     for (const auto& item : object.items()) {
       if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) continue;
-      const std::string close = closest_match(item.key(), allowed);
       std::string list;
       for (const std::string& key : allowed) list += (list.empty() ? "" : ", ") + key;
-      fail(pointer + "/" + item.key(),
-           "unknown key '" + item.key() + "' in " + what +
-               (close.empty() ? "" : " (did you mean '" + close + "'?)") + "; allowed: " + list);
+      fail(pointer + "/" + item.key(), "unknown key " + quoted(item.key()) + " in " + what +
+                                           " (allowed: " + list + ")" +
+                                           did_you_mean(item.key(), allowed));
     }
   }
 
@@ -242,11 +242,10 @@ class Reader {
     }
     const std::vector<std::string> types = {"Sequence", "Fallback", "ReactiveSequence", "Parallel",
                                             "Inverter", "Retry",    "Condition",        "Action"};
-    const std::string close = closest_match(type, types);
-    fail(pointer + "/type", "unknown node type '" + type + "'" +
-                                (close.empty() ? "" : " (did you mean '" + close + "'?)") +
-                                "; node types: Sequence, Fallback, ReactiveSequence, Parallel, "
-                                "Inverter, Retry, Condition, Action");
+    fail(pointer + "/type", unknown_name("node type", type) +
+                                " (node types: Sequence, Fallback, ReactiveSequence, Parallel, "
+                                "Inverter, Retry, Condition, Action)" +
+                                did_you_mean(type, types));
   }
 
  private:

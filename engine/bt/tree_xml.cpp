@@ -12,6 +12,7 @@
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
+#include "dsl/names.hpp"
 
 namespace selfsim::bt {
 
@@ -109,9 +110,8 @@ class XmlReader {
     for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
       const std::string key = a->Name();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      const std::string close = closest_match(key, allowed);
-      fail(element, "unknown attribute '" + key + "' on <" + element->Name() + ">" +
-                        (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+      fail(element, "unknown attribute " + quoted(key) + " on <" + element->Name() + ">" +
+                        did_you_mean(key, allowed));
     }
   }
 
@@ -265,11 +265,10 @@ class XmlReader {
     if (options_.registry != nullptr) {
       for (const std::string& name : options_.registry->names()) known.push_back(name);
     }
-    const std::string close = closest_match(tag, known);
-    fail(element, "unknown node <" + tag + ">" +
-                      (close.empty() ? "" : " (did you mean <" + close + ">?)") +
-                      "; selfsim reads Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
-                      "RetryUntilSuccessful, Condition, Action, SubTree and registered actions");
+    fail(element, "unknown node <" + tag +
+                      "> (selfsim reads Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
+                      "RetryUntilSuccessful, Condition, Action, SubTree and registered actions)" +
+                      did_you_mean(tag, known));
   }
 
   const std::string& file_;
@@ -376,10 +375,8 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
     if (trees.count(main) == 0) {
       fail(
           root->GetLineNum(),
-          "main_tree_to_execute names '" + main + "', which is not a BehaviorTree here" + [&] {
-            const std::string close = closest_match(main, order);
-            return close.empty() ? std::string() : " (did you mean '" + close + "'?)";
-          }());
+          "main_tree_to_execute names " + quoted(main) + ", which is not a BehaviorTree here" +
+              did_you_mean(main, order));
     }
   } else if (trees.size() == 1) {
     main = order[0];

@@ -1,5 +1,6 @@
 // Resolving clause names against a scene, evaluating clauses on minds, and tracking modalities.
 #include "engine/goals/goal_eval.hpp"
+#include "dsl/names.hpp"
 
 #include <cmath>
 
@@ -51,10 +52,7 @@ std::vector<EntityRef> resolve_term(const Term& term, const SceneModel& scene, i
     }
   }
   if (entities.empty()) {
-    std::string message = "unknown name '" + term.name + "'";
-    const std::string suggestion = closest_match(term.name, scene.names());
-    if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
-    fail(term.place, message);
+    fail(term.place, unknown_name("name", term.name) + did_you_mean(term.name, scene.names()));
   }
   for (EntityRef::Kind kind : allowed) {
     if (kind == entities.front().kind) return entities;
@@ -75,14 +73,10 @@ ResolvedSpecifier resolve_specifier(const Specifier& specifier, const SceneModel
       resolved.agent = root_agent;
       return resolved;
     case Specifier::Kind::kName: {
-      resolved.agent = scene.find_agent(specifier.name);
-      if (resolved.agent >= 0) return resolved;
-      std::vector<std::string> agent_names;
-      for (const AgentModel& agent : scene.agents) agent_names.push_back(agent.name);
-      std::string message = "unknown agent '" + specifier.name + "'";
-      const std::string suggestion = closest_match(specifier.name, agent_names);
-      if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
-      fail(specifier.place, message);
+      const NameLookup found = look_up_name(specifier.name, scene.agent_names(), "agent");
+      if (!found.found()) fail(specifier.place, found.problem);
+      resolved.agent = found.index;
+      return resolved;
     }
     case Specifier::Kind::kEvery:
     case Specifier::Kind::kSome:

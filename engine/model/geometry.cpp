@@ -115,4 +115,32 @@ double wrap_angle(double radians) {
   return wrapped;
 }
 
+double bounding_radius(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.norm() / 2;
+    case ShapeKind::kCylinder:
+      return std::hypot(shape.radius, shape.length / 2);
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCapsule:
+      return shape.length / 2 + shape.radius;
+  }
+  return 0;
+}
+
+double half_height(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.z() / 2;
+    case ShapeKind::kCylinder:
+      return shape.length / 2;
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCapsule:
+      return shape.length / 2 + shape.radius;
+  }
+  return 0;
+}
+
 }  // namespace selfsim

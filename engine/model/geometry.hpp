@@ -42,6 +42,13 @@ struct Shape {
   static Shape capsule(double radius, double length);
 };
 
+/// Radius of the smallest ball about a shape's origin that contains the shape.
+double bounding_radius(const Shape& shape);
+
+/// Half the extent of a shape along its local z: how far an upright shape's centre sits above
+/// what it rests on.
+double half_height(const Shape& shape);
+
 /// Who a placed shape belongs to: a static body, a movable object or a link of an agent.
 struct ShapeOwner {
   enum class Kind : std::uint8_t { kStatic, kObject, kAgent };

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "dsl/input_file.hpp"
+#include "dsl/names.hpp"
 
 namespace selfsim {
 
@@ -158,19 +159,6 @@ void fail_at(const std::string& file, const std::string& pointer, const std::str
   throw InputError(diagnostic);
 }
 
-std::string format_number(double value) {
-  char buffer[32];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    // %g picks the exponent form for 30 at precision 1 ("3e+01"); keep it only for tiny or
-    // huge magnitudes.
-    const bool exponent = std::strchr(buffer, 'e') != nullptr;
-    const bool ordinary = std::abs(value) >= 1e-4 && std::abs(value) < 1e15;
-    if (std::strtod(buffer, nullptr) == value && !(exponent && ordinary)) break;
-  }
-  return buffer;
-}
-
 std::string json_type_name(const nlohmann::json& value) {
   switch (value.type()) {
     case nlohmann::json::value_t::null:
@@ -277,11 +265,15 @@ void JsonValue::allow_only(std::initializer_list<const char*> allowed) const {
     bool known = false;
     for (const std::string& name : names) known = known || name == item.key();
     if (known) continue;
-    std::string message = "unknown field \"" + item.key() + "\"";
-    const std::string suggestion = closest_match(item.key(), names);
-    if (!suggestion.empty()) message += " (did you mean \"" + suggestion + "\"?)";
-    fail_at(file(), pointer_ + "/" + escape_pointer_token(item.key()), message);
+    fail_at(file(), pointer_ + "/" + escape_pointer_token(item.key()),
+            unknown_name("field", item.key()) + did_you_mean(item.key(), names));
   }
+}
+
+int JsonValue::as_name_among(const std::vector<std::string>& names, const std::string& kind) const {
+  const NameLookup found = look_up_name(as_string(), names, kind);
+  if (!found.found()) fail(found.problem);
+  return found.index;
 }
 
 std::vector<std::string> JsonValue::keys() const {
@@ -323,11 +315,8 @@ Shape read_shape(const JsonValue& value) {
     const double length = value.at("length").as_positive();
     return type == "cylinder" ? Shape::cylinder(radius, length) : Shape::capsule(radius, length);
   }
-  std::string message =
-      "unknown shape type \"" + type + "\" (expected box, cylinder, sphere or capsule";
-  const std::string suggestion = closest_match(type, types);
-  message += suggestion.empty() ? ")" : "; did you mean \"" + suggestion + "\"?)";
-  value.at("type").fail(message);
+  value.at("type").fail(unknown_name("shape type", type) +
+                        " (expected box, cylinder, sphere or capsule)" + did_you_mean(type, types));
 }
 
 Pose read_pose(const JsonValue& value) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/numbers.hpp"
 #include "engine/model/geometry.hpp"
 
 namespace selfsim {
@@ -30,9 +31,6 @@ JsonDocument read_json_file(const std::string& path, const std::string& what);
 /// Throws InputError `FILE: error: at POINTER: MESSAGE`.
 [[noreturn]] void fail_at(const std::string& file, const std::string& pointer,
                           const std::string& message);
-
-/// A number as a user wrote it: shortest form that reads back the same ("2.4", "0", "-1").
-std::string format_number(double value);
 
 /// The JSON type of a value as a user reads it ("a number", "a string", "an object", ...).
 std::string json_type_name(const nlohmann::json& value);
@@ -62,6 +60,8 @@ class JsonValue {
   std::string as_string() const;  ///< a non-empty string
   std::vector<JsonValue> as_array(std::size_t min_size = 0) const;
   Vec3 as_vec3() const;  ///< [x, y, z]
+  /// This string's index among `names`; fails with "unknown KIND `name`" and "did you mean".
+  int as_name_among(const std::vector<std::string>& names, const std::string& kind) const;
 
   // Object members: each checks that this value is an object.
   bool has(const std::string& key) const;

@@ -1,5 +1,6 @@
 // The robot's constant description: links, joints and collision primitives from URDF (urdfdom),
-// plus the sidecar (hands, eyes, named postures); forward kinematics with Eigen.
+// plus the sidecar (hands, eyes, named postures); forward kinematics with Eigen (robot_urdf.cpp,
+// robot_sidecar.cpp and robot_kinematics.cpp hold the three).
 #pragma once
 
 #include <Eigen/Core>
@@ -83,6 +84,12 @@ class RobotModel {
   int find_link(const std::string& name) const;               ///< -1 if absent
   int find_hand(const std::string& name) const;               ///< -1 if absent
   int find_posture(int hand, const std::string& name) const;  ///< -1 if absent
+  /// The links' names in link order, for look-ups and "did you mean".
+  std::vector<std::string> link_names() const;
+  /// The hands' names in hand order ("left", "right" on our robots).
+  std::vector<std::string> hand_names() const;
+  /// The moving joints' names in joint-vector order.
+  std::vector<std::string> moving_joint_names() const;
   /// Link pairs that never collide with each other (adjacent links and the sidecar's list).
   const std::vector<std::pair<int, int>>& allowed_collisions() const { return allowed_; }
 

@@ -1,4 +1,5 @@
-// The scene's constant model (bodies, regions, objects, agents, settings) and its loading.
+// The scene's constant model (bodies, regions, objects, agents, settings), its look-ups and its
+// loading (scene_loader.cpp, scene_agents.cpp).
 #pragma once
 
 #include <memory>
@@ -88,7 +89,19 @@ struct SceneModel {
   int region_at(const Vec3& point) const;
   /// Every name goals may use (objects, agents, regions, kinds), for "did you mean".
   std::vector<std::string> names() const;
+  std::vector<std::string> object_names() const;  ///< object ids, in object order
+  std::vector<std::string> agent_names() const;   ///< agent names, in agent order
+  std::vector<std::string> region_names() const;  ///< region names, in region order
+  /// The hands of agent `agent` by hand index: a robot's from its sidecar, a human's
+  /// human_hand_names() (as many as it has); none for an index out of range.
+  std::vector<std::string> hand_names(int agent) const;
+  /// The name of hand `hand` of agent `agent` for output: "" for no agent or no hand (< 0),
+  /// the number for a hand the agent does not have.
+  std::string hand_name(int agent, int hand) const;
 };
+
+/// A human's hands by index: "left" (0) and "right" (1), the only place these names are spelt.
+const std::vector<std::string>& human_hand_names();
 
 /// A loaded scene: the constant model and the initial world.
 struct Scene {

@@ -1,4 +1,5 @@
 // The SceneModel's look-ups: objects, agents and regions by name, the region at a point, names.
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -67,6 +68,45 @@ std::vector<std::string> SceneModel::names() const {
   for (const Region& region : regions) add(region.name);
   for (const ObjectModel& object : objects) add(object.kind);
   return out;
+}
+
+std::vector<std::string> SceneModel::object_names() const {
+  std::vector<std::string> out;
+  for (const ObjectModel& object : objects) out.push_back(object.id);
+  return out;
+}
+
+std::vector<std::string> SceneModel::agent_names() const {
+  std::vector<std::string> out;
+  for (const AgentModel& agent : agents) out.push_back(agent.name);
+  return out;
+}
+
+std::vector<std::string> SceneModel::region_names() const {
+  std::vector<std::string> out;
+  for (const Region& region : regions) out.push_back(region.name);
+  return out;
+}
+
+const std::vector<std::string>& human_hand_names() {
+  static const std::vector<std::string> names = {"left", "right"};
+  return names;
+}
+
+std::vector<std::string> SceneModel::hand_names(int agent) const {
+  if (agent < 0 || agent >= static_cast<int>(agents.size())) return {};
+  const AgentModel& model = agents[agent];
+  if (model.robot) return model.robot->hand_names();
+  const std::vector<std::string>& human = human_hand_names();
+  const std::size_t count = std::min<std::size_t>(std::max(model.hands, 0), human.size());
+  return std::vector<std::string>(human.begin(), human.begin() + count);
+}
+
+std::string SceneModel::hand_name(int agent, int hand) const {
+  if (agent < 0 || agent >= static_cast<int>(agents.size()) || hand < 0) return "";
+  const AgentModel& model = agents[agent];
+  const std::vector<std::string>& names = model.robot ? model.robot->hand_names() : human_hand_names();
+  return hand < static_cast<int>(names.size()) ? names[hand] : std::to_string(hand);
 }
 
 NameTable name_table(const SceneModel& scene) {

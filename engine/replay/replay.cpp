@@ -6,6 +6,7 @@
 
 #include "engine/model/bodies.hpp"
 #include "engine/sight/perception.hpp"
+#include "dsl/names.hpp"
 
 namespace selfsim {
 namespace {
@@ -54,12 +55,9 @@ EntityRef resolve(const SceneModel& scene, const NameRef& ref, bool objects, boo
     if (int r = scene.find_region(ref.name); r >= 0) return {EntityRef::Kind::kRegion, r};
   }
   const std::string kind = kind_of_name(scene, ref.name);
-  const char* article = wanted[0] == 'a' || wanted[0] == 'o' ? "an " : "a ";
-  if (!kind.empty()) fail_at(ref, "'" + ref.name + "' is " + kind + ", not " + article + wanted);
-  std::string message = "unknown " + wanted + " '" + ref.name + "'";
-  const std::string suggestion = closest_match(ref.name, names_of(scene, objects, agents, regions));
-  if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
-  fail_at(ref, message);
+  if (!kind.empty()) fail_at(ref, quoted(ref.name) + " is " + kind + ", not " + with_article(wanted));
+  fail_at(ref, unknown_name(wanted, ref.name) +
+                   did_you_mean(ref.name, names_of(scene, objects, agents, regions)));
 }
 
 /// Half extents of a region on the floor.

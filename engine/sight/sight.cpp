@@ -62,20 +62,6 @@ inline bool segment_enters_ball(const Vec3& origin, const Vec3& delta, const Vec
 
 }  // namespace
 
-double bounding_radius(const Shape& shape) {
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-      return shape.size.norm() / 2;
-    case ShapeKind::kSphere:
-      return shape.radius;
-    case ShapeKind::kCylinder:
-      return std::sqrt(shape.radius * shape.radius + shape.length * shape.length / 4);
-    case ShapeKind::kCapsule:
-      return shape.radius + shape.length / 2;
-  }
-  return 0;
-}
-
 bool SightIgnore::ignores(const ShapeOwner& owner) const {
   for (int i = 0; i < count; ++i) {
     const ShapeOwner& ignored = owners[i];

@@ -21,9 +21,6 @@ struct SightIgnore {
   bool ignores(const ShapeOwner& owner) const;
 };
 
-/// Radius of the smallest ball about a shape's origin that contains the shape.
-double bounding_radius(const Shape& shape);
-
 /// The shapes that may block lines from one eye to points near one target, gathered once by
 /// `SightIndex::gather` so that each such line tests only them. Reuse one bundle for many
 /// gathers: it then allocates nothing.

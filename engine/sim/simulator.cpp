@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/model/bodies.hpp"
+#include "engine/model/seeds.hpp"
 
 namespace selfsim {
 
@@ -76,12 +77,9 @@ class Timeline : public bt::ActionObserver {
   std::vector<ActionRecord>& records_;
 };
 
-// SplitMix64: a well-spread seed for each frame from the simulation's seed.
+// A well-spread seed for each frame from the simulation's seed.
 std::uint64_t mix(std::uint64_t seed, std::int64_t frame) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(frame) + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  return splitmix64(seed + kSplitMix64Increment * static_cast<std::uint64_t>(frame));
 }
 
 bool finished(bt::Status status) {

@@ -31,16 +31,6 @@ std::string object_name(const SceneModel& scene, int object) {
   return scene.objects[object].id;
 }
 
-std::string hand_name(const SceneModel& scene, int agent, int hand) {
-  if (agent < 0 || agent >= static_cast<int>(scene.agents.size()) || hand < 0) return "";
-  const AgentModel& model = scene.agents[agent];
-  if (model.robot) {
-    if (hand >= static_cast<int>(model.robot->hands().size())) return std::to_string(hand);
-    return model.robot->hands()[hand].name;
-  }
-  return hand == 0 ? "left" : hand == 1 ? "right" : std::to_string(hand);
-}
-
 ordered_json owner_json(const SceneModel& scene, const ShapeOwner& owner) {
   ordered_json out;
   switch (owner.kind) {
@@ -103,7 +93,7 @@ ordered_json world_json(const SceneModel& scene, const WorldState& world) {
                        {"position", position_json(object.pose)},
                        {"rotation", rotation_json(object.pose)},
                        {"holder", agent_name(scene, object.holder)},
-                       {"hand", hand_name(scene, object.holder, object.hand)}});
+                       {"hand", scene.hand_name(object.holder, object.hand)}});
   }
   out["objects"] = objects;
   ordered_json agents = ordered_json::array();
@@ -136,7 +126,7 @@ ordered_json percepts_json(const SceneModel& scene, const Percepts& percepts) {
   ordered_json carries = ordered_json::array();
   for (const SeenHolding& seen : percepts.holdings) {
     carries.push_back({{"agent", agent_name(scene, seen.agent)},
-                       {"hand", hand_name(scene, seen.agent, seen.hand)},
+                       {"hand", scene.hand_name(seen.agent, seen.hand)},
                        {"object", object_name(scene, seen.object)}});
   }
   return {{"objects", objects}, {"agents", agents}, {"carries", carries}};
@@ -260,7 +250,7 @@ ordered_json Simulator::frame_json() const {
     const ObjectState& object = world.objects[i];
     if (object.holder < 0) continue;
     holding.push_back({{"agent", agent_name(scene, object.holder)},
-                       {"hand", hand_name(scene, object.holder, object.hand)},
+                       {"hand", scene.hand_name(object.holder, object.hand)},
                        {"object", object_name(scene, static_cast<int>(i))}});
   }
   out["holding"] = holding;
@@ -296,7 +286,7 @@ ordered_json Simulator::report_json() const {
     objects.push_back({{"id", object_name(scene, static_cast<int>(i))},
                        {"region", region >= 0 ? scene.regions[region].name : ""},
                        {"holder", agent_name(scene, object.holder)},
-                       {"hand", hand_name(scene, object.holder, object.hand)},
+                       {"hand", scene.hand_name(object.holder, object.hand)},
                        {"position", position_json(object.pose)}});
   }
   ordered_json agents = ordered_json::array();
