@@ -25,16 +25,16 @@ expect_error() {  # expect_error NAME EXPECTED-FIRST-LINE ARGS...
 }
 
 expect_error "misspelt agent" \
-  "$data/unknown_agent.events:2:1: error: unknown agent 'ane'; did you mean 'anne'?" \
+  "$data/unknown_agent.events:2:1: error: unknown agent \`ane\`; did you mean \`anne\`?" \
   "$scene" "$data/unknown_agent.events"
 expect_error "misspelt region" \
-  "$data/unknown_region.events:1:14: error: unknown region 'kitchn'; did you mean 'kitchen'?" \
+  "$data/unknown_region.events:1:14: error: unknown region \`kitchn\`; did you mean \`kitchen\`?" \
   "$scene" "$data/unknown_region.events"
 expect_error "region where an object belongs" \
-  "$data/wrong_kind.events:2:13: error: 'basket' is a region, not an object" \
+  "$data/wrong_kind.events:2:13: error: \`basket\` is a region, not an object" \
   "$scene" "$data/wrong_kind.events"
 expect_error "misspelt event" \
-  "$data/bad_verb.events:1:7: error: unknown event 'entres' (expected enters, exits, is in, moves, picks up or puts); did you mean 'enters'?" \
+  "$data/bad_verb.events:1:7: error: unknown event \`entres\` (expected enters, exits, is in, moves, picks up or puts); did you mean \`enters\`?" \
   "$scene" "$data/bad_verb.events"
 expect_error "question deeper than the minds" \
   "$data/too_deep.events:2:36: error: this question goes 3 minds deep, but the scene's minds go 2 deep (mind_depth)" \
@@ -49,7 +49,7 @@ expect_error "bad clause question" \
   "$data/bad_clause.events:2:9: error: unknown word \`belives\`; did you mean \`believes\`?" \
   "$scene" "$data/bad_clause.events"
 expect_error "a bad --ask" \
-  "--ask:1:10: error: unknown object or agent 'marbel'; did you mean 'marble'?" \
+  "--ask:1:10: error: unknown object or agent \`marbel\`; did you mean \`marble\`?" \
   "$scene" "$data/bad_clause_free.events" --ask "where is marbel"
 expect_error "missing script" \
   "$data/nonexistent.events: error: cannot read the event script: no such file" \

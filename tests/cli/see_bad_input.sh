@@ -15,7 +15,7 @@ check() {  # check EXPECTED_MESSAGE_PART ARGS...
   [ -z "$stdout" ] || { echo "see $*: unexpected stdout: $stdout"; exit 1; }
   [[ "$stderr" == *"$expected"* ]] || { echo "see $*: stderr lacks '$expected': $stderr"; exit 1; }
 }
-check 'no agent "humna" in scene competitive_game; did you mean "human"?' \
+check 'no agent `humna` in scene competitive_game; did you mean `human`?' \
   examples/competitive_game/scene.json --agent humna
 check 'error' tests/no_such_scene.json
 check '--agent: must not be empty' examples/competitive_game/scene.json --agent ""

@@ -33,12 +33,12 @@ cat > "$tmp/broken.json" <<'TREE'
 TREE
 
 expect_error "no such file|cannot" $game/missing.json $game/trees/carry_open.json
-expect_error "at /root/children/0/action: unknown action 'grap' \(did you mean 'grab'\?\)" \
+expect_error "at /root/children/0/action: unknown action \`grap\` \(known actions: .*\); did you mean \`grab\`\?" \
   $game/scene.json "$tmp/grap.json"
-expect_error "at /root/params/object: .*'cylindr' \(did you mean 'cylinder'\?\)" \
+expect_error "at /root/params/object: .*\`cylindr\`; did you mean \`cylinder\`\?" \
   $game/scene.json "$tmp/cylindr.json"
 expect_error "broken.json:[0-9]+:[0-9]+: error: invalid JSON" $game/scene.json "$tmp/broken.json"
-expect_error "no goal set 'hiden' \(did you mean 'hidden'\?\)" $game/scene.json \
+expect_error "no goal set \`hiden\` in the file; did you mean \`hidden\`\?" $game/scene.json \
   $game/trees/carry_hidden.json --goals $game/trees/carry.goals --goals-name hiden
 expect_error "several goal sets; choose one with --goals-name \(seen, hidden\)" $game/scene.json \
   $game/trees/carry_hidden.json --goals $game/trees/carry.goals

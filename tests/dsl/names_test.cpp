@@ -92,3 +92,34 @@ TEST_CASE("a question clause resolves on its own") {
   CHECK_THROWS_WITH(selfsim::resolve_names(*clause, game_names()),
                     Catch::Contains("did you mean `cylinder`?"));
 }
+
+TEST_CASE("every did-you-mean ends the message as ; did you mean `NAME`? or adds nothing") {
+  CHECK(selfsim::did_you_mean("shelv", {"table", "shelf"}) == "; did you mean `shelf`?");
+  CHECK(selfsim::did_you_mean("kitchen", {"shelf", "table"}).empty());
+  CHECK(selfsim::did_you_mean("IN", {"in"}) == "; did you mean `in`?");
+  CHECK(selfsim::quoted("robot_goal") == "`robot_goal`");
+}
+
+TEST_CASE("a name look-up gives the index of the first equal name, or the placed-later problem") {
+  const std::vector<std::string> regions = {"kitchen", "hall", "kitchen"};
+  const selfsim::NameLookup hall = selfsim::look_up_name("hall", regions, "region");
+  CHECK(hall.found());
+  CHECK(hall.index == 1);
+  CHECK(hall.problem.empty());
+  CHECK(selfsim::look_up_name("kitchen", regions, "region").index == 0);
+  const selfsim::NameLookup typo = selfsim::look_up_name("kitchn", regions, "region");
+  CHECK_FALSE(typo.found());
+  CHECK(typo.problem == "unknown region `kitchn`; did you mean `kitchen`?");
+  CHECK(selfsim::look_up_name("attic", regions, "region").problem == "unknown region `attic`");
+  CHECK(selfsim::look_up_name("halll", regions, "region", "no room `halll` here").problem ==
+        "no room `halll` here; did you mean `hall`?");
+}
+
+TEST_CASE("a goal set is looked up by name with a suggestion for a near miss") {
+  const auto file = selfsim::parse_goal_file("goals hide {\n  robot_cylinder in robot_goal\n}\n"
+                                             "goals seen {\n  robot_cylinder in robot_goal\n}\n",
+                                             "g.goals");
+  CHECK(selfsim::look_up_goal_set(file, "seen").index == 1);
+  CHECK(selfsim::look_up_goal_set(file, "hid").problem ==
+        "no goal set `hid` in the file; did you mean `hide`?");
+}

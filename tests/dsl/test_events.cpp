@@ -118,8 +118,8 @@ TEST_CASE("an empty script is no error") {
 
 TEST_CASE("a misspelt event gets a suggestion at the word's place") {
   const std::string error = error_of("sally enters kitchen\nanne entres kitchen\n");
-  CHECK(error.find("t.events:2:6: error: unknown event 'entres'") == 0);
-  CHECK(error.find("did you mean 'enters'?") != std::string::npos);
+  CHECK(error.find("t.events:2:6: error: unknown event `entres`") == 0);
+  CHECK(error.find("; did you mean `enters`?") != std::string::npos);
   CHECK(error.find("\nanne entres kitchen\n     ^") != std::string::npos);
 }
 

@@ -37,8 +37,8 @@ TEST_CASE("an unknown action name is an input error with a suggestion", "[action
   const ActionRegistry registry = selfsim::testing::toy_registry();
   REQUIRE(registry.find("grap") == nullptr);
   REQUIRE_THROWS_WITH(registry.at("grap"),
-                      Catch::Contains("unknown action 'grap' (did you mean 'grab'?)") &&
-                          Catch::Contains("known actions: grab, scripted"));
+                      Catch::EndsWith("unknown action `grap` (known actions: grab, scripted); "
+                                      "did you mean `grab`?"));
   REQUIRE_THROWS_AS(registry.create("grap"), InputError);
 }
 
@@ -56,7 +56,7 @@ TEST_CASE("typed parameters resolve names against the scene with suggestions", "
                             {"goal", "1 2 90"},
                             {"who", "human"}};
   REQUIRE(params.object("object", *scene).error() ==
-          "no object 'footbal' (did you mean 'football'?)");
+          "no object `footbal`; did you mean `football`?");
   REQUIRE(params.hand("hand", *scene, 0).value() == 1);
   REQUIRE(params.agent("who", *scene).value() == 0);
   REQUIRE(params.number("wait").value() == 2.5);
@@ -72,12 +72,12 @@ TEST_CASE("parameter sets are checked against declared ports", "[action]") {
   std::string key;
   REQUIRE(check_params(ports, {{"object", "cylinder"}, {"hand", "left"}}, scene.get(), 0) == "");
   REQUIRE(check_params(ports, {{"objet", "cylinder"}, {"hand", "left"}}, scene.get(), 0, &key) ==
-          "unknown parameter 'objet' (did you mean 'object'?); this action takes: object, hand");
+          "unknown parameter `objet` (this action takes: object, hand); did you mean `object`?");
   REQUIRE(key == "objet");
   REQUIRE(check_params(ports, {{"object", "cylinder"}}, scene.get(), 0) ==
           "missing parameter 'hand' (hand: the hand to take it with)");
   REQUIRE(check_params(ports, {{"object", "cube"}, {"hand", "left"}}, scene.get(), 0) ==
-          "parameter 'object': no object 'cube'");
+          "parameter 'object': no object `cube`");
   // Without a scene only the syntax is checked.
   REQUIRE(check_params(ports, {{"object", "cube"}, {"hand", "left"}}, nullptr, -1) == "");
   REQUIRE(check_port_value(port("t", PortType::kSeconds, ""), "-1", nullptr, -1) ==

@@ -111,18 +111,18 @@ TEST_CASE("a number too large for a double is invalid JSON with its place", "[bt
 
 TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
   REQUIRE(error_of(wrap(R"({"type": "Sequense", "children": []})")) ==
-          "tree.json: error: at /root/type: unknown node type 'Sequense' (did you mean "
-          "'Sequence'?); node types: Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
-          "Retry, Condition, Action");
+          "tree.json: error: at /root/type: unknown node type `Sequense` (node types: Sequence, "
+          "Fallback, ReactiveSequence, Parallel, Inverter, Retry, Condition, Action); did you "
+          "mean `Sequence`?");
   REQUIRE(error_of(wrap(
               R"({"type": "Sequence", "children": [{"type": "Action", "action": "grap"}]})")) ==
-          "tree.json: error: at /root/children/0/action: unknown action 'grap' (did you mean "
-          "'grab'?); known actions: grab, scripted");
+          "tree.json: error: at /root/children/0/action: unknown action `grap` (known actions: "
+          "grab, scripted); did you mean `grab`?");
   REQUIRE(
       error_of(wrap(
           R"({"type": "Action", "action": "grab", "params": {"object": "cylinder", "hnd": "left"}})")) ==
-      "tree.json: error: at /root/params/hnd: action 'grab': unknown parameter 'hnd' (did you "
-      "mean 'hand'?); this action takes: object, hand");
+      "tree.json: error: at /root/params/hnd: action 'grab': unknown parameter `hnd` (this "
+      "action takes: object, hand); did you mean `hand`?");
   REQUIRE(
       error_of(wrap(R"({"type": "Action", "action": "grab", "params": {"object": "cylinder"}})")) ==
       "tree.json: error: at /root/params/hand: action 'grab': missing parameter 'hand' (hand: "
@@ -137,8 +137,8 @@ TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
       "tree.json: error: at /root/success_threshold: threshold 3 does not fit 1 children (use "
       "1..1, or -1 for all)");
   REQUIRE(error_of(wrap(R"({"type": "Inverter", "childs": []})")) ==
-          "tree.json: error: at /root/childs: unknown key 'childs' in an Inverter (did you "
-          "mean 'child'?); allowed: type, name, child");
+          "tree.json: error: at /root/childs: unknown key `childs` in an Inverter (allowed: "
+          "type, name, child); did you mean `child`?");
   REQUIRE(error_of(wrap(R"({"type": "Condition", "clause": 3})")) ==
           "tree.json: error: at /root/clause: expected a string, got number 3");
   REQUIRE(error_of(R"({"id": "t"})") == "tree.json: error: a tree needs the key 'root'");
@@ -157,7 +157,7 @@ TEST_CASE("with a scene, names in parameters must exist in it", "[bt][json]") {
               R"({"type": "Action", "action": "grab", "params": {"object": "cylindr", "hand": "left"}})"),
           read) ==
       "tree.json: error: at /root/params/object: action 'grab': parameter 'object': no object "
-      "'cylindr' (did you mean 'cylinder'?)");
+      "`cylindr`; did you mean `cylinder`?");
 }
 
 TEST_CASE("a Condition whose clause does not parse is refused at its pointer", "[bt][json]") {

@@ -135,12 +135,12 @@ TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
       "tree.xml:1: error: only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
       "BTCPP_format=\"3\"");
   REQUIRE(error_of(v4("<Sequense/>")) ==
-          "tree.xml:3: error: unknown node <Sequense> (did you mean <Sequence>?); selfsim reads "
-          "Sequence, Fallback, ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, "
-          "Condition, Action, SubTree and registered actions");
+          "tree.xml:3: error: unknown node <Sequense> (selfsim reads Sequence, Fallback, "
+          "ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, Condition, Action, SubTree "
+          "and registered actions); did you mean `Sequence`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"cylinder\" hnd=\"left\"/>")) ==
-          "tree.xml:3: error: action 'grab': unknown parameter 'hnd' (did you mean 'hand'?); this "
-          "action takes: object, hand");
+          "tree.xml:3: error: action 'grab': unknown parameter `hnd` (this action takes: object, "
+          "hand); did you mean `hand`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"{target}\" hand=\"left\"/>")) ==
           "tree.xml:3: error: port 'object' refers to the blackboard ({target}); selfsim trees "
           "take literal values only");
@@ -156,8 +156,8 @@ TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
   REQUIRE(error_of(v4("<SubTree ID=\"t\"/>")) == "tree.xml:3: error: SubTree 't' includes itself");
   REQUIRE(error_of("<root BTCPP_format=\"4\" main_tree_to_execute=\"mainn\"><BehaviorTree "
                    "ID=\"main\"><Sequence/></BehaviorTree></root>") ==
-          "tree.xml:1: error: main_tree_to_execute names 'mainn', which is not a BehaviorTree here "
-          "(did you mean 'main'?)");
+          "tree.xml:1: error: main_tree_to_execute names `mainn`, which is not a BehaviorTree "
+          "here; did you mean `main`?");
 }
 
 TEST_CASE("SubTrees that multiply into a huge tree are refused", "[bt][xml]") {

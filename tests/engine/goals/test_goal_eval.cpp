@@ -111,9 +111,9 @@ TEST_CASE("an agent named inside its own mind stays in that mind") {
 TEST_CASE("unknown and misplaced names are errors with their place and a suggestion") {
   MindWorld w;
   CHECK(compile_error(w, "ann believes bal in front", -1) ==
-        "q:1:14: error: unknown name 'bal'; did you mean 'ball'?");
+        "q:1:14: error: unknown name `bal`; did you mean `ball`?");
   CHECK(compile_error(w, "anne believes ball in front", -1)
-            .find("q:1:1: error: unknown agent 'anne'; did you mean 'ann'?") == 0);
+            .find("q:1:1: error: unknown agent `anne`; did you mean `ann`?") == 0);
   CHECK(compile_error(w, "ann believes ball in bob", -1)
             .find("q:1:22: error: 'bob' is an agent, but 'in' needs a region or a container after "
                   "it") == 0);

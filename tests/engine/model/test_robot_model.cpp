@@ -338,14 +338,14 @@ TEST_CASE("a sidecar naming a link the URDF lacks fails at its JSON pointer with
   CHECK(load_error(kRobotDir + "robot.urdf", kBadDir + "sidecar_unknown_link.json") ==
         kBadDir +
             "sidecar_unknown_link.json: error: at /hands/1/link: the URDF has no link "
-            "\"right_hnd_link\" (did you mean \"right_hand_link\"?)");
+            "`right_hnd_link`; did you mean `right_hand_link`?");
 }
 
 TEST_CASE("a sidecar naming a joint the URDF lacks fails at its JSON pointer") {
   CHECK(load_error(kRobotDir + "robot.urdf", kBadDir + "sidecar_unknown_joint.json") ==
         kBadDir +
             "sidecar_unknown_joint.json: error: at /hands/0/arm_joints/3: the URDF has no joint "
-            "\"left_wrist_roll\"");
+            "`left_wrist_roll`");
 }
 
 TEST_CASE("a posture with the wrong number of values or outside the limits is rejected") {

@@ -138,10 +138,9 @@ TEST_CASE("a question deeper than the minds is an error, at the right depth it i
 TEST_CASE("names in questions and events are checked against the scene") {
   Observer observer = make_observer();
   CHECK(ask_error(observer, "where is marbel")
-            .find("unknown object or agent 'marbel'; did you "
-                  "mean 'marble'?") != std::string::npos);
+            .find("unknown object or agent `marbel`; did you mean `marble`?") != std::string::npos);
   CHECK(ask_error(observer, "where does kitchen think marble is")
-            .find("'kitchen' is a region, not an agent") != std::string::npos);
+            .find("`kitchen` is a region, not an agent") != std::string::npos);
   CHECK_THROWS_AS(observer.run_events("sally enters kichen\n"), InputError);
   CHECK_THROWS_WITH(observer.run_events("tom puts key in drawer\n"),
                     Catch::Contains("tom does not hold key"));
