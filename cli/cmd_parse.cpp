@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "dsl/names.hpp"
 #include "dsl/parser.hpp"
 #include "dsl/printer.hpp"
-#include "dsl/names.hpp"
 
 namespace selfsim::cli {
 

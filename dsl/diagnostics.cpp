@@ -1,4 +1,4 @@
-// Formatting of user-input diagnostics and "did you mean" suggestions.
+// Formatting of user-input diagnostics: places, source lines and carets.
 #include "dsl/diagnostics.hpp"
 
 #include <algorithm>
@@ -90,55 +90,5 @@ std::string format_diagnostic(const Diagnostic& diagnostic) {
 
 InputError::InputError(Diagnostic diagnostic)
     : std::runtime_error(format_diagnostic(diagnostic)), diagnostic_(std::move(diagnostic)) {}
-
-namespace {
-// Edits (insert, delete, substitute, swap two neighbours) turning `a` into `b`: `adn` is one
-// swap from `and`.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  const std::size_t width = b.size() + 1;
-  std::vector<std::size_t> d((a.size() + 1) * width);
-  const auto at = [&](std::size_t i, std::size_t j) -> std::size_t& { return d[i * width + j]; };
-  for (std::size_t i = 0; i <= a.size(); ++i) at(i, 0) = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) at(0, j) = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
-      }
-    }
-  }
-  return at(a.size(), b.size());
-}
-}  // namespace
-
-namespace {
-
-std::string lowercase(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-}  // namespace
-
-std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(1, word.size() / 3) + 1;
-  for (const std::string& candidate : candidates) {
-    // The distance is at least the difference in length: skip what cannot be close (and keep
-    // huge words from costing quadratic time).
-    const std::size_t longer = std::max(word.size(), candidate.size());
-    if (longer - std::min(word.size(), candidate.size()) >= best_distance) continue;
-    // A word that differs only in case ("IN" for "in") is as close as a word can be.
-    const std::size_t distance =
-        lowercase(word) == lowercase(candidate) ? 0 : edit_distance(word, candidate);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = candidate;
-    }
-  }
-  return best;
-}
 
 }  // namespace selfsim

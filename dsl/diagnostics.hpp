@@ -41,7 +41,4 @@ class InputError : public std::runtime_error {
   Diagnostic diagnostic_;
 };
 
-/// The closest of `candidates` to `word` by edit distance, or "" if none is close enough.
-std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
-
 }  // namespace selfsim

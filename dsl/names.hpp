@@ -9,6 +9,19 @@
 
 namespace selfsim {
 
+/// The closest of `candidates` to `word` by edit distance, or "" if none is close enough.
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+
+/// The names of `items` in order, read through a member pointer (`&Region::name`): the lists
+/// that look-ups and "did you mean" search.
+template <typename Item>
+std::vector<std::string> names_of(const std::vector<Item>& items, std::string Item::*name) {
+  std::vector<std::string> names;
+  names.reserve(items.size());
+  for (const Item& item : items) names.push_back(item.*name);
+  return names;
+}
+
 /// A name as every message quotes it: `name` (backticks, as in the goal language's errors).
 std::string quoted(const std::string& name);
 

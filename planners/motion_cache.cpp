@@ -20,9 +20,7 @@ void MotionKey::add_cell(double value, double quantum) {
 
 std::uint64_t MotionKey::mix(std::uint64_t seed) const {
   std::uint64_t h = seed;
-  auto step = [&h](std::uint64_t v) {
-    h = splitmix64(h + v);
-  };
+  auto step = [&h](std::uint64_t v) { h = splitmix64(h + v); };
   for (std::int64_t v : values_) step(static_cast<std::uint64_t>(v));
   step(values_.size());
   return h;

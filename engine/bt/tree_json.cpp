@@ -8,8 +8,8 @@
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
-#include "engine/model/json_input.hpp"
 #include "dsl/names.hpp"
+#include "engine/model/json_input.hpp"
 
 namespace selfsim::bt {
 

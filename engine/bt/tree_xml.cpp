@@ -373,10 +373,9 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
   if (const char* named = root->Attribute("main_tree_to_execute")) {
     main = named;
     if (trees.count(main) == 0) {
-      fail(
-          root->GetLineNum(),
-          "main_tree_to_execute names " + quoted(main) + ", which is not a BehaviorTree here" +
-              did_you_mean(main, order));
+      fail(root->GetLineNum(), "main_tree_to_execute names " + quoted(main) +
+                                   ", which is not a BehaviorTree here" +
+                                   did_you_mean(main, order));
     }
   } else if (trees.size() == 1) {
     main = order[0];

@@ -1,8 +1,9 @@
 // Resolving clause names against a scene, evaluating clauses on minds, and tracking modalities.
 #include "engine/goals/goal_eval.hpp"
-#include "dsl/names.hpp"
 
 #include <cmath>
+
+#include "dsl/names.hpp"
 
 namespace selfsim {
 namespace {

@@ -1,6 +1,7 @@
 // The robot model's loading (URDF, then sidecar) and its look-ups by name.
 #include "engine/model/robot_model.hpp"
 
+#include "dsl/names.hpp"
 #include "engine/model/robot_sidecar.hpp"
 #include "engine/model/robot_urdf.hpp"
 
@@ -36,15 +37,11 @@ int RobotModel::find_posture(int hand, const std::string& name) const {
 }
 
 std::vector<std::string> RobotModel::link_names() const {
-  std::vector<std::string> names;
-  for (const RobotLink& link : links_) names.push_back(link.name);
-  return names;
+  return names_of(links_, &RobotLink::name);
 }
 
 std::vector<std::string> RobotModel::hand_names() const {
-  std::vector<std::string> names;
-  for (const RobotHand& hand : hands_) names.push_back(hand.name);
-  return names;
+  return names_of(hands_, &RobotHand::name);
 }
 
 std::vector<std::string> RobotModel::moving_joint_names() const {

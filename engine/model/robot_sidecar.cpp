@@ -36,7 +36,8 @@ std::string no_moving_joint(const RobotModel& model, const std::string& name, bo
 int read_q_index(const RobotModel& model, const JsonValue& value) {
   const std::string name = value.as_string();
   const int joint = find_joint(model, name);
-  if (joint < 0 || model.joints_[joint].q_index < 0) value.fail(no_moving_joint(model, name, joint < 0));
+  if (joint < 0 || model.joints_[joint].q_index < 0)
+    value.fail(no_moving_joint(model, name, joint < 0));
   return model.joints_[joint].q_index;
 }
 
@@ -143,6 +144,5 @@ void read_sidecar(RobotModel& model, const std::string& path) {
     }
   }
 }
-
 
 }  // namespace selfsim

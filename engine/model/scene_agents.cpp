@@ -78,8 +78,8 @@ void SceneLoader::load_robot(const JsonValue& item, AgentModel& agent, AgentStat
     const std::vector<std::string> known = robot.moving_joint_names();
     for (const std::string& name : joints.keys()) {
       const JsonValue value = joints.at(name);
-      const NameLookup found = look_up_name(name, known, "joint",
-                                            "the robot has no moving joint " + quoted(name));
+      const NameLookup found =
+          look_up_name(name, known, "joint", "the robot has no moving joint " + quoted(name));
       if (!found.found()) value.fail(found.problem);
       const int q = found.index;
       const double x = value.as_number();
@@ -94,7 +94,7 @@ void SceneLoader::load_robot(const JsonValue& item, AgentModel& agent, AgentStat
 }
 
 void SceneLoader::load_human(const JsonValue& item, AgentModel& agent, AgentState& state,
-                std::vector<std::pair<int, JsonValue>>& tracks) {
+                             std::vector<std::pair<int, JsonValue>>& tracks) {
   item.allow_only({"name", "kind", "body", "eye_height", "fov_deg", "fov_vertical_deg", "range",
                    "gaze", "base", "hands"});
   if (item.has("body")) {

@@ -1,11 +1,12 @@
 // Loading a scene file (docs/scene.md): settings, bodies, regions, objects, and the whole.
+#include "engine/model/scene_loader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "dsl/parser.hpp"
 #include "engine/model/bodies.hpp"
-#include "engine/model/scene_loader.hpp"
 
 namespace selfsim {
 
@@ -51,7 +52,7 @@ void SceneNames::add(const JsonValue& value, const std::string& name, const std:
 }
 
 void SceneLoader::load_settings(const JsonValue& settings, std::string& root_agent_name,
-                   JsonValue& root_agent_value) {
+                                JsonValue& root_agent_value) {
   settings.allow_only({"frame_rate", "mind_depth", "visibility_threshold", "root_agent"});
   if (settings.has("frame_rate")) {
     const JsonValue rate = settings.at("frame_rate");

@@ -71,21 +71,15 @@ std::vector<std::string> SceneModel::names() const {
 }
 
 std::vector<std::string> SceneModel::object_names() const {
-  std::vector<std::string> out;
-  for (const ObjectModel& object : objects) out.push_back(object.id);
-  return out;
+  return names_of(objects, &ObjectModel::id);
 }
 
 std::vector<std::string> SceneModel::agent_names() const {
-  std::vector<std::string> out;
-  for (const AgentModel& agent : agents) out.push_back(agent.name);
-  return out;
+  return names_of(agents, &AgentModel::name);
 }
 
 std::vector<std::string> SceneModel::region_names() const {
-  std::vector<std::string> out;
-  for (const Region& region : regions) out.push_back(region.name);
-  return out;
+  return names_of(regions, &Region::name);
 }
 
 const std::vector<std::string>& human_hand_names() {
@@ -105,7 +99,8 @@ std::vector<std::string> SceneModel::hand_names(int agent) const {
 std::string SceneModel::hand_name(int agent, int hand) const {
   if (agent < 0 || agent >= static_cast<int>(agents.size()) || hand < 0) return "";
   const AgentModel& model = agents[agent];
-  const std::vector<std::string>& names = model.robot ? model.robot->hand_names() : human_hand_names();
+  const std::vector<std::string>& names =
+      model.robot ? model.robot->hand_names() : human_hand_names();
   return hand < static_cast<int>(names.size()) ? names[hand] : std::to_string(hand);
 }
 

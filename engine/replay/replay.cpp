@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dsl/names.hpp"
 #include "engine/model/bodies.hpp"
 #include "engine/sight/perception.hpp"
-#include "dsl/names.hpp"
 
 namespace selfsim {
 namespace {
@@ -55,7 +55,8 @@ EntityRef resolve(const SceneModel& scene, const NameRef& ref, bool objects, boo
     if (int r = scene.find_region(ref.name); r >= 0) return {EntityRef::Kind::kRegion, r};
   }
   const std::string kind = kind_of_name(scene, ref.name);
-  if (!kind.empty()) fail_at(ref, quoted(ref.name) + " is " + kind + ", not " + with_article(wanted));
+  if (!kind.empty())
+    fail_at(ref, quoted(ref.name) + " is " + kind + ", not " + with_article(wanted));
   fail_at(ref, unknown_name(wanted, ref.name) +
                    did_you_mean(ref.name, names_of(scene, objects, agents, regions)));
 }

@@ -116,9 +116,10 @@ TEST_CASE("a name look-up gives the index of the first equal name, or the placed
 }
 
 TEST_CASE("a goal set is looked up by name with a suggestion for a near miss") {
-  const auto file = selfsim::parse_goal_file("goals hide {\n  robot_cylinder in robot_goal\n}\n"
-                                             "goals seen {\n  robot_cylinder in robot_goal\n}\n",
-                                             "g.goals");
+  const auto file = selfsim::parse_goal_file(
+      "goals hide {\n  robot_cylinder in robot_goal\n}\n"
+      "goals seen {\n  robot_cylinder in robot_goal\n}\n",
+      "g.goals");
   CHECK(selfsim::look_up_goal_set(file, "seen").index == 1);
   CHECK(selfsim::look_up_goal_set(file, "hid").problem ==
         "no goal set `hid` in the file; did you mean `hide`?");

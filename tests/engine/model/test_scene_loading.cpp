@@ -272,29 +272,25 @@ const std::vector<BadScene> kBadScenes = {
     {"a scene file that does not exist is an input error", kScenes + "no_such_scene.json",
      kScenes + "no_such_scene.json: error: cannot read the scene file: no such file"},
     {"malformed JSON is reported with line, column and a caret", kBad + "malformed.json",
-     kBad +
-         "malformed.json:4:24: error: invalid JSON: syntax error while parsing object - "
-         "unexpected string literal; expected '}'\n"
-         "    {\"id\": \"ball\" \"kind\": \"ball\"}\n"
-         "                       ^"},
+     kBad + "malformed.json:4:24: error: invalid JSON: syntax error while parsing object - "
+            "unexpected string literal; expected '}'\n"
+            "    {\"id\": \"ball\" \"kind\": \"ball\"}\n"
+            "                       ^"},
     // nlohmann throws out_of_range (not parse_error) for it, with no place of its own.
     {"a number too large for a double is invalid JSON at its place, not a crash",
      kBad + "number_overflow.json",
-     kBad +
-         "number_overflow.json:3:30: error: invalid JSON: the number 1e400 is too large\n"
-         "  \"settings\": {\"frame_rate\": 1e400}\n"
-         "                             ^"},
+     kBad + "number_overflow.json:3:30: error: invalid JSON: the number 1e400 is too large\n"
+            "  \"settings\": {\"frame_rate\": 1e400}\n"
+            "                             ^"},
     // 1e154 m is a finite double, but FCL's bounding volumes of such a box overflow and crash.
     {"a number beyond a million is refused at its pointer, before geometry overflows",
      kBad + "huge_number.json",
-     kBad +
-         "huge_number.json: error: at /bodies/0/shape/size/2: expected a number from -1000000 "
-         "to 1000000, got 1e+154"},
+     kBad + "huge_number.json: error: at /bodies/0/shape/size/2: expected a number from -1000000 "
+            "to 1000000, got 1e+154"},
     // 9 agents at depth 5: 1 + 9 + 9*8 + ... + 9*8^4 = 42130 minds.
     {"a mind tree too large to build is refused at the mind depth", kBad + "too_many_minds.json",
-     kBad +
-         "too_many_minds.json: error: at /settings/mind_depth: a mind depth of 5 with 9 agents "
-         "makes 42130 minds, more than 10000: lower the depth"},
+     kBad + "too_many_minds.json: error: at /settings/mind_depth: a mind depth of 5 with 9 agents "
+            "makes 42130 minds, more than 10000: lower the depth"},
     // nlohmann would stop reading at the NUL and accept the file.
     {"a NUL byte in a JSON file is an error at its place, not the end of the file",
      kBad + "nul_byte.json",
@@ -302,85 +298,69 @@ const std::vector<BadScene> kBadScenes = {
          " and whatever follows {{{\n^"},
     {"a key given twice in one object is an error at that object, not the last one winning",
      kBad + "duplicate_key.json",
-     kBad +
-         "duplicate_key.json: error: at /agents/2: the key \"range\" is given twice (JSON keeps "
-         "only the last)"},
+     kBad + "duplicate_key.json: error: at /agents/2: the key \"range\" is given twice (JSON keeps "
+            "only the last)"},
     {"a name that is a word of the goal language is refused", kBad + "reserved_name.json",
-     kBad +
-         "reserved_name.json: error: at /agents/1/name: \"me\" is a word of the goal language "
-         "and cannot name anything in a scene (goals could not refer to it)"},
-    {"a frame rate outside 1 to 1000 frames a second is refused",
-     kBad + "frame_rate_too_high.json",
+     kBad + "reserved_name.json: error: at /agents/1/name: \"me\" is a word of the goal language "
+            "and cannot name anything in a scene (goals could not refer to it)"},
+    {"a frame rate outside 1 to 1000 frames a second is refused", kBad + "frame_rate_too_high.json",
      kBad +
          "frame_rate_too_high.json: error: at /settings/frame_rate: expected a frame rate from 1 "
          "to 1000 frames a second, got 100000.0"},
     {"a field of the wrong type is reported at its JSON pointer with what was expected",
      kBad + "wrong_type.json",
-     kBad + "wrong_type.json: error: at /agents/2/fov_deg: expected a positive number, got a string"},
+     kBad +
+         "wrong_type.json: error: at /agents/2/fov_deg: expected a positive number, got a string"},
     {"a missing field is reported at the object that lacks it", kBad + "missing_field.json",
      kBad + "missing_field.json: error: at /objects/1: missing field \"shape\""},
     {"an unknown field is rejected with the closest known field", kBad + "unknown_field.json",
-     kBad +
-         "unknown_field.json: error: at /objects/0/color: unknown field `color`; did you mean "
-         "`colour`?"},
+     kBad + "unknown_field.json: error: at /objects/0/color: unknown field `color`; did you mean "
+            "`colour`?"},
     {"an unknown region is rejected with a suggestion", kBad + "unknown_region.json",
-     kBad +
-         "unknown_region.json: error: at /objects/2/in: unknown region `shelv`; did you mean "
-         "`shelf`?"},
+     kBad + "unknown_region.json: error: at /objects/2/in: unknown region `shelv`; did you mean "
+            "`shelf`?"},
     {"an unknown tracked agent is rejected with a suggestion", kBad + "unknown_track.json",
-     kBad +
-         "unknown_track.json: error: at /agents/2/gaze/track: unknown agent `robott`; did you "
-         "mean `robot`?"},
+     kBad + "unknown_track.json: error: at /agents/2/gaze/track: unknown agent `robott`; did you "
+            "mean `robot`?"},
     {"an unknown shape type is rejected with the types and a suggestion",
      kBad + "unknown_shape.json",
-     kBad +
-         "unknown_shape.json: error: at /objects/0/shape/type: unknown shape type `sphre` "
-         "(expected box, cylinder, sphere or capsule); did you mean `sphere`?"},
+     kBad + "unknown_shape.json: error: at /objects/0/shape/type: unknown shape type `sphre` "
+            "(expected box, cylinder, sphere or capsule); did you mean `sphere`?"},
     {"an unknown posture is rejected with a suggestion among the hand's postures",
      kBad + "unknown_posture.json",
-     kBad +
-         "unknown_posture.json: error: at /agents/0/posture/right: hand `right` has no posture "
-         "`behnd`; did you mean `behind`?"},
+     kBad + "unknown_posture.json: error: at /agents/0/posture/right: hand `right` has no posture "
+            "`behnd`; did you mean `behind`?"},
     {"an unknown agent kind is rejected with the kinds and a suggestion",
      kBad + "unknown_agent_kind.json",
-     kBad +
-         "unknown_agent_kind.json: error: at /agents/1/kind: unknown agent kind `humam`: "
-         "expected \"robot\" or \"human\"; did you mean `human`?"},
+     kBad + "unknown_agent_kind.json: error: at /agents/1/kind: unknown agent kind `humam`: "
+            "expected \"robot\" or \"human\"; did you mean `human`?"},
     {"a hand the holder lacks is rejected (no hand name is close)", kBad + "unknown_hand.json",
-     kBad +
-         "unknown_hand.json: error: at /objects/3/held_by/hand: agent `robot` has no hand "
-         "`middle`"},
+     kBad + "unknown_hand.json: error: at /objects/3/held_by/hand: agent `robot` has no hand "
+            "`middle`"},
     {"a name used twice is rejected, pointing at the first use", kBad + "duplicate_name.json",
-     kBad +
-         "duplicate_name.json: error: at /objects/1/id: the name \"shelf\" is already used by "
-         "the region at /regions/1/name"},
-    {"a visibility threshold out of (0, 1] is rejected with the range",
-     kBad + "bad_threshold.json",
-     kBad +
-         "bad_threshold.json: error: at /settings/visibility_threshold: expected a fraction "
-         "in (0, 1], got 1.5"},
+     kBad + "duplicate_name.json: error: at /objects/1/id: the name \"shelf\" is already used by "
+            "the region at /regions/1/name"},
+    {"a visibility threshold out of (0, 1] is rejected with the range", kBad + "bad_threshold.json",
+     kBad + "bad_threshold.json: error: at /settings/visibility_threshold: expected a fraction "
+            "in (0, 1], got 1.5"},
     {"a joint value out of its limits is rejected with the limits",
      kBad + "joint_out_of_limits.json",
-     kBad +
-         "joint_out_of_limits.json: error: at /agents/0/joints/left_elbow: value 3.0 is "
-         "outside the joint's limits [0, 2.4]"},
+     kBad + "joint_out_of_limits.json: error: at /agents/0/joints/left_elbow: value 3.0 is "
+            "outside the joint's limits [0, 2.4]"},
     {"a root agent that is not a robot is rejected", kBad + "root_not_robot.json",
-     kBad +
-         "root_not_robot.json: error: at /settings/root_agent: the root agent \"sally\" must "
-         "be a robot"},
+     kBad + "root_not_robot.json: error: at /settings/root_agent: the root agent \"sally\" must "
+            "be a robot"},
     {"an object with two placements is rejected", kBad + "two_placements.json",
-     kBad +
-         "two_placements.json: error: at /objects/1: object \"can\": give exactly one of "
-         "\"pose\", \"in\" (a region) and \"held_by\""},
+     kBad + "two_placements.json: error: at /objects/1: object \"can\": give exactly one of "
+            "\"pose\", \"in\" (a region) and \"held_by\""},
     {"a robot whose URDF is missing fails at the scene's urdf field", kBad + "missing_urdf.json",
      kBad +
          "missing_urdf.json: error: at /agents/0/urdf: cannot read "
          "\"../../../../robots/mobile_manipulator/no_such_robot.urdf\" (" +
          SELFSIM_SOURCE_DIR + "/robots/mobile_manipulator/no_such_robot.urdf): no such file"},
     {"a robot whose URDF does not parse fails with the URDF's place", kBad + "bad_urdf.json",
-     kBad +
-         "robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to read "
-         "Element name",
+     kBad + "robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to read "
+            "Element name",
      true},
 };
 
