@@ -112,7 +112,7 @@ class ActionParams {
 };
 
 /// Checks one port value: its syntax by type and, given a scene, that the name exists there.
-/// Returns the problem ("no object 'cylindr' (did you mean 'cylinder'?)") or "" when fine.
+/// Returns the problem ("no object `cylindr`; did you mean `cylinder`?") or "" when fine.
 std::string check_port_value(const PortSpec& spec, const std::string& value,
                              const SceneModel* scene, int agent);
 
@@ -277,7 +277,7 @@ class ActionRegistry {
 
   /// The type named `name`, or nullptr.
   const ActionType* find(const std::string& name) const;
-  /// The type named `name`; throws InputError "unknown action 'grap' (did you mean 'grab'?)".
+  /// The type named `name`; throws InputError "unknown action `grap` (...); did you mean `grab`?".
   const ActionType& at(const std::string& name) const;
   /// A fresh instance of `name` (throws like at()).
   std::unique_ptr<Action> create(const std::string& name) const;

@@ -120,7 +120,8 @@ double bounding_radius(const Shape& shape) {
     case ShapeKind::kBox:
       return shape.size.norm() / 2;
     case ShapeKind::kCylinder:
-      return std::hypot(shape.radius, shape.length / 2);
+      // sqrt, not hypot: the sight index computes this for every shape of every frame.
+      return std::sqrt(shape.radius * shape.radius + shape.length * shape.length / 4);
     case ShapeKind::kSphere:
       return shape.radius;
     case ShapeKind::kCapsule:

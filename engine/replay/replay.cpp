@@ -22,15 +22,12 @@ constexpr double kMaxEventSeconds = 3600;  // no event of a script takes an hour
 std::vector<std::string> names_of(const SceneModel& scene, bool objects, bool agents,
                                   bool regions) {
   std::vector<std::string> names;
-  if (objects) {
-    for (const ObjectModel& object : scene.objects) names.push_back(object.id);
-  }
-  if (agents) {
-    for (const AgentModel& agent : scene.agents) names.push_back(agent.name);
-  }
-  if (regions) {
-    for (const Region& region : scene.regions) names.push_back(region.name);
-  }
+  const auto add = [&](const std::vector<std::string>& more) {
+    names.insert(names.end(), more.begin(), more.end());
+  };
+  if (objects) add(scene.object_names());
+  if (agents) add(scene.agent_names());
+  if (regions) add(scene.region_names());
   return names;
 }
 

@@ -142,6 +142,20 @@ TEST_CASE("an object held_by a hand starts in that hand") {
   CHECK(toy.pose.isApprox(hand_pose(*scene.model, scene.initial, 0, 1), 1e-12));
 }
 
+TEST_CASE("hand names: a robot's from its sidecar, a human's left then right, as many as it has") {
+  const Scene scene = load_scene(kScenes + "minimal.json");
+  const SceneModel& model = *scene.model;
+  const int anne = model.find_agent("anne");  // a human with one hand
+  CHECK(model.hand_names(0) == std::vector<std::string>{"left", "right"});
+  CHECK(model.hand_names(anne) == std::vector<std::string>{"left"});
+  CHECK(model.hand_names(-1).empty());
+  CHECK(model.hand_name(0, 1) == "right");
+  CHECK(model.hand_name(anne, 0) == "left");
+  CHECK(model.hand_name(0, 5) == "5");
+  CHECK(model.hand_name(0, -1).empty());
+  CHECK(human_hand_names() == std::vector<std::string>{"left", "right"});
+}
+
 TEST_CASE("a robot starts from home with the named postures and joints applied") {
   const Scene scene = load_scene(kScenes + "minimal.json");
   const RobotModel& robot = *scene.model->agents[0].robot;
