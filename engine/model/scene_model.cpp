@@ -99,9 +99,10 @@ std::vector<std::string> SceneModel::hand_names(int agent) const {
 std::string SceneModel::hand_name(int agent, int hand) const {
   if (agent < 0 || agent >= static_cast<int>(agents.size()) || hand < 0) return "";
   const AgentModel& model = agents[agent];
-  const std::vector<std::string>& names =
-      model.robot ? model.robot->hand_names() : human_hand_names();
-  return hand < static_cast<int>(names.size()) ? names[hand] : std::to_string(hand);
+  const int count = model.robot ? static_cast<int>(model.robot->hands().size())
+                                : static_cast<int>(human_hand_names().size());
+  if (hand >= count) return std::to_string(hand);
+  return model.robot ? model.robot->hands()[hand].name : human_hand_names()[hand];
 }
 
 NameTable name_table(const SceneModel& scene) {

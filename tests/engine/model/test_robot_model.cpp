@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "dsl/diagnostics.hpp"
 #include "engine/model/robot_model.hpp"
@@ -268,49 +269,76 @@ TEST_CASE("adjacent links and the sidecar's pairs are allowed to touch") {
   CHECK_FALSE(allowed("left_hand_link", "right_hand_link"));
 }
 
-TEST_CASE("a missing URDF file is a clear input error") {
-  CHECK(load_error(kBadDir + "no_such_robot.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir + "no_such_robot.urdf: error: cannot read the URDF file: no such file");
-}
+namespace {
 
-TEST_CASE("a URDF collision size that is not a positive length is an input error at its link") {
-  CHECK(load_error(kBadDir + "robot_negative_radius.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir +
-            "robot_negative_radius.urdf:7: error: link \"base_link\": collision cylinder radius "
-            "must be a length above 0 and at most 100 m, got -0.28");
-}
+// One bad robot: the URDF and sidecar, what the case shows, and the exact error it must give.
+struct BadRobot {
+  std::string case_name;  ///< the behaviour the case pins
+  std::string urdf;
+  std::string sidecar;
+  std::string expected;
+};
 
-TEST_CASE("an error urdfdom logs while carrying on is an input error, not a dropped collision") {
-  // urdfdom reads radius="nan" as an error, logs it and loads the link without its collision.
-  CHECK(load_error(kBadDir + "robot_nan_radius.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir +
-            "robot_nan_radius.urdf:7: error: invalid URDF: radius [nan] is not a valid float "
-            "(link \"base_link\")");
-}
+const std::string kSidecar = kRobotDir + "robot.sidecar.json";
+const std::string kUrdf = kRobotDir + "robot.urdf";
 
-TEST_CASE("a URDF nested too deeply for TinyXML's recursion is refused before it is parsed") {
-  CHECK(load_error(kBadDir + "robot_deep.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir + "robot_deep.urdf:5: error: invalid URDF: elements nested more than 100 deep");
-}
+// Every robot loading error whose whole message is pinned, with its place.
+const std::vector<BadRobot> kBadRobots = {
+    {"a missing URDF file is a clear input error", kBadDir + "no_such_robot.urdf", kSidecar,
+     kBadDir + "no_such_robot.urdf: error: cannot read the URDF file: no such file"},
+    {"a URDF collision size that is not a positive length is an input error at its link",
+     kBadDir + "robot_negative_radius.urdf", kSidecar,
+     kBadDir + "robot_negative_radius.urdf:7: error: link \"base_link\": collision cylinder radius "
+               "must be a length above 0 and at most 100 m, got -0.28"},
+    // urdfdom reads radius="nan" as an error, logs it and loads the link without its collision.
+    {"an error urdfdom logs while carrying on is an input error, not a dropped collision",
+     kBadDir + "robot_nan_radius.urdf", kSidecar,
+     kBadDir + "robot_nan_radius.urdf:7: error: invalid URDF: radius [nan] is not a valid float "
+               "(link \"base_link\")"},
+    {"a URDF nested too deeply for TinyXML's recursion is refused before it is parsed",
+     kBadDir + "robot_deep.urdf", kSidecar,
+     kBadDir + "robot_deep.urdf:5: error: invalid URDF: elements nested more than 100 deep"},
+    {"a URDF with a NUL byte is refused at its line (TinyXML would stop reading there)",
+     kBadDir + "robot_nul.urdf", kSidecar,
+     kBadDir + "robot_nul.urdf:7: error: invalid URDF: the file contains a NUL byte"},
+    {"a URDF with bytes that are not UTF-8 is an input error at the first of them",
+     kBadDir + "robot_not_utf8.urdf", kSidecar,
+     kBadDir + "robot_not_utf8.urdf:6:19: error: the file is not valid UTF-8"},
+    {"a URDF that is not well-formed XML is an input error at its line and column",
+     kBadDir + "robot_unclosed.urdf", kSidecar,
+     kBadDir +
+         "robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to read Element "
+         "name\n"
+         "    <inertial><origin xyz=\"0 0 0.05\"/><mass value=\"0.5\"/><inertia\n" +
+         std::string(58, ' ') + "^"},
+    {"mesh collision geometry is rejected with its line", kBadDir + "robot_mesh.urdf", kSidecar,
+     kBadDir + "robot_mesh.urdf:11: error: link \"hand_link\": mesh collision geometry is not "
+               "supported (use box, cylinder or sphere)"},
+    {"floating joints are rejected with their line", kBadDir + "robot_floating.urdf", kSidecar,
+     kBadDir + "robot_floating.urdf:5: error: joint \"world_joint\": only revolute, continuous, "
+               "prismatic and fixed joints are supported (the base's planar pose is the agent's "
+               "base, not a joint)"},
+    {"a sidecar naming a link the URDF lacks fails at its JSON pointer with a suggestion", kUrdf,
+     kBadDir + "sidecar_unknown_link.json",
+     kBadDir + "sidecar_unknown_link.json: error: at /hands/1/link: the URDF has no link "
+               "`right_hnd_link`; did you mean `right_hand_link`?"},
+    {"a sidecar naming a joint the URDF lacks fails at its JSON pointer", kUrdf,
+     kBadDir + "sidecar_unknown_joint.json",
+     kBadDir + "sidecar_unknown_joint.json: error: at /hands/0/arm_joints/3: the URDF has no joint "
+               "`left_wrist_roll`"},
+    {"a posture with the wrong number of values is rejected", kUrdf,
+     kBadDir + "sidecar_posture_count.json",
+     kBadDir +
+         "sidecar_posture_count.json: error: at /postures/left/front: expected 4 joint values "
+         "(one per arm joint of hand \"left\"), got 3"},
+};
 
-TEST_CASE("a URDF with a NUL byte is refused at its line (TinyXML would stop reading there)") {
-  CHECK(load_error(kBadDir + "robot_nul.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir + "robot_nul.urdf:7: error: invalid URDF: the file contains a NUL byte");
-}
+}  // namespace
 
-TEST_CASE("a URDF with bytes that are not UTF-8 is an input error at the first of them") {
-  CHECK(load_error(kBadDir + "robot_not_utf8.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir + "robot_not_utf8.urdf:6:19: error: the file is not valid UTF-8");
-}
-
-TEST_CASE("a URDF that is not well-formed XML is an input error at its line and column") {
-  const std::string message =
-      load_error(kBadDir + "robot_unclosed.urdf", kRobotDir + "robot.sidecar.json");
-  CHECK(message == kBadDir +
-                       "robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to "
-                       "read Element name\n"
-                       "    <inertial><origin xyz=\"0 0 0.05\"/><mass value=\"0.5\"/><inertia\n" +
-                       std::string(58, ' ') + "^");
+TEST_CASE("every bad robot fails with its exact message and place") {
+  for (const BadRobot& bad : kBadRobots) {
+    DYNAMIC_SECTION(bad.case_name) { CHECK(load_error(bad.urdf, bad.sidecar) == bad.expected); }
+  }
 }
 
 TEST_CASE("a URDF joint naming a missing link is an input error") {
@@ -322,37 +350,7 @@ TEST_CASE("a URDF joint naming a missing link is an input error") {
         std::string::npos);
 }
 
-TEST_CASE("mesh collision geometry and floating joints are rejected with their line") {
-  CHECK(load_error(kBadDir + "robot_mesh.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir +
-            "robot_mesh.urdf:11: error: link \"hand_link\": mesh collision geometry is not "
-            "supported (use box, cylinder or sphere)");
-  CHECK(load_error(kBadDir + "robot_floating.urdf", kRobotDir + "robot.sidecar.json") ==
-        kBadDir +
-            "robot_floating.urdf:5: error: joint \"world_joint\": only revolute, continuous, "
-            "prismatic and fixed joints are supported (the base's planar pose is the agent's "
-            "base, not a joint)");
-}
-
-TEST_CASE("a sidecar naming a link the URDF lacks fails at its JSON pointer with a suggestion") {
-  CHECK(load_error(kRobotDir + "robot.urdf", kBadDir + "sidecar_unknown_link.json") ==
-        kBadDir +
-            "sidecar_unknown_link.json: error: at /hands/1/link: the URDF has no link "
-            "`right_hnd_link`; did you mean `right_hand_link`?");
-}
-
-TEST_CASE("a sidecar naming a joint the URDF lacks fails at its JSON pointer") {
-  CHECK(load_error(kRobotDir + "robot.urdf", kBadDir + "sidecar_unknown_joint.json") ==
-        kBadDir +
-            "sidecar_unknown_joint.json: error: at /hands/0/arm_joints/3: the URDF has no joint "
-            "`left_wrist_roll`");
-}
-
-TEST_CASE("a posture with the wrong number of values or outside the limits is rejected") {
-  CHECK(load_error(kRobotDir + "robot.urdf", kBadDir + "sidecar_posture_count.json") ==
-        kBadDir +
-            "sidecar_posture_count.json: error: at /postures/left/front: expected 4 joint values "
-            "(one per arm joint of hand \"left\"), got 3");
+TEST_CASE("a posture value outside its joint's limits is rejected with the limits") {
   const std::string limits =
       load_error(kRobotDir + "robot.urdf", kBadDir + "sidecar_posture_limits.json");
   CHECK(limits.rfind(kBadDir +
