@@ -280,8 +280,8 @@ struct BadScene {
   bool first_line_only = false;  ///< compare only the message's first line (no caret lines)
 };
 
-// Every loading error, with its exact message and place. Names in messages are quoted with
-// backticks and end in "; did you mean `X`?" (dsl/names.hpp); JSON keys keep JSON's quotes.
+// Every loading error, with its exact message and place. A name that was looked up and not found
+// is quoted in backticks, and a suggestion ends the message: "; did you mean `X`?".
 const std::vector<BadScene> kBadScenes = {
     {"a scene file that does not exist is an input error", kScenes + "no_such_scene.json",
      kScenes + "no_such_scene.json: error: cannot read the scene file: no such file"},
