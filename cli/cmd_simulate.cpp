@@ -13,6 +13,7 @@
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
 #include "dsl/diagnostics.hpp"
+#include "dsl/numbers.hpp"
 #include "engine/sim/action_log.hpp"
 #include "engine/sim/problem.hpp"
 #include "engine/sim/simulator.hpp"
@@ -35,17 +36,11 @@ struct SimulateOptions {
   std::int64_t max_frames = 30 * 600;
 };
 
-std::string fixed(double value, int digits = 3) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
-
 std::string text_report(const nlohmann::ordered_json& report, const SimulateOptions& options) {
   std::ostringstream out;
   out << "simulate " << options.tree << " in " << options.scene << ": "
       << report["status"].get<std::string>() << " after " << report["frames"].get<long long>()
-      << " frames (" << fixed(report["time_s"].get<double>()) << " s)\n";
+      << " frames (" << fixed(report["time_s"].get<double>(), 3) << " s)\n";
   if (report.contains("reason")) out << "  reason: " << report["reason"].get<std::string>() << "\n";
   if (report.contains("stopped_at_frame_limit")) {
     out << "  stopped: still running at the frame limit of "
@@ -59,9 +54,9 @@ std::string text_report(const nlohmann::ordered_json& report, const SimulateOpti
     }
     // An action still running has no end yet.
     const long long end_frame = action["end_frame"].get<long long>();
-    const std::string end_s = end_frame < 0 ? "" : fixed(action["end_s"].get<double>()) + " s";
+    const std::string end_s = end_frame < 0 ? "" : fixed(action["end_s"].get<double>(), 3) + " s";
     const std::string end = end_frame < 0 ? "" : std::to_string(end_frame);
-    out << "  " << fixed(action["start_s"].get<double>()) << " s .. " << end_s << "  (frames "
+    out << "  " << fixed(action["start_s"].get<double>(), 3) << " s .. " << end_s << "  (frames "
         << action["start_frame"].get<long long>() << ".." << end << ")  "
         << action["action"].get<std::string>() << params << ": "
         << action["outcome"].get<std::string>();

@@ -1,11 +1,87 @@
-// Checking the names of goals against a scene's names, with "did you mean" suggestions.
+// Quoting and "did you mean" for every message, name look-ups, and goals' names checked.
 #include "dsl/names.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "dsl/lexer.hpp"
 
 namespace selfsim {
+
+namespace {
+
+// Edits (insert, delete, substitute, swap two neighbours) turning `a` into `b`: `adn` is one
+// swap from `and`.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  const std::size_t width = b.size() + 1;
+  std::vector<std::size_t> d((a.size() + 1) * width);
+  const auto at = [&](std::size_t i, std::size_t j) -> std::size_t& { return d[i * width + j]; };
+  for (std::size_t i = 0; i <= a.size(); ++i) at(i, 0) = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) at(0, j) = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
+      }
+    }
+  }
+  return at(a.size(), b.size());
+}
+
+std::string lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+}  // namespace
+
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(1, word.size() / 3) + 1;
+  for (const std::string& candidate : candidates) {
+    // The distance is at least the difference in length: skip what cannot be close (and keep
+    // huge words from costing quadratic time).
+    const std::size_t longer = std::max(word.size(), candidate.size());
+    if (longer - std::min(word.size(), candidate.size()) >= best_distance) continue;
+    // A word that differs only in case ("IN" for "in") is as close as a word can be.
+    const std::size_t distance =
+        lowercase(word) == lowercase(candidate) ? 0 : edit_distance(word, candidate);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+std::string quoted(const std::string& name) { return "`" + name + "`"; }
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string closest = closest_match(word, candidates);
+  return closest.empty() ? std::string() : "; did you mean " + quoted(closest) + "?";
+}
+
+std::string unknown_name(const std::string& kind, const std::string& name) {
+  return "unknown " + kind + " " + quoted(name);
+}
+
+NameLookup look_up_name(const std::string& name, const std::vector<std::string>& names,
+                        const std::string& kind, const std::string& missing) {
+  const auto found = std::find(names.begin(), names.end(), name);
+  if (found != names.end()) return {static_cast<int>(found - names.begin()), ""};
+  return {-1, (missing.empty() ? unknown_name(kind, name) : missing) + did_you_mean(name, names)};
+}
+
+NameLookup look_up_goal_set(const GoalFile& file, const std::string& name) {
+  return look_up_name(name, file.set_names(), "goal set",
+                      "no goal set " + quoted(name) + " in the file");
+}
+
+std::string with_article(const std::string& noun) {
+  return (noun[0] == 'a' || noun[0] == 'o' ? "an " : "a ") + noun;
+}
 
 namespace {
 
@@ -55,10 +131,6 @@ std::string role_name(NameRole role) {
   return "name";
 }
 
-std::string with_article(const std::string& noun) {
-  return (noun[0] == 'a' || noun[0] == 'o' ? "an " : "a ") + noun;
-}
-
 class Resolver {
  public:
   Resolver(const NameTable& names, const std::string& source)
@@ -101,12 +173,10 @@ class Resolver {
     std::string message;
     if (agent || object || region) {
       const std::string what = agent ? "an agent" : object ? "an object" : "a region";
-      message = "`" + use.name + "` is " + what + ", but " + with_article(role_name(use.role)) +
+      message = quoted(use.name) + " is " + what + ", but " + with_article(role_name(use.role)) +
                 " is needed here";
     } else {
-      message = "unknown " + role_name(use.role) + " `" + use.name + "`";
-      const std::string suggestion = closest_match(use.name, candidates);
-      if (!suggestion.empty()) message += "; did you mean `" + suggestion + "`?";
+      message = unknown_name(role_name(use.role), use.name) + did_you_mean(use.name, candidates);
     }
     std::string line;
     if (use.place.line >= 1 && use.place.line <= static_cast<int>(lines_.size())) {

@@ -83,7 +83,7 @@ std::string describe(const Expectation& expectation, const SceneModel& scene) {
   if (expectation.kind == Expectation::Kind::kHeld) {
     const std::string agent =
         name_of(scene.agents, expectation.agent, [](const AgentModel& a) { return a.name; });
-    const std::vector<std::string> hands = hand_names(scene, expectation.agent);
+    const std::vector<std::string> hands = scene.hand_names(expectation.agent);
     const std::string hand =
         expectation.hand >= 0 && expectation.hand < static_cast<int>(hands.size())
             ? hands[expectation.hand]

@@ -86,7 +86,7 @@ class ActionParams {
 };
 
 /// Checks one port value: its syntax by type and, given a scene, that the name exists there.
-/// Returns the problem ("no object 'cylindr' (did you mean 'cylinder'?)") or "" when fine.
+/// Returns the problem ("no object `cylindr`; did you mean `cylinder`?") or "" when fine.
 std::string check_port_value(const PortSpec& spec, const std::string& value,
                              const SceneModel* scene, int agent);
 
@@ -94,8 +94,5 @@ std::string check_port_value(const PortSpec& spec, const std::string& value,
 /// required keys, and each value. Returns the first problem with its key, or "" when fine.
 std::string check_params(const PortList& ports, const ActionParams& params, const SceneModel* scene,
                          int agent, std::string* bad_key = nullptr);
-
-/// The hand names of `agent`: a robot's by its sidecar, a human's "left" and "right".
-std::vector<std::string> hand_names(const SceneModel& scene, int agent);
 
 }  // namespace selfsim

@@ -4,17 +4,9 @@
 #include <stdexcept>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/names.hpp"
 
 namespace selfsim {
-
-namespace {
-
-std::string suggestion(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string close = closest_match(word, candidates);
-  return close.empty() ? std::string() : " (did you mean '" + close + "'?)";
-}
-
-}  // namespace
 
 void ActionRegistry::add_type(ActionType type) {
   if (type.name.empty()) throw std::invalid_argument("ActionRegistry: an action needs a name");
@@ -35,11 +27,11 @@ const ActionType* ActionRegistry::find(const std::string& name) const {
 
 std::string ActionRegistry::unknown_message(const std::string& name) const {
   const std::vector<std::string> known = names();
-  std::string message = "unknown action '" + name + "'" + suggestion(name, known);
   std::string list;
   for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-  message += list.empty() ? "; no actions are registered" : "; known actions: " + list;
-  return message;
+  return unknown_name("action", name) +
+         (list.empty() ? " (no actions are registered)" : " (known actions: " + list + ")") +
+         did_you_mean(name, known);
 }
 
 const ActionType& ActionRegistry::at(const std::string& name) const {

@@ -63,7 +63,7 @@ class ActionRegistry {
 
   /// The type named `name`, or nullptr.
   const ActionType* find(const std::string& name) const;
-  /// The type named `name`; throws InputError "unknown action 'grap' (did you mean 'grab'?)".
+  /// The type named `name`; throws InputError "unknown action `grap` (...); did you mean `grab`?".
   const ActionType& at(const std::string& name) const;
   /// A fresh instance of `name` (throws like at()).
   std::unique_ptr<Action> create(const std::string& name) const;

@@ -115,4 +115,33 @@ double wrap_angle(double radians) {
   return wrapped;
 }
 
+double bounding_radius(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.norm() / 2;
+    case ShapeKind::kCylinder:
+      // sqrt, not hypot: the sight index computes this for every shape of every frame.
+      return std::sqrt(shape.radius * shape.radius + shape.length * shape.length / 4);
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCapsule:
+      return shape.length / 2 + shape.radius;
+  }
+  return 0;
+}
+
+double half_height(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return shape.size.z() / 2;
+    case ShapeKind::kCylinder:
+      return shape.length / 2;
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCapsule:
+      return shape.length / 2 + shape.radius;
+  }
+  return 0;
+}
+
 }  // namespace selfsim

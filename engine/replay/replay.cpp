@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dsl/names.hpp"
 #include "engine/model/bodies.hpp"
 #include "engine/replay/places.hpp"
 #include "engine/sight/perception.hpp"
@@ -21,15 +22,12 @@ constexpr double kMaxEventSeconds = 3600;  // no event of a script takes an hour
 std::vector<std::string> names_of(const SceneModel& scene, bool objects, bool agents,
                                   bool regions) {
   std::vector<std::string> names;
-  if (objects) {
-    for (const ObjectModel& object : scene.objects) names.push_back(object.id);
-  }
-  if (agents) {
-    for (const AgentModel& agent : scene.agents) names.push_back(agent.name);
-  }
-  if (regions) {
-    for (const Region& region : scene.regions) names.push_back(region.name);
-  }
+  const auto add = [&](const std::vector<std::string>& more) {
+    names.insert(names.end(), more.begin(), more.end());
+  };
+  if (objects) add(scene.object_names());
+  if (agents) add(scene.agent_names());
+  if (regions) add(scene.region_names());
   return names;
 }
 
@@ -54,12 +52,10 @@ EntityRef resolve(const SceneModel& scene, const NameRef& ref, bool objects, boo
     if (int r = scene.find_region(ref.name); r >= 0) return {EntityRef::Kind::kRegion, r};
   }
   const std::string kind = kind_of_name(scene, ref.name);
-  const char* article = wanted[0] == 'a' || wanted[0] == 'o' ? "an " : "a ";
-  if (!kind.empty()) fail_at(ref, "'" + ref.name + "' is " + kind + ", not " + article + wanted);
-  std::string message = "unknown " + wanted + " '" + ref.name + "'";
-  const std::string suggestion = closest_match(ref.name, names_of(scene, objects, agents, regions));
-  if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
-  fail_at(ref, message);
+  if (!kind.empty())
+    fail_at(ref, quoted(ref.name) + " is " + kind + ", not " + with_article(wanted));
+  fail_at(ref, unknown_name(wanted, ref.name) +
+                   did_you_mean(ref.name, names_of(scene, objects, agents, regions)));
 }
 
 }  // namespace

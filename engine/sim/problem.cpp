@@ -91,15 +91,9 @@ const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name) {
     throw InputError(Diagnostic{
         place, "the file has several goal sets; choose one with --goals-name (" + names + ")", ""});
   }
-  const GoalSet* set = file.find(name);
-  if (set == nullptr) {
-    const std::string close = closest_match(name, file.set_names());
-    throw InputError(Diagnostic{
-        place,
-        "no goal set '" + name + "'" + (close.empty() ? "" : " (did you mean '" + close + "'?)"),
-        ""});
-  }
-  return *set;
+  const NameLookup set = look_up_goal_set(file, name);
+  if (!set.found()) throw InputError(Diagnostic{place, set.problem, ""});
+  return file.sets[set.index];
 }
 
 }  // namespace selfsim

@@ -20,8 +20,6 @@ nlohmann::ordered_json rotation_json(const Pose& pose);
 std::string agent_name(const SceneModel& scene, int agent);
 /// An object's id, or "" for -1 and indices out of range.
 std::string object_name(const SceneModel& scene, int object);
-/// A hand's name: a robot's from its model, a human's `left` / `right`; "" for -1.
-std::string hand_name(const SceneModel& scene, int agent, int hand);
 /// Whose a shape is: {kind, name[, part]}.
 nlohmann::ordered_json owner_json(const SceneModel& scene, const ShapeOwner& owner);
 /// A placed shape: owner, primitive, dimensions, position, rotation.

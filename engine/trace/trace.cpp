@@ -44,7 +44,7 @@ ordered_json frame_json(const Simulator& simulator) {
     const ObjectState& object = world.objects[i];
     if (object.holder < 0) continue;
     holding.push_back({{"agent", agent_name(scene, object.holder)},
-                       {"hand", hand_name(scene, object.holder, object.hand)},
+                       {"hand", scene.hand_name(object.holder, object.hand)},
                        {"object", object_name(scene, static_cast<int>(i))}});
   }
   out["holding"] = holding;
@@ -80,7 +80,7 @@ ordered_json report_json(const Simulator& simulator, const std::vector<ActionRec
     objects.push_back({{"id", object_name(scene, static_cast<int>(i))},
                        {"region", region >= 0 ? scene.regions[region].name : ""},
                        {"holder", agent_name(scene, object.holder)},
-                       {"hand", hand_name(scene, object.holder, object.hand)},
+                       {"hand", scene.hand_name(object.holder, object.hand)},
                        {"position", position_json(object.pose)}});
   }
   ordered_json agents = ordered_json::array();
