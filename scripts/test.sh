@@ -21,7 +21,7 @@ echo "== the embedding example (examples/embed) against the installed package"
 rm -rf build/embed
 cmake -S examples/embed -B build/embed -G Ninja -DCMAKE_PREFIX_PATH="$root/build/prefix" >/dev/null
 cmake --build build/embed -j2
-build/embed/embed "$root/examples/false_belief/scene.json"
+build/embed/embed "$root/examples/false_belief/scene.json" "$root/examples/competitive_game"
 
 echo "== unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
