@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -212,6 +213,20 @@ inline std::string dense_collision(const SceneModel& scene, WorldState world, in
     }
   }
   return "";
+}
+
+/// Whether two trajectories are the same to the last bit: times, bases and joints.
+inline bool same_bytes(const Trajectory& a, const Trajectory& b) {
+  if (a.waypoints().size() != b.waypoints().size()) return false;
+  for (std::size_t i = 0; i < a.waypoints().size(); ++i) {
+    const TrajectoryPoint& p = a.waypoints()[i];
+    const TrajectoryPoint& q = b.waypoints()[i];
+    if (std::memcmp(&p.time, &q.time, sizeof p.time) != 0 ||
+        std::memcmp(&p.base, &q.base, sizeof p.base) != 0 || p.joints.size() != q.joints.size() ||
+        std::memcmp(p.joints.data(), q.joints.data(), sizeof(double) * p.joints.size()) != 0)
+      return false;
+  }
+  return true;
 }
 
 }  // namespace selfsim::test

@@ -41,19 +41,6 @@ Trajectory straight_line(const WorldState& world, const Pose2& goal_base,
                            limits);
 }
 
-bool same_bytes(const Trajectory& a, const Trajectory& b) {
-  if (a.waypoints().size() != b.waypoints().size()) return false;
-  for (std::size_t i = 0; i < a.waypoints().size(); ++i) {
-    const TrajectoryPoint& p = a.waypoints()[i];
-    const TrajectoryPoint& q = b.waypoints()[i];
-    if (std::memcmp(&p.time, &q.time, sizeof p.time) != 0 ||
-        std::memcmp(&p.base, &q.base, sizeof p.base) != 0 || p.joints.size() != q.joints.size() ||
-        std::memcmp(p.joints.data(), q.joints.data(), sizeof(double) * p.joints.size()) != 0)
-      return false;
-  }
-  return true;
-}
-
 void check_speed_limits(const Trajectory& t, const SpeedLimits& limits) {
   const auto& w = t.waypoints();
   for (std::size_t i = 1; i < w.size(); ++i) {
@@ -180,8 +167,8 @@ TEST_CASE("the same seed gives the same trajectory byte for byte, whatever ran b
   const MotionResult b = second.plan_base(t.world, 0, Pose2{4, 0, 1.0});
   REQUIRE(b.solved());
   CHECK(a.trajectory == b.trajectory);
-  CHECK(same_bytes(a.trajectory, b.trajectory));
-  CHECK(same_bytes(a.trajectory, first.plan_base(t.world, 0, Pose2{4, 0, 1.0}).trajectory));
+  CHECK(test::same_bytes(a.trajectory, b.trajectory));
+  CHECK(test::same_bytes(a.trajectory, first.plan_base(t.world, 0, Pose2{4, 0, 1.0}).trajectory));
 }
 
 TEST_CASE("different seeds explore differently", "[motion][determinism]") {
@@ -208,7 +195,7 @@ TEST_CASE("a repeated motion is served from the cache unchanged", "[motion][cach
   CHECK_FALSE(first.from_cache);
   const MotionResult again = planner.plan_base(t.world, 0, Pose2{4, 0, 0});
   CHECK(again.from_cache);
-  CHECK(same_bytes(first.trajectory, again.trajectory));
+  CHECK(test::same_bytes(first.trajectory, again.trajectory));
   CHECK(planner.cache_stats().hits == 1);
   CHECK(planner.cache_stats().misses == 1);
   // A start within the cache grid is a hit too, and runs from the exact start.
@@ -219,7 +206,7 @@ TEST_CASE("a repeated motion is served from the cache unchanged", "[motion][cach
   CHECK(near.trajectory.waypoints().front().base == nudged.agents[0].base);
   // The same query in a fresh planner gives the same bytes: the cache changes no result.
   MotionPlanner fresh(t.model, 5);
-  CHECK(same_bytes(fresh.plan_base(nudged, 0, Pose2{4, 0, 0}).trajectory, near.trajectory));
+  CHECK(test::same_bytes(fresh.plan_base(nudged, 0, Pose2{4, 0, 0}).trajectory, near.trajectory));
 }
 
 TEST_CASE("a changed context misses the cache", "[motion][cache]") {
@@ -243,11 +230,11 @@ TEST_CASE("arm motions with a held object are cached and reproducible", "[motion
   const MotionResult b = planner.plan_arm(t.world, 0, 0, {0.0, 0.0});
   REQUIRE(a.solved());
   CHECK(b.from_cache);
-  CHECK(same_bytes(a.trajectory, b.trajectory));
+  CHECK(test::same_bytes(a.trajectory, b.trajectory));
   MotionSettings no_cache;
   no_cache.use_cache = false;
   CHECK(
-      same_bytes(MotionPlanner(t.model, 9, no_cache).plan_arm(t.world, 0, 0, {0.0, 0.0}).trajectory,
+      test::same_bytes(MotionPlanner(t.model, 9, no_cache).plan_arm(t.world, 0, 0, {0.0, 0.0}).trajectory,
                  a.trajectory));
 }
 

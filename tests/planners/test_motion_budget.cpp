@@ -32,19 +32,6 @@ test::TestScene penned_room() {
   return t;
 }
 
-bool same_bytes(const Trajectory& a, const Trajectory& b) {
-  if (a.waypoints().size() != b.waypoints().size()) return false;
-  for (std::size_t i = 0; i < a.waypoints().size(); ++i) {
-    const TrajectoryPoint& p = a.waypoints()[i];
-    const TrajectoryPoint& q = b.waypoints()[i];
-    if (std::memcmp(&p.time, &q.time, sizeof p.time) != 0 ||
-        std::memcmp(&p.base, &q.base, sizeof p.base) != 0 || p.joints.size() != q.joints.size() ||
-        std::memcmp(p.joints.data(), q.joints.data(), sizeof(double) * p.joints.size()) != 0)
-      return false;
-  }
-  return true;
-}
-
 bool same_work(const MotionWork& a, const MotionWork& b) {
   return a.search_checks == b.search_checks && a.iterations == b.iterations &&
          a.simplify_checks == b.simplify_checks;
@@ -137,8 +124,8 @@ TEST_CASE("the same seed gives the same motion and the same work on a busy machi
         MotionPlanner(t.model, 3, without_cache()).plan_base(t.world, 0, Pose2{4, 0, 1.0}, tight);
     REQUIRE(base.solved());
     REQUIRE(arm.solved());
-    CHECK(same_bytes(base.trajectory, idle_base.trajectory));
-    CHECK(same_bytes(arm.trajectory, idle_arm.trajectory));
+    CHECK(test::same_bytes(base.trajectory, idle_base.trajectory));
+    CHECK(test::same_bytes(arm.trajectory, idle_arm.trajectory));
     CHECK(same_work(base.work, idle_base.work));
     CHECK(same_work(arm.work, idle_arm.work));
     CHECK(short_of_budget.status == MotionStatus::kNoPathWithinBudget);
@@ -180,5 +167,5 @@ TEST_CASE("a cached motion is served only to a budget its search fits in", "[mot
   const MotionResult served = planner.plan_base(t.world, 0, Pose2{4, 0, 0}, enough);
   REQUIRE(served.solved());
   CHECK(served.from_cache);
-  CHECK(same_bytes(served.trajectory, first.trajectory));
+  CHECK(test::same_bytes(served.trajectory, first.trajectory));
 }
