@@ -64,8 +64,42 @@ Mind* Mind::model_of(int agent) {
   return const_cast<Mind*>(static_cast<const Mind&>(*this).model_of(agent));
 }
 
-void Mind::update(const SceneModel& scene, const WorldState& source,
-                  const SightIndex& source_index) {
+struct Mind::Update {
+  Update(const SceneModel& scene, Sharing sharing) : scene(scene), worlds(scene, sharing) {}
+  const SceneModel& scene;
+  SightWorlds worlds;     ///< every world perceived in this update, prepared once
+  std::vector<int> held;  ///< scratch: the objects a mind believes in its owner's hands
+
+  /// Where `agent`'s eye is in `world` (robots by the update's shared kinematics).
+  Vec3 eye(const WorldState& world, int agent) {
+    if (scene.agents[agent].kind == AgentModel::Kind::kRobot) {
+      return worlds.robot_frames().frames(scene, world, agent).eye.translation();
+    }
+    return eye_pose(scene, world, agent).translation();
+  }
+  /// Where `agent`'s hand `hand` is in `world`.
+  Pose hand(const WorldState& world, int agent, int hand) {
+    if (scene.agents[agent].kind == AgentModel::Kind::kRobot) {
+      return worlds.robot_frames().frames(scene, world, agent).hands[hand];
+    }
+    return hand_pose(scene, world, agent, hand);
+  }
+};
+
+void Mind::update(const SceneModel& scene, const WorldState& source, const SightIndex& source_index,
+                  Sharing sharing) {
+  Update update(scene, sharing);
+  SightWorld& seen = update.worlds.prepare(source, nullptr, &source_index);
+  update_from(update, source, seen);
+}
+
+void Mind::update_models(const SceneModel& scene, Sharing sharing) {
+  if (models_.empty()) return;
+  Update update(scene, sharing);
+  update_models_from(update, nullptr);
+}
+
+void Mind::update_from(Update& update, const WorldState& source, SightWorld& seen) {
   if (owner_ == kAllSeeing) {
     believed_ = source;
     for (std::size_t o = 0; o < believed_.objects.size(); ++o) {
@@ -78,63 +112,59 @@ void Mind::update(const SceneModel& scene, const WorldState& source,
                            ? BeliefMeta{Knowledge::kSeen, source.frame}
                            : BeliefMeta{Knowledge::kUnknown, agent_meta_[a].last_seen_frame};
     }
-    // The truth's own shapes are already indexed: the models imagine it as it is.
-    update_models_from(scene, source_index);
+    // It believes the truth as it is: its models imagine the very world already prepared.
+    for (Mind& model : models_) model.update_from(update, believed_, seen);
     return;
   }
-  believe_from(scene, source, source_index);
-  update_models(scene);
-}
-
-void Mind::update_models(const SceneModel& scene) {
-  if (models_.empty()) return;
-  scratch_.imagined_index = SightIndex(world_shapes(scene, believed_));
-  update_models_from(scene, scratch_.imagined_index);
-}
-
-void Mind::update_models_from(const SceneModel& scene, const SightIndex& index) {
-  for (Mind& model : models_) model.update(scene, believed_, index);
-}
-
-void Mind::believe_from(const SceneModel& scene, const WorldState& source,
-                        const SightIndex& source_index) {
-  believed_.frame = source.frame;
-  const AgentState& self = source.agents[owner_];
-  if (self.present) {
-    // Proprioception: an agent knows where its body is and what its hands hold.
-    believed_.agents[owner_] = self;
-    agent_meta_[owner_] = {Knowledge::kSeen, source.frame};
-    percepts_ = perceive(scene, source, source_index, owner_);
-  } else {
-    percepts_.objects.clear();
-    percepts_.agents.clear();
-    percepts_.holdings.clear();
+  // Its own hands are felt: of what it believes it holds, it learns where what it let go of lies.
+  update.held.clear();
+  for (int object = 0; object < static_cast<int>(believed_.objects.size()); ++object) {
+    const ObjectState& belief = believed_.objects[object];
+    if (belief.present && belief.holder == owner_) update.held.push_back(object);
   }
-  percepts_.observer = owner_;
-  update_agents(scene, source, source_index);
-  update_objects(scene, source, source_index);
+  perceive(seen, source, owner_, update.held, percepts_);
+  learn(update, Eyes(seen, owner_));
+  update_models_from(update, &seen);
+}
+
+void Mind::update_models_from(Update& update, SightWorld* source_seen) {
+  if (models_.empty()) return;
+  // Most often this mind believes a world that looks just like its source: then that one's
+  // sight index and sightings serve its models too.
+  SightWorld& mine = update.worlds.prepare(believed_, source_seen);
+  for (Mind& model : models_) model.update_from(update, believed_, mine);
+}
+
+void Mind::learn(Update& update, const Eyes& eyes) {
+  // What it learns comes from its percepts alone (eyes and body); `eyes` only answers whether
+  // a place it believes something at is in view.
+  believed_.frame = percepts_.frame;
+  if (percepts_.self.embodied) {
+    // Proprioception: an agent knows where its body is and what its hands hold.
+    believed_.agents[owner_] = percepts_.self.body;
+    agent_meta_[owner_] = {Knowledge::kSeen, percepts_.frame};
+  }
+  learn_agents(update, eyes);
+  learn_objects(update, eyes);
   sync_held_lists();
 }
 
-void Mind::update_agents(const SceneModel& scene, const WorldState& source,
-                         const SightIndex& source_index) {
-  const bool embodied = source.agents[owner_].present;
+void Mind::learn_agents(Update& update, const Eyes& eyes) {
+  const bool embodied = percepts_.self.embodied;
   for (int agent = 0; agent < static_cast<int>(believed_.agents.size()); ++agent) {
     if (agent == owner_) continue;
     AgentState& belief = believed_.agents[agent];
     BeliefMeta& meta = agent_meta_[agent];
-    if (percepts_.sees_agent(agent)) {
-      const AgentState& seen = source.agents[agent];
-      belief.base = seen.base;
-      belief.joints = seen.joints;
-      belief.gaze_yaw = seen.gaze_yaw;
+    if (const SeenAgent* seen = percepts_.agent(agent)) {
+      belief.base = seen->state.base;
+      belief.joints = seen->state.joints;
+      belief.gaze_yaw = seen->recorded_gaze_yaw;
       belief.present = true;
-      meta = {Knowledge::kSeen, source.frame};
+      meta = {Knowledge::kSeen, percepts_.frame};
       continue;  // what its hands hold follows from the objects seen (sync_held_lists)
     }
     if (!belief.present) continue;
-    const Vec3 believed_eye = eye_pose(scene, believed_, agent).translation();
-    if (embodied && point_in_view(scene, source, source_index, owner_, believed_eye)) {
+    if (embodied && eyes.see_place(update.eye(believed_, agent))) {
       belief.present = false;  // where it was believed to stand is in view, and it is not there
       meta.how = Knowledge::kUnknown;
     } else {
@@ -143,31 +173,25 @@ void Mind::update_agents(const SceneModel& scene, const WorldState& source,
   }
 }
 
-void Mind::update_objects(const SceneModel& scene, const WorldState& source,
-                          const SightIndex& source_index) {
-  const bool embodied = source.agents[owner_].present;
+void Mind::learn_objects(Update& update, const Eyes& eyes) {
+  const bool embodied = percepts_.self.embodied;
   for (int object = 0; object < static_cast<int>(believed_.objects.size()); ++object) {
     ObjectState& belief = believed_.objects[object];
     BeliefMeta& meta = object_meta_[object];
-    const ObjectState& truth = source.objects[object];
-    const SeenObject* seen = nullptr;
-    for (const SeenObject& candidate : percepts_.objects) {
-      if (candidate.object == object) seen = &candidate;
-    }
-    if (seen != nullptr) {
+    if (const SeenObject* seen = percepts_.object(object)) {
       belief.pose = seen->pose;
       belief.present = true;
-      const bool holding_seen = truth.holder >= 0 && percepts_.sees_holding(truth.holder, object) &&
-                                believed_.agents[truth.holder].present;
-      belief.holder = holding_seen ? truth.holder : -1;
-      belief.hand = holding_seen ? truth.hand : -1;
-      meta = {Knowledge::kSeen, source.frame};
+      const SeenHolding* holding = percepts_.holding_of(object);
+      const bool holding_seen = holding != nullptr && believed_.agents[holding->agent].present;
+      belief.holder = holding_seen ? holding->agent : -1;
+      belief.hand = holding_seen ? holding->hand : -1;
+      meta = {Knowledge::kSeen, percepts_.frame};
       continue;
     }
-    if (embodied && truth.holder == owner_) {
+    if (const SeenHolding* own = percepts_.self.holding_of(object)) {
       belief.present = true;  // held in its own hand, seen or not
       belief.holder = owner_;
-      belief.hand = truth.hand;
+      belief.hand = own->hand;
       meta.how = Knowledge::kExpected;
       continue;
     }
@@ -177,21 +201,21 @@ void Mind::update_objects(const SceneModel& scene, const WorldState& source,
     }
     if (belief.holder == owner_) {
       // Its own hand let go of it: it knows where it put it down, seen or not (the put is its
-      // own action), so the belief takes the place it was released to.
+      // own action), so the belief takes the place its body felt it come to rest.
       belief.holder = -1;
       belief.hand = -1;
-      if (embodied && truth.present && truth.holder < 0) belief.pose = truth.pose;
+      if (const SeenObject* put = percepts_.self.released_at(object)) belief.pose = put->pose;
     }
     meta.how = belief.holder >= 0 ? Knowledge::kExpected : Knowledge::kMaintained;
   }
-  follow_hands(scene);
+  follow_hands(update);
   if (!embodied) return;
   // Contradiction by seen evidence: the place an unseen object is believed to be is in view.
   for (int object = 0; object < static_cast<int>(believed_.objects.size()); ++object) {
     ObjectState& belief = believed_.objects[object];
     BeliefMeta& meta = object_meta_[object];
     if (!belief.present || meta.how == Knowledge::kSeen || belief.holder == owner_) continue;
-    if (point_in_view(scene, source, source_index, owner_, belief.pose.translation())) {
+    if (eyes.see_place(belief.pose.translation())) {
       belief.present = false;
       belief.holder = -1;
       belief.hand = -1;
@@ -200,7 +224,7 @@ void Mind::update_objects(const SceneModel& scene, const WorldState& source,
   }
 }
 
-void Mind::follow_hands(const SceneModel& scene) {
+void Mind::follow_hands(Update& update) {
   // Expectation: an object believed held moves with its holder's believed hand.
   for (int object = 0; object < static_cast<int>(believed_.objects.size()); ++object) {
     ObjectState& belief = believed_.objects[object];
@@ -208,7 +232,7 @@ void Mind::follow_hands(const SceneModel& scene) {
       continue;
     }
     if (!believed_.agents[belief.holder].present) continue;
-    belief.pose = hand_pose(scene, believed_, belief.holder, belief.hand);
+    belief.pose = update.hand(believed_, belief.holder, belief.hand);
   }
 }
 

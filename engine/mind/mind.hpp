@@ -8,6 +8,7 @@
 #include "engine/model/world.hpp"
 #include "engine/sight/perception.hpp"
 #include "engine/sight/sight.hpp"
+#include "engine/sight/sight_world.hpp"
 
 namespace selfsim {
 
@@ -36,9 +37,11 @@ enum class InitialBeliefs {
 
 /// A mind: the world as its owner believes it, and a model of every other agent's mind, to a
 /// fixed depth. A plain value: copying copies the whole tree, independently. Every level runs
-/// the same code (`update`): perceive the source world from where it says the owner is, update
-/// beliefs (seen, expected, maintained, unknown), then re-imagine each modelled agent's
-/// percepts from this mind's believed world and recurse.
+/// the same code (`update`): perceive the source world from where it says the owner is, learn
+/// from the percepts alone (what its eyes see and its own body: never by reading the source),
+/// then re-imagine each modelled agent's percepts from this mind's believed world and recurse.
+/// One update shares what agrees across the tree: a world that looks the same as another gets
+/// the other's sight index and sightings (compared exactly; see SightWorlds).
 class Mind {
  public:
   /// The all-seeing owner of the observer mode's root mind: it believes the truth.
@@ -52,13 +55,14 @@ class Mind {
        InitialBeliefs initial = InitialBeliefs::kEverything);
 
   /// One frame, top down: perceive `source` (whose shapes `source_index` holds) from where it
-  /// says the owner is, update the beliefs, then update every model from this mind's beliefs.
-  /// An all-seeing mind simply believes `source`.
-  void update(const SceneModel& scene, const WorldState& source, const SightIndex& source_index);
+  /// says the owner is, learn from the percepts, then update every model from this mind's
+  /// beliefs. An all-seeing mind simply believes `source`. `sharing`: see Sharing.
+  void update(const SceneModel& scene, const WorldState& source, const SightIndex& source_index,
+              Sharing sharing = Sharing::kShared);
 
   /// The hypothetical robot's frame: the owner is cut off from sensors, its believed world is
   /// changed directly (actions, expectations), and only the models are updated from it.
-  void update_models(const SceneModel& scene);
+  void update_models(const SceneModel& scene, Sharing sharing = Sharing::kShared);
 
   int owner() const { return owner_; }
   /// Levels of models below this mind (0: it models nobody).
@@ -78,15 +82,15 @@ class Mind {
   Mind* model_of(int agent);
 
  private:
-  void believe_from(const SceneModel& scene, const WorldState& source,
-                    const SightIndex& source_index);
-  void update_agents(const SceneModel& scene, const WorldState& source,
-                     const SightIndex& source_index);
-  void update_objects(const SceneModel& scene, const WorldState& source,
-                      const SightIndex& source_index);
-  void follow_hands(const SceneModel& scene);
+  /// What one update passes down the tree (never stored in a mind).
+  struct Update;
+  void update_from(Update& update, const WorldState& source, SightWorld& seen);
+  void update_models_from(Update& update, SightWorld* source_seen);
+  void learn(Update& update, const Eyes& eyes);
+  void learn_agents(Update& update, const Eyes& eyes);
+  void learn_objects(Update& update, const Eyes& eyes);
+  void follow_hands(Update& update);
   void sync_held_lists();
-  void update_models_from(const SceneModel& scene, const SightIndex& index);
 
   int owner_ = kAllSeeing;
   int levels_ = 0;
@@ -95,14 +99,6 @@ class Mind {
   std::vector<BeliefMeta> agent_meta_;
   Percepts percepts_;
   std::vector<Mind> models_;
-  /// Scratch space, rebuilt every frame: a copy of the mind does not copy it.
-  struct Scratch {
-    SightIndex imagined_index;  ///< this mind's believed world, for its models' percepts
-    Scratch() = default;
-    Scratch(const Scratch&) {}
-    Scratch& operator=(const Scratch&) { return *this; }
-  };
-  Scratch scratch_;
 };
 
 }  // namespace selfsim

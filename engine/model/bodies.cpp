@@ -1,6 +1,7 @@
 // Agents' bodies in a world state: eyes, hands, placed shapes, and held objects following hands.
 #include "engine/model/bodies.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -35,7 +36,71 @@ Pose human_hand_pose(const AgentModel& model, const AgentState& state, int hand)
   return to_pose(planar, kHandHeightOfTorso * model.body.torso_height);
 }
 
+Pose human_eye_pose(const AgentModel& model, const AgentState& state, double yaw) {
+  const double forward = kEyeForwardOfHeadRadius * model.body.head_radius;
+  Pose2 planar{state.base.x + forward * std::cos(yaw), state.base.y + forward * std::sin(yaw), yaw};
+  return to_pose(planar, model.body.eye_height);
+}
+
 }  // namespace
+
+void compute_body_frames(const SceneModel& scene, const WorldState& world, int agent,
+                         BodyFrames& out) {
+  const AgentModel& model = scene.agents[agent];
+  const AgentState& state = world.agents[agent];
+  if (model.kind == AgentModel::Kind::kRobot) {
+    robot_link_poses(scene, world, agent, out.links);
+    const RobotModel& robot = *model.robot;
+    out.eye = out.links[robot.eyes().link] * robot.eyes().offset;
+    out.gaze_yaw = 0;
+    const std::vector<RobotHand>& hands = robot.hands();
+    out.hands.resize(hands.size());
+    for (std::size_t hand = 0; hand < hands.size(); ++hand) {
+      out.hands[hand] = out.links[hands[hand].link] * hands[hand].grasp;
+    }
+    return;
+  }
+  out.links.clear();
+  out.gaze_yaw = gaze_yaw(scene, world, agent);
+  out.eye = human_eye_pose(model, state, out.gaze_yaw);
+  out.hands.resize(std::max(0, model.hands));
+  for (int hand = 0; hand < static_cast<int>(out.hands.size()); ++hand) {
+    out.hands[hand] = human_hand_pose(model, state, hand);
+  }
+}
+
+void compute_kinematics(const SceneModel& scene, const WorldState& world, Kinematics& out) {
+  out.agents.resize(world.agents.size());
+  for (int agent = 0; agent < static_cast<int>(world.agents.size()); ++agent) {
+    BodyFrames& frames = out.agents[agent];
+    if (world.agents[agent].present) {
+      compute_body_frames(scene, world, agent, frames);
+    } else {
+      frames.links.clear();
+      frames.hands.clear();
+    }
+  }
+}
+
+const BodyFrames& RobotFramesCache::frames(const SceneModel& scene, const WorldState& world,
+                                           int agent) {
+  assert(scene.agents[agent].kind == AgentModel::Kind::kRobot);
+  const AgentState& state = world.agents[agent];
+  if (remember_) {
+    for (const Entry& entry : entries_) {
+      if (entry.agent == agent && same_bits(entry.base, state.base) &&
+          same_bits(entry.joints, state.joints)) {
+        return entry.frames;
+      }
+    }
+  }
+  Entry& entry = entries_.emplace_back();
+  entry.agent = agent;
+  entry.base = state.base;
+  entry.joints = state.joints;
+  compute_body_frames(scene, world, agent, entry.frames);
+  return entry.frames;
+}
 
 double gaze_yaw(const SceneModel& scene, const WorldState& world, int agent) {
   const AgentModel& model = scene.agents[agent];
@@ -65,11 +130,7 @@ Pose eye_pose(const SceneModel& scene, const WorldState& world, int agent) {
     robot_link_poses(scene, world, agent, links);
     return links[model.robot->eyes().link] * model.robot->eyes().offset;
   }
-  const AgentState& state = world.agents[agent];
-  const double yaw = gaze_yaw(scene, world, agent);
-  const double forward = kEyeForwardOfHeadRadius * model.body.head_radius;
-  Pose2 planar{state.base.x + forward * std::cos(yaw), state.base.y + forward * std::sin(yaw), yaw};
-  return to_pose(planar, model.body.eye_height);
+  return human_eye_pose(model, world.agents[agent], gaze_yaw(scene, world, agent));
 }
 
 Pose hand_pose(const SceneModel& scene, const WorldState& world, int agent, int hand) {
@@ -85,17 +146,24 @@ Pose hand_pose(const SceneModel& scene, const WorldState& world, int agent, int 
 
 void append_agent_shapes(const SceneModel& scene, const WorldState& world, int agent,
                          std::vector<PlacedShape>& out) {
+  BodyFrames frames;
+  if (scene.agents[agent].kind == AgentModel::Kind::kRobot) {
+    robot_link_poses(scene, world, agent, frames.links);
+  }
+  append_agent_shapes(scene, world, agent, frames, out);
+}
+
+void append_agent_shapes(const SceneModel& scene, const WorldState& world, int agent,
+                         const BodyFrames& frames, std::vector<PlacedShape>& out) {
   const AgentModel& model = scene.agents[agent];
   const AgentState& state = world.agents[agent];
   if (model.kind == AgentModel::Kind::kRobot) {
-    std::vector<Pose> links;
-    robot_link_poses(scene, world, agent, links);
     const std::vector<RobotLink>& robot_links = model.robot->links();
     for (int link = 0; link < static_cast<int>(robot_links.size()); ++link) {
       for (const LinkShape& shape : robot_links[link].shapes) {
         PlacedShape placed;
         placed.shape = shape.shape;
-        placed.pose = links[link] * shape.origin;
+        placed.pose = frames.links[link] * shape.origin;
         placed.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, link};
         out.push_back(placed);
       }
@@ -124,7 +192,16 @@ PlacedShape object_shape(const SceneModel& scene, const WorldState& world, int o
 }
 
 std::vector<PlacedShape> world_shapes(const SceneModel& scene, const WorldState& world) {
+  Kinematics kinematics;
+  compute_kinematics(scene, world, kinematics);
   std::vector<PlacedShape> shapes;
+  world_shapes(scene, world, kinematics, shapes);
+  return shapes;
+}
+
+void world_shapes(const SceneModel& scene, const WorldState& world, const Kinematics& kinematics,
+                  std::vector<PlacedShape>& shapes) {
+  shapes.clear();
   shapes.reserve(scene.bodies.size() + scene.objects.size() + 16 * scene.agents.size());
   for (int i = 0; i < static_cast<int>(scene.bodies.size()); ++i) {
     PlacedShape placed;
@@ -137,9 +214,10 @@ std::vector<PlacedShape> world_shapes(const SceneModel& scene, const WorldState&
     if (world.objects[i].present) shapes.push_back(object_shape(scene, world, i));
   }
   for (int i = 0; i < static_cast<int>(scene.agents.size()); ++i) {
-    if (world.agents[i].present) append_agent_shapes(scene, world, i, shapes);
+    if (world.agents[i].present) {
+      append_agent_shapes(scene, world, i, kinematics.agents[i], shapes);
+    }
   }
-  return shapes;
 }
 
 void apply_holding(const SceneModel& scene, WorldState& world) {
@@ -158,6 +236,22 @@ void apply_holding(const SceneModel& scene, WorldState& world) {
       if (object.hand >= model.hands) continue;
       object.pose = human_hand_pose(model, world.agents[agent], object.hand);
     }
+  }
+}
+
+void apply_holding(const SceneModel& scene, WorldState& world, const Kinematics& kinematics) {
+  for (ObjectState& object : world.objects) {
+    const int agent = object.holder;
+    if (agent < 0 || agent >= static_cast<int>(scene.agents.size()) || object.hand < 0) continue;
+    const AgentModel& model = scene.agents[agent];
+    const int hands =
+        model.kind == AgentModel::Kind::kRobot ? int(model.robot->hands().size()) : model.hands;
+    if (object.hand >= hands) continue;
+    const std::vector<Pose>& frames = kinematics.agents[agent].hands;
+    // An absent holder has no frames in the kinematics: its hand is where its state puts it.
+    object.pose = object.hand < static_cast<int>(frames.size())
+                      ? frames[object.hand]
+                      : hand_pose(scene, world, agent, object.hand);
   }
 }
 

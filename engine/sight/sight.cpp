@@ -76,17 +76,6 @@ double bounding_radius(const Shape& shape) {
   return 0;
 }
 
-bool SightIgnore::ignores(const ShapeOwner& owner) const {
-  for (int i = 0; i < count; ++i) {
-    const ShapeOwner& ignored = owners[i];
-    if (ignored.kind == owner.kind && ignored.index == owner.index &&
-        (whole_owner[i] || ignored.part == owner.part)) {
-      return true;
-    }
-  }
-  return false;
-}
-
 SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shapes)) {
   std::vector<Aabb> boxes;
   boxes.reserve(shapes_.size());
@@ -128,7 +117,14 @@ bool SightIndex::blocks(const Prepared& shape, const Vec3& from, const Vec3& del
   if (shape.kind == ShapeKind::kSphere) {
     return segment_enters_ball(from, delta, shape.centre, shape.half.x());
   }
-  const Vec3 origin = shape.shape_from_world_rotation * (from - shape.centre);
+  return blocks(shape, from, shape.shape_from_world_rotation * (from - shape.centre), delta);
+}
+
+bool SightIndex::blocks(const Prepared& shape, const Vec3& from, const Vec3& origin,
+                        const Vec3& delta) const {
+  if (shape.kind == ShapeKind::kSphere) {
+    return segment_enters_ball(from, delta, shape.centre, shape.half.x());
+  }
   const Vec3 direction = shape.shape_from_world_rotation * delta;
   double lo = 0;
   double hi = 1;
@@ -202,52 +198,88 @@ bool SightIndex::line_clear(const Vec3& from, const Vec3& to, const SightIgnore&
   return true;
 }
 
+bool SightIndex::may_block(int i, const Vec3& from, const Vec3& axis, double axis_squared,
+                           double radius) const {
+  const Prepared& shape = prepared_[i];
+  const Vec3 offset = shape.centre - from;
+  const double t = axis_squared > 0 ? std::clamp(offset.dot(axis) / axis_squared, 0.0, 1.0) : 0.0;
+  const double reach = shape.ball_radius + radius + 1e-9;
+  if ((offset - t * axis).squaredNorm() >= reach * reach) return false;
+  // Balls are loose around flat shapes (walls, table tops): also ask the shape's bounding box
+  // grown by `radius`, which holds every point within `radius` of the box.
+  double lo = 0;
+  double hi = 1;
+  for (int a = 0; a < 3; ++a) {
+    const double low = bounds_[a * padded_ + i] - radius;
+    const double high = bounds_[(a + 3) * padded_ + i] + radius;
+    if (axis[a] == 0) {
+      if (!(from[a] >= low && from[a] <= high)) return false;
+      continue;
+    }
+    double t0 = (low - from[a]) / axis[a];
+    double t1 = (high - from[a]) / axis[a];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+    if (!(lo <= hi)) return false;
+  }
+  return true;
+}
+
+void SightIndex::add_candidate(int i, SightBundle& bundle) const {
+  const Prepared& shape = prepared_[i];
+  bundle.candidates_.push_back(i);
+  // Spheres are tested in world coordinates; the others from `from` in their own frame.
+  bundle.origins_.push_back(
+      shape.kind == ShapeKind::kSphere
+          ? Vec3(bundle.from_)
+          : Vec3(shape.shape_from_world_rotation * (bundle.from_ - shape.centre)));
+}
+
 void SightIndex::gather(const Vec3& from, const Vec3& centre, double radius,
                         const SightIgnore& ignore, SightBundle& bundle) const {
   bundle.from_ = from;
   bundle.centre_ = centre;
   bundle.radius_ = radius;
   bundle.candidates_.clear();
+  bundle.origins_.clear();
   // Every segment from `from` to a point p within `radius` of `centre` stays within `radius`
   // of the segment from `from` to `centre` (its point at t is t * (p - centre) away), so a
   // shape whose ball is farther than that can block none of them.
   const Vec3 axis = centre - from;
   const double axis_squared = axis.squaredNorm();
   for (int i = 0; i < int(prepared_.size()); ++i) {
-    const Prepared& shape = prepared_[i];
-    if (ignore.count > 0 && ignore.ignores(shape.owner)) continue;
-    const Vec3 offset = shape.centre - from;
-    const double t = axis_squared > 0 ? std::clamp(offset.dot(axis) / axis_squared, 0.0, 1.0) : 0.0;
-    const double reach = shape.ball_radius + radius + 1e-9;
-    if ((offset - t * axis).squaredNorm() >= reach * reach) continue;
-    // Balls are loose around flat shapes (walls, table tops): also ask the shape's bounding box
-    // grown by `radius`, which holds every point within `radius` of the box.
-    double lo = 0;
-    double hi = 1;
-    bool touches = true;
-    for (int a = 0; a < 3 && touches; ++a) {
-      const double low = bounds_[a * padded_ + i] - radius;
-      const double high = bounds_[(a + 3) * padded_ + i] + radius;
-      if (axis[a] == 0) {
-        touches = from[a] >= low && from[a] <= high;
-        continue;
-      }
-      double t0 = (low - from[a]) / axis[a];
-      double t1 = (high - from[a]) / axis[a];
-      if (t0 > t1) std::swap(t0, t1);
-      lo = std::max(lo, t0);
-      hi = std::min(hi, t1);
-      touches = lo <= hi;
-    }
-    if (touches) bundle.candidates_.push_back(i);
+    if (ignore.count > 0 && ignore.ignores(prepared_[i].owner)) continue;
+    if (may_block(i, from, axis, axis_squared, radius)) add_candidate(i, bundle);
+  }
+}
+
+void SightIndex::gather_within(const SightBundle& within, const Vec3& centre, double radius,
+                               SightBundle& bundle) const {
+  assert((centre - within.centre_).norm() + radius <= within.radius_ * (1 + 1e-9) + 1e-9);
+  bundle.from_ = within.from_;
+  bundle.centre_ = centre;
+  bundle.radius_ = radius;
+  bundle.candidates_.clear();
+  bundle.origins_.clear();
+  const Vec3& from = within.from_;
+  const Vec3 axis = centre - from;
+  const double axis_squared = axis.squaredNorm();
+  for (std::size_t k = 0; k < within.candidates_.size(); ++k) {
+    const int i = within.candidates_[k];
+    if (!may_block(i, from, axis, axis_squared, radius)) continue;
+    bundle.candidates_.push_back(i);
+    bundle.origins_.push_back(within.origins_[k]);
   }
 }
 
 bool SightIndex::line_clear(const SightBundle& bundle, const Vec3& to) const {
   assert((to - bundle.centre_).norm() <= bundle.radius_ * (1 + 1e-9) + 1e-9);
   const Vec3 delta = to - bundle.from_;
-  for (int i : bundle.candidates_) {
-    if (blocks(prepared_[i], bundle.from_, delta)) return false;
+  for (std::size_t k = 0; k < bundle.candidates_.size(); ++k) {
+    if (blocks(prepared_[bundle.candidates_[k]], bundle.from_, bundle.origins_[k], delta)) {
+      return false;
+    }
   }
   return true;
 }

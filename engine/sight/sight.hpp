@@ -18,7 +18,16 @@ struct SightIgnore {
     whole_owner[count] = whole;
     ++count;
   }
-  bool ignores(const ShapeOwner& owner) const;
+  bool ignores(const ShapeOwner& owner) const {
+    for (int i = 0; i < count; ++i) {
+      const ShapeOwner& ignored = owners[i];
+      if (ignored.kind == owner.kind && ignored.index == owner.index &&
+          (whole_owner[i] || ignored.part == owner.part)) {
+        return true;
+      }
+    }
+    return false;
+  }
 };
 
 /// Radius of the smallest ball about a shape's origin that contains the shape.
@@ -39,6 +48,8 @@ class SightBundle {
   Vec3 centre_ = Vec3::Zero();
   double radius_ = 0;
   std::vector<int> candidates_;  ///< indices into the index's prepared shapes, in test order
+  /// `from` in each candidate's own frame, computed once for all the bundle's lines.
+  std::vector<Vec3> origins_;
 };
 
 /// The shapes of one world, prepared for fast segment queries (built once per world and frame).
@@ -57,6 +68,11 @@ class SightIndex {
   /// point within `radius` of `centre` (perception: one eye, one target shape's sample points).
   void gather(const Vec3& from, const Vec3& centre, double radius, const SightIgnore& ignore,
               SightBundle& bundle) const;
+  /// The same bundle as `gather(within.from(), centre, radius, ignore, bundle)` (same shapes, same
+  /// order), found among `within`'s shapes only: `within` was gathered with the same `ignore`
+  /// for a ball that holds this one (one target's shapes: gather for all, then for each).
+  void gather_within(const SightBundle& within, const Vec3& centre, double radius,
+                     SightBundle& bundle) const;
   /// The same answer as `line_clear(bundle.from(), to, ignore)` for `to` within the gathered
   /// ball, testing only the bundle's shapes.
   bool line_clear(const SightBundle& bundle, const Vec3& to) const;
@@ -72,6 +88,13 @@ class SightIndex {
     ShapeOwner owner;
   };
   bool blocks(const Prepared& shape, const Vec3& from, const Vec3& delta) const;
+  /// `blocks` with `from` already in the shape's frame (`origin`; spheres use `from`).
+  bool blocks(const Prepared& shape, const Vec3& from, const Vec3& origin, const Vec3& delta) const;
+  /// Whether shape `i` may block a segment from `from` to a point within `radius` of `centre`
+  /// (`axis` = centre - from); gather's test, shared by both gathers.
+  bool may_block(int i, const Vec3& from, const Vec3& axis, double axis_squared,
+                 double radius) const;
+  void add_candidate(int i, SightBundle& bundle) const;
 
   std::vector<PlacedShape> shapes_;
   std::vector<Prepared> prepared_;  ///< largest bounding boxes first: likely blockers early

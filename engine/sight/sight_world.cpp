@@ -1,0 +1,355 @@
+// A world prepared once for everyone who perceives it: viewpoints, sample points, sightings.
+#include "engine/sight/sight_world.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace selfsim {
+
+namespace {
+
+// Surface samples sit this fraction of the way out from the centre, just inside the surface,
+// so that an object resting on a table is not decided by a line ending exactly on the table.
+constexpr double kSurfaceInset = 0.95;
+
+// Directions from a shape's centre to its surface samples: the six local axes, then the eight
+// diagonals of a cube.
+const Vec3& sample_direction(int k) {
+  static const double d = 1 / std::sqrt(3.0);
+  static const Vec3 directions[14] = {
+      Vec3(1, 0, 0),  Vec3(-1, 0, 0),  Vec3(0, 1, 0),   Vec3(0, -1, 0),  Vec3(0, 0, 1),
+      Vec3(0, 0, -1), Vec3(d, d, d),   Vec3(-d, d, d),  Vec3(d, -d, d),  Vec3(-d, -d, d),
+      Vec3(d, d, -d), Vec3(-d, d, -d), Vec3(d, -d, -d), Vec3(-d, -d, -d)};
+  return directions[k];
+}
+
+// How far from the centre the surface is along the unit local direction `u`.
+double surface_distance(const Shape& shape, const Vec3& u) {
+  constexpr double kHuge = 1e300;
+  const double across = std::sqrt(u.x() * u.x() + u.y() * u.y());
+  const double half_length = shape.length / 2;
+  switch (shape.kind) {
+    case ShapeKind::kBox: {
+      double distance = kHuge;
+      for (int axis = 0; axis < 3; ++axis) {
+        if (u[axis] != 0) distance = std::min(distance, shape.size[axis] / 2 / std::abs(u[axis]));
+      }
+      return distance;
+    }
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCylinder:
+      return std::min(across > 0 ? shape.radius / across : kHuge,
+                      u.z() != 0 ? half_length / std::abs(u.z()) : kHuge);
+    case ShapeKind::kCapsule: {
+      if (across > 0 && std::abs(u.z()) * shape.radius / across <= half_length) {
+        return shape.radius / across;
+      }
+      // On a cap: |s u - (0, 0, +-h)| = r, the far root.
+      const double along = half_length * std::abs(u.z());
+      return along +
+             std::sqrt(along * along - half_length * half_length + shape.radius * shape.radius);
+    }
+  }
+  return 0;
+}
+
+// The kind of owner a target is, as an index into the owner groups: objects, then agents.
+int owner_slot(const SceneModel& scene, const ShapeOwner& owner) {
+  switch (owner.kind) {
+    case ShapeOwner::Kind::kObject:
+      return owner.index >= 0 && owner.index < int(scene.objects.size()) ? owner.index : -1;
+    case ShapeOwner::Kind::kAgent:
+      return owner.index >= 0 && owner.index < int(scene.agents.size())
+                 ? int(scene.objects.size()) + owner.index
+                 : -1;
+    case ShapeOwner::Kind::kStatic:
+      break;
+  }
+  return -1;
+}
+
+ShapeOwner object_owner(int object) { return ShapeOwner{ShapeOwner::Kind::kObject, object, 0}; }
+ShapeOwner agent_owner(int agent) { return ShapeOwner{ShapeOwner::Kind::kAgent, agent, 0}; }
+
+}  // namespace
+
+Vec3 sample_point(const PlacedShape& shape, int k) {
+  if (k < 0) return shape.pose.translation();
+  const Vec3& u = sample_direction(k);
+  return shape.pose * (u * (kSurfaceInset * surface_distance(shape.shape, u)));
+}
+
+Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye) {
+  const AgentModel& model = scene.agents[observer];
+  Viewpoint view;
+  view.eye = eye.translation();
+  view.eye_from_world = eye.inverse();
+  view.half_horizontal = model.fov_horizontal_deg * M_PI / 360;
+  view.half_vertical = model.fov_vertical_deg * M_PI / 360;
+  view.tan_half_horizontal = std::tan(std::min(view.half_horizontal, M_PI / 2 - 1e-9));
+  view.tan_half_vertical = std::tan(std::min(view.half_vertical, M_PI / 2 - 1e-9));
+  view.range = model.range;
+  const int head_part =
+      model.kind == AgentModel::Kind::kRobot && model.robot ? model.robot->eyes().link : 1;
+  view.head = ShapeOwner{ShapeOwner::Kind::kAgent, observer, head_part};
+  return view;
+}
+
+void perceived_gazes(const SceneModel& scene, const WorldState& world, std::vector<double>& out) {
+  out.assign(world.agents.size(), 0.0);
+  for (int agent = 0; agent < int(world.agents.size()); ++agent) {
+    if (world.agents[agent].present && scene.agents[agent].kind == AgentModel::Kind::kHuman) {
+      out[agent] = gaze_yaw(scene, world, agent);
+    }
+  }
+}
+
+SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
+                       const SightIndex* index)
+    : scene_(scene), world_(&world), kinematics_(std::move(kinematics)), index_(index) {
+  if (index_ == nullptr) {
+    std::vector<PlacedShape> shapes;
+    world_shapes(scene_, world, kinematics_, shapes);
+    own_index_ = std::make_unique<SightIndex>(std::move(shapes));
+    index_ = own_index_.get();
+  }
+  gazes_.assign(world.agents.size(), 0.0);
+  for (int agent = 0; agent < int(world.agents.size()); ++agent) {
+    if (world.agents[agent].present && scene_.agents[agent].kind == AgentModel::Kind::kHuman) {
+      gazes_[agent] = kinematics_.agents[agent].gaze_yaw;
+    }
+  }
+  // Each owner's shapes, grouped (a counting sort that keeps the index's order within one).
+  const std::vector<PlacedShape>& shapes = index_->shapes();
+  const int owners = int(scene_.objects.size() + scene_.agents.size());
+  owner_first_.assign(owners + 1, 0);
+  for (const PlacedShape& shape : shapes) {
+    const int slot = owner_slot(scene_, shape.owner);
+    if (slot >= 0) ++owner_first_[slot + 1];
+  }
+  for (int slot = 0; slot < owners; ++slot) owner_first_[slot + 1] += owner_first_[slot];
+  by_owner_.resize(owner_first_[owners]);
+  std::vector<int> next(owner_first_.begin(), owner_first_.end() - 1);
+  for (int i = 0; i < int(shapes.size()); ++i) {
+    const int slot = owner_slot(scene_, shapes[i].owner);
+    if (slot >= 0) by_owner_[next[slot]++] = i;
+  }
+  point_first_.assign(shapes.size(), -1);
+  viewpoints_.resize(scene_.agents.size());
+  viewpoint_ready_.assign(scene_.agents.size(), 0);
+  sightings_.resize(scene_.agents.size());
+  sighting_ready_.assign(scene_.agents.size(), 0);
+}
+
+bool SightWorld::places(int observer) const {
+  return observer >= 0 && observer < int(scene_.agents.size()) &&
+         observer < int(world_->agents.size()) && world_->agents[observer].present;
+}
+
+const Viewpoint& SightWorld::viewpoint(int observer) {
+  assert(places(observer));
+  if (!viewpoint_ready_[observer]) {
+    viewpoints_[observer] = make_viewpoint(scene_, observer, kinematics_.agents[observer].eye);
+    viewpoint_ready_[observer] = 1;
+  }
+  return viewpoints_[observer];
+}
+
+std::pair<int, int> SightWorld::shapes_of(const ShapeOwner& target) const {
+  const int slot = owner_slot(scene_, target);
+  if (slot < 0) return {0, 0};
+  return {owner_first_[slot], owner_first_[slot + 1]};
+}
+
+const Vec3* SightWorld::sample_points(int shape, int surface_points) {
+  if (point_first_[shape] < 0) {
+    point_first_[shape] = int(points_.size());
+    const PlacedShape& placed = index_->shapes()[shape];
+    for (int k = -1; k < surface_points; ++k) points_.push_back(sample_point(placed, k));
+  }
+  return points_.data() + point_first_[shape];
+}
+
+double SightWorld::target_fraction(const Viewpoint& view, const ShapeOwner& target,
+                                   int surface_points, double threshold) {
+  const auto [first, last] = shapes_of(target);
+  const int per_shape = 1 + surface_points;
+  const int total = (last - first) * per_shape;
+  if (total == 0) return 0.0;
+  const std::vector<PlacedShape>& shapes = index_->shapes();
+  // First the points in view (cheap): a target with too few of them is not seen, whatever the
+  // sight lines say, and needs no line at all.
+  in_view_shapes_.clear();
+  in_view_points_.clear();
+  for (int k = first; k < last; ++k) {
+    const int shape = by_owner_[k];
+    const PlacedShape& placed = shapes[shape];
+    const Vec3& centre = placed.pose.translation();
+    // Wholly out of range: none of its points can be seen.
+    if ((centre - view.eye).norm() - bounding_radius(placed.shape) > view.range) continue;
+    const Vec3* points = sample_points(shape, surface_points);
+    const int before = int(in_view_points_.size());
+    for (int p = 0; p < per_shape; ++p) {
+      if (view.in_view(points[p])) in_view_points_.push_back(points[p]);
+    }
+    const int count = int(in_view_points_.size()) - before;
+    if (count > 0) in_view_shapes_.push_back(InView{shape, before, count});
+  }
+  int remaining = int(in_view_points_.size());
+  if (double(remaining) / total < threshold) return -1;
+  SightIgnore ignore;
+  ignore.add(target, true);
+  ignore.add(view.head, false);
+  // One gather around all the target's shapes in view, then each shape's bundle from it: the
+  // same bundles as gathering each from every shape of the world, found among fewer.
+  const bool nested = in_view_shapes_.size() > 1;
+  if (nested) {
+    Vec3 low = Vec3::Constant(1e300), high = Vec3::Constant(-1e300);
+    for (const InView& entry : in_view_shapes_) {
+      low = low.cwiseMin(shapes[entry.shape].pose.translation());
+      high = high.cwiseMax(shapes[entry.shape].pose.translation());
+    }
+    const Vec3 centre = (low + high) / 2;
+    double radius = 0;
+    for (const InView& entry : in_view_shapes_) {
+      const PlacedShape& placed = shapes[entry.shape];
+      radius = std::max(
+          radius, (placed.pose.translation() - centre).norm() + bounding_radius(placed.shape));
+    }
+    // Wider by far more than rounding, so that the outer gather never misses a shape an inner
+    // one would take.
+    index_->gather(view.eye, centre, radius * (1 + 1e-9) + 1e-6, ignore, coarse_);
+  }
+  int visible = 0;
+  for (const InView& entry : in_view_shapes_) {
+    const PlacedShape& placed = shapes[entry.shape];
+    const Vec3& centre = placed.pose.translation();
+    const double radius = bounding_radius(placed.shape);
+    if (nested) {
+      index_->gather_within(coarse_, centre, radius, bundle_);
+    } else {
+      index_->gather(view.eye, centre, radius, ignore, bundle_);
+    }
+    for (int p = 0; p < entry.count; ++p) {
+      if (index_->line_clear(bundle_, in_view_points_[entry.first + p])) ++visible;
+      --remaining;
+      if (double(visible + remaining) / total < threshold) return -1;
+    }
+  }
+  return double(visible) / total;
+}
+
+const Sighting& SightWorld::sighting(int observer) {
+  static const Sighting kNothing;
+  if (!places(observer)) return kNothing;
+  Sighting& sighting = sightings_[observer];
+  if (sighting_ready_[observer]) return sighting;
+  ++sightings_computed_;
+  const Viewpoint& view = viewpoint(observer);
+  const double threshold = scene_.visibility_threshold;
+  for (int object = 0; object < int(world_->objects.size()); ++object) {
+    if (!world_->objects[object].present) continue;
+    const double fraction =
+        target_fraction(view, object_owner(object), kObjectSurfacePoints, threshold);
+    if (fraction < threshold) continue;
+    sighting.objects.push_back(Sighting::Seen{object, fraction});
+  }
+  for (int agent = 0; agent < int(world_->agents.size()); ++agent) {
+    if (agent == observer || !world_->agents[agent].present) continue;
+    const double fraction =
+        target_fraction(view, agent_owner(agent), kBodySurfacePoints, threshold);
+    if (fraction < threshold) continue;
+    sighting.agents.push_back(Sighting::Seen{agent, fraction});
+  }
+  sighting_ready_[observer] = 1;
+  return sighting;
+}
+
+double SightWorld::visible_fraction(int observer, const ShapeOwner& target) {
+  if (!places(observer)) return 0;
+  if (target.kind == ShapeOwner::Kind::kObject) {
+    if (target.index < 0 || target.index >= int(world_->objects.size()) ||
+        !world_->objects[target.index].present) {
+      return 0;
+    }
+    return target_fraction(viewpoint(observer), target, kObjectSurfacePoints, -1);
+  }
+  if (target.kind == ShapeOwner::Kind::kAgent) {
+    if (target.index == observer || target.index < 0 ||
+        target.index >= int(world_->agents.size()) || !world_->agents[target.index].present) {
+      return 0;
+    }
+    return target_fraction(viewpoint(observer), target, kBodySurfacePoints, -1);
+  }
+  return 0;
+}
+
+bool SightWorld::place_in_view(int observer, const Vec3& point) {
+  if (!places(observer)) return false;
+  const Viewpoint& view = viewpoint(observer);
+  if (!view.in_view(point)) return false;
+  SightIgnore ignore;
+  ignore.add(view.head, false);
+  return index_->line_clear(view.eye, point, ignore);
+}
+
+bool SightWorld::looks_same(const WorldState& other, const std::vector<double>& other_gazes) const {
+  const WorldState& mine = *world_;
+  if (other.agents.size() != mine.agents.size() || other.objects.size() != mine.objects.size() ||
+      other_gazes.size() != gazes_.size()) {
+    return false;
+  }
+  // Agents first: where worlds differ, it is most often in where somebody is believed to be.
+  for (std::size_t a = 0; a < mine.agents.size(); ++a) {
+    const AgentState& left = mine.agents[a];
+    const AgentState& right = other.agents[a];
+    if (left.present != right.present) return false;
+    if (!left.present) continue;
+    if (!same_bits(left.base, right.base) || !same_bits(left.joints, right.joints) ||
+        !same_bits(&gazes_[a], &other_gazes[a], 1)) {
+      return false;
+    }
+  }
+  for (std::size_t o = 0; o < mine.objects.size(); ++o) {
+    const ObjectState& left = mine.objects[o];
+    const ObjectState& right = other.objects[o];
+    if (left.present != right.present) return false;
+    if (left.present && !same_bits(left.pose, right.pose)) return false;
+  }
+  return true;
+}
+
+SightWorlds::SightWorlds(const SceneModel& scene, Sharing sharing)
+    : scene_(scene), sharing_(sharing), robots_(sharing == Sharing::kShared) {}
+
+SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
+                                 const SightIndex* index) {
+  if (sharing_ == Sharing::kShared) {
+    perceived_gazes(scene_, world, gazes_);
+    if (likely != nullptr && likely->looks_same(world, gazes_)) return *likely;
+    for (const std::unique_ptr<SightWorld>& prepared : worlds_) {
+      if (prepared.get() != likely && prepared->looks_same(world, gazes_)) return *prepared;
+    }
+  }
+  Kinematics kinematics;
+  kinematics.agents.resize(world.agents.size());
+  for (int agent = 0; agent < int(world.agents.size()); ++agent) {
+    if (!world.agents[agent].present) continue;
+    if (scene_.agents[agent].kind == AgentModel::Kind::kRobot) {
+      kinematics.agents[agent] = robots_.frames(scene_, world, agent);
+    } else {
+      compute_body_frames(scene_, world, agent, kinematics.agents[agent]);
+    }
+  }
+  worlds_.push_back(std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index));
+  return *worlds_.back();
+}
+
+int SightWorlds::sightings_computed() const {
+  int count = 0;
+  for (const std::unique_ptr<SightWorld>& world : worlds_) count += world->sightings_computed();
+  return count;
+}
+
+}  // namespace selfsim

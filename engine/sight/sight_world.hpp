@@ -1,0 +1,180 @@
+// One world prepared for perception and shared by all who look at it, and the pool of such
+// worlds that one update of a tree of minds perceives.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "engine/model/bodies.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/model/world.hpp"
+#include "engine/sight/sight.hpp"
+
+namespace selfsim {
+
+/// Whether one update shares perception between the minds it updates (the default) or lets
+/// each compute its own. Both give the same answers, bit for bit: tests and a benchmark compare.
+enum class Sharing { kShared, kNone };
+
+/// Surface points sampled on each object, and on each shape of an agent's body.
+constexpr int kObjectSurfacePoints = 14;
+constexpr int kBodySurfacePoints = 6;
+
+/// Sample point `k` of a placed shape, in world coordinates: its centre for k = -1, else the
+/// point just inside its surface in direction k from the centre (the six local axes, then the
+/// eight diagonals of a cube).
+Vec3 sample_point(const PlacedShape& shape, int k);
+
+/// What one observer's eyes tell of one world: the objects and agents it sees (at least the
+/// scene's visibility threshold of their sample points in clear sight), and how much of each.
+struct Sighting {
+  struct Seen {
+    int index = -1;  ///< object or agent index
+    double visible_fraction = 0;
+  };
+  std::vector<Seen> objects;  ///< in object order
+  std::vector<Seen> agents;   ///< in agent order
+};
+
+/// Where an observer looks from and what it can see: its eye, field of view, range, and its
+/// own head (which never blocks its view).
+struct Viewpoint {
+  Vec3 eye = Vec3::Zero();
+  Pose eye_from_world = Pose::Identity();
+  double half_horizontal = 0;  ///< radians
+  double half_vertical = 0;
+  double tan_half_horizontal = 0;
+  double tan_half_vertical = 0;
+  double range = 0;
+  ShapeOwner head;
+
+  /// Within range and the field of view (not asking whether the line is clear).
+  bool in_view(const Vec3& point) const {
+    const Vec3 q = eye_from_world * point;
+    if (q.squaredNorm() > range * range) return false;
+    // The tangent forms avoid atan2 on the common case of half-angles under 90 degrees.
+    if (half_horizontal < M_PI / 2) {
+      if (!(q.x() > 0 && std::abs(q.y()) <= tan_half_horizontal * q.x())) return false;
+    } else if (half_horizontal < M_PI && std::abs(std::atan2(q.y(), q.x())) > half_horizontal) {
+      return false;
+    }
+    if (half_vertical < M_PI / 2) {
+      return q.z() * q.z() <=
+             tan_half_vertical * tan_half_vertical * (q.x() * q.x() + q.y() * q.y());
+    }
+    return true;
+  }
+};
+
+/// The viewpoint of `observer` whose eye frame is `eye`.
+Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye);
+
+/// Each agent's gaze heading as perception sees it (gaze_yaw() of each present human, 0 for
+/// robots and absent agents), written into `out`: with the bodies, what decides a world's look.
+void perceived_gazes(const SceneModel& scene, const WorldState& world, std::vector<double>& out);
+
+/// One world prepared for perception: its kinematics, shapes and sight index, each target's
+/// sample points, and each observer's viewpoint and sighting, each computed once (on first use)
+/// and then shared by everyone who looks at this world or at one that looks the same. Not a
+/// value: it lives for one update, and refers to the world it was prepared from.
+class SightWorld {
+ public:
+  /// Prepares `world` (which must outlive this) by its `kinematics`; `index`, when given, must
+  /// hold world_shapes(scene, world) and outlive this, otherwise the index is built here.
+  SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
+             const SightIndex* index = nullptr);
+  SightWorld(const SightWorld&) = delete;
+  SightWorld& operator=(const SightWorld&) = delete;
+
+  const SceneModel& scene() const { return scene_; }
+  const Kinematics& kinematics() const { return kinematics_; }
+  const SightIndex& index() const { return *index_; }
+  /// Whether `observer` is an agent this world places (otherwise it perceives nothing).
+  bool places(int observer) const;
+  /// The viewpoint of `observer`, which this world must place.
+  const Viewpoint& viewpoint(int observer);
+  /// What `observer` sees here (empty when this world does not place it).
+  const Sighting& sighting(int observer);
+  /// The exact fraction of `target`'s sample points that `observer` sees (0 when either is
+  /// absent, or the target is the observer).
+  double visible_fraction(int observer, const ShapeOwner& target);
+  /// Whether `point` is in `observer`'s view with a clear line of sight, only its own head
+  /// ignored (false when this world does not place it).
+  bool place_in_view(int observer, const Vec3& point);
+  /// Whether `other`, whose perceived_gazes are `other_gazes`, looks the same to perception as
+  /// this world: the same present objects at the same poses, the same present agents with the
+  /// same bases, joints and gazes, bit for bit. Every sighting is then the same in both; what
+  /// percepts read off a world beyond its look (who holds what) is read from the world itself.
+  bool looks_same(const WorldState& other, const std::vector<double>& other_gazes) const;
+  /// How many sightings were computed here (each observer's at most once).
+  int sightings_computed() const { return sightings_computed_; }
+
+ private:
+  /// The fraction of `target`'s sample points seen from `view`, or -1 once it is sure to be
+  /// under `threshold` (then the exact value does not matter).
+  double target_fraction(const Viewpoint& view, const ShapeOwner& target, int surface_points,
+                         double threshold);
+  /// The sample points of shape `shape` (an index into index().shapes()), computed once.
+  const Vec3* sample_points(int shape, int surface_points);
+  /// The shapes of `target`, as a range of `by_owner_`.
+  std::pair<int, int> shapes_of(const ShapeOwner& target) const;
+
+  const SceneModel& scene_;
+  const WorldState* world_;
+  Kinematics kinematics_;
+  std::vector<double> gazes_;
+  std::unique_ptr<SightIndex> own_index_;
+  const SightIndex* index_ = nullptr;
+  std::vector<int> by_owner_;     ///< shape indices grouped by owner: objects, then agents
+  std::vector<int> owner_first_;  ///< objects, then agents: start of each owner's group; + end
+  std::vector<int> point_first_;  ///< per shape: start of its sample points in points_, or -1
+  std::vector<Vec3> points_;
+  std::vector<Viewpoint> viewpoints_;
+  std::vector<char> viewpoint_ready_;
+  std::vector<Sighting> sightings_;
+  std::vector<char> sighting_ready_;
+  int sightings_computed_ = 0;
+  // Scratch space for target_fraction: the points in view, grouped by shape, and the bundles.
+  struct InView {
+    int shape;
+    int first;  ///< into in_view_points_
+    int count;
+  };
+  std::vector<InView> in_view_shapes_;
+  std::vector<Vec3> in_view_points_;
+  SightBundle coarse_;
+  SightBundle bundle_;
+};
+
+/// The worlds that one update of a tree of minds perceives, each prepared once: a world that
+/// looks the same as one already prepared (SightWorld::looks_same, an exact comparison) is
+/// given that one, with its kinematics, sight index and every sighting already computed. Robot
+/// kinematics are shared by state across worlds too. Lives for one update, outside every value.
+class SightWorlds {
+ public:
+  explicit SightWorlds(const SceneModel& scene, Sharing sharing = Sharing::kShared);
+  SightWorlds(const SightWorlds&) = delete;
+  SightWorlds& operator=(const SightWorlds&) = delete;
+
+  /// `world` prepared: `likely` when it looks the same, else another prepared world that does,
+  /// else a new one (by `index` when given: it must hold world_shapes(scene, world)). `world`
+  /// must stay unchanged while this pool lives. With Sharing::kNone, always a new one.
+  SightWorld& prepare(const WorldState& world, SightWorld* likely = nullptr,
+                      const SightIndex* index = nullptr);
+  /// Robot body frames by state, shared by every world of this update.
+  RobotFramesCache& robot_frames() { return robots_; }
+  const SceneModel& scene() const { return scene_; }
+  /// How many distinct worlds were prepared, and how many sightings computed in all.
+  int worlds_prepared() const { return static_cast<int>(worlds_.size()); }
+  int sightings_computed() const;
+
+ private:
+  const SceneModel& scene_;
+  Sharing sharing_;
+  RobotFramesCache robots_;
+  std::vector<std::unique_ptr<SightWorld>> worlds_;
+  std::vector<double> gazes_;
+};
+
+}  // namespace selfsim
