@@ -122,7 +122,11 @@ void perceive(SightWorld& prepared, const WorldState& world, int observer,
     seen.visible_fraction = sighting.agents[i].visible_fraction;
     seen.state = world.agents[agent];
     seen.recorded_gaze_yaw = seen.state.gaze_yaw;
-    seen.state.gaze_yaw = gaze_yaw(scene, world, agent);
+    // Where it looks: a human's gaze is in the prepared kinematics (the same in every world
+    // that looks the same); a robot looks through its eye link, and its state is as recorded.
+    seen.state.gaze_yaw = scene.agents[agent].kind == AgentModel::Kind::kHuman
+                              ? prepared.kinematics().agents[agent].gaze_yaw
+                              : gaze_yaw(scene, world, agent);
     // What an agent holds is part of what is seen of it only where the object itself is seen.
     for (int& held : seen.state.held) {
       if (held >= 0 && !out.sees_holding(agent, held)) held = -1;

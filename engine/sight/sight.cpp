@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace selfsim {
@@ -60,6 +61,30 @@ inline bool segment_enters_ball(const Vec3& origin, const Vec3& delta, const Vec
   return (offset + t * delta).squaredNorm() < radius * radius;
 }
 
+// 1 / d per axis, a tiny component replaced by a tiny stand-in of the same sign (as in
+// line_clear's prefilter) so that the slab tests below need no branch and never meet 0 * inf.
+inline Vec3 inverse_of(const Vec3& d) {
+  auto inverse = [](double x) {
+    constexpr double kTiny = 1e-20;
+    return 1.0 / (std::abs(x) < kTiny ? std::copysign(kTiny, x) : x);
+  };
+  return Vec3(inverse(d.x()), inverse(d.y()), inverse(d.z()));
+}
+
+// Does the segment from + t * d, t in [0, 1], meet the box [low, high] (`inverse`: 1 / d by
+// inverse_of)? Touching counts.
+inline bool slab_interval_meets(const Vec3& from, const Vec3& inverse, const Vec3& low,
+                                const Vec3& high) {
+  const double x0 = (low.x() - from.x()) * inverse.x(), x1 = (high.x() - from.x()) * inverse.x();
+  const double y0 = (low.y() - from.y()) * inverse.y(), y1 = (high.y() - from.y()) * inverse.y();
+  const double z0 = (low.z() - from.z()) * inverse.z(), z1 = (high.z() - from.z()) * inverse.z();
+  const double lo = std::max(std::max(std::min(x0, x1), std::min(y0, y1)),
+                             std::max(std::min(z0, z1), 0.0));
+  const double hi = std::min(std::min(std::max(x0, x1), std::max(y0, y1)),
+                             std::min(std::max(z0, z1), 1.0));
+  return lo <= hi;
+}
+
 }  // namespace
 
 double bounding_radius(const Shape& shape) {
@@ -96,11 +121,13 @@ SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shap
   for (std::size_t slot = 0; slot < order.size(); ++slot) {
     const PlacedShape& placed = shapes_[order[slot]];
     const Aabb& box = boxes[order[slot]];
+    Prepared prepared;
     for (int axis = 0; axis < 3; ++axis) {
       bounds_[axis * padded_ + slot] = float(box.min[axis]) - margin(box.min[axis]);
       bounds_[(axis + 3) * padded_ + slot] = float(box.max[axis]) + margin(box.max[axis]);
+      prepared.low[axis] = bounds_[axis * padded_ + slot];
+      prepared.high[axis] = bounds_[(axis + 3) * padded_ + slot];
     }
-    Prepared prepared;
     prepared.shape_from_world_rotation = placed.pose.linear().transpose();
     prepared.centre = placed.pose.translation();
     prepared.kind = placed.shape.kind;
@@ -207,23 +234,96 @@ bool SightIndex::may_block(int i, const Vec3& from, const Vec3& axis, double axi
   if ((offset - t * axis).squaredNorm() >= reach * reach) return false;
   // Balls are loose around flat shapes (walls, table tops): also ask the shape's bounding box
   // grown by `radius`, which holds every point within `radius` of the box.
-  double lo = 0;
-  double hi = 1;
-  for (int a = 0; a < 3; ++a) {
-    const double low = bounds_[a * padded_ + i] - radius;
-    const double high = bounds_[(a + 3) * padded_ + i] + radius;
-    if (axis[a] == 0) {
-      if (!(from[a] >= low && from[a] <= high)) return false;
+  return box_meets(i, from, inverse_of(axis), radius);
+}
+
+bool SightIndex::box_meets(int i, const Vec3& from, const Vec3& inverse_axis,
+                           double radius) const {
+  const Prepared& shape = prepared_[i];
+  return slab_interval_meets(from, inverse_axis, shape.low - Vec3::Constant(radius),
+                             shape.high + Vec3::Constant(radius));
+}
+
+void SightIndex::look_from(const Vec3& eye, SightFan& fan) const {
+  fan.eye_ = eye;
+  fan.shapes_.resize(prepared_.size());
+  for (std::size_t i = 0; i < prepared_.size(); ++i) {
+    const Prepared& shape = prepared_[i];
+    SightFan::Seen& seen = fan.shapes_[i];
+    const Vec3 offset = shape.centre - eye;
+    const double distance = offset.norm();
+    if (distance <= shape.ball_radius) {
+      seen = SightFan::Seen{0, 0, 0, -1, 0, -std::numeric_limits<double>::infinity()};
       continue;
     }
-    double t0 = (low - from[a]) / axis[a];
-    double t1 = (high - from[a]) / axis[a];
-    if (t0 > t1) std::swap(t0, t1);
-    lo = std::max(lo, t0);
-    hi = std::min(hi, t1);
-    if (!(lo <= hi)) return false;
+    const double sine = shape.ball_radius / distance;
+    seen = SightFan::Seen{offset.x() / distance,
+                          offset.y() / distance,
+                          offset.z() / distance,
+                          std::sqrt(std::max(0.0, 1 - sine * sine)),
+                          sine,
+                          distance - shape.ball_radius};
   }
-  return true;
+}
+
+void SightIndex::gather(const SightFan& fan, const Vec3& centre, double radius,
+                        const SightIgnore& ignore, SightBundle& bundle) const {
+  const Vec3& from = fan.eye_;
+  const Vec3 axis = centre - from;
+  const double distance = axis.norm();
+  // An eye inside (or at) the target's ball: every direction is in the cone.
+  if (!(distance > radius * (1 + 1e-9) + 1e-9)) {
+    gather(from, centre, radius, ignore, bundle);
+    return;
+  }
+  bundle.from_ = from;
+  bundle.centre_ = centre;
+  bundle.radius_ = radius;
+  bundle.candidates_.clear();
+  bundle.origins_.clear();
+  // Every segment from the eye to a point within `radius` of `centre` lies within the cone
+  // tangent to that ball, and ends no farther than distance + radius: a shape whose ball lies
+  // outside the cone, or wholly beyond that, blocks none of them. Slacks far above rounding.
+  Cone cone;
+  cone.direction = axis / distance;
+  cone.sin_half = radius / distance;
+  cone.cos_half = std::sqrt(std::max(0.0, 1 - cone.sin_half * cone.sin_half));
+  cone.far = distance + radius + 1e-6 + 1e-9 * distance;
+  const Vec3 inverse_axis = inverse_of(axis);
+  for (int i = 0; i < int(prepared_.size()); ++i) {
+    if (!fan_admits(fan, i, cone)) continue;
+    if (ignore.count > 0 && ignore.ignores(prepared_[i].owner)) continue;
+    if (box_meets(i, from, inverse_axis, radius)) add_candidate(i, bundle);
+  }
+}
+
+void SightIndex::gather_within(const SightFan& fan, const SightBundle& within, const Vec3& centre,
+                               double radius, SightBundle& bundle) const {
+  const Vec3& from = fan.eye_;
+  assert(from == within.from_);
+  const Vec3 axis = centre - from;
+  const double distance = axis.norm();
+  if (!(distance > radius * (1 + 1e-9) + 1e-9)) {
+    gather_within(within, centre, radius, bundle);
+    return;
+  }
+  bundle.from_ = from;
+  bundle.centre_ = centre;
+  bundle.radius_ = radius;
+  bundle.candidates_.clear();
+  bundle.origins_.clear();
+  Cone cone;
+  cone.direction = axis / distance;
+  cone.sin_half = radius / distance;
+  cone.cos_half = std::sqrt(std::max(0.0, 1 - cone.sin_half * cone.sin_half));
+  cone.far = distance + radius + 1e-6 + 1e-9 * distance;
+  const Vec3 inverse_axis = inverse_of(axis);
+  for (std::size_t k = 0; k < within.candidates_.size(); ++k) {
+    const int i = within.candidates_[k];
+    if (!fan_admits(fan, i, cone) || !box_meets(i, from, inverse_axis, radius)) continue;
+    bundle.candidates_.push_back(i);
+    bundle.origins_.push_back(within.origins_[k]);
+  }
 }
 
 void SightIndex::add_candidate(int i, SightBundle& bundle) const {
@@ -275,11 +375,18 @@ void SightIndex::gather_within(const SightBundle& within, const Vec3& centre, do
 
 bool SightIndex::line_clear(const SightBundle& bundle, const Vec3& to) const {
   assert((to - bundle.centre_).norm() <= bundle.radius_ * (1 + 1e-9) + 1e-9);
-  const Vec3 delta = to - bundle.from_;
+  const Vec3& from = bundle.from_;
+  const Vec3 delta = to - from;
+  const Vec3 inverse = inverse_of(delta);
   for (std::size_t k = 0; k < bundle.candidates_.size(); ++k) {
-    if (blocks(prepared_[bundle.candidates_[k]], bundle.from_, bundle.origins_[k], delta)) {
-      return false;
+    const Prepared& shape = prepared_[bundle.candidates_[k]];
+    // The widened bounding box first, as line_clear's prefilter does: it holds the shape with a
+    // margin, so a segment that misses it misses the shape, and the exact test is not needed.
+    if (shape.kind != ShapeKind::kSphere &&
+        !slab_interval_meets(from, inverse, shape.low, shape.high)) {
+      continue;
     }
+    if (blocks(shape, from, bundle.origins_[k], delta)) return false;
   }
   return true;
 }

@@ -52,6 +52,25 @@ class SightBundle {
   std::vector<Vec3> origins_;
 };
 
+/// The shapes of an index as one eye sees them: the direction to each one's bounding ball, its
+/// angular radius and how near it comes, computed once per eye (`SightIndex::look_from`) so
+/// that gathering the bundle of each target seen from that eye asks a few numbers per shape.
+class SightFan {
+ public:
+  const Vec3& eye() const { return eye_; }
+
+ private:
+  friend class SightIndex;
+  Vec3 eye_ = Vec3::Zero();
+  // Per prepared shape: the unit direction to its ball's centre, the cosine and sine of the
+  // ball's angular radius, and the distance of its nearest point (an eye inside the ball sees
+  // it everywhere: direction 0, cosine -1, sine 0, distance -infinity).
+  struct Seen {
+    double x, y, z, cos, sin, near;
+  };
+  std::vector<Seen> shapes_;
+};
+
 /// The shapes of one world, prepared for fast segment queries (built once per world and frame).
 /// A shape blocks a line when the segment passes through its interior: touching its surface
 /// (a grazing line, or a point lying on it) does not block.
@@ -73,6 +92,20 @@ class SightIndex {
   /// for a ball that holds this one (one target's shapes: gather for all, then for each).
   void gather_within(const SightBundle& within, const Vec3& centre, double radius,
                      SightBundle& bundle) const;
+
+  /// Prepares `fan` for gathers from `eye` (reusing its storage).
+  void look_from(const Vec3& eye, SightFan& fan) const;
+  /// Gathers from `fan`'s eye: a bundle that holds every shape that may block a segment from
+  /// the eye to a point within `radius` of `centre` (so its lines give line_clear's answers),
+  /// found by the cone of those segments: a shape is taken when its ball's angular disc meets
+  /// the cone's and it comes nearer than the cone's far end, and then its bounding box grown by
+  /// `radius` meets the segment to `centre` (as in `gather`). In index order.
+  void gather(const SightFan& fan, const Vec3& centre, double radius, const SightIgnore& ignore,
+              SightBundle& bundle) const;
+  /// The same, among `within`'s shapes only (gathered from `fan` with the same `ignore` for a
+  /// ball that holds this one).
+  void gather_within(const SightFan& fan, const SightBundle& within, const Vec3& centre,
+                     double radius, SightBundle& bundle) const;
   /// The same answer as `line_clear(bundle.from(), to, ignore)` for `to` within the gathered
   /// ball, testing only the bundle's shapes.
   bool line_clear(const SightBundle& bundle, const Vec3& to) const;
@@ -84,6 +117,8 @@ class SightIndex {
     Vec3 centre;             ///< world position of the shape's origin
     Vec3 half;               ///< box: half extents; others: (radius, radius, half length)
     double ball_radius = 0;  ///< of the bounding ball about `centre`
+    Vec3 low;                ///< the widened bounding box of the prefilter, in double precision
+    Vec3 high;
     ShapeKind kind = ShapeKind::kBox;
     ShapeOwner owner;
   };
@@ -95,6 +130,24 @@ class SightIndex {
   bool may_block(int i, const Vec3& from, const Vec3& axis, double axis_squared,
                  double radius) const;
   void add_candidate(int i, SightBundle& bundle) const;
+  /// The bounding-box half of `may_block`: shape `i`'s box grown by `radius` meets the segment
+  /// from `from` to `from + axis` (`inverse_axis`: 1 / axis per axis, tiny parts stood in for).
+  bool box_meets(int i, const Vec3& from, const Vec3& inverse_axis, double radius) const;
+  /// The cone of segments from the fan's eye to a ball, for `fan_admits`.
+  struct Cone {
+    Vec3 direction;
+    double cos_half = 0;
+    double sin_half = 0;
+    double far = 0;
+  };
+  /// Whether shape `i`'s ball, as `fan` sees it, may meet `cone` (with a slack above rounding).
+  static bool fan_admits(const SightFan& fan, int i, const Cone& cone) {
+    const SightFan::Seen& seen = fan.shapes_[i];
+    if (seen.near > cone.far) return false;
+    const double dot =
+        seen.x * cone.direction.x() + seen.y * cone.direction.y() + seen.z * cone.direction.z();
+    return dot >= cone.cos_half * seen.cos - cone.sin_half * seen.sin - 1e-9;
+  }
 
   std::vector<PlacedShape> shapes_;
   std::vector<Prepared> prepared_;  ///< largest bounding boxes first: likely blockers early

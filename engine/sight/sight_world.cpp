@@ -69,6 +69,20 @@ int owner_slot(const SceneModel& scene, const ShapeOwner& owner) {
   return -1;
 }
 
+// Whether gaze_yaw() of human `agent` in `world` turns it to its tracked agent (computed from
+// the two bases alone) rather than returning the heading its state records.
+bool tracks_by_bases(const SceneModel& scene, const WorldState& world, int agent) {
+  const Gaze& gaze = scene.agents[agent].gaze;
+  if (gaze.mode != Gaze::Mode::kTrack || gaze.target < 0 ||
+      gaze.target >= int(world.agents.size()) || !world.agents[gaze.target].present) {
+    return false;
+  }
+  const Pose2& target = world.agents[gaze.target].base;
+  const Pose2& base = world.agents[agent].base;
+  const double dx = target.x - base.x, dy = target.y - base.y;
+  return dx * dx + dy * dy > 1e-12;
+}
+
 ShapeOwner object_owner(int object) { return ShapeOwner{ShapeOwner::Kind::kObject, object, 0}; }
 ShapeOwner agent_owner(int agent) { return ShapeOwner{ShapeOwner::Kind::kAgent, agent, 0}; }
 
@@ -90,19 +104,14 @@ Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye)
   view.tan_half_horizontal = std::tan(std::min(view.half_horizontal, M_PI / 2 - 1e-9));
   view.tan_half_vertical = std::tan(std::min(view.half_vertical, M_PI / 2 - 1e-9));
   view.range = model.range;
+  if (view.half_horizontal < M_PI / 2) {
+    view.sin_half_horizontal = std::sin(view.half_horizontal);
+    view.cos_half_horizontal = std::cos(view.half_horizontal);
+  }
   const int head_part =
       model.kind == AgentModel::Kind::kRobot && model.robot ? model.robot->eyes().link : 1;
   view.head = ShapeOwner{ShapeOwner::Kind::kAgent, observer, head_part};
   return view;
-}
-
-void perceived_gazes(const SceneModel& scene, const WorldState& world, std::vector<double>& out) {
-  out.assign(world.agents.size(), 0.0);
-  for (int agent = 0; agent < int(world.agents.size()); ++agent) {
-    if (world.agents[agent].present && scene.agents[agent].kind == AgentModel::Kind::kHuman) {
-      out[agent] = gaze_yaw(scene, world, agent);
-    }
-  }
 }
 
 SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
@@ -113,12 +122,6 @@ SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinemat
     world_shapes(scene_, world, kinematics_, shapes);
     own_index_ = std::make_unique<SightIndex>(std::move(shapes));
     index_ = own_index_.get();
-  }
-  gazes_.assign(world.agents.size(), 0.0);
-  for (int agent = 0; agent < int(world.agents.size()); ++agent) {
-    if (world.agents[agent].present && scene_.agents[agent].kind == AgentModel::Kind::kHuman) {
-      gazes_[agent] = kinematics_.agents[agent].gaze_yaw;
-    }
   }
   // Each owner's shapes, grouped (a counting sort that keeps the index's order within one).
   const std::vector<PlacedShape>& shapes = index_->shapes();
@@ -136,7 +139,10 @@ SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinemat
     if (slot >= 0) by_owner_[next[slot]++] = i;
   }
   point_first_.assign(shapes.size(), -1);
+  radii_.resize(shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i) radii_[i] = bounding_radius(shapes[i].shape);
   viewpoints_.resize(scene_.agents.size());
+  fans_.resize(scene_.agents.size());
   viewpoint_ready_.assign(scene_.agents.size(), 0);
   sightings_.resize(scene_.agents.size());
   sighting_ready_.assign(scene_.agents.size(), 0);
@@ -151,6 +157,7 @@ const Viewpoint& SightWorld::viewpoint(int observer) {
   assert(places(observer));
   if (!viewpoint_ready_[observer]) {
     viewpoints_[observer] = make_viewpoint(scene_, observer, kinematics_.agents[observer].eye);
+    index_->look_from(viewpoints_[observer].eye, fans_[observer]);
     viewpoint_ready_[observer] = 1;
   }
   return viewpoints_[observer];
@@ -171,8 +178,10 @@ const Vec3* SightWorld::sample_points(int shape, int surface_points) {
   return points_.data() + point_first_[shape];
 }
 
-double SightWorld::target_fraction(const Viewpoint& view, const ShapeOwner& target,
-                                   int surface_points, double threshold) {
+double SightWorld::target_fraction(int observer, const ShapeOwner& target, int surface_points,
+                                   double threshold) {
+  const Viewpoint& view = viewpoint(observer);
+  const SightFan& fan = fans_[observer];
   const auto [first, last] = shapes_of(target);
   const int per_shape = 1 + surface_points;
   const int total = (last - first) * per_shape;
@@ -187,7 +196,8 @@ double SightWorld::target_fraction(const Viewpoint& view, const ShapeOwner& targ
     const PlacedShape& placed = shapes[shape];
     const Vec3& centre = placed.pose.translation();
     // Wholly out of range: none of its points can be seen.
-    if ((centre - view.eye).norm() - bounding_radius(placed.shape) > view.range) continue;
+    if ((centre - view.eye).norm() - radii_[shape] > view.range) continue;
+    if (view.wholly_outside(centre, radii_[shape])) continue;
     const Vec3* points = sample_points(shape, surface_points);
     const int before = int(in_view_points_.size());
     for (int p = 0; p < per_shape; ++p) {
@@ -214,22 +224,21 @@ double SightWorld::target_fraction(const Viewpoint& view, const ShapeOwner& targ
     double radius = 0;
     for (const InView& entry : in_view_shapes_) {
       const PlacedShape& placed = shapes[entry.shape];
-      radius = std::max(
-          radius, (placed.pose.translation() - centre).norm() + bounding_radius(placed.shape));
+      radius = std::max(radius, (placed.pose.translation() - centre).norm() + radii_[entry.shape]);
     }
     // Wider by far more than rounding, so that the outer gather never misses a shape an inner
     // one would take.
-    index_->gather(view.eye, centre, radius * (1 + 1e-9) + 1e-6, ignore, coarse_);
+    index_->gather(fan, centre, radius * (1 + 1e-9) + 1e-6, ignore, coarse_);
   }
   int visible = 0;
   for (const InView& entry : in_view_shapes_) {
     const PlacedShape& placed = shapes[entry.shape];
     const Vec3& centre = placed.pose.translation();
-    const double radius = bounding_radius(placed.shape);
+    const double radius = radii_[entry.shape];
     if (nested) {
-      index_->gather_within(coarse_, centre, radius, bundle_);
+      index_->gather_within(fan, coarse_, centre, radius, bundle_);
     } else {
-      index_->gather(view.eye, centre, radius, ignore, bundle_);
+      index_->gather(fan, centre, radius, ignore, bundle_);
     }
     for (int p = 0; p < entry.count; ++p) {
       if (index_->line_clear(bundle_, in_view_points_[entry.first + p])) ++visible;
@@ -246,19 +255,18 @@ const Sighting& SightWorld::sighting(int observer) {
   Sighting& sighting = sightings_[observer];
   if (sighting_ready_[observer]) return sighting;
   ++sightings_computed_;
-  const Viewpoint& view = viewpoint(observer);
   const double threshold = scene_.visibility_threshold;
   for (int object = 0; object < int(world_->objects.size()); ++object) {
     if (!world_->objects[object].present) continue;
     const double fraction =
-        target_fraction(view, object_owner(object), kObjectSurfacePoints, threshold);
+        target_fraction(observer, object_owner(object), kObjectSurfacePoints, threshold);
     if (fraction < threshold) continue;
     sighting.objects.push_back(Sighting::Seen{object, fraction});
   }
   for (int agent = 0; agent < int(world_->agents.size()); ++agent) {
     if (agent == observer || !world_->agents[agent].present) continue;
     const double fraction =
-        target_fraction(view, agent_owner(agent), kBodySurfacePoints, threshold);
+        target_fraction(observer, agent_owner(agent), kBodySurfacePoints, threshold);
     if (fraction < threshold) continue;
     sighting.agents.push_back(Sighting::Seen{agent, fraction});
   }
@@ -273,14 +281,14 @@ double SightWorld::visible_fraction(int observer, const ShapeOwner& target) {
         !world_->objects[target.index].present) {
       return 0;
     }
-    return target_fraction(viewpoint(observer), target, kObjectSurfacePoints, -1);
+    return target_fraction(observer, target, kObjectSurfacePoints, -1);
   }
   if (target.kind == ShapeOwner::Kind::kAgent) {
     if (target.index == observer || target.index < 0 ||
         target.index >= int(world_->agents.size()) || !world_->agents[target.index].present) {
       return 0;
     }
-    return target_fraction(viewpoint(observer), target, kBodySurfacePoints, -1);
+    return target_fraction(observer, target, kBodySurfacePoints, -1);
   }
   return 0;
 }
@@ -294,10 +302,9 @@ bool SightWorld::place_in_view(int observer, const Vec3& point) {
   return index_->line_clear(view.eye, point, ignore);
 }
 
-bool SightWorld::looks_same(const WorldState& other, const std::vector<double>& other_gazes) const {
+bool SightWorld::looks_same(const WorldState& other) const {
   const WorldState& mine = *world_;
-  if (other.agents.size() != mine.agents.size() || other.objects.size() != mine.objects.size() ||
-      other_gazes.size() != gazes_.size()) {
+  if (other.agents.size() != mine.agents.size() || other.objects.size() != mine.objects.size()) {
     return false;
   }
   // Agents first: where worlds differ, it is most often in where somebody is believed to be.
@@ -305,11 +312,16 @@ bool SightWorld::looks_same(const WorldState& other, const std::vector<double>& 
     const AgentState& left = mine.agents[a];
     const AgentState& right = other.agents[a];
     if (left.present != right.present) return false;
-    if (!left.present) continue;
-    if (!same_bits(left.base, right.base) || !same_bits(left.joints, right.joints) ||
-        !same_bits(&gazes_[a], &other_gazes[a], 1)) {
+    if (left.present && (!same_bits(left.base, right.base) || !same_bits(left.joints, right.joints))) {
       return false;
     }
+  }
+  // With every base the same, a human tracking a present agent looks the same way in both
+  // (gaze_yaw() computes it from the bases alone); any other looks where its state records.
+  for (int a = 0; a < int(mine.agents.size()); ++a) {
+    if (!mine.agents[a].present || scene_.agents[a].kind != AgentModel::Kind::kHuman) continue;
+    if (tracks_by_bases(scene_, mine, a)) continue;
+    if (!same_bits(&mine.agents[a].gaze_yaw, &other.agents[a].gaze_yaw, 1)) return false;
   }
   for (std::size_t o = 0; o < mine.objects.size(); ++o) {
     const ObjectState& left = mine.objects[o];
@@ -326,10 +338,9 @@ SightWorlds::SightWorlds(const SceneModel& scene, Sharing sharing)
 SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
                                  const SightIndex* index) {
   if (sharing_ == Sharing::kShared) {
-    perceived_gazes(scene_, world, gazes_);
-    if (likely != nullptr && likely->looks_same(world, gazes_)) return *likely;
+    if (likely != nullptr && likely->looks_same(world)) return *likely;
     for (const std::unique_ptr<SightWorld>& prepared : worlds_) {
-      if (prepared.get() != likely && prepared->looks_same(world, gazes_)) return *prepared;
+      if (prepared.get() != likely && prepared->looks_same(world)) return *prepared;
     }
   }
   Kinematics kinematics;

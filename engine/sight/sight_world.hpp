@@ -47,7 +47,19 @@ struct Viewpoint {
   double tan_half_horizontal = 0;
   double tan_half_vertical = 0;
   double range = 0;
+  double sin_half_horizontal = 0;  ///< of min(half_horizontal, 90 degrees)
+  double cos_half_horizontal = 1;
   ShapeOwner head;
+
+  /// Whether the ball of `radius` about `centre` lies wholly outside the horizontal field of
+  /// view (so that in_view holds for none of its points), with a slack far above rounding.
+  bool wholly_outside(const Vec3& centre, double radius) const {
+    if (!(half_horizontal < M_PI / 2)) return false;
+    const Vec3 q = eye_from_world * centre;
+    const double slack = radius + 1e-9 * (std::abs(q.x()) + std::abs(q.y()) + radius) + 1e-12;
+    return q.x() * sin_half_horizontal - q.y() * cos_half_horizontal < -slack ||
+           q.x() * sin_half_horizontal + q.y() * cos_half_horizontal < -slack;
+  }
 
   /// Within range and the field of view (not asking whether the line is clear).
   bool in_view(const Vec3& point) const {
@@ -69,10 +81,6 @@ struct Viewpoint {
 
 /// The viewpoint of `observer` whose eye frame is `eye`.
 Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye);
-
-/// Each agent's gaze heading as perception sees it (gaze_yaw() of each present human, 0 for
-/// robots and absent agents), written into `out`: with the bodies, what decides a world's look.
-void perceived_gazes(const SceneModel& scene, const WorldState& world, std::vector<double>& out);
 
 /// One world prepared for perception: its kinematics, shapes and sight index, each target's
 /// sample points, and each observer's viewpoint and sighting, each computed once (on first use)
@@ -102,18 +110,18 @@ class SightWorld {
   /// Whether `point` is in `observer`'s view with a clear line of sight, only its own head
   /// ignored (false when this world does not place it).
   bool place_in_view(int observer, const Vec3& point);
-  /// Whether `other`, whose perceived_gazes are `other_gazes`, looks the same to perception as
-  /// this world: the same present objects at the same poses, the same present agents with the
-  /// same bases, joints and gazes, bit for bit. Every sighting is then the same in both; what
-  /// percepts read off a world beyond its look (who holds what) is read from the world itself.
-  bool looks_same(const WorldState& other, const std::vector<double>& other_gazes) const;
+  /// Whether `other` looks the same to perception as this world: the same present objects at
+  /// the same poses, the same present agents with the same bases, joints and gazes (gaze_yaw()),
+  /// bit for bit. Every sighting is then the same in both; what percepts read off a world
+  /// beyond its look (who holds what, recorded gazes) is read from the world itself.
+  bool looks_same(const WorldState& other) const;
   /// How many sightings were computed here (each observer's at most once).
   int sightings_computed() const { return sightings_computed_; }
 
  private:
   /// The fraction of `target`'s sample points seen from `view`, or -1 once it is sure to be
   /// under `threshold` (then the exact value does not matter).
-  double target_fraction(const Viewpoint& view, const ShapeOwner& target, int surface_points,
+  double target_fraction(int observer, const ShapeOwner& target, int surface_points,
                          double threshold);
   /// The sample points of shape `shape` (an index into index().shapes()), computed once.
   const Vec3* sample_points(int shape, int surface_points);
@@ -123,14 +131,15 @@ class SightWorld {
   const SceneModel& scene_;
   const WorldState* world_;
   Kinematics kinematics_;
-  std::vector<double> gazes_;
   std::unique_ptr<SightIndex> own_index_;
   const SightIndex* index_ = nullptr;
   std::vector<int> by_owner_;     ///< shape indices grouped by owner: objects, then agents
   std::vector<int> owner_first_;  ///< objects, then agents: start of each owner's group; + end
   std::vector<int> point_first_;  ///< per shape: start of its sample points in points_, or -1
+  std::vector<double> radii_;     ///< per shape: its bounding radius
   std::vector<Vec3> points_;
   std::vector<Viewpoint> viewpoints_;
+  std::vector<SightFan> fans_;  ///< per observer: the index as its eye sees it
   std::vector<char> viewpoint_ready_;
   std::vector<Sighting> sightings_;
   std::vector<char> sighting_ready_;
@@ -174,7 +183,6 @@ class SightWorlds {
   Sharing sharing_;
   RobotFramesCache robots_;
   std::vector<std::unique_ptr<SightWorld>> worlds_;
-  std::vector<double> gazes_;
 };
 
 }  // namespace selfsim
