@@ -70,19 +70,16 @@ struct Mind::Update {
   SightWorlds worlds;     ///< every world perceived in this update, prepared once
   std::vector<int> held;  ///< scratch: the objects a mind believes in its owner's hands
 
-  /// Where `agent`'s eye is in `world` (robots by the update's shared kinematics).
+  /// Where `agent`'s eye is in `world` (by the update's shared kinematics).
   Vec3 eye(const WorldState& world, int agent) {
-    if (scene.agents[agent].kind == AgentModel::Kind::kRobot) {
-      return worlds.robot_frames().frames(scene, world, agent).eye.translation();
-    }
-    return eye_pose(scene, world, agent).translation();
+    return worlds.body_frames().frames(scene, world, agent).eye.translation();
   }
   /// Where `agent`'s hand `hand` is in `world`.
   Pose hand(const WorldState& world, int agent, int hand) {
     if (scene.agents[agent].kind == AgentModel::Kind::kRobot) {
-      return worlds.robot_frames().frames(scene, world, agent).hands[hand];
+      return worlds.body_frames().frames(scene, world, agent).hands[hand];
     }
-    return hand_pose(scene, world, agent, hand);
+    return hand_pose(scene, world, agent, hand);  // any hand index, as hand_pose() allows
   }
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace selfsim {
 
@@ -82,14 +83,36 @@ void compute_kinematics(const SceneModel& scene, const WorldState& world, Kinema
   }
 }
 
-const BodyFrames& RobotFramesCache::frames(const SceneModel& scene, const WorldState& world,
-                                           int agent) {
-  assert(scene.agents[agent].kind == AgentModel::Kind::kRobot);
+const BodyFrames& BodyFramesCache::frames(const SceneModel& scene, const WorldState& world,
+                                          int agent) {
   const AgentState& state = world.agents[agent];
+  const bool robot = scene.agents[agent].kind == AgentModel::Kind::kRobot;
+  // What a human's gaze_yaw() reads besides its base: the tracked agent's base when it turns
+  // to it (the heading recorded is then not read), otherwise the heading recorded (marked by a
+  // NaN, which a tracked base never is: gaze_yaw() does not turn to a NaN).
+  double gaze_key[3] = {0, 0, 0};
+  if (!robot) {
+    const Gaze& gaze = scene.agents[agent].gaze;
+    bool tracks = false;
+    if (gaze.mode == Gaze::Mode::kTrack && gaze.target >= 0 &&
+        gaze.target < static_cast<int>(world.agents.size()) &&
+        world.agents[gaze.target].present) {
+      const Pose2& target = world.agents[gaze.target].base;
+      const double dx = target.x - state.base.x, dy = target.y - state.base.y;
+      tracks = dx * dx + dy * dy > 1e-12;
+      gaze_key[0] = target.x;
+      gaze_key[1] = target.y;
+    }
+    if (!tracks) {
+      gaze_key[0] = std::numeric_limits<double>::quiet_NaN();
+      gaze_key[1] = 0;
+      gaze_key[2] = state.gaze_yaw;
+    }
+  }
   if (remember_) {
     for (const Entry& entry : entries_) {
       if (entry.agent == agent && same_bits(entry.base, state.base) &&
-          same_bits(entry.joints, state.joints)) {
+          (robot ? same_bits(entry.joints, state.joints) : same_bits(entry.gaze_key, gaze_key, 3))) {
         return entry.frames;
       }
     }
@@ -97,7 +120,8 @@ const BodyFrames& RobotFramesCache::frames(const SceneModel& scene, const WorldS
   Entry& entry = entries_.emplace_back();
   entry.agent = agent;
   entry.base = state.base;
-  entry.joints = state.joints;
+  if (robot) entry.joints = state.joints;
+  std::copy(gaze_key, gaze_key + 3, entry.gaze_key);
   compute_body_frames(scene, world, agent, entry.frames);
   return entry.frames;
 }

@@ -51,21 +51,24 @@ void compute_body_frames(const SceneModel& scene, const WorldState& world, int a
 /// Computes the body frames of every present agent of `world` into `out`, reusing its storage.
 void compute_kinematics(const SceneModel& scene, const WorldState& world, Kinematics& out);
 
-/// Robot body frames computed once per distinct robot state during one update of many worlds
-/// (minds believing the robot where it is share its forward kinematics): states are compared
-/// by base and joints, bit for bit. A service for one update, kept outside every value.
-class RobotFramesCache {
+/// Body frames computed once per distinct body state during one update of many worlds (minds
+/// that believe an agent where it is share its kinematics). A robot's frames follow from its
+/// base and joints; a human's from its base and what sets its gaze (the tracked agent's base,
+/// or the heading it records), all compared bit for bit. A service for one update, kept
+/// outside every value.
+class BodyFramesCache {
  public:
   /// With `remember` false every call computes afresh (to compare against the shared answers).
-  explicit RobotFramesCache(bool remember = true) : remember_(remember) {}
-  /// The frames of robot `agent` as its state in `world` places it; valid while the cache lives.
+  explicit BodyFramesCache(bool remember = true) : remember_(remember) {}
+  /// The frames of `agent` as `world` places it; valid while the cache lives.
   const BodyFrames& frames(const SceneModel& scene, const WorldState& world, int agent);
 
  private:
   struct Entry {
     int agent = -1;
     Pose2 base;
-    Eigen::VectorXd joints;
+    Eigen::VectorXd joints;  ///< robots
+    double gaze_key[3] = {0, 0, 0};  ///< humans: the tracked base, or the recorded heading
     BodyFrames frames;
   };
   bool remember_;

@@ -139,12 +139,14 @@ SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinemat
     if (slot >= 0) by_owner_[next[slot]++] = i;
   }
   point_first_.assign(shapes.size(), -1);
+  points_.reserve(by_owner_.size() * (1 + kObjectSurfacePoints));
   radii_.resize(shapes.size());
   for (std::size_t i = 0; i < shapes.size(); ++i) radii_[i] = bounding_radius(shapes[i].shape);
   viewpoints_.resize(scene_.agents.size());
   fans_.resize(scene_.agents.size());
   viewpoint_ready_.assign(scene_.agents.size(), 0);
   sightings_.resize(scene_.agents.size());
+  places_seen_.resize(scene_.agents.size());
   sighting_ready_.assign(scene_.agents.size(), 0);
 }
 
@@ -297,9 +299,16 @@ bool SightWorld::place_in_view(int observer, const Vec3& point) {
   if (!places(observer)) return false;
   const Viewpoint& view = viewpoint(observer);
   if (!view.in_view(point)) return false;
+  // Minds that believe alike ask about the same places: each line is cast once.
+  std::vector<PlaceSeen>& asked = places_seen_[observer];
+  for (const PlaceSeen& place : asked) {
+    if (same_bits(place.point.data(), point.data(), 3)) return place.clear;
+  }
   SightIgnore ignore;
   ignore.add(view.head, false);
-  return index_->line_clear(view.eye, point, ignore);
+  const bool clear = index_->line_clear(view.eye, point, ignore);
+  asked.push_back(PlaceSeen{point, clear});
+  return clear;
 }
 
 bool SightWorld::looks_same(const WorldState& other) const {
@@ -333,7 +342,7 @@ bool SightWorld::looks_same(const WorldState& other) const {
 }
 
 SightWorlds::SightWorlds(const SceneModel& scene, Sharing sharing)
-    : scene_(scene), sharing_(sharing), robots_(sharing == Sharing::kShared) {}
+    : scene_(scene), sharing_(sharing), bodies_(sharing == Sharing::kShared) {}
 
 SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
                                  const SightIndex* index) {
@@ -346,12 +355,7 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
   Kinematics kinematics;
   kinematics.agents.resize(world.agents.size());
   for (int agent = 0; agent < int(world.agents.size()); ++agent) {
-    if (!world.agents[agent].present) continue;
-    if (scene_.agents[agent].kind == AgentModel::Kind::kRobot) {
-      kinematics.agents[agent] = robots_.frames(scene_, world, agent);
-    } else {
-      compute_body_frames(scene_, world, agent, kinematics.agents[agent]);
-    }
+    if (world.agents[agent].present) kinematics.agents[agent] = bodies_.frames(scene_, world, agent);
   }
   worlds_.push_back(std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index));
   return *worlds_.back();

@@ -142,6 +142,11 @@ class SightWorld {
   std::vector<SightFan> fans_;  ///< per observer: the index as its eye sees it
   std::vector<char> viewpoint_ready_;
   std::vector<Sighting> sightings_;
+  struct PlaceSeen {
+    Vec3 point;
+    bool clear;
+  };
+  std::vector<std::vector<PlaceSeen>> places_seen_;  ///< per observer: the places asked about
   std::vector<char> sighting_ready_;
   int sightings_computed_ = 0;
   // Scratch space for target_fraction: the points in view, grouped by shape, and the bundles.
@@ -171,8 +176,8 @@ class SightWorlds {
   /// must stay unchanged while this pool lives. With Sharing::kNone, always a new one.
   SightWorld& prepare(const WorldState& world, SightWorld* likely = nullptr,
                       const SightIndex* index = nullptr);
-  /// Robot body frames by state, shared by every world of this update.
-  RobotFramesCache& robot_frames() { return robots_; }
+  /// Body frames by state, shared by every world of this update.
+  BodyFramesCache& body_frames() { return bodies_; }
   const SceneModel& scene() const { return scene_; }
   /// How many distinct worlds were prepared, and how many sightings computed in all.
   int worlds_prepared() const { return static_cast<int>(worlds_.size()); }
@@ -181,7 +186,7 @@ class SightWorlds {
  private:
   const SceneModel& scene_;
   Sharing sharing_;
-  RobotFramesCache robots_;
+  BodyFramesCache bodies_;
   std::vector<std::unique_ptr<SightWorld>> worlds_;
 };
 
