@@ -1,0 +1,111 @@
+// Minds that share what agrees (sight indices and sightings of equal worlds) answer exactly as
+// minds that share nothing: the competitive game with several people, frame after frame.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "engine/mind/mind.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/trace/json_parts.hpp"
+
+using namespace selfsim;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The game with `humans` humans around the table (copies of its own human, each tracking the
+// robot) and minds `depth` deep; the robot holds the cylinder in its right hand.
+Scene crowded_game(int humans, int depth) {
+  const Scene game =
+      load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
+  auto model = std::make_shared<SceneModel>(*game.model);
+  model->mind_depth = depth;
+  WorldState world = game.initial;
+  const int robot = model->find_agent("robot");
+  const int human = model->find_agent("human");
+  for (int extra = 1; extra < humans; ++extra) {
+    AgentModel copy = model->agents[human];
+    copy.name = "human" + std::to_string(extra + 1);
+    model->agents.push_back(copy);
+    world.agents.push_back(world.agents[human]);
+  }
+  const double places[][3] = {{0, -1.3, 90}, {0, 2.3, -90}, {-2.4, 0, 0}, {2.4, 0, 180}};
+  int placed = 0;
+  for (int a = 0; a < static_cast<int>(model->agents.size()); ++a) {
+    if (a == robot) continue;
+    const double* place = places[placed++ % 4];
+    world.agents[a].base = Pose2{place[0], place[1], place[2] * kPi / 180};
+  }
+  const int cylinder = model->find_object("cylinder");
+  world.objects[cylinder].holder = robot;
+  world.objects[cylinder].hand = 1;
+  world.agents[robot].held[1] = cylinder;
+  update_gazes(*model, world);
+  apply_holding(*model, world);
+  return Scene{model, world};
+}
+
+// The robot walks along the table and back, turning every two seconds; returns every mind of
+// the tree as JSON on every tenth frame.
+std::string imagine(const Scene& scene, Sharing sharing, int frames) {
+  const SceneModel& model = *scene.model;
+  const int robot = model.find_agent("robot");
+  Mind mind(model, robot, scene.initial, model.mind_depth);
+  std::string out;
+  for (int frame = 1; frame <= frames; ++frame) {
+    WorldState& world = mind.believed_for_writing();
+    world.frame = frame;
+    const double t = frame / model.frame_rate;
+    world.agents[robot].base.x += 1.4 / model.frame_rate * (std::fmod(t, 4.0) < 2.0 ? 1 : -1);
+    world.agents[robot].base.yaw += 0.01;
+    update_gazes(model, world);
+    apply_holding(model, world);
+    mind.update_models(model, sharing);
+    if (frame % 10 == 0) out += mind_json(model, mind).dump() + "\n";
+  }
+  return out;
+}
+
+// The observer mode: the truth changes and the all-seeing root's models perceive it.
+std::string observe(const Scene& scene, Sharing sharing, int frames) {
+  const SceneModel& model = *scene.model;
+  const int robot = model.find_agent("robot");
+  WorldState world = scene.initial;
+  Mind root(model, Mind::kAllSeeing, world, model.mind_depth, InitialBeliefs::kOnlySelf);
+  std::string out;
+  for (int frame = 1; frame <= frames; ++frame) {
+    world.frame = frame;
+    world.agents[robot].base.x += 1.4 / model.frame_rate * (frame % 120 < 60 ? 1 : -1);
+    update_gazes(model, world);
+    apply_holding(model, world);
+    const SightIndex index(world_shapes(model, world));
+    root.update(model, world, index, sharing);
+    if (frame % 10 == 0) out += mind_json(model, root).dump() + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("sharing sight between minds that agree changes no belief, meta or percept",
+          "[mind][sharing]") {
+  for (const auto& [humans, depth] : {std::pair{2, 2}, std::pair{4, 2}, std::pair{3, 3}}) {
+    INFO(humans << " humans, depth " << depth);
+    const Scene scene = crowded_game(humans, depth);
+    const std::string shared = imagine(scene, Sharing::kShared, 150);
+    REQUIRE(!shared.empty());
+    REQUIRE(shared == imagine(scene, Sharing::kNone, 150));
+  }
+}
+
+TEST_CASE("in the observer mode, shared sight gives the same minds as unshared sight",
+          "[mind][sharing]") {
+  const Scene scene = crowded_game(4, 2);
+  const std::string shared = observe(scene, Sharing::kShared, 150);
+  REQUIRE(shared == observe(scene, Sharing::kNone, 150));
+  // The walk is seen: some model's percepts differ between the first and the last frame.
+  REQUIRE(shared.substr(0, shared.find('\n')) !=
+          shared.substr(shared.rfind('\n', shared.size() - 2)));
+}
