@@ -71,13 +71,12 @@ inline Vec3 inverse_of(const Vec3& d) {
   return Vec3(inverse(d.x()), inverse(d.y()), inverse(d.z()));
 }
 
-// Does the segment from + t * d, t in [0, 1], meet the box [low, high] (`inverse`: 1 / d by
+// Does the segment t * d, t in [0, 1], meet the box [low, high] (`inverse`: 1 / d by
 // inverse_of)? Touching counts.
-inline bool slab_interval_meets(const Vec3& from, const Vec3& inverse, const Vec3& low,
-                                const Vec3& high) {
-  const double x0 = (low.x() - from.x()) * inverse.x(), x1 = (high.x() - from.x()) * inverse.x();
-  const double y0 = (low.y() - from.y()) * inverse.y(), y1 = (high.y() - from.y()) * inverse.y();
-  const double z0 = (low.z() - from.z()) * inverse.z(), z1 = (high.z() - from.z()) * inverse.z();
+inline bool slab_interval_meets(const Vec3& inverse, const Vec3& low, const Vec3& high) {
+  const double x0 = low.x() * inverse.x(), x1 = high.x() * inverse.x();
+  const double y0 = low.y() * inverse.y(), y1 = high.y() * inverse.y();
+  const double z0 = low.z() * inverse.z(), z1 = high.z() * inverse.z();
   const double lo = std::max(std::max(std::min(x0, x1), std::min(y0, y1)),
                              std::max(std::min(z0, z1), 0.0));
   const double hi = std::min(std::min(std::max(x0, x1), std::max(y0, y1)),
@@ -240,8 +239,8 @@ bool SightIndex::may_block(int i, const Vec3& from, const Vec3& axis, double axi
 bool SightIndex::box_meets(int i, const Vec3& from, const Vec3& inverse_axis,
                            double radius) const {
   const Prepared& shape = prepared_[i];
-  return slab_interval_meets(from, inverse_axis, shape.low - Vec3::Constant(radius),
-                             shape.high + Vec3::Constant(radius));
+  return slab_interval_meets(inverse_axis, shape.low - Vec3::Constant(radius) - from,
+                             shape.high + Vec3::Constant(radius) - from);
 }
 
 void SightIndex::look_from(const Vec3& eye, SightFan& fan) const {
@@ -280,7 +279,6 @@ void SightIndex::gather(const SightFan& fan, const Vec3& centre, double radius,
   bundle.centre_ = centre;
   bundle.radius_ = radius;
   bundle.candidates_.clear();
-  bundle.origins_.clear();
   // Every segment from the eye to a point within `radius` of `centre` lies within the cone
   // tangent to that ball, and ends no farther than distance + radius: a shape whose ball lies
   // outside the cone, or wholly beyond that, blocks none of them. Slacks far above rounding.
@@ -311,29 +309,30 @@ void SightIndex::gather_within(const SightFan& fan, const SightBundle& within, c
   bundle.centre_ = centre;
   bundle.radius_ = radius;
   bundle.candidates_.clear();
-  bundle.origins_.clear();
   Cone cone;
   cone.direction = axis / distance;
   cone.sin_half = radius / distance;
   cone.cos_half = std::sqrt(std::max(0.0, 1 - cone.sin_half * cone.sin_half));
   cone.far = distance + radius + 1e-6 + 1e-9 * distance;
   const Vec3 inverse_axis = inverse_of(axis);
-  for (std::size_t k = 0; k < within.candidates_.size(); ++k) {
-    const int i = within.candidates_[k];
-    if (!fan_admits(fan, i, cone) || !box_meets(i, from, inverse_axis, radius)) continue;
-    bundle.candidates_.push_back(i);
-    bundle.origins_.push_back(within.origins_[k]);
+  for (const SightBundle::Candidate& candidate : within.candidates_) {
+    const int i = candidate.shape;
+    if (fan_admits(fan, i, cone) && box_meets(i, from, inverse_axis, radius)) {
+      bundle.candidates_.push_back(candidate);
+    }
   }
 }
 
 void SightIndex::add_candidate(int i, SightBundle& bundle) const {
   const Prepared& shape = prepared_[i];
-  bundle.candidates_.push_back(i);
+  SightBundle::Candidate& candidate = bundle.candidates_.emplace_back();
+  candidate.shape = i;
   // Spheres are tested in world coordinates; the others from `from` in their own frame.
-  bundle.origins_.push_back(
-      shape.kind == ShapeKind::kSphere
-          ? Vec3(bundle.from_)
-          : Vec3(shape.shape_from_world_rotation * (bundle.from_ - shape.centre)));
+  candidate.origin = shape.kind == ShapeKind::kSphere
+                         ? Vec3(bundle.from_)
+                         : Vec3(shape.shape_from_world_rotation * (bundle.from_ - shape.centre));
+  candidate.low = shape.low - bundle.from_;
+  candidate.high = shape.high - bundle.from_;
 }
 
 void SightIndex::gather(const Vec3& from, const Vec3& centre, double radius,
@@ -342,7 +341,6 @@ void SightIndex::gather(const Vec3& from, const Vec3& centre, double radius,
   bundle.centre_ = centre;
   bundle.radius_ = radius;
   bundle.candidates_.clear();
-  bundle.origins_.clear();
   // Every segment from `from` to a point p within `radius` of `centre` stays within `radius`
   // of the segment from `from` to `centre` (its point at t is t * (p - centre) away), so a
   // shape whose ball is farther than that can block none of them.
@@ -361,15 +359,13 @@ void SightIndex::gather_within(const SightBundle& within, const Vec3& centre, do
   bundle.centre_ = centre;
   bundle.radius_ = radius;
   bundle.candidates_.clear();
-  bundle.origins_.clear();
   const Vec3& from = within.from_;
   const Vec3 axis = centre - from;
   const double axis_squared = axis.squaredNorm();
-  for (std::size_t k = 0; k < within.candidates_.size(); ++k) {
-    const int i = within.candidates_[k];
-    if (!may_block(i, from, axis, axis_squared, radius)) continue;
-    bundle.candidates_.push_back(i);
-    bundle.origins_.push_back(within.origins_[k]);
+  for (const SightBundle::Candidate& candidate : within.candidates_) {
+    if (may_block(candidate.shape, from, axis, axis_squared, radius)) {
+      bundle.candidates_.push_back(candidate);
+    }
   }
 }
 
@@ -378,15 +374,15 @@ bool SightIndex::line_clear(const SightBundle& bundle, const Vec3& to) const {
   const Vec3& from = bundle.from_;
   const Vec3 delta = to - from;
   const Vec3 inverse = inverse_of(delta);
-  for (std::size_t k = 0; k < bundle.candidates_.size(); ++k) {
-    const Prepared& shape = prepared_[bundle.candidates_[k]];
+  for (const SightBundle::Candidate& candidate : bundle.candidates_) {
+    const Prepared& shape = prepared_[candidate.shape];
     // The widened bounding box first, as line_clear's prefilter does: it holds the shape with a
     // margin, so a segment that misses it misses the shape, and the exact test is not needed.
     if (shape.kind != ShapeKind::kSphere &&
-        !slab_interval_meets(from, inverse, shape.low, shape.high)) {
+        !slab_interval_meets(inverse, candidate.low, candidate.high)) {
       continue;
     }
-    if (blocks(shape, from, bundle.origins_[k], delta)) return false;
+    if (blocks(shape, from, candidate.origin, delta)) return false;
   }
   return true;
 }

@@ -47,9 +47,15 @@ class SightBundle {
   Vec3 from_ = Vec3::Zero();
   Vec3 centre_ = Vec3::Zero();
   double radius_ = 0;
-  std::vector<int> candidates_;  ///< indices into the index's prepared shapes, in test order
-  /// `from` in each candidate's own frame, computed once for all the bundle's lines.
-  std::vector<Vec3> origins_;
+  /// A shape the bundle's lines are tested against, with what every line's test needs of it
+  /// computed once for all of them.
+  struct Candidate {
+    int shape = 0;  ///< index into the index's prepared shapes
+    Vec3 origin;    ///< `from` in the shape's own frame (spheres: `from` itself)
+    Vec3 low;       ///< the shape's widened bounding box, less `from`
+    Vec3 high;
+  };
+  std::vector<Candidate> candidates_;  ///< in test order
 };
 
 /// The shapes of an index as one eye sees them: the direction to each one's bounding ball, its

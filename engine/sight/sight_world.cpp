@@ -115,8 +115,16 @@ Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye)
 }
 
 SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
-                       const SightIndex* index)
-    : scene_(scene), world_(&world), kinematics_(std::move(kinematics)), index_(index) {
+                       const SightIndex* index, SightScratch* scratch)
+    : scene_(scene),
+      world_(&world),
+      kinematics_(std::move(kinematics)),
+      index_(index),
+      scratch_(scratch) {
+  if (scratch_ == nullptr) {
+    own_scratch_ = std::make_unique<SightScratch>();
+    scratch_ = own_scratch_.get();
+  }
   if (index_ == nullptr) {
     std::vector<PlacedShape> shapes;
     world_shapes(scene_, world, kinematics_, shapes);
@@ -143,7 +151,6 @@ SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinemat
   radii_.resize(shapes.size());
   for (std::size_t i = 0; i < shapes.size(); ++i) radii_[i] = bounding_radius(shapes[i].shape);
   viewpoints_.resize(scene_.agents.size());
-  fans_.resize(scene_.agents.size());
   viewpoint_ready_.assign(scene_.agents.size(), 0);
   sightings_.resize(scene_.agents.size());
   places_seen_.resize(scene_.agents.size());
@@ -159,7 +166,6 @@ const Viewpoint& SightWorld::viewpoint(int observer) {
   assert(places(observer));
   if (!viewpoint_ready_[observer]) {
     viewpoints_[observer] = make_viewpoint(scene_, observer, kinematics_.agents[observer].eye);
-    index_->look_from(viewpoints_[observer].eye, fans_[observer]);
     viewpoint_ready_[observer] = 1;
   }
   return viewpoints_[observer];
@@ -183,7 +189,8 @@ const Vec3* SightWorld::sample_points(int shape, int surface_points) {
 double SightWorld::target_fraction(int observer, const ShapeOwner& target, int surface_points,
                                    double threshold) {
   const Viewpoint& view = viewpoint(observer);
-  const SightFan& fan = fans_[observer];
+  SightScratch& scratch = *scratch_;
+  const SightFan& fan = scratch.fan;
   const auto [first, last] = shapes_of(target);
   const int per_shape = 1 + surface_points;
   const int total = (last - first) * per_shape;
@@ -191,59 +198,69 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
   const std::vector<PlacedShape>& shapes = index_->shapes();
   // First the points in view (cheap): a target with too few of them is not seen, whatever the
   // sight lines say, and needs no line at all.
-  in_view_shapes_.clear();
-  in_view_points_.clear();
+  scratch.shapes.clear();
+  scratch.points.clear();
   for (int k = first; k < last; ++k) {
     const int shape = by_owner_[k];
     const PlacedShape& placed = shapes[shape];
     const Vec3& centre = placed.pose.translation();
     // Wholly out of range: none of its points can be seen.
     if ((centre - view.eye).norm() - radii_[shape] > view.range) continue;
-    if (view.wholly_outside(centre, radii_[shape])) continue;
+    const int where = view.ball_in_view(centre, radii_[shape]);
+    if (where < 0) continue;
     const Vec3* points = sample_points(shape, surface_points);
-    const int before = int(in_view_points_.size());
-    for (int p = 0; p < per_shape; ++p) {
-      if (view.in_view(points[p])) in_view_points_.push_back(points[p]);
+    const int before = int(scratch.points.size());
+    if (where > 0) {
+      scratch.points.insert(scratch.points.end(), points, points + per_shape);
+    } else {
+      for (int p = 0; p < per_shape; ++p) {
+        if (view.in_view(points[p])) scratch.points.push_back(points[p]);
+      }
     }
-    const int count = int(in_view_points_.size()) - before;
-    if (count > 0) in_view_shapes_.push_back(InView{shape, before, count});
+    const int count = int(scratch.points.size()) - before;
+    if (count > 0) scratch.shapes.push_back(SightScratch::InView{shape, before, count});
   }
-  int remaining = int(in_view_points_.size());
+  int remaining = int(scratch.points.size());
   if (double(remaining) / total < threshold) return -1;
   SightIgnore ignore;
   ignore.add(target, true);
   ignore.add(view.head, false);
   // One gather around all the target's shapes in view, then each shape's bundle from it: the
   // same bundles as gathering each from every shape of the world, found among fewer.
-  const bool nested = in_view_shapes_.size() > 1;
+  const bool nested = scratch.shapes.size() > 1;
   if (nested) {
     Vec3 low = Vec3::Constant(1e300), high = Vec3::Constant(-1e300);
-    for (const InView& entry : in_view_shapes_) {
+    for (const SightScratch::InView& entry : scratch.shapes) {
       low = low.cwiseMin(shapes[entry.shape].pose.translation());
       high = high.cwiseMax(shapes[entry.shape].pose.translation());
     }
     const Vec3 centre = (low + high) / 2;
     double radius = 0;
-    for (const InView& entry : in_view_shapes_) {
+    for (const SightScratch::InView& entry : scratch.shapes) {
       const PlacedShape& placed = shapes[entry.shape];
       radius = std::max(radius, (placed.pose.translation() - centre).norm() + radii_[entry.shape]);
     }
     // Wider by far more than rounding, so that the outer gather never misses a shape an inner
     // one would take.
-    index_->gather(fan, centre, radius * (1 + 1e-9) + 1e-6, ignore, coarse_);
+    index_->gather(fan, centre, radius * (1 + 1e-9) + 1e-6, ignore, scratch.coarse);
   }
   int visible = 0;
-  for (const InView& entry : in_view_shapes_) {
+  for (const SightScratch::InView& entry : scratch.shapes) {
     const PlacedShape& placed = shapes[entry.shape];
     const Vec3& centre = placed.pose.translation();
     const double radius = radii_[entry.shape];
     if (nested) {
-      index_->gather_within(fan, coarse_, centre, radius, bundle_);
+      index_->gather_within(fan, scratch.coarse, centre, radius, scratch.bundle);
     } else {
-      index_->gather(fan, centre, radius, ignore, bundle_);
+      index_->gather(fan, centre, radius, ignore, scratch.bundle);
+    }
+    if (scratch.bundle.size() == 0) {  // nothing can block: every point in view is seen
+      visible += entry.count;
+      remaining -= entry.count;
+      continue;
     }
     for (int p = 0; p < entry.count; ++p) {
-      if (index_->line_clear(bundle_, in_view_points_[entry.first + p])) ++visible;
+      if (index_->line_clear(scratch.bundle, scratch.points[entry.first + p])) ++visible;
       --remaining;
       if (double(visible + remaining) / total < threshold) return -1;
     }
@@ -257,6 +274,9 @@ const Sighting& SightWorld::sighting(int observer) {
   Sighting& sighting = sightings_[observer];
   if (sighting_ready_[observer]) return sighting;
   ++sightings_computed_;
+  index_->look_from(viewpoint(observer).eye, scratch_->fan);
+  sighting.objects.reserve(world_->objects.size());
+  sighting.agents.reserve(world_->agents.size());
   const double threshold = scene_.visibility_threshold;
   for (int object = 0; object < int(world_->objects.size()); ++object) {
     if (!world_->objects[object].present) continue;
@@ -278,6 +298,7 @@ const Sighting& SightWorld::sighting(int observer) {
 
 double SightWorld::visible_fraction(int observer, const ShapeOwner& target) {
   if (!places(observer)) return 0;
+  index_->look_from(viewpoint(observer).eye, scratch_->fan);
   if (target.kind == ShapeOwner::Kind::kObject) {
     if (target.index < 0 || target.index >= int(world_->objects.size()) ||
         !world_->objects[target.index].present) {
@@ -357,7 +378,8 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
   for (int agent = 0; agent < int(world.agents.size()); ++agent) {
     if (world.agents[agent].present) kinematics.agents[agent] = bodies_.frames(scene_, world, agent);
   }
-  worlds_.push_back(std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index));
+  worlds_.push_back(
+      std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index, &scratch_));
   return *worlds_.back();
 }
 

@@ -51,14 +51,30 @@ struct Viewpoint {
   double cos_half_horizontal = 1;
   ShapeOwner head;
 
-  /// Whether the ball of `radius` about `centre` lies wholly outside the horizontal field of
-  /// view (so that in_view holds for none of its points), with a slack far above rounding.
-  bool wholly_outside(const Vec3& centre, double radius) const {
-    if (!(half_horizontal < M_PI / 2)) return false;
+  /// Where the ball of `radius` about `centre` lies: wholly outside the horizontal field of
+  /// view (in_view holds for none of its points: -1), wholly in view (range and both fields of
+  /// view: in_view holds for all of them: 1), or across a border (0). With a slack far above
+  /// rounding, so that the answer never differs from asking in_view of each point.
+  int ball_in_view(const Vec3& centre, double radius) const {
+    if (!(half_horizontal < M_PI / 2)) return 0;
     const Vec3 q = eye_from_world * centre;
-    const double slack = radius + 1e-9 * (std::abs(q.x()) + std::abs(q.y()) + radius) + 1e-12;
-    return q.x() * sin_half_horizontal - q.y() * cos_half_horizontal < -slack ||
-           q.x() * sin_half_horizontal + q.y() * cos_half_horizontal < -slack;
+    const double scale = std::abs(q.x()) + std::abs(q.y()) + std::abs(q.z()) + radius;
+    const double slack = 1e-9 * scale + 1e-12;
+    // Signed distances from the two planes through the eye that bound the horizontal view.
+    const double left = q.x() * sin_half_horizontal - q.y() * cos_half_horizontal;
+    const double right = q.x() * sin_half_horizontal + q.y() * cos_half_horizontal;
+    if (left < -radius - slack || right < -radius - slack) return -1;
+    if (left < radius + slack || right < radius + slack) return 0;
+    if (q.norm() + radius + slack > range) return 0;
+    if (half_vertical < M_PI / 2) {
+      // Every point has |z| at most |q.z| + radius and a distance from the eye's vertical axis
+      // at least that of the centre less radius.
+      const double across = std::sqrt(q.x() * q.x() + q.y() * q.y()) - radius;
+      if (!(across > 0) || std::abs(q.z()) + radius + slack > tan_half_vertical * across * (1 - 1e-9)) {
+        return 0;
+      }
+    }
+    return 1;
   }
 
   /// Within range and the field of view (not asking whether the line is clear).
@@ -82,6 +98,21 @@ struct Viewpoint {
 /// The viewpoint of `observer` whose eye frame is `eye`.
 Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye);
 
+/// Scratch space for computing sightings (one eye's fan, the points in view, the bundles),
+/// shared by the worlds of one update, which compute one sighting at a time.
+struct SightScratch {
+  struct InView {
+    int shape;
+    int first;  ///< into points
+    int count;
+  };
+  SightFan fan;
+  std::vector<InView> shapes;
+  std::vector<Vec3> points;
+  SightBundle coarse;
+  SightBundle bundle;
+};
+
 /// One world prepared for perception: its kinematics, shapes and sight index, each target's
 /// sample points, and each observer's viewpoint and sighting, each computed once (on first use)
 /// and then shared by everyone who looks at this world or at one that looks the same. Not a
@@ -90,8 +121,9 @@ class SightWorld {
  public:
   /// Prepares `world` (which must outlive this) by its `kinematics`; `index`, when given, must
   /// hold world_shapes(scene, world) and outlive this, otherwise the index is built here.
+  /// `scratch`, when given, is shared with other worlds (and must outlive this).
   SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
-             const SightIndex* index = nullptr);
+             const SightIndex* index = nullptr, SightScratch* scratch = nullptr);
   SightWorld(const SightWorld&) = delete;
   SightWorld& operator=(const SightWorld&) = delete;
 
@@ -119,8 +151,8 @@ class SightWorld {
   int sightings_computed() const { return sightings_computed_; }
 
  private:
-  /// The fraction of `target`'s sample points seen from `view`, or -1 once it is sure to be
-  /// under `threshold` (then the exact value does not matter).
+  /// The fraction of `target`'s sample points seen by `observer` (whose eye the scratch fan
+  /// holds), or -1 once it is sure to be under `threshold` (then the exact value does not matter).
   double target_fraction(int observer, const ShapeOwner& target, int surface_points,
                          double threshold);
   /// The sample points of shape `shape` (an index into index().shapes()), computed once.
@@ -139,7 +171,6 @@ class SightWorld {
   std::vector<double> radii_;     ///< per shape: its bounding radius
   std::vector<Vec3> points_;
   std::vector<Viewpoint> viewpoints_;
-  std::vector<SightFan> fans_;  ///< per observer: the index as its eye sees it
   std::vector<char> viewpoint_ready_;
   std::vector<Sighting> sightings_;
   struct PlaceSeen {
@@ -149,16 +180,8 @@ class SightWorld {
   std::vector<std::vector<PlaceSeen>> places_seen_;  ///< per observer: the places asked about
   std::vector<char> sighting_ready_;
   int sightings_computed_ = 0;
-  // Scratch space for target_fraction: the points in view, grouped by shape, and the bundles.
-  struct InView {
-    int shape;
-    int first;  ///< into in_view_points_
-    int count;
-  };
-  std::vector<InView> in_view_shapes_;
-  std::vector<Vec3> in_view_points_;
-  SightBundle coarse_;
-  SightBundle bundle_;
+  std::unique_ptr<SightScratch> own_scratch_;
+  SightScratch* scratch_ = nullptr;
 };
 
 /// The worlds that one update of a tree of minds perceives, each prepared once: a world that
@@ -187,6 +210,7 @@ class SightWorlds {
   const SceneModel& scene_;
   Sharing sharing_;
   BodyFramesCache bodies_;
+  SightScratch scratch_;
   std::vector<std::unique_ptr<SightWorld>> worlds_;
 };
 
