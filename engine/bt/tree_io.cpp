@@ -41,24 +41,6 @@ std::string check_action_node(const TreeReadOptions& options, const std::string&
   return problem.empty() ? "" : "action '" + action + "': " + problem;
 }
 
-NameTable goal_names(const SceneModel& scene) {
-  NameTable names;
-  for (const AgentModel& agent : scene.agents) {
-    names.agents.push_back(NameTable::Agent{agent.name, agent.kind == AgentModel::Kind::kRobot
-                                                            ? AgentKind::kRobot
-                                                            : AgentKind::kHuman});
-  }
-  for (const ObjectModel& object : scene.objects) {
-    names.objects.push_back(object.id);
-    if (!object.kind.empty() && std::find(names.object_kinds.begin(), names.object_kinds.end(),
-                                          object.kind) == names.object_kinds.end()) {
-      names.object_kinds.push_back(object.kind);
-    }
-  }
-  for (const Region& region : scene.regions) names.regions.push_back(region.name);
-  return names;
-}
-
 std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& options,
                                                    const std::string& clause,
                                                    std::string* problem) {
@@ -70,7 +52,7 @@ std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& option
   std::unique_ptr<ConditionNode> node;
   try {
     node = std::make_unique<ConditionNode>(clause);
-    if (options.scene != nullptr) resolve_names(node->parsed(), goal_names(*options.scene), clause);
+    if (options.scene != nullptr) resolve_names(node->parsed(), name_table(*options.scene), clause);
   } catch (const InputError& error) {
     *problem = placed(error);
     return nullptr;

@@ -40,7 +40,4 @@ std::string check_action_node(const TreeReadOptions& options, const std::string&
 std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& options,
                                                    const std::string& clause, std::string* problem);
 
-/// The names goals may use in `scene` (agents with their kind, objects, kinds, regions).
-NameTable goal_names(const SceneModel& scene);
-
 }  // namespace selfsim::bt

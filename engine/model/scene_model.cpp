@@ -115,7 +115,10 @@ NameTable name_table(const SceneModel& scene) {
   std::set<std::string> kinds;
   for (const ObjectModel& object : scene.objects) {
     table.objects.push_back(object.id);
-    if (kinds.insert(object.kind).second) table.object_kinds.push_back(object.kind);
+    // An object without a kind names no kind: "" is never a word a goal could use.
+    if (!object.kind.empty() && kinds.insert(object.kind).second) {
+      table.object_kinds.push_back(object.kind);
+    }
   }
   for (const Region& region : scene.regions) table.regions.push_back(region.name);
   return table;
