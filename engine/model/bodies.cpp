@@ -95,8 +95,7 @@ const BodyFrames& BodyFramesCache::frames(const SceneModel& scene, const WorldSt
     const Gaze& gaze = scene.agents[agent].gaze;
     bool tracks = false;
     if (gaze.mode == Gaze::Mode::kTrack && gaze.target >= 0 &&
-        gaze.target < static_cast<int>(world.agents.size()) &&
-        world.agents[gaze.target].present) {
+        gaze.target < static_cast<int>(world.agents.size()) && world.agents[gaze.target].present) {
       const Pose2& target = world.agents[gaze.target].base;
       const double dx = target.x - state.base.x, dy = target.y - state.base.y;
       tracks = dx * dx + dy * dy > 1e-12;
@@ -112,7 +111,8 @@ const BodyFrames& BodyFramesCache::frames(const SceneModel& scene, const WorldSt
   if (remember_) {
     for (const Entry& entry : entries_) {
       if (entry.agent == agent && same_bits(entry.base, state.base) &&
-          (robot ? same_bits(entry.joints, state.joints) : same_bits(entry.gaze_key, gaze_key, 3))) {
+          (robot ? same_bits(entry.joints, state.joints)
+                 : same_bits(entry.gaze_key, gaze_key, 3))) {
         return entry.frames;
       }
     }

@@ -67,7 +67,7 @@ class BodyFramesCache {
   struct Entry {
     int agent = -1;
     Pose2 base;
-    Eigen::VectorXd joints;  ///< robots
+    Eigen::VectorXd joints;          ///< robots
     double gaze_key[3] = {0, 0, 0};  ///< humans: the tracked base, or the recorded heading
     BodyFrames frames;
   };

@@ -77,10 +77,10 @@ inline bool slab_interval_meets(const Vec3& inverse, const Vec3& low, const Vec3
   const double x0 = low.x() * inverse.x(), x1 = high.x() * inverse.x();
   const double y0 = low.y() * inverse.y(), y1 = high.y() * inverse.y();
   const double z0 = low.z() * inverse.z(), z1 = high.z() * inverse.z();
-  const double lo = std::max(std::max(std::min(x0, x1), std::min(y0, y1)),
-                             std::max(std::min(z0, z1), 0.0));
-  const double hi = std::min(std::min(std::max(x0, x1), std::max(y0, y1)),
-                             std::min(std::max(z0, z1), 1.0));
+  const double lo =
+      std::max(std::max(std::min(x0, x1), std::min(y0, y1)), std::max(std::min(z0, z1), 0.0));
+  const double hi =
+      std::min(std::min(std::max(x0, x1), std::max(y0, y1)), std::min(std::max(z0, z1), 1.0));
   return lo <= hi;
 }
 
@@ -236,8 +236,7 @@ bool SightIndex::may_block(int i, const Vec3& from, const Vec3& axis, double axi
   return box_meets(i, from, inverse_of(axis), radius);
 }
 
-bool SightIndex::box_meets(int i, const Vec3& from, const Vec3& inverse_axis,
-                           double radius) const {
+bool SightIndex::box_meets(int i, const Vec3& from, const Vec3& inverse_axis, double radius) const {
   const Prepared& shape = prepared_[i];
   return slab_interval_meets(inverse_axis, shape.low - Vec3::Constant(radius) - from,
                              shape.high + Vec3::Constant(radius) - from);

@@ -342,7 +342,8 @@ bool SightWorld::looks_same(const WorldState& other) const {
     const AgentState& left = mine.agents[a];
     const AgentState& right = other.agents[a];
     if (left.present != right.present) return false;
-    if (left.present && (!same_bits(left.base, right.base) || !same_bits(left.joints, right.joints))) {
+    if (left.present &&
+        (!same_bits(left.base, right.base) || !same_bits(left.joints, right.joints))) {
       return false;
     }
   }
@@ -376,7 +377,8 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
   Kinematics kinematics;
   kinematics.agents.resize(world.agents.size());
   for (int agent = 0; agent < int(world.agents.size()); ++agent) {
-    if (world.agents[agent].present) kinematics.agents[agent] = bodies_.frames(scene_, world, agent);
+    if (world.agents[agent].present)
+      kinematics.agents[agent] = bodies_.frames(scene_, world, agent);
   }
   worlds_.push_back(
       std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index, &scratch_));

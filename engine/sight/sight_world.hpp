@@ -70,7 +70,8 @@ struct Viewpoint {
       // Every point has |z| at most |q.z| + radius and a distance from the eye's vertical axis
       // at least that of the centre less radius.
       const double across = std::sqrt(q.x() * q.x() + q.y() * q.y()) - radius;
-      if (!(across > 0) || std::abs(q.z()) + radius + slack > tan_half_vertical * across * (1 - 1e-9)) {
+      if (!(across > 0) ||
+          std::abs(q.z()) + radius + slack > tan_half_vertical * across * (1 - 1e-9)) {
         return 0;
       }
     }

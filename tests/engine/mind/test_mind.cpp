@@ -228,3 +228,68 @@ TEST_CASE("at depth 3 the deepest model learns what every level sees") {
   CHECK(again->believed().objects[0].pose.translation().isApprox(Vec3(1.5, 0.87, 1.0)));
   CHECK(root.model_of(kAnn)->object_meta(0).how == Knowledge::kMaintained);
 }
+
+TEST_CASE("an agent knows where its own body is from its body, though it sees nothing") {
+  MindWorld w;
+  w.stand(kAnn, 4.7, 0, 0);  // her nose at the wall
+  w.stand(kBob, -3, 0, 0);   // behind her
+  Mind ann(w.scene, kAnn, w.world, 0, InitialBeliefs::kOnlySelf);
+  w.stand(kAnn, 4.7, 2, 0);  // she steps along the wall
+  w.step(ann);
+  CHECK(ann.percepts().agents.empty());
+  CHECK(ann.percepts().objects.empty());
+  CHECK(ann.believed().agents[kAnn].base.y == Approx(2));
+  CHECK(ann.agent_meta(kAnn).how == Knowledge::kSeen);
+  CHECK(ann.percepts().self.embodied);
+}
+
+TEST_CASE("what an agent puts down unseen is believed where its body felt it come to rest") {
+  MindWorld w;
+  w.stand(kAnn, 0, 0, kPi);  // she looks away from the spot
+  w.stand(kBob, -3, 3, 0);
+  w.give_ball(kAnn);
+  Mind ann(w.scene, kAnn, w.world, 0, InitialBeliefs::kOnlySelf);
+  w.step(ann);
+  REQUIRE(ann.believed().objects[0].holder == kAnn);
+  w.world.agents[kAnn].held[0] = -1;
+  w.put_ball(2, -1, 1.0);  // behind her back
+  w.step(ann);
+  REQUIRE_FALSE(ann.percepts().sees_object(0));
+  REQUIRE(ann.percepts().self.released_at(0) != nullptr);
+  CHECK(ann.believed().objects[0].holder == -1);
+  CHECK(w.believed_ball(ann).isApprox(Vec3(2, -1, 1.0)));
+  CHECK(ann.object_meta(0).how == Knowledge::kMaintained);
+}
+
+TEST_CASE("an object taken from an agent's hand unseen is not believed where the taker has it") {
+  MindWorld w;
+  w.stand(kAnn, 0, 0, kPi);
+  w.stand(kBob, 0.5, 0, 0);  // behind her, facing away
+  w.give_ball(kAnn);
+  Mind ann(w.scene, kAnn, w.world, 0, InitialBeliefs::kOnlySelf);
+  w.step(ann);
+  const Vec3 in_her_hand = w.believed_ball(ann);
+  w.world.agents[kAnn].held[0] = -1;
+  w.give_ball(kBob);  // nothing came to rest: no release is felt
+  w.step(ann);
+  REQUIRE_FALSE(ann.percepts().sees_object(0));
+  CHECK(ann.percepts().self.released.empty());
+  CHECK(ann.believed().objects[0].holder == -1);
+  CHECK(w.believed_ball(ann).isApprox(in_her_hand));
+  CHECK_FALSE(w.believed_ball(ann).isApprox(w.world.objects[0].pose.translation(), 1e-3));
+}
+
+TEST_CASE("an object moved by another agent unseen keeps its believed place") {
+  MindWorld w;
+  w.stand(kAnn, 0, 0, 0);
+  w.stand(kBob, -3, 0, 0);
+  w.put_ball(2, 0, 1.0);
+  Mind ann(w.scene, kAnn, w.world, 0, InitialBeliefs::kOnlySelf);
+  w.step(ann);
+  REQUIRE(ann.object_meta(0).how == Knowledge::kSeen);
+  w.stand(kAnn, 0, 0, kPi);
+  w.put_ball(-1, -2, 1.0);  // bob moves it while she looks the other way
+  w.step(ann);
+  CHECK(ann.percepts().self.released.empty());  // it was not in her hands
+  CHECK(w.believed_ball(ann).isApprox(Vec3(2, 0, 1.0)));
+}

@@ -1,6 +1,7 @@
 // Agents' bodies: eye and hand poses of robots and humans, placed shapes, held objects.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 
 #include "engine/model/bodies.hpp"
 
@@ -175,4 +176,82 @@ TEST_CASE("an object held by a human sits at that hand") {
   apply_holding(f.scene, f.world);
   CHECK(f.world.objects[0].pose.translation().isApprox(
       hand_pose(f.scene, f.world, 1, 0).translation(), 1e-12));
+}
+
+namespace {
+
+bool same_pose(const Pose& a, const Pose& b) {
+  return std::memcmp(a.matrix().data(), b.matrix().data(), 16 * sizeof(double)) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("a world's kinematics give the very eyes, hands and shapes computed one at a time") {
+  Fixture f;
+  const RobotModel& model = *f.scene.agents[0].robot;
+  apply_posture(model, model.find_posture(1, "front"), f.world.agents[0].joints);
+  f.world.objects[0].holder = 0;
+  f.world.objects[0].hand = 1;
+  Kinematics kinematics;
+  compute_kinematics(f.scene, f.world, kinematics);
+  REQUIRE(kinematics.agents.size() == 2);
+  for (int agent = 0; agent < 2; ++agent) {
+    const BodyFrames& frames = kinematics.agents[agent];
+    CHECK(same_pose(frames.eye, eye_pose(f.scene, f.world, agent)));
+    REQUIRE(frames.hands.size() == 2);
+    for (int hand = 0; hand < 2; ++hand) {
+      CHECK(same_pose(frames.hands[hand], hand_pose(f.scene, f.world, agent, hand)));
+    }
+  }
+  CHECK(kinematics.agents[0].links.size() == model.links().size());
+  CHECK(kinematics.agents[1].gaze_yaw == gaze_yaw(f.scene, f.world, 1));
+  const std::vector<PlacedShape> one_by_one = world_shapes(f.scene, f.world);
+  std::vector<PlacedShape> at_once;
+  world_shapes(f.scene, f.world, kinematics, at_once);
+  REQUIRE(at_once.size() == one_by_one.size());
+  for (std::size_t i = 0; i < at_once.size(); ++i) {
+    CHECK(at_once[i].owner == one_by_one[i].owner);
+    CHECK(same_pose(at_once[i].pose, one_by_one[i].pose));
+  }
+  WorldState held_by_frames = f.world;
+  WorldState held_alone = f.world;
+  apply_holding(f.scene, held_by_frames, kinematics);
+  apply_holding(f.scene, held_alone);
+  CHECK(same_pose(held_by_frames.objects[0].pose, held_alone.objects[0].pose));
+  // An absent agent has no frames.
+  f.world.agents[1].present = false;
+  compute_kinematics(f.scene, f.world, kinematics);
+  CHECK(kinematics.agents[1].hands.empty());
+}
+
+TEST_CASE("body frames are computed once per body state and again when it changes") {
+  Fixture f;
+  BodyFramesCache cache;
+  const BodyFrames& robot = cache.frames(f.scene, f.world, 0);
+  CHECK(&cache.frames(f.scene, f.world, 0) == &robot);
+  CHECK(same_pose(robot.eye, eye_pose(f.scene, f.world, 0)));
+  WorldState bent = f.world;
+  bent.agents[0].joints[0] += 0.1;
+  const BodyFrames& moved = cache.frames(f.scene, bent, 0);
+  CHECK(&moved != &robot);
+  CHECK(same_pose(moved.eye, eye_pose(f.scene, bent, 0)));
+  CHECK(same_pose(robot.eye, eye_pose(f.scene, f.world, 0)));  // the first is kept as it was
+
+  // The human tracks the robot: its recorded heading is not what sets its eye, the robot is.
+  const BodyFrames& human = cache.frames(f.scene, f.world, 1);
+  WorldState restated = f.world;
+  restated.agents[1].gaze_yaw = 2.5;
+  CHECK(&cache.frames(f.scene, restated, 1) == &human);
+  WorldState walked = f.world;
+  walked.agents[0].base.y = 2;
+  const BodyFrames& turned = cache.frames(f.scene, walked, 1);
+  CHECK(&turned != &human);
+  CHECK(same_pose(turned.eye, eye_pose(f.scene, walked, 1)));
+  // Without the robot it looks where it records.
+  WorldState alone = restated;
+  alone.agents[0].present = false;
+  CHECK(same_pose(cache.frames(f.scene, alone, 1).eye, eye_pose(f.scene, alone, 1)));
+
+  BodyFramesCache forgetful(false);
+  CHECK(&forgetful.frames(f.scene, f.world, 0) != &forgetful.frames(f.scene, f.world, 0));
 }

@@ -290,3 +290,54 @@ TEST_CASE("in the competitive game's initial state the human sees the robot but 
     CHECK(again.agents[i].visible_fraction == seen.agents[i].visible_fraction);
   }
 }
+
+TEST_CASE("an observer feels its own body and what its hands hold, seen or not", "[perception]") {
+  const HeldFixture fixture("behind", 2.5);  // the football behind the robot's back
+  const SightIndex index(world_shapes(fixture.scene, fixture.world));
+  const Percepts felt = perceive(fixture.scene, fixture.world, index, 0);
+  CHECK_FALSE(felt.sees_object(0));  // its eyes look ahead
+  REQUIRE(felt.self.embodied);
+  CHECK(felt.self.body.base == fixture.world.agents[0].base);
+  CHECK(felt.self.body.joints == fixture.world.agents[0].joints);
+  REQUIRE(felt.self.holding.size() == 1);
+  CHECK(felt.self.holding[0].agent == 0);
+  CHECK(felt.self.holding[0].hand == fixture.right);
+  CHECK(felt.self.holding[0].object == 0);
+  CHECK(felt.self.holding_of(0) != nullptr);
+  CHECK(felt.self.released.empty());
+
+  WorldState away = fixture.world;
+  away.agents[0].present = false;
+  const SightIndex empty_index(world_shapes(fixture.scene, away));
+  const Percepts nothing = perceive(fixture.scene, away, empty_index, 0);
+  CHECK_FALSE(nothing.self.embodied);
+  CHECK(nothing.self.holding.empty());
+}
+
+TEST_CASE("a release is felt for what was believed held and now lies in nobody's hand",
+          "[perception]") {
+  HeldFixture fixture("front", 2.5);
+  WorldState world = fixture.world;
+  world.objects[0].holder = -1;  // let go of: it lies where the hand left it
+  world.objects[0].hand = -1;
+  world.agents[0].held = {-1, -1};
+  Kinematics kinematics;
+  compute_kinematics(fixture.scene, world, kinematics);
+  SightWorld prepared(fixture.scene, world, kinematics);
+  Percepts felt;
+  perceive(prepared, world, 0, {0}, felt);
+  REQUIRE(felt.self.released.size() == 1);
+  CHECK(felt.self.released_at(0) != nullptr);
+  CHECK(felt.self.released[0].pose.isApprox(world.objects[0].pose));
+  CHECK(felt.self.holding.empty());
+  // Not believed held: nothing to feel of it.
+  perceive(prepared, world, 0, {}, felt);
+  CHECK(felt.self.released.empty());
+  // Taken by another hand: nothing comes to rest.
+  WorldState taken = world;
+  taken.objects[0].holder = 1;
+  taken.objects[0].hand = 0;
+  SightWorld taken_prepared(fixture.scene, taken, kinematics);
+  perceive(taken_prepared, taken, 0, {0}, felt);
+  CHECK(felt.self.released.empty());
+}

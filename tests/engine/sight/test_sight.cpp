@@ -268,3 +268,77 @@ TEST_CASE("lines through a bundle give the same answers as single lines (seeded)
   // The bundle must actually leave shapes out, or it saves nothing.
   CHECK(gathered < 300 * 39 / 2);
 }
+
+TEST_CASE("lines through bundles gathered from one eye's fan give single lines' answers (seeded)",
+          "[sight]") {
+  std::mt19937 random(97531);
+  std::uniform_real_distribution<double> coordinate(-2, 2);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_real_distribution<double> size(0.05, 0.6);
+  std::vector<PlacedShape> shapes;
+  for (int i = 0; i < 40; ++i) {
+    const Shape shape = i % 4 == 0   ? Shape::box(size(random), size(random), size(random))
+                        : i % 4 == 1 ? Shape::cylinder(size(random) / 2, size(random))
+                        : i % 4 == 2 ? Shape::sphere(size(random) / 2)
+                                     : Shape::capsule(size(random) / 3, size(random));
+    const Eigen::Matrix3d rotation =
+        Eigen::AngleAxisd(unit(random) * M_PI, Vec3(unit(random), unit(random), 1).normalized())
+            .toRotationMatrix();
+    // Two shapes to an owner, as a body has parts: a target's bundle then leaves its own out.
+    shapes.push_back(placed(shape, Vec3(coordinate(random), coordinate(random), coordinate(random)),
+                            agent_owner(i / 2, i % 2), rotation));
+  }
+  const SightIndex index(shapes);
+  selfsim::SightFan fan;
+  selfsim::SightBundle outer;
+  selfsim::SightBundle inner;
+  selfsim::SightBundle plain;
+  int lines = 0;
+  int blocked = 0;
+  int fan_size = 0;    // shapes in the bundles gathered from the fan
+  int plain_size = 0;  // and in those gathered from every shape
+  for (int eye = 0; eye < 60; ++eye) {
+    // Some eyes sit inside a shape's bounding ball, where every direction is in its cone.
+    const Vec3 from = eye % 10 == 0
+                          ? shapes[eye % 40].pose.translation() + Vec3(0.01, 0, 0)
+                          : Vec3(coordinate(random), coordinate(random), coordinate(random));
+    index.look_from(from, fan);
+    for (int owner = 0; owner < 20; ++owner) {
+      const PlacedShape& first = shapes[2 * owner];
+      const PlacedShape& second = shapes[2 * owner + 1];
+      SightIgnore ignore;
+      ignore.add(agent_owner(owner, 0), true);
+      // One ball around both parts, then each part's own from it, as perception gathers.
+      const Vec3 centre = (first.pose.translation() + second.pose.translation()) / 2;
+      const double radius = std::max((first.pose.translation() - centre).norm() +
+                                         selfsim::bounding_radius(first.shape),
+                                     (second.pose.translation() - centre).norm() +
+                                         selfsim::bounding_radius(second.shape)) *
+                                (1 + 1e-9) +
+                            1e-6;
+      index.gather(fan, centre, radius, ignore, outer);
+      for (const PlacedShape* part : {&first, &second}) {
+        const Vec3 part_centre = part->pose.translation();
+        const double part_radius = selfsim::bounding_radius(part->shape);
+        index.gather_within(fan, outer, part_centre, part_radius, inner);
+        index.gather(from, part_centre, part_radius, ignore, plain);
+        fan_size += inner.size();
+        plain_size += plain.size();
+        for (int k = 0; k < 8; ++k) {
+          Vec3 offset(unit(random), unit(random), unit(random));
+          if (offset.norm() > 1) offset /= offset.norm();
+          const Vec3 to = part_centre + part_radius * offset;
+          const bool truth = index.line_clear(from, to, ignore);
+          CHECK(index.line_clear(inner, to) == truth);
+          ++lines;
+          if (!truth) ++blocked;
+        }
+      }
+    }
+  }
+  CHECK(blocked > lines / 5);  // dense enough for the answers to mean something
+  // The cone leaves most shapes out, as the plain gather does, or it saves nothing.
+  const int gathers = 60 * 40;
+  CHECK(fan_size < gathers * 38 / 4);
+  CHECK(fan_size < plain_size * 3 / 2);
+}
