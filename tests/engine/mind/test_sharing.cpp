@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
-#include <sstream>
 #include <string>
 
 #include "engine/mind/mind.hpp"
@@ -32,7 +31,6 @@ bool same_agent(const AgentState& a, const AgentState& b) {
 
 // The first difference between two trees of minds, or "" when they are the same bit for bit.
 std::string difference(const Mind& a, const Mind& b, const std::string& path = "root") {
-  std::ostringstream out;
   if (a.owner() != b.owner() || a.levels() != b.levels()) return path + ": owner or levels";
   const WorldState& x = a.believed();
   const WorldState& y = b.believed();
@@ -147,15 +145,17 @@ Scene game_with_people(int humans, int depth) {
   return Scene{model, world};
 }
 
-// One frame of the hypothetical robot: it walks along the table and swings its right arm, and
-// half way it puts the cylinder down where its hand is.
+// One frame of the hypothetical robot: it walks along the table swinging its right arm, stands
+// still and swings it (minds that lose sight of the arm then believe the same base with other
+// joints), puts the cylinder down where its hand is, and walks on.
 void imagine(const SceneModel& scene, Mind& mind, int robot, int frame, Sharing sharing) {
   WorldState& world = mind.believed_for_writing();
   world.frame = frame;
   AgentState& body = world.agents[robot];
-  body.base.x += 0.04 * (frame % 80 < 40 ? 1 : -1);
+  if (frame < 40 || frame >= 80) body.base.x += 0.04 * (frame % 80 < 40 ? 1 : -1);
   body.joints[body.joints.size() - 2] = 0.3 + 0.5 * std::sin(frame / 9.0);
-  if (frame == 50) {
+  if (frame >= 40 && frame < 80) body.joints[body.joints.size() - 5] = 0.6 * std::cos(frame / 5.0);
+  if (frame == 60) {
     for (ObjectState& object : world.objects) {
       if (object.holder == robot) {
         object.holder = -1;
@@ -194,11 +194,19 @@ TEST_CASE("the observer's minds are the same with perception shared or not") {
   testing::MindWorld w({"ann", "bob", "cat"}, 3);
   Mind shared(w.scene, Mind::kAllSeeing, w.world, 3, InitialBeliefs::kOnlySelf);
   Mind alone = shared;
-  for (int frame = 1; frame <= 150; ++frame) {
+  for (int frame = 1; frame <= 200; ++frame) {
     const double t = frame / 30.0;
-    w.stand(0, 2 * std::cos(t), 2 * std::sin(t), t + kPi);
-    w.stand(1, 3, 1.5 * std::sin(t / 2), frame % 60 < 30 ? kPi : 0);
-    w.stand(2, frame < 75 ? 1 + 0.08 * frame : 7, -1, kPi / 2);
+    if (frame <= 150) {
+      w.stand(0, 2 * std::cos(t), 2 * std::sin(t), t + kPi);
+      w.stand(1, 3, 1.5 * std::sin(t / 2), frame % 60 < 30 ? kPi : 0);
+      w.stand(2, frame < 75 ? 1 + 0.08 * frame : 7, -1, kPi / 2);
+    } else {
+      // Everyone stands still and only turns their heads: who sees whom turn decides what
+      // each believes of the others' gazes, at the same bases.
+      w.stand(0, 0, 0, std::sin(t));
+      w.stand(1, 3, 0.5, kPi + 1.5 * std::sin(2 * t));
+      w.stand(2, 2, -2, kPi / 2 + std::cos(3 * t));
+    }
     if (frame == 20) w.give_ball(2);
     if (frame == 100) {
       w.world.agents[2].held[0] = -1;
@@ -212,4 +220,84 @@ TEST_CASE("the observer's minds are the same with perception shared or not") {
     CAPTURE(frame);
     REQUIRE(difference(shared, alone) == "");
   }
+}
+
+TEST_CASE("minds that believe the same places with other gazes or joints are not confused") {
+  // A robot and three people on an open floor. Cat looks at bob and the robot, then turns her
+  // back; bob turns his head about, then back to where cat last saw it; then the robot moves
+  // its arm. Ann sees it all, so cat's mind believes everyone where ann's does, first with
+  // another gaze of bob's, then with other joints of the robot's: worlds that differ in those
+  // alone, which sharing must keep apart.
+  testing::MindWorld w({"ann", "bob", "cat"}, 2);
+  AgentModel robot;
+  robot.name = "robot";
+  robot.kind = AgentModel::Kind::kRobot;
+  const std::string robot_dir = std::string(SELFSIM_SOURCE_DIR) + "/robots/mobile_manipulator/";
+  robot.robot = RobotModel::load(robot_dir + "robot.urdf", robot_dir + "robot.sidecar.json");
+  robot.fov_horizontal_deg = robot.robot->eyes().fov_horizontal_deg;
+  robot.fov_vertical_deg = robot.robot->eyes().fov_vertical_deg;
+  robot.range = robot.robot->eyes().range;
+  w.scene.agents.push_back(robot);
+  AgentState robot_state;
+  robot_state.base = Pose2{2, 0, kPi};
+  robot_state.joints = robot.robot->home();
+  robot_state.held = {-1, -1};
+  w.world.agents.push_back(robot_state);
+  const int kRobot = 3;
+  const int kPitch = 6;  // the right shoulder's pitch
+  const int kRight = robot.robot->find_hand("right");
+  w.stand(0, 0, 0, 0);           // ann looks at the robot, bob and cat
+  w.stand(1, 2, 1.2, -kPi / 2);  // bob, beside the robot, looks at it
+  w.stand(2, 1.2, -1, kPi / 2);  // cat looks at bob and the robot
+  // The ball lies just beyond the robot's right hand as ann sees it: the arm's sweep covers it.
+  const Vec3 hand = hand_pose(w.scene, w.world, kRobot, kRight).translation();
+  const Vec3 ann_eye = eye_pose(w.scene, w.world, 0).translation();
+  const Vec3 ball = hand + 0.15 * (hand - ann_eye).normalized();
+  w.put_ball(ball.x(), ball.y(), ball.z());
+  const double bob_seen_by_cat = w.world.agents[1].gaze_yaw;
+  Mind shared(w.scene, Mind::kAllSeeing, w.world, 2, InitialBeliefs::kOnlySelf);
+  Mind alone = shared;
+  bool gazes_apart = false;
+  bool joints_apart = false;
+  double least_of_ball = 1;  // as much of the ball as ann sees while the arm sweeps
+  double most_of_ball = 0;
+  for (int frame = 1; frame <= 70; ++frame) {
+    if (frame > 10) w.stand(2, 1.2, -1, -kPi / 2);  // cat turns her back
+    if (frame > 10 && frame <= 40) {
+      // Bob's head sweeps from the robot over ann and back.
+      w.world.agents[1].gaze_yaw = -kPi / 2 - 1.2 * std::sin((frame - 10) * kPi / 30);
+    }
+    if (frame > 40) {
+      w.world.agents[1].gaze_yaw = bob_seen_by_cat;
+      w.world.agents[kRobot].joints[kPitch] =
+          robot_state.joints[kPitch] + 0.6 * std::sin(frame / 3.0);
+    }
+    ++w.world.frame;
+    const SightIndex index(world_shapes(w.scene, w.world));
+    shared.update(w.scene, w.world, index, Sharing::kShared);
+    alone.update(w.scene, w.world, index, Sharing::kNone);
+    CAPTURE(frame);
+    REQUIRE(difference(shared, alone) == "");
+    const WorldState& ann = shared.model_of(0)->believed();
+    const WorldState& cat = shared.model_of(2)->believed();
+    if (cat.agents[1].base == ann.agents[1].base &&
+        cat.agents[kRobot].joints == ann.agents[kRobot].joints &&
+        cat.agents[1].gaze_yaw != ann.agents[1].gaze_yaw) {
+      gazes_apart = true;
+    }
+    if (cat.agents[kRobot].base == ann.agents[kRobot].base &&
+        cat.agents[1].gaze_yaw == ann.agents[1].gaze_yaw &&
+        cat.agents[kRobot].joints != ann.agents[kRobot].joints) {
+      joints_apart = true;
+    }
+    if (frame > 40) {
+      const double seen = object_visible_fraction(w.scene, w.world, index, 0, 0);
+      least_of_ball = std::min(least_of_ball, seen);
+      most_of_ball = std::max(most_of_ball, seen);
+    }
+  }
+  // The case is as described.
+  CHECK(gazes_apart);
+  CHECK(joints_apart);
+  CHECK(least_of_ball < most_of_ball);
 }

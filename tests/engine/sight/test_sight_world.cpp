@@ -162,6 +162,10 @@ TEST_CASE("a place is in a prepared world's view exactly when point_in_view says
         CHECK(prepared.place_in_view(observer, point) == expected);
         CHECK(prepared.place_in_view(observer, point) == expected);  // asked again: the same
         if (expected) ++in_view;
+        // A place that shares a coordinate with one asked before is a place of its own.
+        const Vec3 aside(point.x(), -point.y(), z(random));
+        CHECK(prepared.place_in_view(observer, aside) ==
+              point_in_view(model, world, index, observer, aside));
       }
     }
   }
