@@ -1,5 +1,5 @@
-// Minds that share what agrees (sight indices and sightings of equal worlds) answer exactly as
-// minds that share nothing: the competitive game with several people, frame after frame.
+// The competitive game with several people: minds that share what agrees (sight of equal
+// worlds) answer exactly as minds that share nothing, frame after frame, compared as JSON.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
