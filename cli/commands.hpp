@@ -16,6 +16,7 @@ void add_check_command(CLI::App& app, CommandBody& body);
 void add_see_command(CLI::App& app, CommandBody& body);
 void add_replay_command(CLI::App& app, CommandBody& body);
 void add_simulate_command(CLI::App& app, CommandBody& body);
+void add_plan_command(CLI::App& app, CommandBody& body);
 
 /// Refuses an empty option value: `--agent ""` must not quietly mean "every agent".
 inline CLI::Validator non_empty() {

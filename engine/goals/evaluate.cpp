@@ -45,6 +45,11 @@ bool sees_entity(const Mind& model, EntityRef entity) {
 bool fact_holds(const CompiledClause& clause, const SceneModel& scene, const Mind& mind) {
   switch (clause.relation) {
     case Relation::kIn: {
+      // An object in a hand is with its holder, not in the region its hand happens to be over.
+      if (clause.args[0].kind == EntityRef::Kind::kObject &&
+          mind.believed().objects[clause.args[0].index].holder >= 0) {
+        return false;
+      }
       if (clause.args[1].kind == EntityRef::Kind::kRegion) {
         return believed_in(scene, mind, clause.args[0], clause.args[1].index);
       }

@@ -144,11 +144,21 @@ void Simulator::finish_goals() {
 }
 
 bt::Status Simulator::step() {
-  WorldState& world = state_.mind.believed_for_writing();
-  ++world.frame;
+  const bt::Status status = advance();
+  settle();
+  return status;
+}
+
+bt::Status Simulator::advance() {
+  ++state_.mind.believed_for_writing().frame;
+  return tick_in_frame();
+}
+
+bt::Status Simulator::tick_in_frame() {
   // 1. The tree: the running action samples its motion for this frame.
   bt::Status status = state_.tree.status();
   if (!state_.tree.empty() && !finished(status)) {
+    WorldState& world = state_.mind.believed_for_writing();
     bt::TickContext context = tick_context(world, mix(options_.seed, world.frame));
     MindConditions conditions(*scene_, state_.mind);
     ListenerRelay relay(*this, listeners_);
@@ -156,6 +166,11 @@ bt::Status Simulator::step() {
     context.observer = &relay;
     status = state_.tree.tick(context);
   }
+  return status;
+}
+
+void Simulator::settle() {
+  WorldState& world = state_.mind.believed_for_writing();
   // 2. Bodies: link poses follow from the joints on demand; gazes turn to their targets.
   update_gazes(*scene_, world);
   // 3. Expectations: held objects follow their hands.
@@ -170,7 +185,6 @@ bt::Status Simulator::step() {
   for (const FrameHook& hook : hooks_) {
     if (!hook(*this)) stop_requested_ = true;
   }
-  return status;
 }
 
 RunStatus Simulator::run_until_idle(std::int64_t max_frames) {

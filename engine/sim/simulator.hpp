@@ -78,8 +78,18 @@ class Simulator {
   /// Ends the plan at the current frame: decides every goal still pending (GoalTracker::finish).
   void finish_goals();
 
-  /// One frame (see the class comment). Returns the tree's status after it.
+  /// One frame (see the class comment): advance() then settle(). Returns the tree's status.
   bt::Status step();
+  /// Phase 1 of a frame alone: advances the clock one frame and ticks the tree.
+  bt::Status advance();
+  /// Ticks the tree again in the current frame without advancing the clock: what a Sequence
+  /// does when a child ends and the next starts on the same frame. A search that has just seen
+  /// an action end (advance() returned) and sets the next action's tree uses it so that its
+  /// frames are those of the Sequence it returns, frame for frame and seed for seed.
+  bt::Status tick_in_frame();
+  /// Phases 2-5 of the current frame: bodies, expectations, minds, goals, then listeners and
+  /// hooks. Call it once per frame, after advance() (and any tick_in_frame()).
+  void settle();
   /// Steps until the tree finishes, a hook stops it, or `max_frames` frames have run
   /// (-1: options.max_frames).
   RunStatus run_until_idle(std::int64_t max_frames = -1);

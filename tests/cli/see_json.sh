@@ -10,7 +10,7 @@ for field in '"scene":"competitive_game"' '"visibility_threshold":0.3' '"observe
   '"agent":"human"' '"eye":{"xyz":[' '"yaw_deg":' '"holdings":[]'; do
   [[ "$compact" == *"$field"* ]] || fail "missing $field"
 done
-[[ "$compact" == *'"name":"robot","seen":true'* ]] || fail "the robot should be seen"
+[[ "$compact" == *'"name":"robot","seen":false'* ]] || fail "the robot at its repository should be hidden"
 [[ "$compact" == *'"id":"cylinder","seen":false'* ]] || fail "the cylinder should be hidden"
 [[ "$compact" == *'"id":"football","seen":false'* ]] || fail "the football should be hidden"
 [[ "$compact" == *'"visible_fraction":'* ]] || fail "missing visible fractions"

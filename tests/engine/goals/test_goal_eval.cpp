@@ -91,7 +91,8 @@ TEST_CASE("sees and not-sees ask the model's current percepts") {
   f.w.stand(kAnn, 0, 0, 0);
   f.w.step(f.root);
   CHECK(ask(f.w, f.root, "ann sees bob carries ball"));
-  CHECK(ask(f.w, f.root, "ann sees ball in front"));
+  // Carried, the ball is with its holder and in no region, wherever bob stands.
+  CHECK_FALSE(ask(f.w, f.root, "ann sees ball in front"));
   CHECK_FALSE(ask(f.w, f.root, "ann sees ball in beyond"));
 }
 

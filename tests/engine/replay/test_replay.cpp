@@ -156,7 +156,8 @@ TEST_CASE("a robot named as the scene's root answers from its own eyes") {
   CHECK(observer.root().owner() == scene.model->root_agent);
   CHECK(observer.ask("where is cylinder") == "robot_repository");  // its own, in front of it
   CHECK(observer.ask("where is human_cylinder") == "unknown");     // behind the occluder
-  CHECK(observer.ask("human sees robot") == "yes");
+  CHECK(observer.ask("human sees robot") == "no");  // the occluder hides it at its repository
+  CHECK(observer.ask("robot sees human") == "yes");
   CHECK(observer.ask("where does human think cylinder is") == "unknown");
   CHECK(observer.ask("me knows cylinder in robot_repository") == "yes");
 }

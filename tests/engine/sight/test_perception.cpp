@@ -269,7 +269,8 @@ TEST_CASE("an object carried in front is seen held from in front", "[perception]
   CHECK(seen.holdings[0].hand == front.right);
 }
 
-TEST_CASE("in the competitive game's initial state the human sees the robot but not its objects",
+TEST_CASE("in the competitive game's initial state the occluder hides the robot and its objects "
+          "from the human, who sees the robot once it stands in the open middle",
           "[perception]") {
   const Scene game =
       load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
@@ -280,7 +281,13 @@ TEST_CASE("in the competitive game's initial state the human sees the robot but 
   REQUIRE(robot >= 0);
   const SightIndex index(world_shapes(scene, game.initial));
   const Percepts seen = perceive(scene, game.initial, index, human);
-  CHECK(seen.sees_agent(robot));
+  CHECK_FALSE(seen.sees_agent(robot));
+  {
+    WorldState middle = game.initial;
+    middle.agents[robot].base.x = 0;
+    const Percepts open = perceive(scene, middle, SightIndex(world_shapes(scene, middle)), human);
+    CHECK(open.sees_agent(robot));
+  }
   CHECK_FALSE(seen.sees_object(scene.find_object("cylinder")));
   CHECK_FALSE(seen.sees_object(scene.find_object("football")));
   // Determinism: the same world perceived again gives the same fractions.

@@ -1,0 +1,231 @@
+// `selfsim plan SCENE GOALS`: searches for actions that meet a goal set, then simulates the plan
+// again and reports it (readable, or the plan object with --json), writing the tree if asked.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "actions/builtins.hpp"
+#include "cli/commands.hpp"
+#include "dsl/diagnostics.hpp"
+#include "dsl/names.hpp"
+#include "dsl/numbers.hpp"
+#include "engine/bt/tree_json.hpp"
+#include "engine/bt/tree_xml.hpp"
+#include "engine/sim/action_log.hpp"
+#include "engine/sim/problem.hpp"
+#include "engine/trace/trace.hpp"
+#include "planners/motion.hpp"
+#include "planners/plan_report.hpp"
+#include "planners/search.hpp"
+
+namespace selfsim::cli {
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void on_interrupt(int) { interrupted.store(true); }
+
+struct PlanOptions {
+  std::string scene;
+  std::string goals;
+  std::string goals_name;
+  std::string strategy = "best-first";
+  std::string relevance = "order";
+  std::vector<std::string> actions;
+  std::uint64_t seed = 1;
+  double time_limit_s = 300;
+  int max_depth = 8;
+  long long max_sequences = 3000;
+  int motion_samples = 1;
+  bool json = false;
+  std::string tree;
+  std::string bt_xml;
+  std::string trace;
+};
+
+std::string params_text(const nlohmann::ordered_json& params) {
+  std::string out;
+  for (const auto& [key, value] : params.items()) out += " " + key + "=" + value.get<std::string>();
+  return out;
+}
+
+std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& options) {
+  std::ostringstream out;
+  const bool found = plan["status"] == "found";
+  out << "plan " << plan["goalset"].get<std::string>() << " in " << options.scene << ": "
+      << (found ? "found" : "not found") << " (" << plan["actions"].size() << " actions, "
+      << fixed(plan["final_time_s"].get<double>(), 2) << " s simulated)\n";
+  if (!found) out << "  the closest sequence tried, meeting " << plan["goals_met"] << " of "
+                  << plan["goals"].size() << " goals:\n";
+  out << "actions:\n";
+  for (const auto& action : plan["actions"]) {
+    out << "  " << fixed(action["start_s"].get<double>(), 2) << " s .. "
+        << fixed(action["end_s"].get<double>(), 2) << " s  " << action["action"].get<std::string>()
+        << params_text(action["params"]);
+    if (action["outcome"] != "success") out << ": " << action["outcome"].get<std::string>();
+    out << "\n";
+  }
+  out << "goals:\n";
+  for (const auto& goal : plan["goals"]) {
+    out << "  " << goal["goal"].get<std::string>() << ": "
+        << (goal["status"] == "satisfied" ? "met" : "not met") << ", "
+        << goal["why"].get<std::string>() << "\n";
+  }
+  if (!found) {
+    out << "over the search:\n";
+    for (const auto& fate : plan["fates"]) {
+      out << "  " << fate["goal"].get<std::string>() << ": broken in " << fate["violated_in"]
+          << " sequences";
+      if (fate["earliest_violation_frame"].get<long long>() >= 0) {
+        out << " (earliest on frame " << fate["earliest_violation_frame"] << ")";
+      }
+      out << ", not met at the end of " << fate["unmet_in"] << "\n";
+    }
+  }
+  const auto& stats = plan["stats"];
+  out << "search: " << stats["strategy"].get<std::string>() << ", "
+      << stats["simulations"].get<long long>() << " sequences simulated ("
+      << stats["failed_sequences"].get<long long>() << " failed), "
+      << stats["frames"].get<long long>() << " frames, depth "
+      << stats["max_depth_reached"].get<int>() << ", " << fixed(stats["wall_ms"].get<double>(), 1)
+      << " ms";
+  if (!stats["stopped_by"].get<std::string>().empty()) {
+    out << "; stopped by " << stats["stopped_by"].get<std::string>();
+  }
+  out << "\n";
+  if (!options.tree.empty()) {
+    out << "tree: " << options.tree << " (selfsim simulate " << options.scene << " "
+        << options.tree << " --seed " << plan["seed"] << ")\n";
+  }
+  return out.str();
+}
+
+void show_progress(const SearchProgress& progress) {
+  std::fprintf(stderr, "\r  searching: %lld sequences, %lld frames, depth %d, best %d/%d goals ",
+               progress.stats.simulations, progress.stats.frames, progress.depth,
+               progress.best_goals_met, progress.goals);
+  std::fflush(stderr);
+}
+
+int run_plan(const PlanOptions& options) {
+  SearchOptions search_options;
+  const std::optional<SearchStrategy> strategy = strategy_from_name(options.strategy);
+  if (!strategy) {
+    const NameLookup name = look_up_name(options.strategy, strategy_names(), "strategy");
+    throw InputError(Diagnostic{SourcePlace{"--strategy", 0, 0, ""}, name.problem, ""});
+  }
+  search_options.strategy = *strategy;
+  if (options.relevance == "order") {
+    search_options.relevance = Relevance::kOrder;
+  } else if (options.relevance == "prune") {
+    search_options.relevance = Relevance::kPrune;
+  } else if (options.relevance == "off") {
+    search_options.relevance = Relevance::kOff;
+  } else {
+    const NameLookup name = look_up_name(options.relevance, {"order", "prune", "off"}, "relevance");
+    throw InputError(Diagnostic{SourcePlace{"--relevance", 0, 0, ""}, name.problem, ""});
+  }
+  search_options.max_depth = options.max_depth;
+  search_options.max_sequences = options.max_sequences;
+  search_options.time_limit_s = options.time_limit_s;
+  search_options.motion_samples = options.motion_samples;
+  search_options.actions = options.actions;
+  search_options.interrupt = &interrupted;
+
+  SimulatorOptions simulator_options;
+  simulator_options.seed = options.seed;
+  ActionRegistry registry;
+  register_builtin_actions(registry);
+  Problem problem = Problem::load(options.scene, registry, simulator_options);
+  problem.load_goals(options.goals, options.goals_name);
+  MotionPlanner planner(problem.scene().model, options.seed);
+  problem.services().provide(&planner);
+
+  const bool progress = isatty(STDERR_FILENO) == 1;
+  std::signal(SIGINT, on_interrupt);
+  const SearchResult result =
+      search(problem, search_options, progress ? ProgressCallback(show_progress) : nullptr);
+  std::signal(SIGINT, SIG_DFL);
+  if (progress) std::fprintf(stderr, "\r%80s\r", "");
+
+  const std::string id = "plan_" + (problem.goal_set_name().empty() ? std::string("goals")
+                                                                     : problem.goal_set_name());
+  const bt::Tree tree = plan_tree(result, registry, id);
+  Simulator replay = problem.simulator();
+  ActionLog log;
+  TraceRecorder trace;
+  if (!options.trace.empty()) replay.add_listener(&trace);
+  const bool replay_met = replay_plan(replay, tree, log, 30 * 600);
+  if (result.found && !replay_met) {
+    std::cerr << "selfsim plan: warning: the plan did not meet its goals when simulated again; "
+                 "reported as not found\n";
+  }
+  const bool found = result.found && replay_met;
+  nlohmann::ordered_json plan = plan_json(problem, result, replay, log, tree, found);
+  plan["final_time_s"] = replay.time();
+
+  if (!options.tree.empty()) write_file_atomically(options.tree, bt::save_tree_json(tree) + "\n");
+  if (!options.bt_xml.empty()) {
+    write_file_atomically(options.bt_xml, bt::save_tree_xml(tree, &registry));
+  }
+  if (!options.trace.empty()) {
+    write_file_atomically(options.trace, trace.trace_json(replay, log.records()).dump());
+  }
+  if (options.json) {
+    std::cout << plan.dump(2) << "\n";
+  } else {
+    std::cout << text_report(plan, options);
+  }
+  return found ? 0 : 1;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, CommandBody& body) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* command = app.add_subcommand(
+      "plan", "Search for actions that meet a goal set, and report the plan (docs/planning.md)");
+  command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
+  command->add_option("GOALS", options->goals, "The goal file (see docs/dsl.md)")->required();
+  command->add_option("--goals", options->goals_name, "Which goal set of the file")
+      ->check(non_empty());
+  command->add_option("--strategy", options->strategy,
+                      "dfs, best-first (default), iterative-deepening or literal")
+      ->check(non_empty());
+  command->add_option("--relevance", options->relevance,
+                      "order (default: irrelevant actions last), prune or off")
+      ->check(non_empty());
+  command->add_option("--actions", options->actions,
+                      "The action types the search may use (default: all registered)")
+      ->delimiter(',');
+  command->add_option("--seed", options->seed, "Seed of the motion planner and actions");
+  command->add_option("--time-limit", options->time_limit_s,
+                      "Wall-time safety limit in seconds (default 300): the best so far is "
+                      "returned as not found")
+      ->check(CLI::Range(0.001, 1e6));
+  command->add_option("--max-depth", options->max_depth, "Actions in a sequence at most (8)")
+      ->check(CLI::Range(1, 64));
+  command->add_option("--max-sequences", options->max_sequences,
+                      "Sequences simulated at most (3000): the budget that decides")
+      ->check(CLI::Range(1LL, 100000000LL));
+  command->add_option("--motion-samples", options->motion_samples,
+                      "Motion seeds a plan must keep hidden what it hides (default 1)")
+      ->check(CLI::Range(1, 64));
+  command->add_flag("--json", options->json, "Print the plan object as JSON");
+  command->add_option("--tree", options->tree, "Write the plan's tree here (.json)")
+      ->check(non_empty());
+  command->add_option("--bt-xml", options->bt_xml,
+                      "Write the plan's tree here as BehaviorTree.CPP v4 XML")
+      ->check(non_empty());
+  command->add_option("--trace", options->trace, "Write the plan's frames here (JSON)")
+      ->check(non_empty());
+  command->callback([&body, options] { body = [options] { return run_plan(*options); }; });
+}
+
+}  // namespace selfsim::cli

@@ -1,0 +1,490 @@
+// The search (Algorithm 1): sequences of actions simulated from snapshots at action boundaries
+// (or, for the literal strategy, from the start), cut on the frame a goal is broken, ordered by
+// relevance and the estimate of what the open goals still need.
+#include "planners/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <queue>
+#include <stdexcept>
+
+#include "engine/model/seeds.hpp"
+#include "planners/motion.hpp"
+#include "planners/search_estimate.hpp"
+
+namespace selfsim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using search_detail::Entities;
+
+constexpr double kSecondsPerStep = 30.0;  // what one action still needed is taken to cost
+constexpr double kGuessActionSeconds = 1.0;  // an action not simulated yet is taken to last
+constexpr int kProgressEvery = 16;           // simulations between progress calls
+
+// An action boundary: the state on the frame the last action ended, before that frame's
+// minds and goals were updated (a Sequence starts its next child on that same frame).
+struct Node {
+  Simulator::Snapshot state;
+  bool initial = false;  // the start: the first action starts on the next frame
+  std::vector<PlanStep> steps;
+  double g = 0;  // simulated seconds
+  int h = 0;     // the estimate, in actions
+};
+using NodePtr = std::shared_ptr<const Node>;
+
+struct Candidate {
+  const ActionType* type = nullptr;
+  ActionParams params;
+  int tier = 0;      // 0 relevant, 1 not
+  int estimate = 0;  // open goals' actions after its stated expectations
+};
+
+enum class End { kContinues, kActionFailed, kViolated, kTooLong, kBudget };
+
+struct Outcome {
+  End end = End::kContinues;
+  NodePtr node;  // the boundary after the action (kContinues)
+  std::vector<PlanStep> steps;
+  bool met = false;
+  int goals_met = 0;
+  std::int64_t frame = 0;
+  std::string reason;
+};
+
+// A listener for the literal loop: when each action of the Sequence starts and ends.
+class StepFrames : public SimulationListener {
+ public:
+  void action_started(const Simulator& simulator, const bt::ActionNode& node) override {
+    (void)node;
+    starts.push_back(simulator.frame());
+  }
+  void action_ended(const Simulator& simulator, const bt::ActionNode& node,
+                    const ActionResult& result) override {
+    (void)node;
+    (void)result;
+    ends.push_back(simulator.frame());
+  }
+  std::vector<std::int64_t> starts, ends;
+};
+
+bool forbids_being_seen(const GoalProgress& goal) {
+  const CompiledClause* clause = goal.clause.get();
+  if (clause == nullptr) return false;
+  if (clause->kind == Clause::Kind::kAttitude && clause->attitude == AttitudeKind::kNotSees) {
+    return true;
+  }
+  return goal.modality == Modality::kNever && clause->kind == Clause::Kind::kAttitude &&
+         clause->attitude == AttitudeKind::kSees;
+}
+
+class Searcher {
+ public:
+  Searcher(const Problem& problem, const SearchOptions& options, const ProgressCallback& progress)
+      : problem_(problem),
+        options_(options),
+        progress_(progress),
+        sim_(problem.simulator()),
+        started_(Clock::now()) {
+    if (problem.goals().empty()) throw std::invalid_argument("search: the problem has no goals");
+    types_ = options.actions.empty() ? problem.registry().names() : options.actions;
+    for (const std::string& name : types_) {
+      const ActionType& type = problem.registry().at(name);  // InputError for an unknown name
+      instances_.emplace(name, type.factory());
+    }
+    initial_ = sim_.snapshot();
+    entities_ = search_detail::goal_entities(problem.model(), sim_.goals());
+    result_.seed = problem.options().seed;
+    result_.stats.strategy = strategy_name(options.strategy);
+    for (const GoalProgress& goal : sim_.goals().goals()) {
+      result_.fates.push_back(GoalFate{goal.text, 0, 0, -1});
+    }
+    // The empty sequence is the closest until something beats it.
+    GoalTracker ended = sim_.goals();
+    ended.finish(sim_.frame());
+    best_goals_met_ = count_met(ended);
+  }
+
+  SearchResult run() {
+    auto root = std::make_shared<Node>();
+    root->state = initial_;
+    root->initial = true;
+    root->h = estimate(*root, root->state.mind.believed());
+    switch (options_.strategy) {
+      case SearchStrategy::kDepthFirst:
+      case SearchStrategy::kLiteral:
+        depth_first(root, options_.max_depth);
+        break;
+      case SearchStrategy::kIterativeDeepening:
+        for (int limit = 1; limit <= options_.max_depth && !result_.found && !stopped(); ++limit) {
+          depth_first(root, limit);
+        }
+        break;
+      case SearchStrategy::kBestFirst:
+        best_first(root);
+        break;
+    }
+    if (result_.found) minimise();
+    if (!result_.found) {
+      result_.steps = best_steps_;
+      result_.goals_met = best_goals_met_;
+    }
+    result_.stats.wall_ms =
+        std::chrono::duration<double, std::milli>(Clock::now() - started_).count();
+    return result_;
+  }
+
+ private:
+  static int count_met(const GoalTracker& goals) {
+    int met = 0;
+    for (const GoalProgress& goal : goals.goals()) met += goal.status == GoalStatus::kSatisfied;
+    return met;
+  }
+
+  int estimate(const Node& node, const WorldState& world) const {
+    return search_detail::open_goal_steps(problem_.model(), node.state.goals, node.state.mind,
+                                          world, sim_.agent());
+  }
+
+  // Stops for a counted budget first (deterministic); the wall clock and Ctrl-C only as safety.
+  bool stopped() {
+    SearchStats& stats = result_.stats;
+    if (!stats.stopped_by.empty()) return true;
+    if (stats.simulations >= options_.max_sequences) {
+      stats.stopped_by = "max_sequences";
+    } else if (stats.frames >= options_.max_frames) {
+      stats.stopped_by = "max_frames";
+    } else if (options_.interrupt != nullptr && options_.interrupt->load()) {
+      stats.stopped_by = "interrupt";
+    } else if (std::chrono::duration<double>(Clock::now() - started_).count() >
+               options_.time_limit_s) {
+      stats.stopped_by = "time_limit";
+    }
+    return !stats.stopped_by.empty();
+  }
+
+  std::vector<Candidate> candidates(const Node& node) {
+    ++result_.stats.expanded;
+    const ActionQuery query{sim_.scene_ptr(), sim_.agent(), &node.state.mind.believed(), sim_.dt(),
+                            &sim_.services()};
+    std::vector<Candidate> list;
+    for (const std::string& name : types_) {
+      const Action& action = *instances_.at(name);
+      const ActionType& type = problem_.registry().at(name);
+      if (!action.applicable(query).applicable) continue;
+      for (const ActionParams& params : all_valid_parameters(action, query)) {
+        Candidate candidate{&type, params, 0, 0};
+        if (options_.relevance != Relevance::kOff &&
+            !search_detail::relevant(type, params, problem_.model(), entities_, sim_.agent())) {
+          if (options_.relevance == Relevance::kPrune) continue;
+          candidate.tier = 1;
+        }
+        WorldState expected = node.state.mind.believed();
+        for (const Expectation& e : action.expectations(query, params)) {
+          apply_expectation(e, expected);
+        }
+        candidate.estimate = estimate(node, expected);
+        list.push_back(std::move(candidate));
+      }
+    }
+    if (options_.relevance != Relevance::kOff) {
+      std::stable_sort(list.begin(), list.end(), [](const Candidate& a, const Candidate& b) {
+        return a.tier != b.tier ? a.tier < b.tier : a.estimate < b.estimate;
+      });
+    }
+    return list;
+  }
+
+  // Runs the action just begun to its end or to a cut; `status` is its first tick's.
+  Outcome finish_action(const Node& parent, const Candidate& candidate, std::int64_t start,
+                        bt::Status status) {
+    Outcome out;
+    std::int64_t frames = 0;
+    const auto violated = [&] {
+      if (!sim_.goals().any_failed()) return false;
+      out.end = End::kViolated;
+      out.frame = sim_.frame();
+      return true;
+    };
+    while (status == bt::Status::kRunning) {
+      sim_.settle();
+      ++frames;
+      ++result_.stats.frames;
+      if (violated()) return out;
+      if (frames > options_.max_action_frames) {
+        out.end = End::kTooLong;
+        out.reason = "still running after " + std::to_string(options_.max_action_frames) +
+                     " frames";
+        return out;
+      }
+      if (result_.stats.frames >= options_.max_frames) {
+        out.end = End::kBudget;
+        return out;
+      }
+      status = sim_.advance();
+    }
+    if (status != bt::Status::kSuccess) {
+      out.end = End::kActionFailed;
+      out.reason = sim_.failure_reason();
+      out.frame = sim_.frame();
+      return out;
+    }
+    auto next = std::make_shared<Node>();
+    next->state = sim_.snapshot();
+    next->steps = parent.steps;
+    next->steps.push_back(PlanStep{candidate.type->name, candidate.params, start, sim_.frame()});
+    sim_.settle();
+    ++result_.stats.frames;
+    out.steps = next->steps;
+    if (violated()) return out;
+    GoalTracker ended = sim_.goals();
+    ended.finish(sim_.frame());
+    out.goals_met = count_met(ended);
+    out.met = out.goals_met == static_cast<int>(ended.goals().size());
+    next->g = sim_.time();
+    next->h = estimate(*next, next->state.mind.believed());
+    out.frame = sim_.frame();
+    out.node = std::move(next);
+    return out;
+  }
+
+  Outcome simulate_from_snapshot(const Node& parent, const Candidate& candidate) {
+    sim_.restore(parent.state);
+    sim_.set_tree(bt::Tree(candidate.type->name,
+                           bt::action(problem_.registry(), candidate.type->name, candidate.params)));
+    const std::int64_t start = parent.initial ? sim_.frame() + 1 : sim_.frame();
+    const bt::Status status = parent.initial ? sim_.advance() : sim_.tick_in_frame();
+    return finish_action(parent, candidate, start, status);
+  }
+
+  // The paper's loop: the whole sequence simulated again from the start.
+  Outcome simulate_from_start(const Node& parent, const Candidate& candidate) {
+    std::vector<PlanStep> steps = parent.steps;
+    steps.push_back(PlanStep{candidate.type->name, candidate.params, 0, 0});
+    sim_.restore(initial_);
+    sim_.set_tree(sequence_tree(steps, "literal"));
+    StepFrames frames;
+    sim_.add_listener(&frames);
+    bt::Status status = sim_.advance();
+    // Every earlier action runs to its end again, then the last one as from a snapshot.
+    Node start_node;
+    start_node.steps = parent.steps;
+    while (status == bt::Status::kRunning && frames.starts.size() < steps.size()) {
+      sim_.settle();
+      ++result_.stats.frames;
+      if (sim_.goals().any_failed()) break;
+      status = sim_.advance();
+    }
+    sim_.remove_listener(&frames);
+    if (frames.starts.size() < steps.size()) {
+      Outcome out;  // an earlier action did not go as before (cannot happen: it is determined)
+      out.end = End::kActionFailed;
+      out.reason = "the sequence did not replay";
+      return out;
+    }
+    return finish_action(start_node, candidate, frames.starts.back(), status);
+  }
+
+  bt::Tree sequence_tree(const std::vector<PlanStep>& steps, const std::string& id) const {
+    std::vector<std::unique_ptr<bt::Node>> children;
+    for (const PlanStep& step : steps) {
+      children.push_back(bt::action(problem_.registry(), step.action, step.params));
+    }
+    return bt::Tree(id, std::make_unique<bt::Sequence>(std::move(children)));
+  }
+
+  // Simulates `steps` from the start as one Sequence; true when the tree succeeds and every goal
+  // is met. The steps' frames are set to those of this run.
+  bool meets_goals_from_start(std::vector<PlanStep>& steps) {
+    sim_.restore(initial_);
+    sim_.set_tree(sequence_tree(steps, "check"));
+    StepFrames frames;
+    sim_.add_listener(&frames);
+    while (!sim_.idle() && !sim_.goals().any_failed()) {
+      sim_.step();
+      ++result_.stats.frames;
+    }
+    sim_.remove_listener(&frames);
+    if (sim_.goals().any_failed() || sim_.tree().status() != bt::Status::kSuccess) return false;
+    GoalTracker ended = sim_.goals();
+    ended.finish(sim_.frame());
+    if (count_met(ended) != static_cast<int>(ended.goals().size())) return false;
+    for (std::size_t i = 0; i < steps.size() && i < frames.starts.size(); ++i) {
+      steps[i].start_frame = frames.starts[i];
+      steps[i].end_frame = i < frames.ends.size() ? frames.ends[i] : -1;
+    }
+    return true;
+  }
+
+  // A found plan loses every action it does not need: each in turn is left out, and the plan
+  // without it is kept when it still meets every goal (from the start, for every motion sample).
+  void minimise() {
+    std::vector<PlanStep>& steps = result_.steps;
+    for (std::size_t i = 0; i < steps.size() && steps.size() > 1;) {
+      std::vector<PlanStep> shorter = steps;
+      shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(i));
+      ++result_.stats.minimise_checks;
+      if (meets_goals_from_start(shorter) && holds_for_motion_samples(shorter)) {
+        steps = shorter;
+      } else {
+        ++i;
+      }
+    }
+  }
+
+  // Does the candidate hold for the other motion samples? Each replays the whole sequence with
+  // a planner of its own seed; a goal that forbids being seen must not be broken in any.
+  bool holds_for_motion_samples(const std::vector<PlanStep>& steps) {
+    const MotionPlanner* own = problem_.services().find<MotionPlanner>();
+    for (int k = 1; k < options_.motion_samples; ++k) {
+      ++result_.stats.motion_checks;
+      MotionPlanner planner(problem_.scene().model, splitmix64(result_.seed + k),
+                            own != nullptr ? own->settings() : MotionSettings{});
+      Simulator sample = problem_.simulator();
+      sample.services().provide(&planner);
+      sample.set_tree(sequence_tree(steps, "sample"));
+      while (!sample.idle()) {
+        sample.step();
+        ++result_.stats.frames;
+        if (result_.stats.frames >= options_.max_frames) break;
+      }
+      sample.finish_goals();
+      for (std::size_t g = 0; g < sample.goals().goals().size(); ++g) {
+        const GoalProgress& goal = sample.goals().goals()[g];
+        if (goal.status == GoalStatus::kFailed && forbids_being_seen(goal)) {
+          GoalFate& fate = result_.fates[g];
+          ++fate.violated;
+          if (fate.earliest_violation_frame < 0 || goal.frame < fate.earliest_violation_frame) {
+            fate.earliest_violation_frame = goal.frame;
+          }
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  // Simulates one candidate and books what became of the sequence.
+  Outcome attempt(const Node& parent, const Candidate& candidate) {
+    Outcome out = options_.strategy == SearchStrategy::kLiteral
+                      ? simulate_from_start(parent, candidate)
+                      : simulate_from_snapshot(parent, candidate);
+    SearchStats& stats = result_.stats;
+    ++stats.simulations;
+    const int depth = static_cast<int>(parent.steps.size()) + 1;
+    stats.max_depth_reached = std::max(stats.max_depth_reached, depth);
+    if (out.met && !holds_for_motion_samples(out.steps)) out.met = false;
+    if (out.met) {
+      result_.found = true;
+      result_.steps = out.steps;
+      result_.goals_met = out.goals_met;
+    } else {
+      ++stats.failed_sequences;
+      book_fates(out);
+      if (out.end == End::kContinues && out.goals_met > best_goals_met_) {
+        best_goals_met_ = out.goals_met;
+        best_steps_ = out.steps;
+      }
+    }
+    if (progress_ && stats.simulations % kProgressEvery == 0) {
+      progress_(SearchProgress{stats, depth, best_goals_met_,
+                               static_cast<int>(result_.fates.size())});
+    }
+    return out;
+  }
+
+  void book_fates(const Outcome& out) {
+    const std::vector<GoalProgress>& goals = sim_.goals().goals();
+    if (out.end == End::kViolated) {
+      for (std::size_t g = 0; g < goals.size(); ++g) {
+        if (goals[g].status != GoalStatus::kFailed) continue;
+        GoalFate& fate = result_.fates[g];
+        ++fate.violated;
+        if (fate.earliest_violation_frame < 0 || goals[g].frame < fate.earliest_violation_frame) {
+          fate.earliest_violation_frame = goals[g].frame;
+        }
+      }
+      return;
+    }
+    if (out.end != End::kContinues) return;
+    GoalTracker ended = sim_.goals();
+    ended.finish(sim_.frame());
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      if (ended.goals()[g].status != GoalStatus::kSatisfied) ++result_.fates[g].unmet;
+    }
+  }
+
+  bool depth_first(const NodePtr& node, int limit) {
+    if (static_cast<int>(node->steps.size()) >= limit) return false;
+    for (const Candidate& candidate : candidates(*node)) {
+      if (stopped()) return false;
+      const Outcome out = attempt(*node, candidate);
+      if (result_.found) return true;
+      if (out.end == End::kContinues && depth_first(out.node, limit)) return true;
+    }
+    return false;
+  }
+
+  // Lazy best-first: a boundary is expanded into its candidates without simulating them; a
+  // candidate is simulated when it comes first. Priority: simulated seconds plus the estimate
+  // (kSecondsPerStep per action still needed); ties in the order they were made.
+  void best_first(const NodePtr& root) {
+    struct Entry {
+      double f;
+      long long order;
+      NodePtr node;
+      std::shared_ptr<Candidate> candidate;  // null: expand `node`
+    };
+    const auto later = [](const Entry& a, const Entry& b) {
+      return a.f != b.f ? a.f > b.f : a.order > b.order;
+    };
+    std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
+    long long order = 0;
+    open.push(Entry{root->h * kSecondsPerStep, order++, root, nullptr});
+    while (!open.empty() && !stopped()) {
+      const Entry entry = open.top();
+      open.pop();
+      if (!entry.candidate) {
+        if (static_cast<int>(entry.node->steps.size()) >= options_.max_depth) continue;
+        for (Candidate& candidate : candidates(*entry.node)) {
+          const double f = entry.node->g + kGuessActionSeconds + candidate.estimate * kSecondsPerStep +
+                           candidate.tier * 1000.0;
+          open.push(Entry{f, order++, entry.node, std::make_shared<Candidate>(std::move(candidate))});
+        }
+        continue;
+      }
+      const Outcome out = attempt(*entry.node, *entry.candidate);
+      if (result_.found) return;
+      if (out.end == End::kContinues) {
+        open.push(Entry{out.node->g + out.node->h * kSecondsPerStep +
+                            entry.candidate->tier * 1000.0,
+                        order++, out.node, nullptr});
+      }
+    }
+  }
+
+  const Problem& problem_;
+  SearchOptions options_;
+  ProgressCallback progress_;
+  Simulator sim_;
+  Simulator::Snapshot initial_;
+  std::vector<std::string> types_;
+  std::map<std::string, std::unique_ptr<Action>> instances_;
+  Entities entities_;
+  SearchResult result_;
+  std::vector<PlanStep> best_steps_;
+  int best_goals_met_ = 0;
+  Clock::time_point started_;
+};
+
+}  // namespace
+
+SearchResult search(const Problem& problem, const SearchOptions& options,
+                    const ProgressCallback& progress) {
+  return Searcher(problem, options, progress).run();
+}
+
+}  // namespace selfsim

@@ -1,0 +1,204 @@
+// Relevance of actions to the goals, and the estimate of the actions the open goals still need.
+#include "planners/search_estimate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/goals/compile.hpp"
+#include "engine/goals/evaluate.hpp"
+
+namespace selfsim::search_detail {
+
+namespace {
+
+constexpr double kNavigateDistance = 1.0;  // metres: the farthest ring navigate stands on
+constexpr double kNearDistance = 0.8;      // metres on the floor, as the goal language's `near`
+
+void add_entity(const SceneModel& scene, const EntityRef& entity, Entities& entities) {
+  if (entity.index < 0) return;
+  entities.insert({static_cast<int>(entity.kind), entity.index});
+  (void)scene;
+}
+
+void add_specifier(const SceneModel& scene, const ResolvedSpecifier& specifier,
+                   Entities& entities) {
+  if (specifier.kind == ResolvedSpecifier::Kind::kAgent) {
+    if (specifier.agent >= 0) entities.insert({static_cast<int>(EntityRef::Kind::kAgent),
+                                                specifier.agent});
+    return;
+  }
+  for (int agent = 0; agent < static_cast<int>(scene.agents.size()); ++agent) {
+    if (agent_is(scene, agent, specifier.agent_kind)) {
+      entities.insert({static_cast<int>(EntityRef::Kind::kAgent), agent});
+    }
+  }
+}
+
+void collect(const SceneModel& scene, const CompiledClause& clause, Entities& entities) {
+  if (clause.kind == Clause::Kind::kFact) {
+    add_entity(scene, clause.args[0], entities);
+    add_entity(scene, clause.args[1], entities);
+  }
+  if (clause.kind == Clause::Kind::kAttitude) {
+    add_specifier(scene, clause.agent, entities);
+    if (clause.object) add_entity(scene, *clause.object, entities);
+  }
+  for (const CompiledClausePtr& operand : clause.operands) collect(scene, *operand, entities);
+}
+
+bool names_goal_entity(const std::string& name, PortType type, const SceneModel& scene,
+                       const Entities& entities, int agent) {
+  const auto has = [&](EntityRef::Kind kind, int index) {
+    return index >= 0 && entities.count({static_cast<int>(kind), index}) > 0;
+  };
+  const int object = scene.find_object(name);
+  const int region = scene.find_region(name);
+  const int other = scene.find_agent(name);
+  if (other >= 0 && other == agent) return true;
+  switch (type) {
+    case PortType::kObject:
+      return has(EntityRef::Kind::kObject, object);
+    case PortType::kRegion:
+      return has(EntityRef::Kind::kRegion, region);
+    case PortType::kAgent:
+      return has(EntityRef::Kind::kAgent, other);
+    case PortType::kTarget:
+      return has(EntityRef::Kind::kObject, object) || has(EntityRef::Kind::kRegion, region) ||
+             has(EntityRef::Kind::kAgent, other);
+    default:
+      return true;
+  }
+}
+
+// The floor position of an entity in `world`, if it is there.
+std::optional<Vec3> floor_position(const SceneModel& scene, const WorldState& world,
+                                   const EntityRef& entity) {
+  switch (entity.kind) {
+    case EntityRef::Kind::kObject:
+      if (!world.objects[entity.index].present) return std::nullopt;
+      return world.objects[entity.index].pose.translation();
+    case EntityRef::Kind::kAgent:
+      if (!world.agents[entity.index].present) return std::nullopt;
+      return Vec3(world.agents[entity.index].base.x, world.agents[entity.index].base.y, 0);
+    case EntityRef::Kind::kRegion:
+      return scene.regions[entity.index].pose.translation();
+  }
+  return std::nullopt;
+}
+
+double floor_distance(const Vec3& a, const Vec3& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+bool in_region(const SceneModel& scene, const WorldState& world, const EntityRef& entity,
+               int region) {
+  int r = region_of(scene, world, entity);
+  for (int guard = 0; r >= 0 && guard < 1000; ++guard, r = scene.regions[r].parent) {
+    if (r == region) return true;
+  }
+  return false;
+}
+
+// Does a world fact hold in `world`? (Containers that are objects count as not holding: the
+// estimate only needs to be a guide.)
+bool fact_in_world(const CompiledClause& clause, const SceneModel& scene, const WorldState& world) {
+  switch (clause.relation) {
+    case Relation::kIn:
+      if (clause.args[0].kind == EntityRef::Kind::kObject &&
+          world.objects[clause.args[0].index].holder >= 0) {
+        return false;  // in a hand: with its holder (as the goal language reads `in`)
+      }
+      return clause.args[1].kind == EntityRef::Kind::kRegion &&
+             in_region(scene, world, clause.args[0], clause.args[1].index);
+    case Relation::kCarries: {
+      if (clause.args[1].kind != EntityRef::Kind::kObject) return false;
+      const ObjectState& object = world.objects[clause.args[1].index];
+      return object.present && object.holder == clause.args[0].index;
+    }
+    case Relation::kNear: {
+      const std::optional<Vec3> a = floor_position(scene, world, clause.args[0]);
+      const std::optional<Vec3> b = floor_position(scene, world, clause.args[1]);
+      return a && b && floor_distance(*a, *b) <= kNearDistance;
+    }
+  }
+  return false;
+}
+
+int fact_steps(const CompiledClause& clause, const SceneModel& scene, const WorldState& world,
+               int agent) {
+  if (fact_in_world(clause, scene, world)) return 0;
+  if (clause.relation != Relation::kIn || clause.args[0].kind != EntityRef::Kind::kObject ||
+      clause.args[1].kind != EntityRef::Kind::kRegion) {
+    return 1;
+  }
+  const ObjectState& object = world.objects[clause.args[0].index];
+  const AgentState& robot = world.agents[agent];
+  const Vec3 centre = scene.regions[clause.args[1].index].pose.translation();
+  const bool far = floor_distance(Vec3(robot.base.x, robot.base.y, 0), centre) > kNavigateDistance;
+  return 1 + (object.holder == agent ? 0 : 1) + (far ? 1 : 0);
+}
+
+int steps(const CompiledClause& clause, const SceneModel& scene, const Mind& root,
+          const WorldState& world, int agent) {
+  switch (clause.kind) {
+    case Clause::Kind::kFact:
+      return fact_steps(clause, scene, world, agent);
+    case Clause::Kind::kAttitude: {
+      if (holds(clause, scene, root)) return 0;
+      int inner = 0;
+      for (const CompiledClausePtr& operand : clause.operands) {
+        inner += steps(*operand, scene, root, world, agent);
+      }
+      return 1 + inner;
+    }
+    case Clause::Kind::kNot:
+      return holds(clause, scene, root) ? 0 : 1;
+    case Clause::Kind::kAnd: {
+      int sum = 0;
+      for (const CompiledClausePtr& operand : clause.operands) {
+        sum += steps(*operand, scene, root, world, agent);
+      }
+      return sum;
+    }
+    case Clause::Kind::kOr: {
+      int least = -1;
+      for (const CompiledClausePtr& operand : clause.operands) {
+        const int s = steps(*operand, scene, root, world, agent);
+        if (least < 0 || s < least) least = s;
+      }
+      return std::max(least, 0);
+    }
+  }
+  return 1;
+}
+
+}  // namespace
+
+Entities goal_entities(const SceneModel& scene, const GoalTracker& goals) {
+  Entities entities;
+  for (const GoalProgress& goal : goals.goals()) {
+    if (goal.clause) collect(scene, *goal.clause, entities);
+  }
+  return entities;
+}
+
+bool relevant(const ActionType& type, const ActionParams& params, const SceneModel& scene,
+              const Entities& entities, int agent) {
+  for (const PortSpec& port : type.ports) {
+    if (!params.has(port.key)) continue;
+    const std::string& value = params.values().at(port.key);
+    if (!names_goal_entity(value, port.type, scene, entities, agent)) return false;
+  }
+  return true;
+}
+
+int open_goal_steps(const SceneModel& scene, const GoalTracker& goals, const Mind& root,
+                    const WorldState& world, int agent) {
+  int total = 0;
+  for (const GoalProgress& goal : goals.goals()) {
+    if (goal.status == GoalStatus::kSatisfied || !goal.clause) continue;
+    if (goal.modality == Modality::kAlways || goal.modality == Modality::kNever) continue;
+    total += steps(*goal.clause, scene, root, world, agent);
+  }
+  return total;
+}
+
+}  // namespace selfsim::search_detail

@@ -1,0 +1,39 @@
+// What the search knows before it simulates: which actions can touch the goals (relevance) and
+// how many actions the goals still open need at least (the estimate that orders the search).
+#pragma once
+
+#include <set>
+#include <utility>
+
+#include "engine/action/ports.hpp"
+#include "engine/action/registry.hpp"
+#include "engine/goals/tracker.hpp"
+#include "engine/mind/mind.hpp"
+#include "engine/model/scene.hpp"
+
+namespace selfsim::search_detail {
+
+/// The scene entities the goals name: objects, regions and agents (every agent of a kind for
+/// `every human` / `some robot`), each as (EntityRef::Kind, index).
+using Entities = std::set<std::pair<int, int>>;
+Entities goal_entities(const SceneModel& scene, const GoalTracker& goals);
+
+/// An action with these parameters is relevant when every parameter that names a scene entity
+/// (ports of type object, region, agent, target) names one the goals name, or the acting robot
+/// itself; parameters naming no entity (a hand, a posture, a pose, seconds) never make an action
+/// irrelevant.
+bool relevant(const ActionType& type, const ActionParams& params, const SceneModel& scene,
+              const Entities& entities, int agent);
+
+/// The estimate of the actions still needed for the goals not met if the sequence ended now,
+/// counted on the robot's believed `world` (which may carry an action's stated expectations)
+/// and the minds of `root` (docs/planning.md, "The estimate"):
+///   `X in R` not holding: 1 (place), +1 (grab) when the robot does not hold X, +1 (navigate)
+///   when the robot stands farther than 1 m from R's centre; `A carries O`: 1; `X near Y`: 1;
+///   an attitude (`knows`, `believes`, `sees`, `not-sees`) not holding: 1 + what its inner
+///   clause needs; `not`: 1; `and`: the sum; `or`: the least. `always`/`never` goals not yet
+///   broken need nothing; `finally`/`eventually` goals need their clause's count.
+int open_goal_steps(const SceneModel& scene, const GoalTracker& goals, const Mind& root,
+                    const WorldState& world, int agent);
+
+}  // namespace selfsim::search_detail

@@ -1,0 +1,228 @@
+// The search (planners/search) on the competitive game with the built-in actions: plans that meet
+// their goals when simulated again, every strategy, the literal loop against snapshots,
+// determinism, budgets, not-found reports, relevance and the estimate.
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "actions/builtins.hpp"
+#include "dsl/parser.hpp"
+#include "engine/bt/tree_json.hpp"
+#include "engine/goals/evaluate.hpp"
+#include "engine/sim/action_log.hpp"
+#include "engine/sim/problem.hpp"
+#include "planners/motion.hpp"
+#include "planners/plan_report.hpp"
+#include "planners/search.hpp"
+#include "planners/search_estimate.hpp"
+
+namespace selfsim {
+namespace {
+
+const std::string kScene = std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json";
+
+// A problem on the competitive game with `goals` (goal-language text of one set).
+struct Planning {
+  explicit Planning(const std::string& goals, std::uint64_t seed = 1)
+      : registry(make_registry()),
+        problem(Problem::load(kScene, registry, options(seed))),
+        planner(problem.scene().model, seed) {
+    const GoalFile file = parse_goal_file("goals g { " + goals + " }", "test.goals");
+    problem.set_goals(file.sets.front().goals, "g");
+    problem.services().provide(&planner);
+  }
+  static ActionRegistry make_registry() {
+    ActionRegistry r;
+    register_builtin_actions(r);
+    return r;
+  }
+  static SimulatorOptions options(std::uint64_t seed) {
+    SimulatorOptions o;
+    o.seed = seed;
+    return o;
+  }
+  SearchResult run(SearchStrategy strategy, int max_depth = 4, long long max_sequences = 400) {
+    SearchOptions o;
+    o.strategy = strategy;
+    o.max_depth = max_depth;
+    o.max_sequences = max_sequences;
+    o.actions = {"grab", "navigate", "place", "posture"};
+    return search(problem, o);
+  }
+  ActionRegistry registry;
+  Problem problem;
+  MotionPlanner planner;
+};
+
+std::string steps_text(const SearchResult& result) {
+  std::string out;
+  for (const PlanStep& step : result.steps) {
+    out += step.action + "(" + step.params.to_string() + ")@" + std::to_string(step.start_frame) +
+           ".." + std::to_string(step.end_frame) + " ";
+  }
+  return out;
+}
+
+int object_region(const Simulator& simulator, const std::string& id) {
+  const SceneModel& scene = simulator.scene();
+  return region_of(scene, simulator.world(), EntityRef{EntityRef::Kind::kObject, scene.find_object(id)});
+}
+
+}  // namespace
+
+TEST_CASE("every strategy's plan for `cylinder in robot_goal` puts it there when simulated again",
+          "[search]") {
+  for (SearchStrategy strategy : {SearchStrategy::kDepthFirst, SearchStrategy::kBestFirst,
+                                  SearchStrategy::kIterativeDeepening, SearchStrategy::kLiteral}) {
+    Planning planning("cylinder in robot_goal");
+    const SearchResult result = planning.run(strategy);
+    INFO(strategy_name(strategy) << ": " << steps_text(result));
+    REQUIRE(result.found);
+    CHECK(result.stats.strategy == strategy_name(strategy));
+    // The plan's effect, from its re-simulation: where the cylinder ends, that it was carried.
+    Simulator replay = planning.problem.simulator();
+    ActionLog log;
+    CHECK(replay_plan(replay, plan_tree(result, planning.registry, "plan"), log, 30 * 600));
+    CHECK(object_region(replay, "cylinder") == replay.scene().find_region("robot_goal"));
+    CHECK(replay.world().objects[replay.scene().find_object("cylinder")].holder < 0);
+    // The replay's actions ran on the frames the search simulated them on.
+    REQUIRE(log.records().size() == result.steps.size());
+    for (std::size_t i = 0; i < result.steps.size(); ++i) {
+      CHECK(log.records()[i].start_frame == result.steps[i].start_frame);
+      CHECK(log.records()[i].end_frame == result.steps[i].end_frame);
+    }
+  }
+}
+
+TEST_CASE("the literal loop finds the snapshot search's plan and simulates more frames for it",
+          "[search]") {
+  Planning snapshots("cylinder in robot_goal");
+  Planning literal("cylinder in robot_goal");
+  const SearchResult a = snapshots.run(SearchStrategy::kDepthFirst);
+  const SearchResult b = literal.run(SearchStrategy::kLiteral);
+  REQUIRE(a.found);
+  REQUIRE(b.found);
+  CHECK(steps_text(a) == steps_text(b));
+  CHECK(a.stats.simulations == b.stats.simulations);
+  CHECK(b.stats.frames > a.stats.frames);
+}
+
+TEST_CASE("the same problem and seed give the same plan, byte for byte", "[search]") {
+  Planning first("cylinder in robot_goal; human sees robot carries cylinder", 3);
+  Planning second("cylinder in robot_goal; human sees robot carries cylinder", 3);
+  const SearchResult a = first.run(SearchStrategy::kBestFirst);
+  const SearchResult b = second.run(SearchStrategy::kBestFirst);
+  REQUIRE(a.found);
+  CHECK(steps_text(a) == steps_text(b));
+  CHECK(bt::save_tree_json(plan_tree(a, first.registry, "p")) ==
+        bt::save_tree_json(plan_tree(b, second.registry, "p")));
+  CHECK(a.stats.simulations == b.stats.simulations);
+  CHECK(a.stats.frames == b.stats.frames);
+}
+
+TEST_CASE("a plan to be seen carrying the cylinder is seen doing it when simulated again",
+          "[search]") {
+  Planning planning("cylinder in robot_goal; human sees robot carries cylinder");
+  const SearchResult result = planning.run(SearchStrategy::kBestFirst);
+  REQUIRE(result.found);
+  Simulator replay = planning.problem.simulator();
+  ActionLog log;
+  REQUIRE(replay_plan(replay, plan_tree(result, planning.registry, "plan"), log, 30 * 600));
+  const GoalProgress& seen = replay.goals().goals()[1];
+  CHECK(seen.status == GoalStatus::kSatisfied);
+  CHECK(seen.frame > 0);
+  CHECK(seen.frame <= replay.frame());
+}
+
+TEST_CASE("when nothing meets the goals the closest sequence is returned with each goal's fate",
+          "[search]") {
+  // One action cannot both grab and place: the closest sequence meets the `never` goal only.
+  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder");
+  const SearchResult result = planning.run(SearchStrategy::kDepthFirst, 1);
+  CHECK_FALSE(result.found);
+  CHECK(result.goals_met == 1);
+  REQUIRE(result.fates.size() == 2);
+  CHECK(result.fates[0].goal == "finally cylinder in robot_goal");
+  CHECK(result.fates[0].unmet > 0);
+  CHECK(result.fates[0].unmet <= result.stats.simulations - result.fates[1].violated);
+  CHECK(result.stats.failed_sequences == result.stats.simulations);
+  CHECK(result.stats.stopped_by.empty());  // the space was exhausted, not a budget
+}
+
+TEST_CASE("a broken `never` goal ends the sequence on its frame and is booked with that frame",
+          "[search]") {
+  // Walking to the goal with the cylinder in the hand crosses the human's view.
+  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder");
+  const SearchResult result = planning.run(SearchStrategy::kDepthFirst, 2, 60);
+  REQUIRE(result.fates.size() == 2);
+  CHECK(result.fates[1].violated > 0);
+  CHECK(result.fates[1].earliest_violation_frame > 0);
+}
+
+TEST_CASE("budgets that count work stop the search and say so", "[search]") {
+  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder");
+  const SearchResult result = planning.run(SearchStrategy::kBestFirst, 8, 5);
+  CHECK_FALSE(result.found);
+  CHECK(result.stats.simulations == 5);
+  CHECK(result.stats.stopped_by == "max_sequences");
+
+  std::atomic<bool> interrupt{true};
+  SearchOptions options;
+  options.interrupt = &interrupt;
+  const SearchResult stopped = search(planning.problem, options);
+  CHECK_FALSE(stopped.found);
+  CHECK(stopped.stats.simulations == 0);
+  CHECK(stopped.stats.stopped_by == "interrupt");
+}
+
+TEST_CASE("a search without goals, or with an unknown action type, is refused", "[search]") {
+  ActionRegistry registry = Planning::make_registry();
+  Problem problem = Problem::load(kScene, registry);
+  CHECK_THROWS_AS(search(problem, SearchOptions{}), std::invalid_argument);
+  Planning planning("cylinder in robot_goal");
+  SearchOptions options;
+  options.actions = {"grap"};
+  CHECK_THROWS_WITH(search(planning.problem, options), Catch::Contains("did you mean `grab`"));
+}
+
+TEST_CASE("relevance: parameters naming what no goal names are not relevant", "[search]") {
+  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder");
+  const SceneModel& scene = planning.problem.model();
+  const Simulator simulator = planning.problem.simulator();
+  const auto entities = search_detail::goal_entities(scene, simulator.goals());
+  const ActionType& grab = planning.registry.at("grab");
+  const ActionType& navigate = planning.registry.at("navigate");
+  const ActionType& posture = planning.registry.at("posture");
+  const int robot = scene.find_agent("robot");
+  CHECK(search_detail::relevant(grab, {{"object", "cylinder"}, {"hand", "right"}}, scene, entities,
+                                robot));
+  CHECK_FALSE(search_detail::relevant(grab, {{"object", "football"}, {"hand", "right"}}, scene,
+                                      entities, robot));
+  CHECK(search_detail::relevant(navigate, {{"region", "robot_goal"}}, scene, entities, robot));
+  CHECK_FALSE(
+      search_detail::relevant(navigate, {{"region", "human_goal"}}, scene, entities, robot));
+  // A parameter that names no entity never makes an action irrelevant.
+  CHECK(search_detail::relevant(posture, {{"hand", "left"}, {"posture", "behind"}}, scene,
+                                entities, robot));
+}
+
+TEST_CASE("the estimate counts the actions a world fact still needs", "[search]") {
+  Planning planning("cylinder in robot_goal");
+  const SceneModel& scene = planning.problem.model();
+  const Simulator simulator = planning.problem.simulator();
+  const int robot = scene.find_agent("robot");
+  const int cylinder = scene.find_object("cylinder");
+  WorldState world = simulator.world();
+  // Not held, the goal far away: grab, navigate, place.
+  CHECK(search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot) ==
+        3);
+  world.objects[cylinder].holder = robot;
+  world.objects[cylinder].hand = 0;
+  CHECK(search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot) ==
+        2);
+  world.agents[robot].base = Pose2{1.2, 0.9, -1.5707963};
+  CHECK(search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot) ==
+        1);
+}
+
+}  // namespace selfsim
