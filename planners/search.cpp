@@ -9,6 +9,7 @@
 #include <memory>
 #include <queue>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "engine/model/seeds.hpp"
 #include "planners/motion.hpp"
@@ -23,6 +24,7 @@ using search_detail::Entities;
 
 constexpr double kSecondsPerStep = 30.0;  // what one action still needed is taken to cost
 constexpr double kGuessActionSeconds = 1.0;  // an action not simulated yet is taken to last
+constexpr double kSecondsPerAction = 1.0;    // what each action of a sequence adds besides its time
 constexpr int kProgressEvery = 16;           // simulations between progress calls
 
 // An action boundary: the state on the frame the last action ended, before that frame's
@@ -43,7 +45,7 @@ struct Candidate {
   int estimate = 0;  // open goals' actions after its stated expectations
 };
 
-enum class End { kContinues, kActionFailed, kViolated, kTooLong, kBudget };
+enum class End { kContinues, kActionFailed, kViolated, kTooLong, kBudget, kRepeats };
 
 struct Outcome {
   End end = End::kContinues;
@@ -178,7 +180,8 @@ class Searcher {
       for (const ActionParams& params : all_valid_parameters(action, query)) {
         Candidate candidate{&type, params, 0, 0};
         if (options_.relevance != Relevance::kOff &&
-            !search_detail::relevant(type, params, problem_.model(), entities_, sim_.agent())) {
+            !search_detail::relevant(type, params, problem_.model(), entities_, sim_.agent(),
+                                     node.state.mind.believed())) {
           if (options_.relevance == Relevance::kPrune) continue;
           candidate.tier = 1;
         }
@@ -308,7 +311,9 @@ class Searcher {
       ++result_.stats.frames;
     }
     sim_.remove_listener(&frames);
-    if (sim_.goals().any_failed() || sim_.tree().status() != bt::Status::kSuccess) return false;
+    if (sim_.goals().any_failed() || sim_.tree().status() != bt::Status::kSuccess) {
+      return false;
+    }
     GoalTracker ended = sim_.goals();
     ended.finish(sim_.frame());
     if (count_met(ended) != static_cast<int>(ended.goals().size())) return false;
@@ -377,6 +382,13 @@ class Searcher {
     const int depth = static_cast<int>(parent.steps.size()) + 1;
     stats.max_depth_reached = std::max(stats.max_depth_reached, depth);
     if (out.met && !holds_for_motion_samples(out.steps)) out.met = false;
+    // A state reached before (by a sequence tried earlier) is not expanded again.
+    if (!out.met && out.end == End::kContinues &&
+        !seen_.insert(search_detail::state_key(out.node->state.mind.believed(),
+                                               out.node->state.goals)).second) {
+      out.end = End::kRepeats;
+      ++stats.repeated_states;
+    }
     if (out.met) {
       result_.found = true;
       result_.steps = out.steps;
@@ -428,6 +440,11 @@ class Searcher {
     return false;
   }
 
+  // What a sequence has cost: its simulated seconds and kSecondsPerAction for each action.
+  static double cost(const Node& node) {
+    return node.g + kSecondsPerAction * static_cast<double>(node.steps.size());
+  }
+
   // Lazy best-first: a boundary is expanded into its candidates without simulating them; a
   // candidate is simulated when it comes first. Priority: simulated seconds plus the estimate
   // (kSecondsPerStep per action still needed); ties in the order they were made.
@@ -443,15 +460,15 @@ class Searcher {
     };
     std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
     long long order = 0;
-    open.push(Entry{root->h * kSecondsPerStep, order++, root, nullptr});
+    open.push(Entry{cost(*root) + root->h * kSecondsPerStep, order++, root, nullptr});
     while (!open.empty() && !stopped()) {
       const Entry entry = open.top();
       open.pop();
       if (!entry.candidate) {
         if (static_cast<int>(entry.node->steps.size()) >= options_.max_depth) continue;
         for (Candidate& candidate : candidates(*entry.node)) {
-          const double f = entry.node->g + kGuessActionSeconds + candidate.estimate * kSecondsPerStep +
-                           candidate.tier * 1000.0;
+          const double f = cost(*entry.node) + kGuessActionSeconds + kSecondsPerAction +
+                           candidate.estimate * kSecondsPerStep + candidate.tier * 1000.0;
           open.push(Entry{f, order++, entry.node, std::make_shared<Candidate>(std::move(candidate))});
         }
         continue;
@@ -459,7 +476,7 @@ class Searcher {
       const Outcome out = attempt(*entry.node, *entry.candidate);
       if (result_.found) return;
       if (out.end == End::kContinues) {
-        open.push(Entry{out.node->g + out.node->h * kSecondsPerStep +
+        open.push(Entry{cost(*out.node) + out.node->h * kSecondsPerStep +
                             entry.candidate->tier * 1000.0,
                         order++, out.node, nullptr});
       }
@@ -476,6 +493,7 @@ class Searcher {
   Entities entities_;
   SearchResult result_;
   std::vector<PlanStep> best_steps_;
+  std::unordered_set<std::uint64_t> seen_;  // state keys of the boundaries reached
   int best_goals_met_ = 0;
   Clock::time_point started_;
 };

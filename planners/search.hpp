@@ -64,6 +64,7 @@ struct SearchStats {
   long long expanded = 0;          ///< boundaries whose next actions were tried
   long long motion_checks = 0;     ///< candidates re-simulated with other motion seeds
   long long minimise_checks = 0;   ///< shorter plans tried once one was found
+  long long repeated_states = 0;   ///< sequences that reached a state reached before
   int max_depth_reached = 0;
   double wall_ms = 0;
   std::string stopped_by;  ///< "", "max_sequences", "max_frames", "time_limit", "interrupt"

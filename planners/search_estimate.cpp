@@ -6,6 +6,7 @@
 
 #include "engine/goals/compile.hpp"
 #include "engine/goals/evaluate.hpp"
+#include "engine/model/robot_model.hpp"
 
 namespace selfsim::search_detail {
 
@@ -181,10 +182,29 @@ Entities goal_entities(const SceneModel& scene, const GoalTracker& goals) {
 }
 
 bool relevant(const ActionType& type, const ActionParams& params, const SceneModel& scene,
-              const Entities& entities, int agent) {
+              const Entities& entities, int agent, const WorldState& world) {
+  const auto named = [&](int object) {
+    return entities.count({static_cast<int>(EntityRef::Kind::kObject), object}) > 0;
+  };
   for (const PortSpec& port : type.ports) {
     if (!params.has(port.key)) continue;
     const std::string& value = params.values().at(port.key);
+    if (port.type == PortType::kHand) {
+      const RobotModel* robot = scene.agents[agent].robot.get();
+      const int hand = robot != nullptr ? robot->find_hand(value) : -1;
+      if (hand < 0 || hand >= static_cast<int>(world.agents[agent].held.size())) continue;
+      const int held = world.agents[agent].held[hand];
+      if (held >= 0) {
+        if (!named(held)) return false;
+        continue;
+      }
+      bool something_to_take = false;
+      for (int object = 0; object < static_cast<int>(world.objects.size()); ++object) {
+        something_to_take |= named(object) && world.objects[object].holder != agent;
+      }
+      if (!something_to_take) return false;
+      continue;
+    }
     if (!names_goal_entity(value, port.type, scene, entities, agent)) return false;
   }
   return true;
@@ -199,6 +219,40 @@ int open_goal_steps(const SceneModel& scene, const GoalTracker& goals, const Min
     total += steps(*goal.clause, scene, root, world, agent);
   }
   return total;
+}
+
+std::uint64_t state_key(const WorldState& world, const GoalTracker& goals) {
+  std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a over the quantised numbers
+  const auto add = [&hash](long long value) {
+    for (int byte = 0; byte < 8; ++byte) {
+      hash ^= static_cast<std::uint64_t>(value >> (8 * byte)) & 0xffU;
+      hash *= 1099511628211ULL;
+    }
+  };
+  const auto quantise = [](double value, double step) { return std::llround(value / step); };
+  for (const AgentState& agent : world.agents) {
+    add(agent.present);
+    add(quantise(agent.base.x, 0.01));
+    add(quantise(agent.base.y, 0.01));
+    add(quantise(agent.base.yaw, 0.01));
+    add(quantise(agent.gaze_yaw, 0.01));
+    for (Eigen::Index j = 0; j < agent.joints.size(); ++j) add(quantise(agent.joints[j], 0.01));
+    for (int held : agent.held) add(held);
+  }
+  for (const ObjectState& object : world.objects) {
+    add(object.present);
+    add(object.holder);
+    add(object.hand);
+    const Vec3 p = object.pose.translation();
+    add(quantise(p.x(), 0.01));
+    add(quantise(p.y(), 0.01));
+    add(quantise(p.z(), 0.01));
+  }
+  for (const GoalProgress& goal : goals.goals()) {
+    add(static_cast<long long>(goal.status));
+    add(goal.holds_now);
+  }
+  return hash;
 }
 
 }  // namespace selfsim::search_detail

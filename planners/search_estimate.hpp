@@ -2,6 +2,7 @@
 // how many actions the goals still open need at least (the estimate that orders the search).
 #pragma once
 
+#include <cstdint>
 #include <set>
 #include <utility>
 
@@ -20,10 +21,11 @@ Entities goal_entities(const SceneModel& scene, const GoalTracker& goals);
 
 /// An action with these parameters is relevant when every parameter that names a scene entity
 /// (ports of type object, region, agent, target) names one the goals name, or the acting robot
-/// itself; parameters naming no entity (a hand, a posture, a pose, seconds) never make an action
-/// irrelevant.
+/// itself, and every hand it names matters to the goals: the hand holds an object the goals
+/// name, or it is free while some object the goals name is not held by the robot. Parameters
+/// naming neither (a posture, a pose, seconds) never make an action irrelevant.
 bool relevant(const ActionType& type, const ActionParams& params, const SceneModel& scene,
-              const Entities& entities, int agent);
+              const Entities& entities, int agent, const WorldState& world);
 
 /// The estimate of the actions still needed for the goals not met if the sequence ended now,
 /// counted on the robot's believed `world` (which may carry an action's stated expectations)
@@ -35,5 +37,11 @@ bool relevant(const ActionType& type, const ActionParams& params, const SceneMod
 ///   broken need nothing; `finally`/`eventually` goals need their clause's count.
 int open_goal_steps(const SceneModel& scene, const GoalTracker& goals, const Mind& root,
                     const WorldState& world, int agent);
+
+/// What makes two action boundaries the same state for the search: the robot's believed world
+/// (every agent's base to 1 cm and 0.01 rad, joints and gazes to 0.01 rad, who holds which object
+/// in which hand, objects' positions to 1 cm) and each goal's status and current value. Minds
+/// are not compared beyond what the goals ask of them. A 64-bit digest of those numbers.
+std::uint64_t state_key(const WorldState& world, const GoalTracker& goals);
 
 }  // namespace selfsim::search_detail

@@ -14,6 +14,7 @@
 #include "planners/motion.hpp"
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
+#include "engine/model/robot_model.hpp"
 #include "planners/search_estimate.hpp"
 
 namespace selfsim {
@@ -195,15 +196,34 @@ TEST_CASE("relevance: parameters naming what no goal names are not relevant", "[
   const ActionType& posture = planning.registry.at("posture");
   const int robot = scene.find_agent("robot");
   CHECK(search_detail::relevant(grab, {{"object", "cylinder"}, {"hand", "right"}}, scene, entities,
-                                robot));
+                                robot, simulator.world()));
   CHECK_FALSE(search_detail::relevant(grab, {{"object", "football"}, {"hand", "right"}}, scene,
-                                      entities, robot));
-  CHECK(search_detail::relevant(navigate, {{"region", "robot_goal"}}, scene, entities, robot));
+                                      entities, robot, simulator.world()));
+  CHECK(search_detail::relevant(navigate, {{"region", "robot_goal"}}, scene, entities, robot, simulator.world()));
   CHECK_FALSE(
-      search_detail::relevant(navigate, {{"region", "human_goal"}}, scene, entities, robot));
-  // A parameter that names no entity never makes an action irrelevant.
+      search_detail::relevant(navigate, {{"region", "human_goal"}}, scene, entities, robot, simulator.world()));
+  // A free hand matters while an object the goals name is not held; a posture names nothing.
   CHECK(search_detail::relevant(posture, {{"hand", "left"}, {"posture", "behind"}}, scene,
-                                entities, robot));
+                                entities, robot, simulator.world()));
+  WorldState holding = simulator.world();
+  const int cylinder = scene.find_object("cylinder");
+  const int right = scene.agents[robot].robot->find_hand("right");
+  holding.objects[cylinder].holder = robot;
+  holding.objects[cylinder].hand = right;
+  holding.agents[robot].held[right] = cylinder;
+  CHECK(search_detail::relevant(posture, {{"hand", "right"}, {"posture", "behind"}}, scene,
+                                entities, robot, holding));
+  // Nothing left to take: the empty left hand no longer matters to these goals.
+  CHECK_FALSE(search_detail::relevant(posture, {{"hand", "left"}, {"posture", "behind"}}, scene,
+                                      entities, robot, holding));
+  // A hand holding what no goal names does not either.
+  const int football = scene.find_object("football");
+  const int left = scene.agents[robot].robot->find_hand("left");
+  holding.objects[football].holder = robot;
+  holding.objects[football].hand = left;
+  holding.agents[robot].held[left] = football;
+  CHECK_FALSE(search_detail::relevant(posture, {{"hand", "left"}, {"posture", "side"}}, scene,
+                                      entities, robot, holding));
 }
 
 TEST_CASE("the estimate counts the actions a world fact still needs", "[search]") {
