@@ -1,14 +1,17 @@
 // Motion planning speed in the competitive game: median arm and base motions, the work each did
 // (validity checks, what the planner's budget counts), cache hit speed-up, and one full collision
-// check as the baseline measured in the same run.
+// check as the baseline measured in the same run; then base path lengths around the table against
+// the shortest collision-free path computed independently (tests/planners/shortest_path.hpp).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "../tests/planners/shortest_path.hpp"
 #include "dsl/diagnostics.hpp"
 #include "engine/model/bodies.hpp"
 #include "engine/model/robot_model.hpp"
@@ -53,6 +56,101 @@ void set_posture(const RobotModel& robot, int hand, const std::string& posture,
   const std::vector<double> values = arm_values(robot, hand, posture);
   for (std::size_t i = 0; i < values.size(); ++i)
     q[robot.hands()[hand].arm_q_indices[i]] = values[i];
+}
+
+double path_length(const Trajectory& trajectory) {
+  double length = 0;
+  const auto& points = trajectory.waypoints();
+  for (std::size_t i = 1; i < points.size(); ++i)
+    length += std::hypot(points[i].base.x - points[i - 1].base.x,
+                         points[i].base.y - points[i - 1].base.y);
+  return length;
+}
+
+// The floor plan the base moves among: every static box (axis-aligned here) and every other
+// agent's torso (human) or base radius (robot), as seen from above.
+test::FloorObstacles floor_plan(const SceneModel& model, const WorldState& world, int agent) {
+  test::FloorObstacles floor;
+  for (const StaticBody& b : model.bodies) {
+    if (b.shape.kind != ShapeKind::kBox) continue;
+    const Vec3 at = b.pose.translation();
+    floor.rectangles.push_back({at.x(), at.y(), b.shape.size.x() / 2, b.shape.size.y() / 2});
+  }
+  for (std::size_t a = 0; a < model.agents.size(); ++a) {
+    if (static_cast<int>(a) == agent || !world.agents[a].present) continue;
+    if (model.agents[a].kind != AgentModel::Kind::kHuman) continue;
+    floor.disks.push_back(
+        {world.agents[a].base.x, world.agents[a].base.y, model.agents[a].body.torso_radius});
+  }
+  return floor;
+}
+
+// Base path lengths from the robot's start around the game's table, planned (several seeds)
+// against the shortest collision-free path, bounded below by that of a disk of the base
+// cylinder's radius plus the padding (the robot contains that disk at every heading).
+void bench_path_lengths(const Scene& scene, int robot_agent, int runs) {
+  const SceneModel& model = *scene.model;
+  const WorldState& world = scene.initial;
+  const AgentState& me = world.agents[robot_agent];
+  const MotionSettings settings;
+  const double base_radius = 0.28;  // robots/mobile_manipulator: base_link's cylinder
+  const double inner = base_radius + settings.base_padding;
+  const test::FloorObstacles floor = floor_plan(model, world, robot_agent);
+  struct Goal {
+    std::string name;
+    Pose2 pose;
+  };
+  const std::vector<Goal> goals = {
+      {"repository -> goal side (1.3, 0.9)", Pose2{1.3, 0.9, -M_PI / 2}},
+      {"repository -> far side right (1.0, -1.0)", Pose2{1.0, -1.0, M_PI / 2}},
+      {"repository -> far side left (-0.95, -0.9)", Pose2{-0.95, -0.9, M_PI / 2}},
+      {"repository -> far side, by the human (0.6, -0.95)", Pose2{0.6, -0.95, M_PI / 2}},
+  };
+  std::printf("\n# base path length (m) from the repository side (%.2f, %.2f), seeds 1..%d\n",
+              me.base.x, me.base.y, runs);
+  std::printf(
+      "# shortest: a lower bound, the visibility graph around the table and the human "
+      "grown by a disk of r = %.3f m\n",
+      inner);
+  std::printf("%-50s %7s %7s %8s %7s %7s %8s %9s\n", "motion", "median", "max", "shortest", "ratio",
+              "max", "before", "simplify");
+  MotionSettings before = settings;
+  before.base_shortcut_rounds = 0;
+  before.base_searches = 1;
+  before.base_range_fraction = before.range_fraction;  // as before issue 9's simplification
+  before.use_cache = false;
+  MotionSettings after = settings;
+  after.use_cache = false;
+  bool met = true;
+  for (const Goal& g : goals) {
+    const test::Point2 from{me.base.x, me.base.y}, to{g.pose.x, g.pose.y};
+    const double lower = test::shortest_disk_path(floor, inner, from, to);
+    std::vector<double> lengths, old_lengths, simplify;
+    for (int seed = 1; seed <= runs; ++seed) {
+      MotionPlanner planner(scene.model, static_cast<std::uint64_t>(seed), after);
+      MotionPlanner old_planner(scene.model, static_cast<std::uint64_t>(seed), before);
+      const MotionResult r = planner.plan_base(world, robot_agent, g.pose);
+      const MotionResult o = old_planner.plan_base(world, robot_agent, g.pose);
+      if (!r.solved() || !o.solved()) {
+        std::printf("%-50s FAILED: %s\n", g.name.c_str(), (r.solved() ? o : r).reason.c_str());
+        return;
+      }
+      lengths.push_back(path_length(r.trajectory));
+      old_lengths.push_back(path_length(o.trajectory));
+      simplify.push_back(static_cast<double>(r.work.simplify_checks));
+    }
+    const double longest = *std::max_element(lengths.begin(), lengths.end());
+    met = met && longest <= 1.3 * lower;
+    std::printf("%-50s %7.3f %7.3f %8.3f %7.3f %7.3f %8.3f %9.0f\n", g.name.c_str(),
+                median(lengths), longest, lower, median(lengths) / lower, longest / lower,
+                median(old_lengths) / lower, median(simplify));
+  }
+  std::printf(
+      "\n(ratio: planned over the shortest, median and max of the seeds; before: the "
+      "median ratio with one search, range 0.4 and vertex reduction only; simplify: the "
+      "median checks of the simplification)\n");
+  std::printf("path length target (every seed within 1.3 of the shortest) %s\n",
+              met ? "met" : "NOT met");
 }
 
 }  // namespace
@@ -185,5 +283,6 @@ int main(int argc, char** argv) {
       "\n(checks: the median motion time in units of the baseline check; work: the median "
       "validity checks of the search, the same on any machine)\n");
   std::printf("targets %s\n", all_met ? "met" : "NOT met");
+  bench_path_lengths(scene, robot_agent, runs);
   return 0;
 }

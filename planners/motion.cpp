@@ -140,8 +140,13 @@ MotionResult MotionPlanner::Impl::solve(const MotionKey& key, const MotionReques
     return result;
   };
   const long long budget = request.budget.max_validity_checks;
+  // The query's seed comes from the key before the simplification budget is added to it: that
+  // budget selects the cache entry (it may change the path) but leaves the search as it is.
+  const std::uint64_t query_seed = key.mix(seed);
+  MotionKey entry = key;
+  entry.add(request.budget.max_simplify_checks);
   if (settings.use_cache) {
-    if (auto hit = cache.find(key, budget)) return finish(hit->path, true, {});
+    if (auto hit = cache.find(entry, budget)) return finish(hit->path, true, {});
   }
   SearchSpace space;
   QueryEnds ends;
@@ -149,8 +154,10 @@ MotionResult MotionPlanner::Impl::solve(const MotionKey& key, const MotionReques
   CachedMotion solved{ends.direct, 0};
   MotionWork work;
   if (ends.start != ends.goal) {
-    SearchOutcome outcome = motion_search::search_path(space, ends.start, ends.goal, key.mix(seed),
-                                                       request.budget, settings.range_fraction);
+    const double range = space.kind == SearchSpace::Kind::kBase ? settings.base_range_fraction
+                                                                : settings.range_fraction;
+    SearchOutcome outcome =
+        motion_search::search_path(space, ends.start, ends.goal, query_seed, request.budget, range);
     if (outcome.end == SearchEnd::kSafetyTime) {
       MotionResult result = failure(
           MotionStatus::kSafetyTimeLimit,
@@ -171,7 +178,7 @@ MotionResult MotionPlanner::Impl::solve(const MotionKey& key, const MotionReques
     solved = CachedMotion{std::move(outcome.path), outcome.budget_needed};
     work = outcome.work;
   }
-  if (settings.use_cache) cache.store(key, solved);
+  if (settings.use_cache) cache.store(entry, solved);
   return finish(solved.path, false, work);
 }
 
@@ -266,6 +273,8 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
     if (!collision->is_valid_base(snapped_goal))
       return failure(MotionStatus::kGoalInvalid, "goal: within the cache grid of a contact");
     space.kind = SearchSpace::Kind::kBase;
+    space.shortcut_rounds = m.settings.base_shortcut_rounds;
+    space.searches = m.settings.base_searches;
     space.lower = {lo_x, lo_y, -M_PI};
     space.upper = {hi_x, hi_y, M_PI};
     // Weigh turning by the robot's radius, so that distance bounds how far any point moves.
@@ -376,6 +385,7 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     if (!space.valid(snapped_goal.data()))
       return failure(MotionStatus::kGoalInvalid, "goal: within the cache grid of a contact");
     space.kind = SearchSpace::Kind::kArm;
+    space.shortcut_rounds = m.settings.arm_shortcut_rounds;
     space.lower = lower;
     space.upper = upper;
     // A joint step of d (Euclidean) moves a point by at most lever * sqrt(n) * d.

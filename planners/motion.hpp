@@ -41,6 +41,10 @@ struct MotionBudget {
   long long max_validity_checks = 200000;
   /// A safety limit on the search's wall time (s), meant never to be reached before the budget.
   double safety_time_s = 10.0;
+  /// Validity checks the simplification of solved base paths may make (vertex reduction and
+  /// shortcuts, over all the searches); once spent, the path keeps its last fully checked form
+  /// and the motion is still solved. Arm paths get vertex reduction only, bounded by its steps.
+  long long max_simplify_checks = 60000;
 };
 
 /// The work one query did, in the units its budget counts (zero for cache hits and for queries
@@ -80,8 +84,17 @@ struct MotionSettings {
   /// each other then, and keep `padding` between them).
   double base_check_step = 0.04;
   double base_padding = 0.02;
-  /// RRTConnect's longest extension, as a fraction of the state space's extent.
+  /// RRTConnect's longest extension, as a fraction of the state space's extent: arm motions,
+  /// and base motions (short extensions go round the near end of a table more often).
   double range_fraction = 0.4;
+  double base_range_fraction = 0.1;
+  /// Rounds of OMPL's random shortcutting after vertex reduction, base and arm motions (within
+  /// MotionBudget::max_simplify_checks; 0: vertex reduction only).
+  int base_shortcut_rounds = 4;
+  int arm_shortcut_rounds = 0;
+  /// Base motions: independent searches (within the one budget), the shortest simplified path
+  /// kept, since no shortcut moves a path to the other side of an obstacle.
+  int base_searches = 3;
   bool use_cache = true;
   double cache_quantum_m = 1e-3;      ///< start and goal positions are snapped to this grid
   double cache_quantum_rad = 1e-3;    ///< ... and angles and joint values to this one

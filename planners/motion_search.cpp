@@ -14,7 +14,10 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include <algorithm>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <utility>
 
 namespace selfsim::motion_search {
@@ -103,6 +106,32 @@ ob::StateSpacePtr make_space(const SearchSpace& described) {
   return space;
 }
 
+// One round of OMPL's random shortcuts between points anywhere on the path's edges (not only its
+// vertices): `attempts` at most, ending after `fruitless` attempts in a row that did not shorten.
+// Shortcuts may span the whole path (range 1): around a table the one that matters joins its two
+// sides. Whether it shortened the path.
+bool shortcut_round(og::PathSimplifier& simplifier, og::PathGeometric& path, unsigned attempts,
+                    unsigned fruitless) {
+  return simplifier.shortcutPath(path, attempts, fruitless, 1.0, 0.005);
+}
+
+// Shortens a path further in rounds while a round still shortens it and the simplification
+// budget lasts, then drops the vertices left in line. Every accepted edge was checked at the
+// search's resolution; the budget counts those checks, so where it stops depends on the inputs
+// alone.
+void shorten(og::PathSimplifier& simplifier, og::PathGeometric& path, int rounds,
+             const MotionWork& work, const MotionBudget& budget) {
+  for (int round = 0; round < rounds; ++round) {
+    if (work.simplify_checks >= budget.max_simplify_checks) break;
+    // Measured in the competitive game (docs/motion.md): fewer attempts leave some paths 1.4-1.5
+    // times the shortest.
+    const unsigned attempts = 24 + 4 * static_cast<unsigned>(path.getStateCount());
+    if (!shortcut_round(simplifier, path, attempts, 12)) break;
+  }
+  simplifier.collapseCloseVertices(path);
+  simplifier.reduceVertices(path);
+}
+
 }  // namespace
 
 SearchOutcome search_path(const SearchSpace& described, const std::vector<double>& start,
@@ -110,18 +139,23 @@ SearchOutcome search_path(const SearchSpace& described, const std::vector<double
                           const MotionBudget& budget, double range_fraction) {
   SearchOutcome outcome;
   const ob::StateSpacePtr space = make_space(described);
-  const std::uint32_t sampler_seed = seed32(seed * 3 + 1);
+  std::uint32_t sampler_seed = 1;  // each search's, read when the search allocates its sampler
   const std::vector<double>& lower = described.lower;
   const std::vector<double>& upper = described.upper;
-  space->setStateSamplerAllocator([lower, upper, sampler_seed](const ob::StateSpace* s) {
+  space->setStateSamplerAllocator([lower, upper, &sampler_seed](const ob::StateSpace* s) {
     return std::make_shared<SeededSampler>(s, lower, upper, sampler_seed);
   });
-  // Every check is counted, into the search's count until it ends and the simplifier's after.
+  // Every check is counted, into the search's count while a search runs, the simplifier's after.
   long long* checks = &outcome.work.search_checks;
   const bool base = described.kind == SearchSpace::Kind::kBase;
   const auto& valid = described.valid;
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([&checks, &valid, base](const ob::State* state) {
+  // The simplification's budget: once it is spent every further state is refused unchecked, so
+  // no shortcut is taken on trust and the path keeps the last form whose edges were all checked.
+  const long long unbounded = std::numeric_limits<long long>::max();
+  const long long* limit = &unbounded;
+  si->setStateValidityChecker([&checks, &limit, &valid, base](const ob::State* state) {
+    if (*checks >= *limit) return false;
     ++*checks;
     if (base) {
       const auto* s = state->as<ob::SE2StateSpace::StateType>();
@@ -135,16 +169,8 @@ SearchOutcome search_path(const SearchSpace& described, const std::vector<double
   ob::ScopedState<> start_state(space), goal_state(space);
   space->copyFromReals(start_state.get(), start);
   space->copyFromReals(goal_state.get(), goal);
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(start_state, goal_state);
-  auto planner = std::make_shared<SeededRRTConnect>(si, seed32(seed * 3 + 2));
-  // Long extensions: measured about twice as fast as OMPL's default (0.2 of the extent) in the
-  // competitive game, where most of the space is free (docs/motion.md).
-  planner->setRange(range_fraction * si->getMaximumExtent());
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  // The budget decides, counting work, so a busy machine ends the search where an idle one does;
-  // OMPL's timed condition is evaluated after it, as a safety net only.
+  // The budget decides, counting work over all the searches, so a busy machine ends a search
+  // where an idle one does; OMPL's timed condition is evaluated after it, as a safety net only.
   MotionWork& work = outcome.work;
   long long& needed = outcome.budget_needed;
   const ob::PlannerTerminationCondition within_budget([&work, &budget, &needed] {
@@ -161,19 +187,61 @@ SearchOutcome search_path(const SearchSpace& described, const std::vector<double
   });
   const ob::PlannerTerminationCondition stop =
       ob::plannerOrTerminationCondition(within_budget, safety);
-  const ob::PlannerStatus status = planner->solve(stop);
-  checks = &outcome.work.simplify_checks;
-  // PlannerStatus converts to true for approximate solutions too: insist on an exact one.
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
-    const bool spent = work.search_checks >= budget.max_validity_checks;
-    outcome.end = !spent && out_of_time ? SearchEnd::kSafetyTime : SearchEnd::kBudget;
-    return outcome;
+  // Several searches, each simplified, the shortest kept: shortcuts cannot move a path to the
+  // other side of an obstacle, and RRTConnect goes round either end of a table.
+  std::optional<og::PathGeometric> best;
+  double best_length = 0;
+  std::uint64_t best_seed = seed;
+  for (int attempt = 0; attempt < std::max(1, described.searches); ++attempt) {
+    // The first search keeps the seeds a single search has always had.
+    const std::uint64_t attempt_seed = seed ^ (0x9E3779B97F4A7C15ULL * attempt);
+    sampler_seed = seed32(attempt_seed * 3 + 1);
+    checks = &outcome.work.search_checks;
+    limit = &unbounded;
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(start_state, goal_state);
+    auto planner = std::make_shared<SeededRRTConnect>(si, seed32(attempt_seed * 3 + 2));
+    // Arms: long extensions, measured about twice as fast as OMPL's default (0.2 of the extent)
+    // in the competitive game, where most of the space is free; the base: short ones, which go
+    // round the near end of a table more often (docs/motion.md).
+    planner->setRange(range_fraction * si->getMaximumExtent());
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const ob::PlannerStatus status = planner->solve(stop);
+    checks = &outcome.work.simplify_checks;
+    // PlannerStatus converts to true for approximate solutions too: insist on an exact one.
+    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
+      const bool spent = work.search_checks >= budget.max_validity_checks;
+      // A later search cut short by the clock would make the choice depend on the machine.
+      if (!spent && out_of_time) {
+        outcome.end = SearchEnd::kSafetyTime;
+        return outcome;
+      }
+      if (!best) {
+        outcome.end = SearchEnd::kBudget;
+        return outcome;
+      }
+      break;  // the budget is spent: the shortest path so far stands
+    }
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    SeededSimplifier simplifier(si, seed32(attempt_seed * 3 + 3));
+    if (described.shortcut_rounds > 0) limit = &budget.max_simplify_checks;
+    simplifier.reduceVertices(path);
+    // A first short round tells the searches' paths apart by the way they go round obstacles.
+    if (described.shortcut_rounds > 0 && described.searches > 1)
+      shortcut_round(simplifier, path, 40, 16);
+    const double length = path.length();
+    if (!best || length < best_length) {
+      best.emplace(path);
+      best_length = length;
+      best_seed = attempt_seed;
+    }
   }
-  og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-  SeededSimplifier simplifier(si, seed32(seed * 3 + 3));
-  // Vertex reduction only: random shortcuts between points inside edges cost several times the
-  // planning itself at our check resolution (docs/motion.md).
-  simplifier.reduceVertices(path);
+  og::PathGeometric& path = *best;
+  if (described.shortcut_rounds > 0) {
+    SeededSimplifier simplifier(si, seed32(best_seed * 3 + 4));
+    shorten(simplifier, path, described.shortcut_rounds, outcome.work, budget);
+  }
   outcome.end = SearchEnd::kSolved;  // the planner and the simplifier keep every edge valid
   for (std::size_t i = 0; i < path.getStateCount(); ++i) {
     std::vector<double> reals;

@@ -20,6 +20,10 @@ struct SearchSpace {
   std::vector<double> lower, upper;  ///< the sampled box (base: x, y, yaw)
   double turn_weight = 1;            ///< base: the weight of turning against translation
   double resolution = 0.01;          ///< validity checking step, a fraction of the space's extent
+  /// Rounds of random shortcuts after vertex reduction (0: vertex reduction only).
+  int shortcut_rounds = 0;
+  /// Searches made, each with its own seeds and each simplified; the shortest path is kept.
+  int searches = 1;
   /// Whether the state with these coordinates is free of collision.
   std::function<bool(const double* coordinates)> valid;
 };
@@ -38,7 +42,8 @@ struct SearchOutcome {
 };
 
 /// Searches `space` from `start` to `goal`: RRTConnect to an exact solution (with extensions of
-/// `range_fraction` of the space's extent) until `budget` is spent, then vertex reduction. The
+/// `range_fraction` of the space's extent) until `budget` is spent, then vertex reduction and, if
+/// the space asks for them, rounds of shortcuts within the budget's simplification checks. The
 /// sampler, planner and simplifier each get a seed derived from `seed`.
 SearchOutcome search_path(const SearchSpace& space, const std::vector<double>& start,
                           const std::vector<double>& goal, std::uint64_t seed,

@@ -65,6 +65,13 @@ MotionSettings without_cache() {
   return settings;
 }
 
+// One base search rather than several (the shortest kept): a budget of half its checks is then
+// surely too small. Budgets that cover only some of several searches: test_motion_shortcuts.cpp.
+MotionSettings one_search(MotionSettings settings) {
+  settings.base_searches = 1;
+  return settings;
+}
+
 }  // namespace
 
 TEST_CASE("an enclosed goal fails when the budget is spent, not with a straight line",
@@ -108,10 +115,13 @@ TEST_CASE("the same seed gives the same motion and the same work on a busy machi
   REQUIRE(idle_base.solved());
   REQUIRE(idle_arm.solved());
   // A budget the search runs out of, about half what it needed: a failure on any machine.
+  const MotionResult idle_single = MotionPlanner(t.model, 3, one_search(without_cache()))
+                                       .plan_base(t.world, 0, Pose2{4, 0, 1.0});
+  REQUIRE(idle_single.solved());
   MotionRequest tight;
-  tight.budget.max_validity_checks = idle_base.work.search_checks / 2;
-  const MotionResult idle_short =
-      MotionPlanner(t.model, 3, without_cache()).plan_base(t.world, 0, Pose2{4, 0, 1.0}, tight);
+  tight.budget.max_validity_checks = idle_single.work.search_checks / 2;
+  const MotionResult idle_short = MotionPlanner(t.model, 3, one_search(without_cache()))
+                                      .plan_base(t.world, 0, Pose2{4, 0, 1.0}, tight);
   REQUIRE(idle_short.status == MotionStatus::kNoPathWithinBudget);
 
   BusyMachine busy;
@@ -120,8 +130,8 @@ TEST_CASE("the same seed gives the same motion and the same work on a busy machi
         MotionPlanner(t.model, 3, without_cache()).plan_base(t.world, 0, Pose2{4, 0, 1.0});
     const MotionResult arm =
         MotionPlanner(t.model, 3, without_cache()).plan_arm(t.world, 0, 0, {-1.0, 0.5});
-    const MotionResult short_of_budget =
-        MotionPlanner(t.model, 3, without_cache()).plan_base(t.world, 0, Pose2{4, 0, 1.0}, tight);
+    const MotionResult short_of_budget = MotionPlanner(t.model, 3, one_search(without_cache()))
+                                             .plan_base(t.world, 0, Pose2{4, 0, 1.0}, tight);
     REQUIRE(base.solved());
     REQUIRE(arm.solved());
     CHECK(test::same_bytes(base.trajectory, idle_base.trajectory));
@@ -149,7 +159,7 @@ TEST_CASE("the wall-time safety limit ends a search and is reported as such", "[
 
 TEST_CASE("a cached motion is served only to a budget its search fits in", "[motion][budget]") {
   test::TestScene t = divided_room();
-  MotionPlanner planner(t.model, 5);
+  MotionPlanner planner(t.model, 5, one_search(MotionSettings{}));
   const MotionResult first = planner.plan_base(t.world, 0, Pose2{4, 0, 0});
   REQUIRE(first.solved());
   // With too small a budget the answer is what a fresh planner gives, not the cached motion.
@@ -158,7 +168,7 @@ TEST_CASE("a cached motion is served only to a budget its search fits in", "[mot
   const MotionResult refused = planner.plan_base(t.world, 0, Pose2{4, 0, 0}, tight);
   CHECK(refused.status == MotionStatus::kNoPathWithinBudget);
   CHECK_FALSE(refused.from_cache);
-  MotionPlanner fresh(t.model, 5);
+  MotionPlanner fresh(t.model, 5, one_search(MotionSettings{}));
   CHECK(fresh.plan_base(t.world, 0, Pose2{4, 0, 0}, tight).status ==
         MotionStatus::kNoPathWithinBudget);
   // The checks it made in all suffice: it last asked whether to stop before its final round.
