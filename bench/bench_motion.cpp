@@ -112,8 +112,8 @@ void bench_path_lengths(const Scene& scene, int robot_agent, int runs) {
       "# shortest: a lower bound, the visibility graph around the table and the human "
       "grown by a disk of r = %.3f m\n",
       inner);
-  std::printf("%-50s %7s %7s %8s %7s %7s %8s %9s\n", "motion", "median", "max", "shortest", "ratio",
-              "max", "before", "simplify");
+  std::printf("%-50s %7s %7s %8s %7s %7s %8s %9s %7s\n", "motion", "median", "max", "shortest",
+              "ratio", "max", "before", "simplify", "max");
   MotionSettings before = settings;
   before.base_shortcut_rounds = 0;
   before.base_searches = 1;
@@ -141,14 +141,15 @@ void bench_path_lengths(const Scene& scene, int robot_agent, int runs) {
     }
     const double longest = *std::max_element(lengths.begin(), lengths.end());
     met = met && longest <= 1.3 * lower;
-    std::printf("%-50s %7.3f %7.3f %8.3f %7.3f %7.3f %8.3f %9.0f\n", g.name.c_str(),
+    std::printf("%-50s %7.3f %7.3f %8.3f %7.3f %7.3f %8.3f %9.0f %7.0f\n", g.name.c_str(),
                 median(lengths), longest, lower, median(lengths) / lower, longest / lower,
-                median(old_lengths) / lower, median(simplify));
+                median(old_lengths) / lower, median(simplify),
+                *std::max_element(simplify.begin(), simplify.end()));
   }
   std::printf(
       "\n(ratio: planned over the shortest, median and max of the seeds; before: the "
       "median ratio with one search, range 0.4 and vertex reduction only; simplify: the "
-      "median checks of the simplification)\n");
+      "median and max checks of the simplification)\n");
   std::printf("path length target (every seed within 1.3 of the shortest) %s\n",
               met ? "met" : "NOT met");
 }
