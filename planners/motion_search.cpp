@@ -191,6 +191,7 @@ SearchOutcome search_path(const SearchSpace& described, const std::vector<double
   // other side of an obstacle, and RRTConnect goes round either end of a table.
   std::optional<og::PathGeometric> best;
   double best_length = 0;
+  const double straight = si->distance(start_state.get(), goal_state.get());
   std::uint64_t best_seed = seed;
   for (int attempt = 0; attempt < std::max(1, described.searches); ++attempt) {
     // The first search keeps the seeds a single search has always had.
@@ -236,6 +237,8 @@ SearchOutcome search_path(const SearchSpace& described, const std::vector<double
       best_length = length;
       best_seed = attempt_seed;
     }
+    // No path is shorter than the straight line: one within 5 % of it needs no other search.
+    if (best_length <= 1.05 * straight) break;
   }
   og::PathGeometric& path = *best;
   if (described.shortcut_rounds > 0) {
