@@ -12,8 +12,8 @@
 #include <unordered_set>
 
 #include "engine/model/seeds.hpp"
-#include "planners/motion.hpp"
 #include "planners/search_estimate.hpp"
+#include "planners/search_samples.hpp"
 
 namespace selfsim {
 
@@ -73,16 +73,6 @@ class StepFrames : public SimulationListener {
   std::vector<std::int64_t> starts, ends;
 };
 
-bool forbids_being_seen(const GoalProgress& goal) {
-  const CompiledClause* clause = goal.clause.get();
-  if (clause == nullptr) return false;
-  if (clause->kind == Clause::Kind::kAttitude && clause->attitude == AttitudeKind::kNotSees) {
-    return true;
-  }
-  return goal.modality == Modality::kNever && clause->kind == Clause::Kind::kAttitude &&
-         clause->attitude == AttitudeKind::kSees;
-}
-
 class Searcher {
  public:
   Searcher(const Problem& problem, const SearchOptions& options, const ProgressCallback& progress)
@@ -122,6 +112,7 @@ class Searcher {
         break;
       case SearchStrategy::kIterativeDeepening:
         for (int limit = 1; limit <= options_.max_depth && !result_.found && !stopped(); ++limit) {
+          seen_.clear();  // each iteration is a search of its own
           depth_first(root, limit);
         }
         break;
@@ -268,7 +259,7 @@ class Searcher {
     std::vector<PlanStep> steps = parent.steps;
     steps.push_back(PlanStep{candidate.type->name, candidate.params, 0, 0});
     sim_.restore(initial_);
-    sim_.set_tree(sequence_tree(steps, "literal"));
+    sim_.set_tree(sequence_tree(steps, problem_.registry(), "literal"));
     StepFrames frames;
     sim_.add_listener(&frames);
     bt::Status status = sim_.advance();
@@ -291,19 +282,11 @@ class Searcher {
     return finish_action(start_node, candidate, frames.starts.back(), status);
   }
 
-  bt::Tree sequence_tree(const std::vector<PlanStep>& steps, const std::string& id) const {
-    std::vector<std::unique_ptr<bt::Node>> children;
-    for (const PlanStep& step : steps) {
-      children.push_back(bt::action(problem_.registry(), step.action, step.params));
-    }
-    return bt::Tree(id, std::make_unique<bt::Sequence>(std::move(children)));
-  }
-
   // Simulates `steps` from the start as one Sequence; true when the tree succeeds and every goal
   // is met. The steps' frames are set to those of this run.
   bool meets_goals_from_start(std::vector<PlanStep>& steps) {
     sim_.restore(initial_);
-    sim_.set_tree(sequence_tree(steps, "check"));
+    sim_.set_tree(sequence_tree(steps, problem_.registry(), "check"));
     StepFrames frames;
     sim_.add_listener(&frames);
     while (!sim_.idle() && !sim_.goals().any_failed()) {
@@ -343,31 +326,19 @@ class Searcher {
   // Does the candidate hold for the other motion samples? Each replays the whole sequence with
   // a planner of its own seed; a goal that forbids being seen must not be broken in any.
   bool holds_for_motion_samples(const std::vector<PlanStep>& steps) {
-    const MotionPlanner* own = problem_.services().find<MotionPlanner>();
     for (int k = 1; k < options_.motion_samples; ++k) {
       ++result_.stats.motion_checks;
-      MotionPlanner planner(problem_.scene().model, splitmix64(result_.seed + k),
-                            own != nullptr ? own->settings() : MotionSettings{});
-      Simulator sample = problem_.simulator();
-      sample.services().provide(&planner);
-      sample.set_tree(sequence_tree(steps, "sample"));
-      while (!sample.idle()) {
-        sample.step();
-        ++result_.stats.frames;
-        if (result_.stats.frames >= options_.max_frames) break;
+      std::int64_t frame = -1;
+      const int broken = search_detail::hidden_goal_broken(
+          problem_, steps, splitmix64(result_.seed + static_cast<std::uint64_t>(k)),
+          result_.stats.frames, options_.max_frames, frame);
+      if (broken < 0) continue;
+      GoalFate& fate = result_.fates[static_cast<std::size_t>(broken)];
+      ++fate.violated;
+      if (fate.earliest_violation_frame < 0 || frame < fate.earliest_violation_frame) {
+        fate.earliest_violation_frame = frame;
       }
-      sample.finish_goals();
-      for (std::size_t g = 0; g < sample.goals().goals().size(); ++g) {
-        const GoalProgress& goal = sample.goals().goals()[g];
-        if (goal.status == GoalStatus::kFailed && forbids_being_seen(goal)) {
-          GoalFate& fate = result_.fates[g];
-          ++fate.violated;
-          if (fate.earliest_violation_frame < 0 || goal.frame < fate.earliest_violation_frame) {
-            fate.earliest_violation_frame = goal.frame;
-          }
-          return false;
-        }
-      }
+      return false;
     }
     return true;
   }

@@ -106,6 +106,10 @@ struct SearchResult {
   SearchStats stats;
 };
 
+/// `steps` as a behaviour tree: a Sequence of their actions (InputError for an unknown one).
+bt::Tree sequence_tree(const std::vector<PlanStep>& steps, const ActionRegistry& registry,
+                       const std::string& id);
+
 /// The plan as a behaviour tree: a Sequence of its actions. Simulated with the result's seed
 /// (`selfsim simulate --seed`), it makes the motions the search checked, frame for frame.
 bt::Tree plan_tree(const SearchResult& result, const ActionRegistry& registry,

@@ -31,13 +31,18 @@ std::optional<SearchStrategy> strategy_from_name(const std::string& name) {
   return std::nullopt;
 }
 
-bt::Tree plan_tree(const SearchResult& result, const ActionRegistry& registry,
-                   const std::string& id) {
+bt::Tree sequence_tree(const std::vector<PlanStep>& steps, const ActionRegistry& registry,
+                       const std::string& id) {
   std::vector<std::unique_ptr<bt::Node>> children;
-  for (const PlanStep& step : result.steps) {
+  for (const PlanStep& step : steps) {
     children.push_back(bt::action(registry, step.action, step.params));
   }
   return bt::Tree(id, std::make_unique<bt::Sequence>(std::move(children)));
+}
+
+bt::Tree plan_tree(const SearchResult& result, const ActionRegistry& registry,
+                   const std::string& id) {
+  return sequence_tree(result.steps, registry, id);
 }
 
 }  // namespace selfsim
