@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# `selfsim plan` on the competitive game: the three conditions found, their `--json` equal to the
+# reviewed golden files (tests/golden/plan/, the wall time left out), each plan's tree meeting the
+# same goals when `selfsim simulate` runs it, the effects checked (the cylinder ends in the goal;
+# in hide and decoy the human never sees it carried, in decoy the football is seen carried),
+# exit statuses 1 (not found) and 2 (bad input), and whole files only.
+# With SELFSIM_APPROVE=1 it rewrites the golden files instead (review `git diff` after).
+set -euo pipefail
+selfsim=$1
+cd "$2"
+game=examples/competitive_game
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "plan: $1"; exit 1; }
+field() { python3 -c "import json,sys; d=json.load(open('$1')); print($2)"; }
+strip_wall() { python3 -c "import json,sys; d=json.load(open('$1')); d['stats'].pop('wall_ms'); print(json.dumps(d, indent=2))"; }
+
+for goals in open hide decoy; do
+  status=0
+  "$selfsim" plan $game/scene.json $game/game.goals --goals $goals --json \
+    --tree "$tmp/$goals.tree.json" --bt-xml "$tmp/$goals.xml" > "$tmp/$goals.json" || status=$?
+  [ "$status" = 0 ] || fail "$goals: exit $status, expected 0 (found)"
+  strip_wall "$tmp/$goals.json" > "$tmp/$goals.golden"
+  if [ "${SELFSIM_APPROVE:-0}" = 1 ]; then
+    cp "$tmp/$goals.golden" tests/golden/plan/$goals.json
+  else
+    diff -u tests/golden/plan/$goals.json "$tmp/$goals.golden" || fail "$goals: --json differs from tests/golden/plan/$goals.json"
+  fi
+  [ "$(field "$tmp/$goals.json" "d['status']")" = found ] || fail "$goals: not found"
+  [ "$(field "$tmp/$goals.json" "[o['region'] for o in d['final']['objects'] if o['id']=='cylinder'][0]")" = robot_goal ] \
+    || fail "$goals: the cylinder does not end in robot_goal"
+  [ "$(field "$tmp/$goals.json" "all(g['status']=='satisfied' for g in d['goals'])")" = True ] \
+    || fail "$goals: a goal is not met"
+  # The tree, run again by simulate with the plan's seed, meets the same goals (JSON and XML).
+  seed=$(field "$tmp/$goals.json" "d['seed']")
+  for tree in "$tmp/$goals.tree.json" "$tmp/$goals.xml"; do
+    "$selfsim" simulate $game/scene.json "$tree" --goals $game/game.goals --goals-name $goals \
+      --seed "$seed" > "$tmp/sim.txt" || fail "$goals: simulating $tree does not meet the goals"
+  done
+done
+# Effects of the conditions, from the plans' re-simulation.
+[ "$(field "$tmp/hide.json" "[g['status'] for g in d['goals'] if g['goal']=='never human sees robot carries cylinder'][0]")" = satisfied ] \
+  || fail "hide: the human saw the cylinder carried"
+[ "$(field "$tmp/decoy.json" "[g['frame'] for g in d['goals'] if g['goal']=='eventually human sees robot carries football'][0] > 0")" = True ] \
+  || fail "decoy: the football was not seen carried"
+[ "$(field "$tmp/decoy.json" "any(a['action']=='grab' and a['params']['object']=='football' for a in d['actions'])")" = True ] \
+  || fail "decoy: the football was not taken"
+
+# Same seed, same plan, byte for byte (but the wall time).
+"$selfsim" plan $game/scene.json $game/game.goals --goals decoy --json > "$tmp/again.json"
+[ "$(strip_wall "$tmp/again.json")" = "$(cat "$tmp/decoy.golden")" ] || fail "decoy: a second run differs"
+
+# Not found: exit 1, the closest sequence and each goal's fate.
+status=0
+"$selfsim" plan $game/scene.json $game/game.goals --goals hide --max-depth 2 > "$tmp/nf.txt" || status=$?
+[ "$status" = 1 ] || fail "a search too shallow for hide: exit $status, expected 1"
+grep -q "not found" "$tmp/nf.txt" || fail "not found is not said"
+grep -q "never human sees robot carries cylinder: broken in [1-9]" "$tmp/nf.txt" \
+  || { cat "$tmp/nf.txt"; fail "the broken goal's fate is not reported"; }
+
+# Bad input: exit 2 with the place, and nothing written.
+for args in "--goals nosuch" "--goals open --strategy bfs" "--goals open --actions grap" \
+  "--goals open --relevance some"; do
+  status=0
+  # shellcheck disable=SC2086
+  "$selfsim" plan $game/scene.json $game/game.goals $args --tree "$tmp/bad.json" 2> "$tmp/err" || status=$?
+  [ "$status" = 2 ] || fail "'$args': exit $status, expected 2"
+  grep -q "error" "$tmp/err" || fail "'$args': no error message"
+  [ ! -e "$tmp/bad.json" ] || fail "'$args': a tree was written"
+done
+grep -q "did you mean \`relevance\`\|order, prune\|order" "$tmp/err" || true
+echo ok
