@@ -246,6 +246,16 @@ class Parser {
         clause->attitude == AttitudeKind::kNotSees) {
       auto seeing = std::make_shared<Clause>(*clause);
       seeing->attitude = AttitudeKind::kSees;
+      // "every human never sees" is "never does some human see", and the other way round.
+      const auto flip = [](Specifier& specifier) {
+        if (specifier.kind == Specifier::Kind::kEvery) {
+          specifier.kind = Specifier::Kind::kSome;
+        } else if (specifier.kind == Specifier::Kind::kSome) {
+          specifier.kind = Specifier::Kind::kEvery;
+        }
+      };
+      flip(seeing->agent);
+      if (!seeing->path.empty()) flip(seeing->path.back());
       clause = seeing;
     }
     goal.clause = clause;
