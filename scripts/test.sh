@@ -28,8 +28,11 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++ -DSELFSIM_SANITIZE=ON -DSELFSIM_UNIT_TESTS_ONLY=ON \
   -DSELFSIM_BUILD_FUZZ=ON >/dev/null
 cmake --build build-asan -j2
+# The search's scenario tests (whole searches on scene variants, tests/actions/
+# test_search_scenarios.cpp) run in the Release suite above; under the sanitizers they would
+# take many minutes, and test_search.cpp covers the same code there.
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j2 -L unit
+  ctest --test-dir build-asan --output-on-failure -j2 -L unit -E "scenario:"
 
 echo "== fuzzing: the goal parser, then event scripts, scenes and behaviour trees"
 scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-60}" goal_parser
