@@ -7,8 +7,10 @@
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
@@ -41,6 +43,44 @@ void collect_used(const Node& node, std::set<std::string>& actions, bool& condit
     collect_used(*child, actions, conditions);
   }
 }
+
+// An attribute value as XML text. Besides the five entities, tab, newline and carriage return
+// become character references: written raw, a reader normalises them (tinyxml2 turns CR and
+// CR LF into LF, a conforming XML parser turns all three into spaces) and the tree read back
+// differs. tinyxml2's own printer escapes only the entities.
+std::string attribute_text(const char* value) {
+  static const std::pair<char, const char*> kReferences[] = {
+      {'&', "&amp;"},   {'<', "&lt;"},  {'>', "&gt;"},   {'"', "&quot;"},
+      {'\'', "&apos;"}, {'\t', "&#9;"}, {'\n', "&#10;"}, {'\r', "&#13;"}};
+  std::string out;
+  for (const char* p = value; *p != '\0'; ++p) {
+    const auto* found = std::find_if(std::begin(kReferences), std::end(kReferences),
+                                     [&](const auto& entry) { return entry.first == *p; });
+    if (found != std::end(kReferences)) {
+      out += found->second;
+    } else {
+      out += *p;
+    }
+  }
+  return out;
+}
+
+// tinyxml2's printer with attribute values written by attribute_text.
+class Printer : public tinyxml2::XMLPrinter {
+ public:
+  bool VisitEnter(const XMLElement& element, const tinyxml2::XMLAttribute* attribute) override {
+    const tinyxml2::XMLNode* parent = element.Parent();
+    const XMLElement* parent_element = parent != nullptr ? parent->ToElement() : nullptr;
+    OpenElement(element.Name(),
+                parent_element != nullptr ? CompactMode(*parent_element) : CompactMode(element));
+    for (; attribute != nullptr; attribute = attribute->Next()) {
+      const std::string text =
+          std::string(" ") + attribute->Name() + "=\"" + attribute_text(attribute->Value()) + "\"";
+      Write(text.c_str(), text.size());
+    }
+    return true;
+  }
+};
 
 XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
   XMLElement* element = document.NewElement(element_name(node.kind()));
@@ -325,7 +365,7 @@ std::string save_tree_xml(const Tree& tree, const ActionRegistry* registry) {
     }
     root->InsertEndChild(models);
   }
-  tinyxml2::XMLPrinter printer;
+  Printer printer;
   document.Print(&printer);
   return printer.CStr();
 }
