@@ -29,6 +29,17 @@ Tree load_tree(const std::string& path, const TreeReadOptions& options) {
       ""});
 }
 
+std::string check_tree_text(const std::string& text) {
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 || c == '\t' || c == '\n' || c == '\r') continue;
+    static const char* const kDigits = "0123456789ABCDEF";
+    return std::string("the text holds the control character U+00") + kDigits[byte >> 4] +
+           kDigits[byte & 15] + ", which a BehaviorTree.CPP XML file cannot hold";
+  }
+  return "";
+}
+
 std::string check_action_node(const TreeReadOptions& options, const std::string& action,
                               const ActionParams& params, std::string* bad_key) {
   if (options.registry == nullptr) {

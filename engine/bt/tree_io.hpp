@@ -30,6 +30,12 @@ Tree load_tree(const std::string& path, const TreeReadOptions& options);
 /// The whole text of a file; throws InputError when it cannot be read.
 std::string read_text_file(const std::string& path);
 
+/// The problem with a text a tree holds (its id, a node name, a clause, a parameter) or "":
+/// XML 1.0 cannot carry NUL or another C0 control character but tab, newline and carriage
+/// return, not even as a character reference, so both readers refuse them and every tree read
+/// can be saved in both formats and read back the same.
+std::string check_tree_text(const std::string& text);
+
 /// The problem with an action node's name and parameters under `options` ("" when fine);
 /// `bad_key` gets the offending parameter key, if any.
 std::string check_action_node(const TreeReadOptions& options, const std::string& action,

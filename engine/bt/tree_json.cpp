@@ -102,7 +102,10 @@ class Reader {
 
   std::string string_at(const json& value, const std::string& pointer) const {
     if (!value.is_string()) fail(pointer, "expected a string, got " + describe(value));
-    return value.get<std::string>();
+    std::string text = value.get<std::string>();
+    const std::string problem = check_tree_text(text);
+    if (!problem.empty()) fail(pointer, problem);
+    return text;
   }
 
   int int_at(const json& value, const std::string& pointer) const {
@@ -223,7 +226,7 @@ class Reader {
         for (const auto& item : object.items()) {
           const json& param = item.value();
           if (param.is_string()) {
-            params.set(item.key(), param.get<std::string>());
+            params.set(item.key(), string_at(param, pointer + "/params/" + item.key()));
           } else if (param.is_number()) {
             params.set(item.key(), param.dump());
           } else {

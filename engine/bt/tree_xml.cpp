@@ -198,6 +198,10 @@ class XmlReader {
       fail(element, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) +
                         " nodes once its SubTrees are inlined");
     }
+    for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
+      const std::string problem = check_tree_text(a->Value());
+      if (!problem.empty()) fail(element, std::string("attribute '") + a->Name() + "': " + problem);
+    }
     ++depth_;  // an error ends the whole read: no need to unwind the count
     std::unique_ptr<Node> made = make(element);
     --depth_;
@@ -421,6 +425,9 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
     main = order[0];
   } else {
     fail(root->GetLineNum(), "several BehaviorTrees and no main_tree_to_execute");
+  }
+  if (const std::string problem = check_tree_text(main); !problem.empty()) {
+    fail(trees.at(main)->GetLineNum(), "the BehaviorTree ID: " + problem);
   }
   XmlReader reader(file, options, trees);
   return Tree(main, reader.tree_body(trees.at(main)));

@@ -1,7 +1,8 @@
 // Text in trees (ids, names, clauses, parameters) through both formats: what XML would change
-// is written as character references.
+// is written as character references, and what XML cannot hold is refused on reading.
 #include <catch2/catch.hpp>
 
+#include "dsl/diagnostics.hpp"
 #include "engine/bt/tree_io.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/bt/tree_xml.hpp"
@@ -24,9 +25,27 @@ TreeReadOptions options() {
 
 const std::string kTrees = std::string(SELFSIM_SOURCE_DIR) + "/tests/data/trees/";
 
+std::string error_of(const std::string& text) {
+  try {
+    if (!text.empty() && text[0] == '<') {
+      load_tree_xml(text, "tree.xml", options());
+    } else {
+      load_tree_json(text, "tree.json", options());
+    }
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
 // The tree saved to XML and read back, as JSON.
 std::string through_xml(const Tree& tree) {
   return save_tree_json(load_tree_xml(save_tree_xml(tree, &registry()), "saved.xml", options()));
+}
+
+std::string xml_tree(const std::string& id, const std::string& body) {
+  return "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"" + id + "\">\n" + body +
+         "\n</BehaviorTree>\n</root>";
 }
 }  // namespace
 
@@ -57,4 +76,28 @@ TEST_CASE("a tree built in code with whitespace in its text survives the XML rou
   root->set_name("\n\r \t");
   const Tree tree("a\rb", std::move(root));
   REQUIRE(through_xml(tree) == save_tree_json(tree));
+}
+
+TEST_CASE("characters XML cannot hold are refused in JSON trees with their place", "[bt][json]") {
+  const std::string action = R"({"type": "Action", "action": "scripted", "params": )";
+  REQUIRE_THAT(error_of(R"({"id": "t\u0000u", "root": null})"),
+               Catch::Contains("/id") && Catch::Contains("control character U+0000"));
+  REQUIRE_THAT(error_of(R"({"root": )" + action + R"({"label": "a\u001fb"}}})"),
+               Catch::Contains("/root/params/label") && Catch::Contains("U+001F"));
+  REQUIRE_THAT(error_of(R"({"root": {"type": "Condition", "clause": "cylinder\u0001"}})"),
+               Catch::Contains("/root/clause") && Catch::Contains("U+0001"));
+  REQUIRE_THAT(
+      error_of(R"({"root": {"type": "Sequence", "name": "\b", "children": []}})"),
+      Catch::Contains("/root/name") && Catch::Contains("U+0008") && Catch::Contains("XML"));
+}
+
+TEST_CASE("characters XML cannot hold are refused in XML trees with their line", "[bt][xml]") {
+  REQUIRE_THAT(error_of(xml_tree("t", "<Sequence name=\"a&#1;\"/>")),
+               Catch::Contains("tree.xml:3") && Catch::Contains("attribute 'name'") &&
+                   Catch::Contains("U+0001"));
+  REQUIRE_THAT(error_of(xml_tree("t", "<Action ID=\"scripted\" label=\"\x02\"/>")),
+               Catch::Contains("tree.xml:3") && Catch::Contains("attribute 'label'") &&
+                   Catch::Contains("U+0002"));
+  REQUIRE_THAT(error_of(xml_tree("t&#27;", "<Sequence/>")),
+               Catch::Contains("tree.xml:2") && Catch::Contains("U+001B"));
 }
