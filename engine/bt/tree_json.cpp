@@ -282,6 +282,8 @@ Tree load_tree_json(const std::string& text, const std::string& file,
   reader.only_keys(document, "", {"id", "root"}, "a tree");
   std::string id = "main";
   if (document.contains("id")) id = reader.string_at(document["id"], "/id");
+  // A BehaviorTree.CPP XML file names its trees by ID and needs one: the tree must save there.
+  if (id.empty()) reader.fail("/id", "a tree id must not be empty");
   const json& root = reader.require(document, "root", "", "a tree");
   if (root.is_null()) return Tree(id, nullptr);
   return Tree(id, reader.node(root, "/root"));

@@ -101,3 +101,8 @@ TEST_CASE("characters XML cannot hold are refused in XML trees with their line",
   REQUIRE_THAT(error_of(xml_tree("t&#27;", "<Sequence/>")),
                Catch::Contains("tree.xml:2") && Catch::Contains("U+001B"));
 }
+
+TEST_CASE("an empty tree id is refused, as a BehaviorTree.CPP XML tree needs an ID", "[bt][json]") {
+  REQUIRE_THAT(error_of(R"({"id": "", "root": null})"),
+               Catch::Contains("/id") && Catch::Contains("must not be empty"));
+}
