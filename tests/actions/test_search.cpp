@@ -16,6 +16,8 @@
 #include "planners/search.hpp"
 #include "engine/model/robot_model.hpp"
 #include "planners/search_estimate.hpp"
+#include "planners/search_samples.hpp"
+#include "engine/model/seeds.hpp"
 
 namespace selfsim {
 namespace {
@@ -243,6 +245,47 @@ TEST_CASE("the estimate counts the actions a world fact still needs", "[search]"
   world.agents[robot].base = Pose2{1.2, 0.9, -1.5707963};
   CHECK(search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot) ==
         1);
+}
+
+}  // namespace selfsim
+
+namespace selfsim {
+
+TEST_CASE("with motion samples, a hiding plan holds for every sample's motions", "[search]") {
+  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder");
+  SearchOptions options;
+  options.actions = {"grab", "navigate", "place", "posture"};
+  options.max_sequences = 1500;
+  options.motion_samples = 3;
+  const SearchResult result = search(planning.problem, options);
+  INFO(steps_text(result));
+  REQUIRE(result.found);
+  CHECK(result.stats.motion_checks >= 2);
+  // Checked again from outside the search: no sample's motions show the cylinder.
+  for (std::uint64_t k = 1; k < 3; ++k) {
+    long long frames = 0;
+    std::int64_t frame = -1;
+    CHECK(search_detail::hidden_goal_broken(planning.problem, result.steps,
+                                            splitmix64(result.seed + k), frames, 1'000'000,
+                                            frame) < 0);
+  }
+  // And the plan's own motions meet every goal.
+  Simulator replay = planning.problem.simulator();
+  ActionLog log;
+  CHECK(replay_plan(replay, plan_tree(result, planning.registry, "plan"), log, 30 * 600));
+}
+
+TEST_CASE("goals that forbid being seen are told apart", "[search]") {
+  Planning planning(
+      "human not-sees robot carries cylinder; never human sees football; "
+      "human sees robot carries cylinder; always human not-sees football");
+  const Simulator simulator = planning.problem.simulator();
+  const std::vector<GoalProgress>& goals = simulator.goals().goals();
+  REQUIRE(goals.size() == 4);
+  CHECK(search_detail::forbids_being_seen(goals[0]));
+  CHECK(search_detail::forbids_being_seen(goals[1]));
+  CHECK_FALSE(search_detail::forbids_being_seen(goals[2]));
+  CHECK(search_detail::forbids_being_seen(goals[3]));
 }
 
 }  // namespace selfsim

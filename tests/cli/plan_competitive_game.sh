@@ -46,6 +46,11 @@ done
 [ "$(field "$tmp/decoy.json" "any(a['action']=='grab' and a['params']['object']=='football' for a in d['actions'])")" = True ] \
   || fail "decoy: the football was not taken"
 
+# The trace of the plan's re-simulation: every frame, the plan's actions.
+"$selfsim" plan $game/scene.json $game/game.goals --goals open --trace "$tmp/open.trace.json" > /dev/null
+[ "$(field "$tmp/open.trace.json" "d['format'] == 'selfsim-trace' and len(d['frames']) == d['frames'][-1]['frame'] and len(d['actions']) == 3")" = True ] \
+  || fail "open: the trace does not hold every frame and the plan's actions"
+
 # Same seed, same plan, byte for byte (but the wall time).
 "$selfsim" plan $game/scene.json $game/game.goals --goals decoy --json > "$tmp/again.json"
 [ "$(strip_wall "$tmp/again.json")" = "$(cat "$tmp/decoy.golden")" ] || fail "decoy: a second run differs"
