@@ -2,6 +2,7 @@
 #include "engine/sim/problem.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
@@ -75,8 +76,27 @@ bt::Tree Problem::load_tree(const std::string& path) const {
   return bt::load_tree(path, tree_options());
 }
 
+void Problem::start_from(Mind root) {
+  const SceneModel& scene = model();
+  if (root.owner() != agent()) {
+    throw std::invalid_argument("Problem::start_from: the mind is agent " +
+                                std::to_string(root.owner()) + "'s, but the acting robot is " +
+                                std::to_string(agent()));
+  }
+  const WorldState& world = root.believed();
+  if (world.objects.size() != scene.objects.size() || world.agents.size() != scene.agents.size()) {
+    throw std::invalid_argument(
+        "Problem::start_from: the mind believes a world of " +
+        std::to_string(world.objects.size()) + " objects and " +
+        std::to_string(world.agents.size()) + " agents, but the scene has " +
+        std::to_string(scene.objects.size()) + " and " + std::to_string(scene.agents.size()));
+  }
+  start_ = std::move(root);
+}
+
 Simulator Problem::simulator() const {
-  Simulator simulator = Simulator::from_scene(scene_, options_);
+  Simulator simulator =
+      start_ ? Simulator(scene_.model, *start_, options_) : Simulator::from_scene(scene_, options_);
   simulator.services() = services_;
   if (!goals_.empty()) simulator.set_goals(GoalTracker(model(), goals_, agent()));
   return simulator;

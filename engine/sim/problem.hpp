@@ -1,6 +1,7 @@
 // The problem: scene, action types, goals and settings in; a ready simulator (or search) out.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "engine/action/services.hpp"
 #include "engine/bt/tree.hpp"
 #include "engine/bt/tree_io.hpp"
+#include "engine/mind/mind.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/simulator.hpp"
 
@@ -46,8 +48,18 @@ class Problem {
   ActionServices& services() { return services_; }
   const ActionServices& services() const { return services_; }
 
-  /// A simulator at the scene's initial state: the robot's mind at the scene's depth,
-  /// following the goals (if any), with the problem's services.
+  /// Starts every simulator from `root` instead of the scene's initial state: the robot's own
+  /// mind as some story left it (e.g. an Observer's root() after replaying events with the robot
+  /// as the scene's root agent), models of others and their false beliefs included. The world
+  /// simulated is `root.believed()`, clock included, so plans start on the frame after it.
+  /// Throws std::invalid_argument unless `root` is the acting robot's mind of this scene.
+  void start_from(Mind root);
+  /// The mind simulators start from, when start_from() gave one.
+  const std::optional<Mind>& start() const { return start_; }
+
+  /// A simulator at the start: the mind given to start_from(), else the robot's mind at the
+  /// scene's depth believing the scene's initial state; following the goals (if any), with the
+  /// problem's services.
   Simulator simulator() const;
 
   const Scene& scene() const { return scene_; }
@@ -68,6 +80,7 @@ class Problem {
   std::vector<Goal> goals_;
   std::string goal_set_name_;
   ActionServices services_;
+  std::optional<Mind> start_;
 };
 
 /// The goal set named `name` in `file`, or its only one when `name` is empty. Throws InputError
