@@ -11,6 +11,7 @@
 
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
+#include "cli/plan_events.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
@@ -35,6 +36,7 @@ struct PlanOptions {
   std::string scene;
   std::string goals;
   std::string goals_name;
+  std::string events;
   std::string strategy = "best-first";
   std::string relevance = "order";
   std::vector<std::string> actions;
@@ -144,6 +146,9 @@ int run_plan(const PlanOptions& options) {
   register_builtin_actions(registry);
   Problem problem = Problem::load(options.scene, registry, simulator_options);
   problem.load_goals(options.goals, options.goals_name);
+  if (!options.events.empty()) {
+    problem.start_from(story_mind(problem, options.scene, options.events));
+  }
   MotionPlanner planner(problem.scene().model, options.seed);
   problem.services().provide(&planner);
 
@@ -194,6 +199,10 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
   command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
   command->add_option("GOALS", options->goals, "The goal file (see docs/dsl.md)")->required();
   command->add_option("--goals", options->goals_name, "Which goal set of the file")
+      ->check(non_empty());
+  command->add_option("--events", options->events,
+                      "Replay this event script first and plan from where it ends (its questions "
+                      "are checked, not printed; docs/events.md)")
       ->check(non_empty());
   command->add_option("--strategy", options->strategy,
                       "dfs, best-first (default), iterative-deepening or literal")
