@@ -66,6 +66,17 @@ Mind* Mind::model_of(int agent) {
   return const_cast<Mind*>(static_cast<const Mind&>(*this).model_of(agent));
 }
 
+void Mind::stop_perceiving() {
+  percepts_ = Percepts{};
+  percepts_.observer = owner_;
+  percepts_.frame = believed_.frame;
+  for (std::vector<BeliefMeta>* metas : {&object_meta_, &agent_meta_}) {
+    for (BeliefMeta& meta : *metas) {
+      if (meta.how == Knowledge::kSeen) meta.how = Knowledge::kMaintained;
+    }
+  }
+}
+
 void Mind::update(const SceneModel& scene, const WorldState& source, const SightIndex& source_index,
                   Sharing sharing) {
   Update update(scene, sharing);

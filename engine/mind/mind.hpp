@@ -64,6 +64,11 @@ class Mind {
   /// changed directly (actions, expectations), and only the models are updated from it.
   void update_models(const SceneModel& scene, Sharing sharing = Sharing::kShared);
 
+  /// Cuts the owner off from its sensors (the hypothetical robot's start): it perceives nothing
+  /// now (its percepts are emptied) and what it saw on its last update is kept as maintained, as
+  /// in a fresh mind. Its models keep theirs: update_models re-imagines them every frame.
+  void stop_perceiving();
+
   int owner() const { return owner_; }
   /// Levels of models below this mind (0: it models nobody).
   int levels() const { return levels_; }

@@ -92,6 +92,9 @@ Simulator::Simulator(std::shared_ptr<const SceneModel> scene, Mind root, Simulat
                                 " is not an agent of the scene");
   }
   state_.mind = std::move(root);
+  // A mind handed over from the observer (or the real robot) saw its last frame; the
+  // hypothetical robot sees nothing of its imagined future, exactly as a fresh mind.
+  state_.mind.stop_perceiving();
 }
 
 Simulator Simulator::from_scene(const Scene& scene, SimulatorOptions options) {

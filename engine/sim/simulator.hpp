@@ -59,8 +59,9 @@ class Simulator {
     bool goals_finished = false;
   };
 
-  /// Starts from a copy of `root` (the robot's own mind). Throws std::invalid_argument when the
-  /// acting agent is not a robot of the scene.
+  /// Starts from a copy of `root` (the robot's own mind), cut off from its sensors
+  /// (Mind::stop_perceiving: the percepts of its last real frame are not the imagined ones).
+  /// Throws std::invalid_argument when the acting agent is not a robot of the scene.
   Simulator(std::shared_ptr<const SceneModel> scene, Mind root, SimulatorOptions options = {});
 
   /// A simulator for a loaded scene: the robot `agent` (-1: the scene's root agent, else the

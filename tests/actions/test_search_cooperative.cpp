@@ -111,6 +111,20 @@ TEST_CASE("a plan from the story's end makes the human know the cup is in the sh
   CHECK(believed(c, replay.mind(), "cup") == scene.find_region("shelf"));  // the cup stayed put
 }
 
+TEST_CASE("started from the story, the hypothetical robot sees nothing of its last real frame",
+          "[search][cooperative]") {
+  Cooperative c("robot sees cup");
+  const Mind root = c.story_end();
+  REQUIRE(holds_on(c, "robot sees cup", root));  // the observer's robot saw it on that frame
+  c.problem.start_from(root);
+  const Simulator simulator = c.problem.simulator();
+  const int cup = simulator.scene().find_object("cup");
+  CHECK_FALSE(holds_on(c, "robot sees cup", simulator.mind()));
+  CHECK(simulator.mind().object_meta(cup).how == Knowledge::kMaintained);
+  CHECK(simulator.mind().object_meta(cup).last_seen_frame == root.object_meta(cup).last_seen_frame);
+  CHECK(believed(c, simulator.mind(), "cup") == simulator.scene().find_region("shelf"));
+}
+
 TEST_CASE(
     "walking to the box shows the human the box empty: the false belief is dropped, not "
     "corrected",
