@@ -91,7 +91,7 @@ struct MotionSettings {
   /// Rounds of OMPL's random shortcutting after vertex reduction, base and arm motions (within
   /// MotionBudget::max_simplify_checks; 0: vertex reduction only).
   int base_shortcut_rounds = 4;
-  int arm_shortcut_rounds = 0;
+  int arm_shortcut_rounds = 2;
   /// Base motions: independent searches (within the one budget), the shortest simplified path
   /// kept, since no shortcut moves a path to the other side of an obstacle.
   int base_searches = 3;

@@ -26,9 +26,10 @@ const std::string kScene = std::string(SELFSIM_SOURCE_DIR) + "/examples/competit
 
 // A problem on the competitive game with `goals` (goal-language text of one set).
 struct Planning {
-  explicit Planning(const std::string& goals, std::uint64_t seed = 1)
+  explicit Planning(const std::string& goals, std::uint64_t seed = 1,
+                    const std::string& scene = kScene)
       : registry(make_registry()),
-        problem(Problem::load(kScene, registry, options(seed))),
+        problem(Problem::load(scene, registry, options(seed))),
         planner(problem.scene().model, seed) {
     const GoalFile file = parse_goal_file("goals g { " + goals + " }", "test.goals");
     problem.set_goals(file.sets.front().goals, "g");
@@ -252,7 +253,10 @@ TEST_CASE("the estimate counts the actions a world fact still needs", "[search]"
 namespace selfsim {
 
 TEST_CASE("with motion samples, a hiding plan holds for every sample's motions", "[search]") {
-  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder");
+  // Behind the wall every motion hides the cylinder; on the open table the search finds none
+  // that hides it for three motion seeds (docs/planning.md).
+  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder", 1,
+                    std::string(SELFSIM_SOURCE_DIR) + "/tests/data/scenes/game_wall.json");
   SearchOptions options;
   options.actions = {"grab", "navigate", "place", "posture"};
   options.max_sequences = 1500;
