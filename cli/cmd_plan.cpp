@@ -101,9 +101,12 @@ std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& o
     out << "; stopped by " << stats["stopped_by"].get<std::string>();
   }
   out << "\n";
-  if (!options.tree.empty()) {
+  if (!options.tree.empty() && options.events.empty()) {
     out << "tree: " << options.tree << " (selfsim simulate " << options.scene << " "
         << options.tree << " --seed " << plan["seed"] << ")\n";
+  } else if (!options.tree.empty()) {
+    out << "tree: " << options.tree << " (it starts where " << options.events
+        << " ends; simulate starts from the scene)\n";
   }
   return out.str();
 }
