@@ -51,6 +51,15 @@ done
 [ "$(field "$tmp/open.trace.json" "d['format'] == 'selfsim-trace' and len(d['frames']) == d['frames'][-1]['frame'] and len(d['actions']) == 3")" = True ] \
   || fail "open: the trace does not hold every frame and the plan's actions"
 
+# On a terminal a progress line while searching; nothing of it when stderr is not one.
+if command -v script > /dev/null; then
+  script -qec "$selfsim plan $game/scene.json $game/game.goals --goals hide" /dev/null \
+    | tr '\r' '\n' > "$tmp/tty.txt"
+  grep -q "searching: [0-9]* sequences" "$tmp/tty.txt" || fail "no progress line on a terminal"
+fi
+"$selfsim" plan $game/scene.json $game/game.goals --goals hide 2> "$tmp/stderr.txt" > /dev/null
+[ ! -s "$tmp/stderr.txt" ] || fail "progress written to a standard error that is not a terminal"
+
 # Same seed, same plan, byte for byte (but the wall time).
 "$selfsim" plan $game/scene.json $game/game.goals --goals decoy --json > "$tmp/again.json"
 [ "$(strip_wall "$tmp/again.json")" = "$(cat "$tmp/decoy.golden")" ] || fail "decoy: a second run differs"
