@@ -37,8 +37,8 @@ Run plan(const std::string& goals, SearchStrategy strategy, const std::vector<st
   const auto start = std::chrono::steady_clock::now();
   Run run;
   run.result = search(problem, options);
-  run.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-               .count();
+  run.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return run;
 }
 
@@ -60,8 +60,9 @@ int main() {
       print(goals, strategy_name(strategy), plan(goals, strategy, {}, 8, 3000));
     }
   }
-  std::printf("\n== the literal loop against snapshots (dfs order; grab, navigate, place, posture;"
-              " depth 5, 300 sequences)\n");
+  std::printf(
+      "\n== the literal loop against snapshots (dfs order; grab, navigate, place, posture;"
+      " depth 5, 300 sequences)\n");
   for (const char* goals : {"open", "hide"}) {
     const std::vector<std::string> actions = {"grab", "navigate", "place", "posture"};
     const Run snapshots = plan(goals, SearchStrategy::kDepthFirst, actions, 5, 300);

@@ -63,8 +63,9 @@ std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& o
   out << "plan " << plan["goalset"].get<std::string>() << " in " << options.scene << ": "
       << (found ? "found" : "not found") << " (" << plan["actions"].size() << " actions, "
       << fixed(plan["final_time_s"].get<double>(), 2) << " s simulated)\n";
-  if (!found) out << "  the closest sequence tried, meeting " << plan["goals_met"] << " of "
-                  << plan["goals"].size() << " goals:\n";
+  if (!found)
+    out << "  the closest sequence tried, meeting " << plan["goals_met"] << " of "
+        << plan["goals"].size() << " goals:\n";
   out << "actions:\n";
   for (const auto& action : plan["actions"]) {
     out << "  " << fixed(action["start_s"].get<double>(), 2) << " s .. "
@@ -102,8 +103,8 @@ std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& o
   }
   out << "\n";
   if (!options.tree.empty() && options.events.empty()) {
-    out << "tree: " << options.tree << " (selfsim simulate " << options.scene << " "
-        << options.tree << " --seed " << plan["seed"] << ")\n";
+    out << "tree: " << options.tree << " (selfsim simulate " << options.scene << " " << options.tree
+        << " --seed " << plan["seed"] << ")\n";
   } else if (!options.tree.empty()) {
     out << "tree: " << options.tree << " (it starts where " << options.events
         << " ends; simulate starts from the scene)\n";
@@ -162,8 +163,8 @@ int run_plan(const PlanOptions& options) {
   std::signal(SIGINT, SIG_DFL);
   if (progress) std::fprintf(stderr, "\r%80s\r", "");
 
-  const std::string id = "plan_" + (problem.goal_set_name().empty() ? std::string("goals")
-                                                                     : problem.goal_set_name());
+  const std::string id =
+      "plan_" + (problem.goal_set_name().empty() ? std::string("goals") : problem.goal_set_name());
   const bt::Tree tree = plan_tree(result, registry, id);
   Simulator replay = problem.simulator();
   ActionLog log;
@@ -203,37 +204,45 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
   command->add_option("GOALS", options->goals, "The goal file (see docs/dsl.md)")->required();
   command->add_option("--goals", options->goals_name, "Which goal set of the file")
       ->check(non_empty());
-  command->add_option("--events", options->events,
-                      "Replay this event script first and plan from where it ends (its questions "
-                      "are checked, not printed; docs/events.md)")
+  command
+      ->add_option("--events", options->events,
+                   "Replay this event script first and plan from where it ends (its questions "
+                   "are checked, not printed; docs/events.md)")
       ->check(non_empty());
-  command->add_option("--strategy", options->strategy,
-                      "dfs, best-first (default), iterative-deepening or literal")
+  command
+      ->add_option("--strategy", options->strategy,
+                   "dfs, best-first (default), iterative-deepening or literal")
       ->check(non_empty());
-  command->add_option("--relevance", options->relevance,
-                      "order (default: irrelevant actions last), prune or off")
+  command
+      ->add_option("--relevance", options->relevance,
+                   "order (default: irrelevant actions last), prune or off")
       ->check(non_empty());
-  command->add_option("--actions", options->actions,
-                      "The action types the search may use (default: all registered)")
+  command
+      ->add_option("--actions", options->actions,
+                   "The action types the search may use (default: all registered)")
       ->delimiter(',');
   command->add_option("--seed", options->seed, "Seed of the motion planner and actions");
-  command->add_option("--time-limit", options->time_limit_s,
-                      "Wall-time safety limit in seconds (default 300): the best so far is "
-                      "returned as not found")
+  command
+      ->add_option("--time-limit", options->time_limit_s,
+                   "Wall-time safety limit in seconds (default 300): the best so far is "
+                   "returned as not found")
       ->check(CLI::Range(0.001, 1e6));
   command->add_option("--max-depth", options->max_depth, "Actions in a sequence at most (8)")
       ->check(CLI::Range(1, 64));
-  command->add_option("--max-sequences", options->max_sequences,
-                      "Sequences simulated at most (3000): the budget that decides")
+  command
+      ->add_option("--max-sequences", options->max_sequences,
+                   "Sequences simulated at most (3000): the budget that decides")
       ->check(CLI::Range(1LL, 100000000LL));
-  command->add_option("--motion-samples", options->motion_samples,
-                      "Motion seeds a plan must keep hidden what it hides (default 1)")
+  command
+      ->add_option("--motion-samples", options->motion_samples,
+                   "Motion seeds a plan must keep hidden what it hides (default 1)")
       ->check(CLI::Range(1, 64));
   command->add_flag("--json", options->json, "Print the plan object as JSON");
   command->add_option("--tree", options->tree, "Write the plan's tree here (.json)")
       ->check(non_empty());
-  command->add_option("--bt-xml", options->bt_xml,
-                      "Write the plan's tree here as BehaviorTree.CPP v4 XML")
+  command
+      ->add_option("--bt-xml", options->bt_xml,
+                   "Write the plan's tree here as BehaviorTree.CPP v4 XML")
       ->check(non_empty());
   command->add_option("--trace", options->trace, "Write the plan's frames here (JSON)")
       ->check(non_empty());

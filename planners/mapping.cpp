@@ -19,8 +19,8 @@ double distance(const WorldState& a, int object_a, const WorldState& b, int obje
 }
 
 MappedObject map_object(const std::string& key, const std::string& planned_id,
-                        const WorldState& planned, const SceneModel& scene,
-                        const WorldState& real, const MappingRules& rules) {
+                        const WorldState& planned, const SceneModel& scene, const WorldState& real,
+                        const MappingRules& rules) {
   MappedObject out{key, planned_id, "", "none", 0};
   const int object = scene.find_object(planned_id);
   if (object < 0 || !planned.objects[object].present) return out;

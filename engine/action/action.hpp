@@ -23,7 +23,7 @@ namespace selfsim {
 /// An action's answer to start() and tick(): an explicit status with the reason on failure.
 struct ActionResult {
   Status status = Status::kRunning;  ///< running, success or failure
-  std::string reason;  ///< why it failed; empty otherwise
+  std::string reason;                ///< why it failed; empty otherwise
   static ActionResult running() { return {Status::kRunning, {}}; }
   static ActionResult success() { return {Status::kSuccess, {}}; }
   static ActionResult failure(std::string why) { return {Status::kFailure, std::move(why)}; }

@@ -12,7 +12,7 @@
 namespace selfsim {
 namespace {
 
-constexpr double kReachDistance = 0.45;  // how close an agent walks to what it takes or puts
+constexpr double kReachDistance = 0.45;    // how close an agent walks to what it takes or puts
 constexpr double kMaxEventSeconds = 3600;  // no event of a script takes an hour
 
 [[noreturn]] void fail_at(const NameRef& ref, const std::string& message) {
