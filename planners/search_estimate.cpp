@@ -13,19 +13,16 @@ namespace selfsim::search_detail {
 namespace {
 
 constexpr double kNavigateDistance = 1.0;  // metres: the farthest ring navigate stands on
-constexpr double kNearDistance = 0.8;      // metres on the floor, as the goal language's `near`
 
-void add_entity(const SceneModel& scene, const EntityRef& entity, Entities& entities) {
-  if (entity.index < 0) return;
-  entities.insert({static_cast<int>(entity.kind), entity.index});
-  (void)scene;
+void add_entity(const EntityRef& entity, Entities& entities) {
+  if (entity.index >= 0) entities.insert({static_cast<int>(entity.kind), entity.index});
 }
 
 void add_specifier(const SceneModel& scene, const ResolvedSpecifier& specifier,
                    Entities& entities) {
   if (specifier.kind == ResolvedSpecifier::Kind::kAgent) {
-    if (specifier.agent >= 0) entities.insert({static_cast<int>(EntityRef::Kind::kAgent),
-                                                specifier.agent});
+    if (specifier.agent >= 0)
+      entities.insert({static_cast<int>(EntityRef::Kind::kAgent), specifier.agent});
     return;
   }
   for (int agent = 0; agent < static_cast<int>(scene.agents.size()); ++agent) {
@@ -37,12 +34,12 @@ void add_specifier(const SceneModel& scene, const ResolvedSpecifier& specifier,
 
 void collect(const SceneModel& scene, const CompiledClause& clause, Entities& entities) {
   if (clause.kind == Clause::Kind::kFact) {
-    add_entity(scene, clause.args[0], entities);
-    add_entity(scene, clause.args[1], entities);
+    add_entity(clause.args[0], entities);
+    add_entity(clause.args[1], entities);
   }
   if (clause.kind == Clause::Kind::kAttitude) {
     add_specifier(scene, clause.agent, entities);
-    if (clause.object) add_entity(scene, *clause.object, entities);
+    if (clause.object) add_entity(*clause.object, entities);
   }
   for (const CompiledClausePtr& operand : clause.operands) collect(scene, *operand, entities);
 }
@@ -71,61 +68,13 @@ bool names_goal_entity(const std::string& name, PortType type, const SceneModel&
   }
 }
 
-// The floor position of an entity in `world`, if it is there.
-std::optional<Vec3> floor_position(const SceneModel& scene, const WorldState& world,
-                                   const EntityRef& entity) {
-  switch (entity.kind) {
-    case EntityRef::Kind::kObject:
-      if (!world.objects[entity.index].present) return std::nullopt;
-      return world.objects[entity.index].pose.translation();
-    case EntityRef::Kind::kAgent:
-      if (!world.agents[entity.index].present) return std::nullopt;
-      return Vec3(world.agents[entity.index].base.x, world.agents[entity.index].base.y, 0);
-    case EntityRef::Kind::kRegion:
-      return scene.regions[entity.index].pose.translation();
-  }
-  return std::nullopt;
-}
-
-double floor_distance(const Vec3& a, const Vec3& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
-
-bool in_region(const SceneModel& scene, const WorldState& world, const EntityRef& entity,
-               int region) {
-  int r = region_of(scene, world, entity);
-  for (int guard = 0; r >= 0 && guard < 1000; ++guard, r = scene.regions[r].parent) {
-    if (r == region) return true;
-  }
-  return false;
-}
-
-// Does a world fact hold in `world`? (Containers that are objects count as not holding: the
-// estimate only needs to be a guide.)
-bool fact_in_world(const CompiledClause& clause, const SceneModel& scene, const WorldState& world) {
-  switch (clause.relation) {
-    case Relation::kIn:
-      if (clause.args[0].kind == EntityRef::Kind::kObject &&
-          world.objects[clause.args[0].index].holder >= 0) {
-        return false;  // in a hand: with its holder (as the goal language reads `in`)
-      }
-      return clause.args[1].kind == EntityRef::Kind::kRegion &&
-             in_region(scene, world, clause.args[0], clause.args[1].index);
-    case Relation::kCarries: {
-      if (clause.args[1].kind != EntityRef::Kind::kObject) return false;
-      const ObjectState& object = world.objects[clause.args[1].index];
-      return object.present && object.holder == clause.args[0].index;
-    }
-    case Relation::kNear: {
-      const std::optional<Vec3> a = floor_position(scene, world, clause.args[0]);
-      const std::optional<Vec3> b = floor_position(scene, world, clause.args[1]);
-      return a && b && floor_distance(*a, *b) <= kNearDistance;
-    }
-  }
-  return false;
+double floor_distance(const Vec3& a, const Vec3& b) {
+  return std::hypot(a.x() - b.x(), a.y() - b.y());
 }
 
 int fact_steps(const CompiledClause& clause, const SceneModel& scene, const WorldState& world,
                int agent) {
-  if (fact_in_world(clause, scene, world)) return 0;
+  if (fact_holds_in(clause, scene, world)) return 0;
   if (clause.relation != Relation::kIn || clause.args[0].kind != EntityRef::Kind::kObject ||
       clause.args[1].kind != EntityRef::Kind::kRegion) {
     return 1;

@@ -43,34 +43,7 @@ bool sees_entity(const Mind& model, EntityRef entity) {
 }
 
 bool fact_holds(const CompiledClause& clause, const SceneModel& scene, const Mind& mind) {
-  switch (clause.relation) {
-    case Relation::kIn: {
-      // An object in a hand is with its holder, not in the region its hand happens to be over.
-      if (clause.args[0].kind == EntityRef::Kind::kObject &&
-          mind.believed().objects[clause.args[0].index].holder >= 0) {
-        return false;
-      }
-      if (clause.args[1].kind == EntityRef::Kind::kRegion) {
-        return believed_in(scene, mind, clause.args[0], clause.args[1].index);
-      }
-      // In a container that is an object: inside its shape where it is believed to be.
-      const ObjectState& container = mind.believed().objects[clause.args[1].index];
-      const std::optional<Vec3> point = position_in(scene, mind.believed(), clause.args[0]);
-      return container.present && point &&
-             contains(PlacedShape{scene.objects[clause.args[1].index].shape, container.pose, {}},
-                      *point);
-    }
-    case Relation::kCarries: {
-      const ObjectState& object = mind.believed().objects[clause.args[1].index];
-      return object.present && object.holder == clause.args[0].index;
-    }
-    case Relation::kNear: {
-      const std::optional<Vec3> a = position_in(scene, mind.believed(), clause.args[0]);
-      const std::optional<Vec3> b = position_in(scene, mind.believed(), clause.args[1]);
-      return a && b && std::hypot(a->x() - b->x(), a->y() - b->y()) <= kNearDistance;
-    }
-  }
-  return false;
+  return fact_holds_in(clause, scene, mind.believed());
 }
 
 /// Is the clause's content in the model's percepts (a fact seen: its objects seen and true)?
@@ -180,10 +153,45 @@ int region_of(const SceneModel& scene, const WorldState& world, EntityRef entity
   return best;
 }
 
-bool believed_in(const SceneModel& scene, const Mind& mind, EntityRef entity, int region) {
-  int r = believed_region(scene, mind, entity);
+bool in_region(const SceneModel& scene, const WorldState& world, EntityRef entity, int region) {
+  int r = region_of(scene, world, entity);
   for (int guard = 0; r >= 0 && guard < 1000; ++guard, r = scene.regions[r].parent) {
     if (r == region) return true;
+  }
+  return false;
+}
+
+bool believed_in(const SceneModel& scene, const Mind& mind, EntityRef entity, int region) {
+  return in_region(scene, mind.believed(), entity, region);
+}
+
+bool fact_holds_in(const CompiledClause& clause, const SceneModel& scene, const WorldState& world) {
+  switch (clause.relation) {
+    case Relation::kIn: {
+      // An object in a hand is with its holder, not in the region its hand happens to be over.
+      if (clause.args[0].kind == EntityRef::Kind::kObject &&
+          world.objects[clause.args[0].index].holder >= 0) {
+        return false;
+      }
+      if (clause.args[1].kind == EntityRef::Kind::kRegion) {
+        return in_region(scene, world, clause.args[0], clause.args[1].index);
+      }
+      // In a container that is an object: inside its shape where it is believed to be.
+      const ObjectState& container = world.objects[clause.args[1].index];
+      const std::optional<Vec3> point = position_in(scene, world, clause.args[0]);
+      return container.present && point &&
+             contains(PlacedShape{scene.objects[clause.args[1].index].shape, container.pose, {}},
+                      *point);
+    }
+    case Relation::kCarries: {
+      const ObjectState& object = world.objects[clause.args[1].index];
+      return object.present && object.holder == clause.args[0].index;
+    }
+    case Relation::kNear: {
+      const std::optional<Vec3> a = position_in(scene, world, clause.args[0]);
+      const std::optional<Vec3> b = position_in(scene, world, clause.args[1]);
+      return a && b && std::hypot(a->x() - b->x(), a->y() - b->y()) <= kNearDistance;
+    }
   }
   return false;
 }

@@ -21,6 +21,13 @@ int region_of(const SceneModel& scene, const WorldState& world, EntityRef entity
 /// it is believed nowhere (unknown).
 int believed_region(const SceneModel& scene, const Mind& mind, EntityRef entity);
 
+/// Is the entity inside region `region` (or one of the regions inside it) in `world`?
+bool in_region(const SceneModel& scene, const WorldState& world, EntityRef entity, int region);
+
+/// Does a world fact (`in`, `carries`, `near`) hold in `world`? (An object held in a hand is in
+/// no region.) A fact asked of a mind is this, on its believed world.
+bool fact_holds_in(const CompiledClause& clause, const SceneModel& scene, const WorldState& world);
+
 /// Is the believed entity inside region `region` (or one of the regions inside it)?
 bool believed_in(const SceneModel& scene, const Mind& mind, EntityRef entity, int region);
 
