@@ -133,6 +133,26 @@ bool holds(const CompiledClause& clause, const SceneModel& scene, const Mind& mi
   return every;
 }
 
+bool asks_own_sight(const CompiledClause& clause, const SceneModel& scene, int owner) {
+  if (owner < 0) return false;
+  if (clause.kind != Clause::Kind::kAttitude) {
+    for (const CompiledClausePtr& operand : clause.operands) {
+      if (asks_own_sight(*operand, scene, owner)) return true;
+    }
+    return false;
+  }
+  const ResolvedSpecifier& agent = clause.agent;
+  const bool names_owner = agent.kind == ResolvedSpecifier::Kind::kAgent
+                               ? agent.agent == owner
+                               : agent_is(scene, owner, agent.agent_kind);
+  if (!names_owner) return false;
+  if (clause.attitude == AttitudeKind::kSees || clause.attitude == AttitudeKind::kNotSees) {
+    return true;
+  }
+  // `robot believes ...` is the robot's own mind again: look inside.
+  return !clause.operands.empty() && asks_own_sight(*clause.operands[0], scene, owner);
+}
+
 int believed_region(const SceneModel& scene, const Mind& mind, EntityRef entity) {
   return region_of(scene, mind.believed(), entity);
 }

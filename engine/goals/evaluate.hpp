@@ -13,6 +13,11 @@ namespace selfsim {
 /// `knows C` = the model believes C and C holds in `mind`; `sees` asks the model's percepts.
 bool holds(const CompiledClause& clause, const SceneModel& scene, const Mind& mind);
 
+/// Does evaluating the clause in a mind of `owner` ask that owner's own percepts (a `sees` or
+/// `not-sees` whose step names the owner itself, as `robot sees cup` asked of the robot's mind)?
+/// Steps into other agents' models do not count: those models perceive on their own.
+bool asks_own_sight(const CompiledClause& clause, const SceneModel& scene, int owner);
+
 /// The most specific region holding the entity in `world` (objects: their position; agents:
 /// their place on the floor), or -1 when it is absent or in no region.
 int region_of(const SceneModel& scene, const WorldState& world, EntityRef entity);

@@ -85,8 +85,21 @@ void Mind::update(const SceneModel& scene, const WorldState& source, const Sight
 }
 
 void Mind::update_models(const SceneModel& scene, Sharing sharing) {
-  if (models_.empty()) return;
+  const bool own_sight = imagines_own_sight_ && owner_ != kAllSeeing;
+  if (models_.empty() && !own_sight) return;
   Update update(scene, sharing);
+  if (own_sight) {
+    // What its eyes will see of the world it imagines: percepts only, nothing learnt.
+    update.held.clear();
+    for (int object = 0; object < static_cast<int>(believed_.objects.size()); ++object) {
+      const ObjectState& belief = believed_.objects[object];
+      if (belief.present && belief.holder == owner_) update.held.push_back(object);
+    }
+    SightWorld& mine = update.worlds.prepare(believed_, nullptr);
+    perceive(mine, believed_, owner_, update.held, percepts_);
+    update_models_from(update, &mine);
+    return;
+  }
   update_models_from(update, nullptr);
 }
 

@@ -69,6 +69,13 @@ class Mind {
   /// in a fresh mind. Its models keep theirs: update_models re-imagines them every frame.
   void stop_perceiving();
 
+  /// For the hypothetical robot: when on, update_models also imagines what the owner itself
+  /// will see in its believed world (its percepts, for goals such as `robot sees cup`), without
+  /// learning from them, since its beliefs are written directly. Off by default: it costs one
+  /// more perception a frame, so the simulator turns it on only for goals that ask it.
+  void imagine_own_sight(bool on) { imagines_own_sight_ = on; }
+  bool imagines_own_sight() const { return imagines_own_sight_; }
+
   int owner() const { return owner_; }
   /// Levels of models below this mind (0: it models nobody).
   int levels() const { return levels_; }
@@ -104,6 +111,7 @@ class Mind {
   std::vector<BeliefMeta> agent_meta_;
   Percepts percepts_;
   std::vector<Mind> models_;
+  bool imagines_own_sight_ = false;
 };
 
 }  // namespace selfsim

@@ -128,6 +128,7 @@ void Simulator::set_tree(bt::Tree tree) {
     state_.tree.halt(context);
   }
   state_.tree = std::move(tree);
+  refresh_own_sight();
 }
 
 void Simulator::start_action(const ActionRegistry& registry, const std::string& action,
@@ -138,6 +139,30 @@ void Simulator::start_action(const ActionRegistry& registry, const std::string& 
 void Simulator::set_goals(GoalTracker goals) {
   state_.goals = std::move(goals);
   state_.goals_finished = false;
+  refresh_own_sight();
+}
+
+namespace {
+
+bool conditions_ask_own_sight(const bt::Node& node, const SceneModel& scene, int agent) {
+  if (node.kind() == bt::NodeKind::kCondition) {
+    const auto& condition = static_cast<const bt::ConditionNode&>(node);
+    if (condition.compiled() && asks_own_sight(*condition.compiled(), scene, agent)) return true;
+  }
+  for (const std::unique_ptr<bt::Node>& child : node.children()) {
+    if (conditions_ask_own_sight(*child, scene, agent)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void Simulator::refresh_own_sight() {
+  bool asks = !state_.tree.empty() && conditions_ask_own_sight(state_.tree.root(), *scene_, agent_);
+  for (const GoalProgress& goal : state_.goals.goals()) {
+    asks = asks || asks_own_sight(*goal.clause, *scene_, agent_);
+  }
+  state_.mind.imagine_own_sight(asks);
 }
 
 void Simulator::finish_goals() {

@@ -42,7 +42,8 @@ const char* run_status_name(RunStatus status);
 ///      the robot's body in the believed world (actions that end apply their expectations);
 ///   2. forward kinematics and gazes of the bodies in the believed world;
 ///   3. expectations: held objects follow their hands (apply_holding);
-///   4. minds, top down: the root's models re-imagine their percepts (Mind::update_models);
+///   4. minds, top down: the root's models re-imagine their percepts (Mind::update_models),
+///      and so does the robot itself when a goal or Condition asks what it sees;
 ///   5. goals: the GoalTracker observes this frame; then the listeners and frame hooks run.
 /// Its whole state is a value: snapshot() and restore() are copies. What watches it from
 /// outside (the action log, the trace, a search) attaches as a listener, outside that value.
@@ -134,6 +135,8 @@ class Simulator {
   std::string failure_reason() const { return state_.tree.failure_reason(); }
 
  private:
+  /// Turns on the robot's imagined own sight when its goals or conditions ask what it sees.
+  void refresh_own_sight();
   std::shared_ptr<const SceneModel> scene_;
   SimulatorOptions options_;
   int agent_ = -1;

@@ -10,7 +10,10 @@
 #include "dsl/parser.hpp"
 #include "engine/goals/compile.hpp"
 #include "engine/goals/evaluate.hpp"
+#include "engine/model/bodies.hpp"
 #include "engine/replay/replay.hpp"
+#include "engine/sight/perception.hpp"
+#include "engine/sight/sight.hpp"
 #include "engine/sim/action_log.hpp"
 #include "engine/sim/problem.hpp"
 #include "planners/motion.hpp"
@@ -159,6 +162,48 @@ TEST_CASE("a problem starts only from its acting robot's mind", "[search][cooper
   const Mind human(scene, scene.find_agent("human"), c.problem.scene().initial, 1);
   CHECK_THROWS_AS(c.problem.start_from(human), std::invalid_argument);
   CHECK_FALSE(c.problem.start().has_value());
+}
+
+TEST_CASE("a goal on what the robot itself will see is met by looking, and its eyes are real",
+          "[search][cooperative]") {
+  // At the start the cup lies on the table beside the robot, out of its view.
+  Cooperative c("robot sees cup");
+  const SceneModel& scene = c.problem.model();
+  const int robot = c.problem.agent();
+  const int cup = scene.find_object("cup");
+  {
+    const WorldState& start = c.problem.simulator().mind().believed();
+    const SightIndex index(world_shapes(scene, start));
+    REQUIRE_FALSE(perceive(scene, start, index, robot).sees_object(cup));
+  }
+  SearchOptions options;
+  options.max_depth = 2;
+  options.max_sequences = 60;
+  options.actions = {"look_at", "turn", "navigate"};
+  const SearchResult result = search(c.problem, options);
+  REQUIRE(result.found);
+
+  Simulator replay = c.problem.simulator();
+  ActionLog log;
+  REQUIRE(replay_plan(replay, plan_tree(result, c.registry, "plan"), log, 30 * 600));
+  const GoalProgress& goal = replay.goals().goals().front();
+  CHECK(goal.status == GoalStatus::kSatisfied);
+  // The robot's imagined percepts are what its eyes see of that world, computed afresh.
+  const WorldState& end = replay.mind().believed();
+  const SightIndex index(world_shapes(scene, end));
+  CHECK(perceive(scene, end, index, robot).sees_object(cup));
+  CHECK(replay.mind().percepts().sees_object(cup));
+}
+
+TEST_CASE("the robot imagines its own sight only when a goal or condition asks it",
+          "[search][cooperative]") {
+  CHECK(Cooperative("robot sees cup").problem.simulator().mind().imagines_own_sight());
+  CHECK(Cooperative("not robot sees cup").problem.simulator().mind().imagines_own_sight());
+  CHECK(
+      Cooperative("robot believes robot sees cup").problem.simulator().mind().imagines_own_sight());
+  CHECK_FALSE(Cooperative("human sees cup").problem.simulator().mind().imagines_own_sight());
+  CHECK_FALSE(
+      Cooperative("human knows robot sees cup").problem.simulator().mind().imagines_own_sight());
 }
 
 }  // namespace selfsim
