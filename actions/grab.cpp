@@ -45,8 +45,8 @@ std::string grab_problem(const ActionQuery& query, int object, int hand) {
 }
 
 PortList Grab::ports() {
-  return {port("object", PortType::kObject, "the object to take"),
-          port("hand", PortType::kHand, "the free hand to take it with")};
+  return with_motion_seed({port("object", PortType::kObject, "the object to take"),
+                           port("hand", PortType::kHand, "the free hand to take it with")});
 }
 
 Applicability Grab::applicable_to_robot(const ActionQuery& query) const {
@@ -93,7 +93,7 @@ ActionResult Grab::plan(ActionContext& context, const ActionParams& params,
   const Expected<std::vector<double>> arm = solve_reach(query, hand.value(), target, options);
   if (!arm.ok())
     return ActionResult::failure(scene.objects[object.value()].id + ": " + arm.error());
-  MotionRequest request;
+  MotionRequest request = this->request();
   request.ignored = options.ignored;
   MotionResult motion =
       planner.plan_arm(*query.world, query.agent, hand.value(), arm.value(), request);

@@ -7,6 +7,16 @@ namespace selfsim::actions {
 
 MotionPlanner* motion_planner(const ActionQuery& query) { return query.service<MotionPlanner>(); }
 
+PortSpec motion_seed_port() {
+  return optional_port("seed", PortType::kSeed,
+                       "the motion planner's seed for this motion (default: the simulation's)");
+}
+
+PortList with_motion_seed(PortList ports) {
+  ports.push_back(motion_seed_port());
+  return ports;
+}
+
 Applicability motion_ready(const ActionQuery& query) {
   const Applicability robot = robot_applicability(query);
   if (!robot.applicable) return robot;
@@ -31,8 +41,14 @@ Applicability MotionAction::applicable_to_robot(const ActionQuery& query) const 
 ActionResult MotionAction::start(ActionContext& context, const ActionParams& params) {
   follower_.clear();
   forget();
+  seed_.reset();
   MotionPlanner* planner = motion_planner(context.query());
   if (planner == nullptr) return ActionResult::failure(motion_ready(context.query()).reason);
+  if (params.has("seed")) {
+    const Expected<std::uint64_t> seed = params.seed("seed");
+    if (!seed.ok()) return ActionResult::failure(seed.error());
+    seed_ = seed.value();
+  }
   return plan(context, params, *planner);
 }
 
@@ -44,6 +60,12 @@ void MotionAction::halt(ActionContext& context) {
   (void)context;
   follower_.clear();
   forget();
+}
+
+MotionRequest MotionAction::request() const {
+  MotionRequest request;
+  request.seed = seed_;
+  return request;
 }
 
 ActionResult MotionAction::follow(Trajectory trajectory) {

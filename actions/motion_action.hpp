@@ -2,6 +2,9 @@
 // followed one frame per tick, halting; each motion action holds only what differs.
 #pragma once
 
+#include <cstdint>
+#include <optional>
+
 #include "actions/follow.hpp"
 #include "engine/action/action.hpp"
 #include "planners/motion.hpp"
@@ -11,6 +14,12 @@ namespace selfsim::actions {
 
 /// The motion planner the query's services provide, or nullptr.
 MotionPlanner* motion_planner(const ActionQuery& query);
+
+/// The optional `seed` port every motion action declares: the motion planner's seed for this
+/// action's motion, so that a plan replays the motions that were checked (docs/actions.md).
+PortSpec motion_seed_port();
+/// `ports` with motion_seed_port() after them: a motion action's `static PortList ports()`.
+PortList with_motion_seed(PortList ports);
 
 /// Applicability every motion action shares: the acting agent is a robot of the scene and the
 /// context provides a motion planner.
@@ -44,9 +53,12 @@ class MotionAction : public Action {
   virtual void forget() {}
   /// Starts following `trajectory`: what plan() returns once it has a motion.
   ActionResult follow(Trajectory trajectory);
+  /// The request every query of plan() makes: the action's bound `seed`, if it has one.
+  MotionRequest request() const;
 
  private:
   TrajectoryFollower follower_;
+  std::optional<std::uint64_t> seed_;  // the `seed` parameter of the motion being made
 };
 
 }  // namespace selfsim::actions

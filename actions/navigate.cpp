@@ -46,8 +46,9 @@ std::optional<Pose2> stand_pose(const ActionQuery& query, int region, double pad
 }
 
 PortList Navigate::ports() {
-  return {choice_port("target", "region", PortType::kRegion, "the region to go and stand beside"),
-          choice_port("target", "pose", PortType::kPose, "a floor pose to go to: \"X Y YAW_DEG\"")};
+  return with_motion_seed(
+      {choice_port("target", "region", PortType::kRegion, "the region to go and stand beside"),
+       choice_port("target", "pose", PortType::kPose, "a floor pose to go to: \"X Y YAW_DEG\"")});
 }
 
 void Navigate::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
@@ -88,7 +89,7 @@ ActionResult Navigate::plan(ActionContext& context, const ActionParams& params,
     what = "to pose " + params.text("pose").value();
   }
   if (near(goal, query.world->agents[query.agent].base)) return ActionResult::success();
-  MotionResult motion = planner.plan_base(*query.world, query.agent, goal);
+  MotionResult motion = planner.plan_base(*query.world, query.agent, goal, request());
   if (!motion.solved()) return ActionResult::failure(motion_failure(what, motion));
   return follow(std::move(motion.trajectory));
 }

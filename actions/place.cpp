@@ -59,8 +59,8 @@ std::optional<Pose> resting_pose(const ActionQuery& query, int object, int regio
 }
 
 PortList Place::ports() {
-  return {port("object", PortType::kObject, "the held object to put down"),
-          port("region", PortType::kRegion, "the region to put it in")};
+  return with_motion_seed({port("object", PortType::kObject, "the held object to put down"),
+                           port("region", PortType::kRegion, "the region to put it in")});
 }
 
 std::string Place::problem(const ActionQuery& query, int object, int region) const {
@@ -128,7 +128,7 @@ ActionResult Place::plan(ActionContext& context, const ActionParams& params,
   const Expected<std::vector<double>> arm = solve_reach(query, hand, target, options);
   if (!arm.ok())
     return ActionResult::failure(scene.regions[region.value()].name + ": " + arm.error());
-  MotionResult motion = planner.plan_arm(*query.world, query.agent, hand, arm.value());
+  MotionResult motion = planner.plan_arm(*query.world, query.agent, hand, arm.value(), request());
   if (!motion.solved()) {
     return ActionResult::failure(
         motion_failure("to " + scene.regions[region.value()].name, motion));

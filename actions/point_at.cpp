@@ -27,8 +27,8 @@ int default_hand(const ActionQuery& query, const Vec3& point) {
 }  // namespace
 
 PortList PointAt::ports() {
-  return {port("object", PortType::kObject, "the object to point at"),
-          optional_port("hand", PortType::kHand, "the hand to point with")};
+  return with_motion_seed({port("object", PortType::kObject, "the object to point at"),
+                           optional_port("hand", PortType::kHand, "the hand to point with")});
 }
 
 Applicability PointAt::applicable_to_robot(const ActionQuery& query) const {
@@ -76,7 +76,7 @@ ActionResult PointAt::plan(ActionContext& context, const ActionParams& params,
       solve_point(query, hand, state.pose.translation(), options);
   if (!arm.ok())
     return ActionResult::failure(scene.objects[object.value()].id + ": " + arm.error());
-  MotionResult motion = planner.plan_arm(*query.world, query.agent, hand, arm.value());
+  MotionResult motion = planner.plan_arm(*query.world, query.agent, hand, arm.value(), request());
   if (!motion.solved()) {
     return ActionResult::failure(
         motion_failure("to point at " + scene.objects[object.value()].id, motion));

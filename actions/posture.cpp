@@ -20,8 +20,9 @@ bool in_posture(const ActionQuery& query, const RobotPosture& posture) {
 }  // namespace
 
 PortList Posture::ports() {
-  return {port("hand", PortType::kHand, "the hand whose arm moves"),
-          port("posture", PortType::kPosture, "the named posture: front, side, behind, home, ...")};
+  return with_motion_seed(
+      {port("hand", PortType::kHand, "the hand whose arm moves"),
+       port("posture", PortType::kPosture, "the named posture: front, side, behind, home, ...")});
 }
 
 Applicability Posture::applicable_to_robot(const ActionQuery& query) const {
@@ -55,7 +56,7 @@ ActionResult Posture::plan(ActionContext& context, const ActionParams& params,
   const RobotPosture& posture = scene.agents[query.agent].robot->postures()[index.value()];
   if (in_posture(query, posture)) return ActionResult::success();
   MotionResult motion =
-      planner.plan_arm(*query.world, query.agent, hand.value(), posture.arm_values);
+      planner.plan_arm(*query.world, query.agent, hand.value(), posture.arm_values, request());
   if (!motion.solved()) {
     return ActionResult::failure(motion_failure(
         "of the " + hand_name(query, hand.value()) + " arm to '" + posture.name + "'", motion));

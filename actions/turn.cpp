@@ -19,8 +19,9 @@ double heading_to(const WorldState& world, int from, int to) {
 }  // namespace
 
 PortList Turn::ports() {
-  return {choice_port("target", "heading", PortType::kAngle, "the heading to turn to (degrees)"),
-          choice_port("target", "agent", PortType::kAgent, "an agent to turn and face")};
+  return with_motion_seed(
+      {choice_port("target", "heading", PortType::kAngle, "the heading to turn to (degrees)"),
+       choice_port("target", "agent", PortType::kAgent, "an agent to turn and face")});
 }
 
 void Turn::valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const {
@@ -61,7 +62,7 @@ ActionResult Turn::plan(ActionContext& context, const ActionParams& params,
   }
   if (std::abs(wrap_angle(heading - base.yaw)) < kAlreadyFacing) return ActionResult::success();
   MotionResult motion =
-      planner.plan_base(*query.world, query.agent, Pose2{base.x, base.y, heading});
+      planner.plan_base(*query.world, query.agent, Pose2{base.x, base.y, heading}, request());
   if (!motion.solved()) return ActionResult::failure(motion_failure(what, motion));
   return follow(std::move(motion.trajectory));
 }

@@ -142,9 +142,11 @@ MotionResult MotionPlanner::Impl::solve(const MotionKey& key, const MotionReques
   const long long budget = request.budget.max_validity_checks;
   // The query's seed comes from the key before the simplification budget is added to it: that
   // budget selects the cache entry (it may change the path) but leaves the search as it is.
-  const std::uint64_t query_seed = key.mix(seed);
+  const std::uint64_t motion_seed = request.seed ? *request.seed : seed;
+  const std::uint64_t query_seed = key.mix(motion_seed);
   MotionKey entry = key;
   entry.add(request.budget.max_simplify_checks);
+  entry.add(static_cast<std::int64_t>(motion_seed));  // one cache serves every seed asked of it
   if (settings.use_cache) {
     if (auto hit = cache.find(entry, budget)) return finish(hit->path, true, {});
   }

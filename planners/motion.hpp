@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,9 @@ struct MotionRequest {
   MotionBudget budget;              ///< on exhaustion the query fails, never approximates
   std::vector<ShapeOwner> ignored;  ///< left out of the collision world (see CollisionOptions)
   bool check_held_objects = true;   ///< attach held objects to their hands and check them
+  /// This query's seed instead of the planner's (an action's bound `seed`, docs/motion.md):
+  /// the same inputs and seed give the same trajectory whichever planner is asked.
+  std::optional<std::uint64_t> seed;
 };
 
 /// Settings of a planner, fixed at construction.

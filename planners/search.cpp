@@ -11,7 +11,6 @@
 #include <stdexcept>
 #include <unordered_set>
 
-#include "engine/model/seeds.hpp"
 #include "planners/search_estimate.hpp"
 #include "planners/search_samples.hpp"
 
@@ -22,7 +21,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using search_detail::Entities;
 
-constexpr double kSecondsPerStep = 30.0;  // what one action still needed is taken to cost
+constexpr double kSecondsPerStep = 30.0;     // what one action still needed is taken to cost
 constexpr double kGuessActionSeconds = 1.0;  // an action not simulated yet is taken to last
 constexpr double kSecondsPerAction = 1.0;    // what each action of a sequence adds besides its time
 constexpr int kProgressEvery = 16;           // simulations between progress calls
@@ -80,6 +79,7 @@ class Searcher {
         options_(options),
         progress_(progress),
         sim_(problem.simulator()),
+        sampler_(sim_),
         started_(Clock::now()) {
     if (problem.goals().empty()) throw std::invalid_argument("search: the problem has no goals");
     types_ = options.actions.empty() ? problem.registry().names() : options.actions;
@@ -93,6 +93,7 @@ class Searcher {
     result_.stats.strategy = strategy_name(options.strategy);
     for (const GoalProgress& goal : sim_.goals().goals()) {
       result_.fates.push_back(GoalFate{goal.text, 0, 0, -1});
+      hides_something_ = hides_something_ || search_detail::forbids_being_seen(goal);
     }
     // The empty sequence is the closest until something beats it.
     GoalTracker ended = sim_.goals();
@@ -168,8 +169,12 @@ class Searcher {
       const Action& action = *instances_.at(name);
       const ActionType& type = problem_.registry().at(name);
       if (!action.applicable(query).applicable) continue;
+      const std::string seed_key = search_detail::seed_port(type);
       for (const ActionParams& params : all_valid_parameters(action, query)) {
         Candidate candidate{&type, params, 0, 0};
+        // Every motion is bound to the seed it is checked with, so the plan replays it.
+        if (!seed_key.empty() && !params.has(seed_key))
+          candidate.params.set(seed_key, std::to_string(result_.seed));
         if (options_.relevance != Relevance::kOff &&
             !search_detail::relevant(type, params, problem_.model(), entities_, sim_.agent(),
                                      node.state.mind.believed())) {
@@ -210,8 +215,8 @@ class Searcher {
       if (violated()) return out;
       if (frames > options_.max_action_frames) {
         out.end = End::kTooLong;
-        out.reason = "still running after " + std::to_string(options_.max_action_frames) +
-                     " frames";
+        out.reason =
+            "still running after " + std::to_string(options_.max_action_frames) + " frames";
         return out;
       }
       if (result_.stats.frames >= options_.max_frames) {
@@ -247,8 +252,9 @@ class Searcher {
 
   Outcome simulate_from_snapshot(const Node& parent, const Candidate& candidate) {
     sim_.restore(parent.state);
-    sim_.set_tree(bt::Tree(candidate.type->name,
-                           bt::action(problem_.registry(), candidate.type->name, candidate.params)));
+    sim_.set_tree(
+        bt::Tree(candidate.type->name,
+                 bt::action(problem_.registry(), candidate.type->name, candidate.params)));
     const std::int64_t start = parent.initial ? sim_.frame() + 1 : sim_.frame();
     const bt::Status status = parent.initial ? sim_.advance() : sim_.tick_in_frame();
     return finish_action(parent, candidate, start, status);
@@ -323,24 +329,30 @@ class Searcher {
     }
   }
 
-  // Does the candidate hold for the other motion samples? Each replays the whole sequence with
-  // a planner of its own seed; a goal that forbids being seen must not be broken in any.
-  bool holds_for_motion_samples(const std::vector<PlanStep>& steps) {
-    for (int k = 1; k < options_.motion_samples; ++k) {
-      ++result_.stats.motion_checks;
-      std::int64_t frame = -1;
-      const int broken = search_detail::hidden_goal_broken(
-          problem_, steps, splitmix64(result_.seed + static_cast<std::uint64_t>(k)),
-          result_.stats.frames, options_.max_frames, frame);
-      if (broken < 0) continue;
-      GoalFate& fate = result_.fates[static_cast<std::size_t>(broken)];
-      ++fate.violated;
-      if (fate.earliest_violation_frame < 0 || frame < fate.earliest_violation_frame) {
-        fate.earliest_violation_frame = frame;
-      }
-      return false;
+  void book_sample_break(const search_detail::SampleBreak& broken) {
+    GoalFate& fate = result_.fates[static_cast<std::size_t>(broken.goal)];
+    ++fate.violated;
+    if (fate.earliest_violation_frame < 0 || broken.frame < fate.earliest_violation_frame) {
+      fate.earliest_violation_frame = broken.frame;
     }
-    return true;
+  }
+
+  // Does the plan hold for the other motion samples (search_samples.hpp)? A goal that forbids
+  // being seen broken in one is booked in its fate.
+  bool holds_for_motion_samples(const std::vector<PlanStep>& steps) {
+    return search_detail::held(
+        search_detail::plan_samples_broken(problem_, steps, options_, result_.stats),
+        result_.fates);
+  }
+
+  // The same for the action just simulated, its samples made from the same boundary: a
+  // sequence is cut at the first action that shows what must stay hidden in some sample.
+  bool action_holds_for_motion_samples(const Node& parent, const Candidate& candidate) {
+    if (!hides_something_) return true;
+    return search_detail::held(search_detail::action_samples_broken(
+                                   sampler_, parent.state, parent.initial, problem_.registry(),
+                                   *candidate.type, candidate.params, options_, result_.stats),
+                               result_.fates);
   }
 
   // Simulates one candidate and books what became of the sequence.
@@ -352,11 +364,17 @@ class Searcher {
     ++stats.simulations;
     const int depth = static_cast<int>(parent.steps.size()) + 1;
     stats.max_depth_reached = std::max(stats.max_depth_reached, depth);
+    if (out.end == End::kContinues && !action_holds_for_motion_samples(parent, candidate)) {
+      out.end = End::kViolated;  // booked as the sample's break, not by book_fates
+      out.met = false;
+    }
     if (out.met && !holds_for_motion_samples(out.steps)) out.met = false;
     // A state reached before (by a sequence tried earlier) is not expanded again.
     if (!out.met && out.end == End::kContinues &&
-        !seen_.insert(search_detail::state_key(out.node->state.mind.believed(),
-                                               out.node->state.goals)).second) {
+        !seen_
+             .insert(
+                 search_detail::state_key(out.node->state.mind.believed(), out.node->state.goals))
+             .second) {
       out.end = End::kRepeats;
       ++stats.repeated_states;
     }
@@ -373,8 +391,8 @@ class Searcher {
       }
     }
     if (progress_ && stats.simulations % kProgressEvery == 0) {
-      progress_(SearchProgress{stats, depth, best_goals_met_,
-                               static_cast<int>(result_.fates.size())});
+      progress_(
+          SearchProgress{stats, depth, best_goals_met_, static_cast<int>(result_.fates.size())});
     }
     return out;
   }
@@ -440,16 +458,17 @@ class Searcher {
         for (Candidate& candidate : candidates(*entry.node)) {
           const double f = cost(*entry.node) + kGuessActionSeconds + kSecondsPerAction +
                            candidate.estimate * kSecondsPerStep + candidate.tier * 1000.0;
-          open.push(Entry{f, order++, entry.node, std::make_shared<Candidate>(std::move(candidate))});
+          open.push(
+              Entry{f, order++, entry.node, std::make_shared<Candidate>(std::move(candidate))});
         }
         continue;
       }
       const Outcome out = attempt(*entry.node, *entry.candidate);
       if (result_.found) return;
       if (out.end == End::kContinues) {
-        open.push(Entry{cost(*out.node) + out.node->h * kSecondsPerStep +
-                            entry.candidate->tier * 1000.0,
-                        order++, out.node, nullptr});
+        open.push(
+            Entry{cost(*out.node) + out.node->h * kSecondsPerStep + entry.candidate->tier * 1000.0,
+                  order++, out.node, nullptr});
       }
     }
   }
@@ -458,6 +477,8 @@ class Searcher {
   SearchOptions options_;
   ProgressCallback progress_;
   Simulator sim_;
+  Simulator sampler_;             // where the actions' motion samples run, leaving sim_ as it was
+  bool hides_something_ = false;  // some goal forbids being seen
   Simulator::Snapshot initial_;
   std::vector<std::string> types_;
   std::map<std::string, std::unique_ptr<Action>> instances_;

@@ -2,6 +2,7 @@
 #include "engine/action/ports.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <optional>
 #include <sstream>
@@ -41,6 +42,19 @@ std::optional<Pose2> parse_pose(const std::string& text) {
   return Pose2{numbers[0], numbers[1], wrap_angle(numbers[2] * kPi / 180.0)};
 }
 
+// Decimal digits only, at most 2^64-1: a seed is written as it is used, never rounded.
+std::optional<std::uint64_t> parse_seed(const std::string& text) {
+  if (text.empty() || text.size() > 20) return std::nullopt;
+  std::uint64_t value = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    const auto digit = static_cast<std::uint64_t>(c - '0');
+    if (value > (UINT64_MAX - digit) / 10) return std::nullopt;
+    value = value * 10 + digit;
+  }
+  return value;
+}
+
 Expected<int> resolve(const std::string& kind, const std::string& name,
                       const std::vector<std::string>& names) {
   const NameLookup found = look_up_name(name, names, kind, "no " + kind + " " + quoted(name));
@@ -74,6 +88,8 @@ const char* port_type_name(PortType type) {
       return "number";
     case PortType::kText:
       return "text";
+    case PortType::kSeed:
+      return "seed";
   }
   return "?";
 }
@@ -103,6 +119,14 @@ Expected<double> ActionParams::number(const std::string& key) const {
   if (!number)
     return Unexpected{"parameter '" + key + "' is not a number: '" + value.value() + "'"};
   return *number;
+}
+
+Expected<std::uint64_t> ActionParams::seed(const std::string& key) const {
+  const Expected<std::string> value = text(key);
+  if (!value.ok()) return Unexpected{value.error()};
+  const std::optional<std::uint64_t> seed = parse_seed(value.value());
+  if (!seed) return Unexpected{"parameter '" + key + "' is not a seed: '" + value.value() + "'"};
+  return *seed;
 }
 
 Expected<Pose2> ActionParams::pose(const std::string& key) const {
@@ -189,6 +213,12 @@ std::string check_port_value(const PortSpec& spec, const std::string& value,
       }
       return "";
     case PortType::kText:
+      return "";
+    case PortType::kSeed:
+      if (!parse_seed(value)) {
+        return "expected a seed (a decimal integer from 0 to 18446744073709551615), got '" + value +
+               "'";
+      }
       return "";
     default:
       break;

@@ -1,6 +1,7 @@
 // Typed ports of action types and the parameter sets checked and resolved against them.
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -26,6 +27,7 @@ enum class PortType {
   kPose,     ///< a floor pose "X Y YAW_DEG" (metres, degrees)
   kNumber,   ///< any number
   kText,     ///< free text
+  kSeed,     ///< a random seed: a decimal integer from 0 to 2^64-1
 };
 
 /// The name of a port type as written in docs and BehaviorTree.CPP models ("object", ...).
@@ -67,6 +69,8 @@ class ActionParams {
   Expected<double> number(const std::string& key) const;
   /// A floor pose from "X Y YAW_DEG" (yaw returned in radians).
   Expected<Pose2> pose(const std::string& key) const;
+  /// A seed (seed ports): a decimal integer from 0 to 2^64-1.
+  Expected<std::uint64_t> seed(const std::string& key) const;
   /// Names resolved to indices in `scene` (with "did you mean" in the error).
   Expected<int> object(const std::string& key, const SceneModel& scene) const;
   Expected<int> region(const std::string& key, const SceneModel& scene) const;

@@ -22,11 +22,23 @@ TEST_CASE("every built-in is registered under its name with its ports") {
   CHECK(game.registry.names() == std::vector<std::string>{"grab", "look_at", "navigate", "place",
                                                           "point_at", "posture", "turn", "wait"});
   const PortList& grab = game.registry.at("grab").ports;
-  REQUIRE(grab.size() == 2);
+  REQUIRE(grab.size() == 3);
   CHECK(grab[0].key == "object");
   CHECK(grab[0].type == PortType::kObject);
   CHECK(grab[1].key == "hand");
   CHECK(grab[1].type == PortType::kHand);
+  // Every action that plans a motion takes its planner seed; look_at and wait plan none.
+  for (const std::string& name : {"grab", "navigate", "place", "point_at", "posture", "turn"}) {
+    const PortList& ports = game.registry.at(name).ports;
+    INFO(name);
+    REQUIRE(!ports.empty());
+    CHECK(ports.back().key == "seed");
+    CHECK(ports.back().type == PortType::kSeed);
+    CHECK_FALSE(ports.back().required);
+  }
+  for (const std::string& name : {"look_at", "wait"}) {
+    for (const PortSpec& port : game.registry.at(name).ports) CHECK(port.type != PortType::kSeed);
+  }
 }
 
 TEST_CASE("navigate to a region stands beside it, along a collision-free path") {
@@ -87,6 +99,38 @@ TEST_CASE("same seed, same trajectory through the navigate action; another seed,
   REQUIRE(c.status == bt::Status::kSuccess);
   // Same goal either way; the planner's path between may differ with the seed.
   CHECK(other.world.agents[other.robot].base == first.world.agents[first.robot].base);
+}
+
+TEST_CASE("a bound seed gives the same motion whatever the planner's seed, and its own") {
+  Game eleven(11), twelve(12), five(5), again(11);
+  const auto posture = [](const char* seed) {
+    ActionParams params{{"hand", "right"}, {"posture", "behind"}};
+    if (seed != nullptr) params.set("seed", seed);
+    return params;
+  };
+  const test::Played a = play(eleven, "posture", posture("5"));
+  const test::Played b = play(twelve, "posture", posture("5"));
+  const test::Played c = play(five, "posture", posture(nullptr));
+  const test::Played e = play(again, "posture", posture("6"));
+  for (const test::Played* played : {&a, &b, &c, &e})
+    REQUIRE(played->status == bt::Status::kSuccess);
+  CHECK(*followed<actions::Posture>(a) == *followed<actions::Posture>(b));
+  CHECK(*followed<actions::Posture>(a) == *followed<actions::Posture>(c));
+  // Another bound seed, from the same start: another path to the same posture.
+  CHECK_FALSE(*followed<actions::Posture>(e) == *followed<actions::Posture>(a));
+  CHECK(again.world.agents[again.robot].joints == eleven.world.agents[eleven.robot].joints);
+}
+
+TEST_CASE("a seed parameter must be a decimal integer within 64 bits") {
+  const PortSpec seed = optional_port("seed", PortType::kSeed, "");
+  CHECK(check_port_value(seed, "0", nullptr, 0).empty());
+  CHECK(check_port_value(seed, "18446744073709551615", nullptr, 0).empty());
+  for (const std::string bad : {"", "-1", "1.5", "0x10", "18446744073709551616", " 1"}) {
+    INFO(bad);
+    CHECK(check_port_value(seed, bad, nullptr, 0).find("expected a seed") == 0);
+  }
+  CHECK(ActionParams{{"seed", "42"}}.seed("seed").value() == 42);
+  CHECK_FALSE(ActionParams{{"seed", "4e2"}}.seed("seed").ok());
 }
 
 TEST_CASE("turn to face the human ends facing the human") {

@@ -9,20 +9,21 @@
 #include "dsl/parser.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/goals/evaluate.hpp"
+#include "engine/model/robot_model.hpp"
+#include "engine/model/seeds.hpp"
 #include "engine/sim/action_log.hpp"
 #include "engine/sim/problem.hpp"
 #include "planners/motion.hpp"
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
-#include "engine/model/robot_model.hpp"
 #include "planners/search_estimate.hpp"
 #include "planners/search_samples.hpp"
-#include "engine/model/seeds.hpp"
 
 namespace selfsim {
 namespace {
 
-const std::string kScene = std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json";
+const std::string kScene =
+    std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json";
 
 // A problem on the competitive game with `goals` (goal-language text of one set).
 struct Planning {
@@ -69,7 +70,8 @@ std::string steps_text(const SearchResult& result) {
 
 int object_region(const Simulator& simulator, const std::string& id) {
   const SceneModel& scene = simulator.scene();
-  return region_of(scene, simulator.world(), EntityRef{EntityRef::Kind::kObject, scene.find_object(id)});
+  return region_of(scene, simulator.world(),
+                   EntityRef{EntityRef::Kind::kObject, scene.find_object(id)});
 }
 
 }  // namespace
@@ -202,12 +204,13 @@ TEST_CASE("relevance: parameters naming what no goal names are not relevant", "[
                                 robot, simulator.world()));
   CHECK_FALSE(search_detail::relevant(grab, {{"object", "football"}, {"hand", "right"}}, scene,
                                       entities, robot, simulator.world()));
-  CHECK(search_detail::relevant(navigate, {{"region", "robot_goal"}}, scene, entities, robot, simulator.world()));
-  CHECK_FALSE(
-      search_detail::relevant(navigate, {{"region", "human_goal"}}, scene, entities, robot, simulator.world()));
+  CHECK(search_detail::relevant(navigate, {{"region", "robot_goal"}}, scene, entities, robot,
+                                simulator.world()));
+  CHECK_FALSE(search_detail::relevant(navigate, {{"region", "human_goal"}}, scene, entities, robot,
+                                      simulator.world()));
   // A free hand matters while an object the goals name is not held; a posture names nothing.
-  CHECK(search_detail::relevant(posture, {{"hand", "left"}, {"posture", "behind"}}, scene,
-                                entities, robot, simulator.world()));
+  CHECK(search_detail::relevant(posture, {{"hand", "left"}, {"posture", "behind"}}, scene, entities,
+                                robot, simulator.world()));
   WorldState holding = simulator.world();
   const int cylinder = scene.find_object("cylinder");
   const int right = scene.agents[robot].robot->find_hand("right");
@@ -265,14 +268,19 @@ TEST_CASE("with motion samples, a hiding plan holds for every sample's motions",
   INFO(steps_text(result));
   REQUIRE(result.found);
   CHECK(result.stats.motion_checks >= 2);
-  // Checked again from outside the search: no sample's motions show the cylinder.
-  for (std::uint64_t k = 1; k < 3; ++k) {
-    long long frames = 0;
-    std::int64_t frame = -1;
-    CHECK(search_detail::hidden_goal_broken(planning.problem, result.steps,
-                                            splitmix64(result.seed + k), frames, 1'000'000,
-                                            frame) < 0);
+  // Checked again from outside the search: every sample's motions (each bound seed replaced by
+  // the sample's) keep the cylinder hidden, and the samples are different motions.
+  std::vector<std::int64_t> ends;
+  for (int k = 0; k < 3; ++k) {
+    Simulator sample = planning.problem.simulator();
+    sample.set_tree(sequence_tree(search_detail::motion_sample(result.steps, planning.registry, k),
+                                  planning.registry, "sample"));
+    REQUIRE(sample.run_until_idle(30 * 600) == RunStatus::kSucceeded);
+    sample.finish_goals();
+    CHECK(sample.goals().goals()[1].status == GoalStatus::kSatisfied);
+    ends.push_back(sample.frame());
   }
+  CHECK((ends[0] != ends[1] || ends[1] != ends[2]));
   // And the plan's own motions meet every goal.
   Simulator replay = planning.problem.simulator();
   ActionLog log;

@@ -31,11 +31,25 @@ for goals in open hide decoy; do
     || fail "$goals: the cylinder does not end in robot_goal"
   [ "$(field "$tmp/$goals.json" "all(g['status']=='satisfied' for g in d['goals'])")" = True ] \
     || fail "$goals: a goal is not met"
-  # The tree, run again by simulate with the plan's seed, meets the same goals (JSON and XML).
-  seed=$(field "$tmp/$goals.json" "d['seed']")
+  # The tree, run again by simulate, meets the same goals (JSON and XML) with the same frames
+  # whatever --seed simulate is given: every motion action carries the seed it was checked with.
+  [ "$(field "$tmp/$goals.tree.json" "all(n['params'].get('seed') == '1' for n in d['root']['children'] if n['action'] in ('grab', 'navigate', 'place', 'posture'))")" = True ] \
+    || fail "$goals: a motion action of the tree has no bound seed"
   for tree in "$tmp/$goals.tree.json" "$tmp/$goals.xml"; do
-    "$selfsim" simulate $game/scene.json "$tree" --goals $game/game.goals --goals-name $goals \
-      --seed "$seed" > "$tmp/sim.txt" || fail "$goals: simulating $tree does not meet the goals"
+    for seed in 1 2 17 123456789; do
+      "$selfsim" simulate $game/scene.json "$tree" --goals $game/game.goals --goals-name $goals \
+        --seed "$seed" --json > "$tmp/sim.json" || fail "$goals: simulating $tree does not meet the goals"
+      python3 - "$tmp/sim.json" "$tmp/$goals.json" <<'PY' || fail "$goals: simulate --seed $seed of $tree is not the plan"
+import json, sys
+sim, plan = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+frames = lambda d: [(a['action'], a['start_frame'], a['end_frame']) for a in d['actions']]
+decided = lambda d: [(g['goal'], g['status'], g['frame']) for g in d['goals']]
+sys.exit(0 if frames(sim) == frames(plan) and decided(sim) == decided(plan) else 1)
+PY
+      if [ "$seed" = 1 ]; then cp "$tmp/sim.json" "$tmp/sim1.json"; else
+        cmp -s "$tmp/sim1.json" "$tmp/sim.json" || fail "$goals: simulate --seed $seed differs from --seed 1"
+      fi
+    done
   done
 done
 # Effects of the conditions, from the plans' re-simulation.

@@ -51,7 +51,7 @@ cmp -s "$tmp/hidden.json" "$tmp/again.json" || { echo "same inputs, different ou
   --goals $game/trees/carry.goals --goals-name hidden > "$tmp/hidden.txt"
 grep -q "^simulate .*carry_hidden.json in .*scene.json: success after $frames frames" "$tmp/hidden.txt" \
   || { echo "text: no summary line"; cat "$tmp/hidden.txt"; exit 1; }
-grep -q " posture hand=right posture=behind: success$" "$tmp/hidden.txt" || { echo "text: no posture line"; exit 1; }
+grep -q " posture hand=right posture=behind seed=1: success$" "$tmp/hidden.txt" || { echo "text: no posture line"; exit 1; }
 grep -q "^  cylinder: in robot_goal at " "$tmp/hidden.txt" || { echo "text: no final cylinder"; exit 1; }
 grep -q "^  never human sees robot carries cylinder: satisfied (frame $frames)$" "$tmp/hidden.txt" \
   || { echo "text: no goal line"; cat "$tmp/hidden.txt"; exit 1; }
