@@ -325,6 +325,30 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "scenario: watched from both sides with a screen between the robot's path and bob, the "
+    "cylinder is hidden from every human",
+    "[scenario]") {
+  // What hides it from alice (the table's edge, the occluders) and from bob (the screen) can be
+  // had at once; without the screen the same plan is seen.
+  const std::string goals =
+      "cylinder in robot_goal; always every human not-sees robot carries cylinder";
+  Scenario screened(variant("game_two_humans_screen"), goals);
+  const SearchResult result = screened.run(300);
+  INFO(fates_text(result));
+  REQUIRE(result.found);
+  screened.follow("cylinder in robot_goal" + std::string(kWatchers));
+  const Replay replay(screened, result);
+  CHECK(replay.cylinder_region() == replay.simulator.scene().find_region("robot_goal"));
+  CHECK(replay.goal(1).status == GoalStatus::kFailed);  // alice never saw it carried
+  CHECK(replay.goal(2).status == GoalStatus::kFailed);  // nor bob
+  CHECK_FALSE(replay.carrying_during("navigate").empty());
+  Scenario open(variant("game_two_humans"), "cylinder in robot_goal" + std::string(kWatchers));
+  const Replay unscreened(open, result);
+  CHECK((unscreened.goal(1).status == GoalStatus::kSatisfied ||
+         unscreened.goal(2).status == GoalStatus::kSatisfied));
+}
+
+TEST_CASE(
     "scenario: watched from both sides of the table, alice sees the cylinder carried and bob does "
     "not",
     "[scenario]") {
