@@ -42,6 +42,7 @@ Node::Node(const Node& other) : reason_(other.reason_), status_(other.status_), 
 }
 
 Status Node::tick(TickContext& context) {
+  if (context.work_limit > 0 && ++context.work > context.work_limit) throw TickWorkExceeded(this);
   reason_.clear();
   status_ = on_tick(context);
   if (status_ == Status::kIdle) throw std::logic_error("a node's tick returned idle");
@@ -49,6 +50,7 @@ Status Node::tick(TickContext& context) {
 }
 
 void Node::halt(TickContext& context) {
+  if (context.work_limit > 0 && ++context.work > context.work_limit) throw TickWorkExceeded(this);
   if (status_ == Status::kRunning) on_halt(context);
   halt_children(context);
   on_reset();
@@ -308,23 +310,75 @@ Tree::Tree(std::string id, std::unique_ptr<Node> root)
     : id_(std::move(id)), root_(std::move(root)) {}
 
 Tree::Tree(const Tree& other)
-    : id_(other.id_), root_(other.root_ ? other.root_->clone() : nullptr) {}
+    : id_(other.id_),
+      root_(other.root_ ? other.root_->clone() : nullptr),
+      work_limit_node_(other.work_limit_node_),
+      work_limit_reason_(other.work_limit_reason_) {}
 
 Tree& Tree::operator=(const Tree& other) {
   if (this != &other) {
     id_ = other.id_;
     root_ = other.root_ ? other.root_->clone() : nullptr;
+    work_limit_node_ = other.work_limit_node_;
+    work_limit_reason_ = other.work_limit_reason_;
   }
   return *this;
 }
 
+namespace {
+
+// The JSON pointer of `target` below `node` (at `pointer`), or "" when it is not there.
+std::string pointer_to(const Node& node, const Node* target, const std::string& pointer) {
+  if (&node == target) return pointer;
+  const bool one_child = node.kind() == NodeKind::kInverter || node.kind() == NodeKind::kRetry;
+  for (std::size_t i = 0; i < node.children().size(); ++i) {
+    const std::string found =
+        pointer_to(*node.children()[i], target,
+                   pointer + (one_child ? "/child" : "/children/" + std::to_string(i)));
+    if (!found.empty()) return found;
+  }
+  return "";
+}
+
+}  // namespace
+
+Status Tree::status() const {
+  if (over_work_limit()) return Status::kFailure;
+  return root_ ? root_->status() : Status::kIdle;
+}
+
 Status Tree::tick(TickContext& context) {
   if (!root_) return Status::kSuccess;
-  return root_->tick(context);
+  if (over_work_limit()) return Status::kFailure;
+  context.work = 0;
+  try {
+    return root_->tick(context);
+  } catch (const TickWorkExceeded& exceeded) {
+    work_limit_node_ = pointer_to(*root_, exceeded.node, "/root");
+    if (work_limit_node_.empty()) work_limit_node_ = "/root";
+    work_limit_reason_ = "one tick did more than " + std::to_string(context.work_limit) +
+                         " node ticks and halts (the limit of a tick's work), cut at the " +
+                         kind_name(exceeded.node->kind()) + " node " + work_limit_node_ +
+                         ": a Retry whose child fails at once retries within the tick, and "
+                         "nested Retries multiply their attempts";
+    // Halting visits each node once: bounded by the tree, so it needs no limit.
+    const std::int64_t limit = context.work_limit;
+    context.work_limit = 0;
+    root_->halt(context);
+    context.work_limit = limit;
+    return Status::kFailure;
+  }
 }
 
 void Tree::halt(TickContext& context) {
-  if (root_) root_->halt(context);
+  work_limit_node_.clear();
+  work_limit_reason_.clear();
+  if (!root_) return;
+  // Halting visits each node once: bounded by the tree, so it needs no limit.
+  const std::int64_t limit = context.work_limit;
+  context.work_limit = 0;
+  root_->halt(context);
+  context.work_limit = limit;
 }
 
 namespace {
@@ -342,7 +396,10 @@ std::vector<const ActionNode*> Tree::running_actions() const {
   return running;
 }
 
-std::string Tree::failure_reason() const { return root_ ? root_->failure_reason() : ""; }
+std::string Tree::failure_reason() const {
+  if (over_work_limit()) return work_limit_reason_;
+  return root_ ? root_->failure_reason() : "";
+}
 
 std::unique_ptr<Node> parallel(std::vector<std::unique_ptr<Node>> children, int success_threshold,
                                int failure_threshold) {

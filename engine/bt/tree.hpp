@@ -1,7 +1,9 @@
 // The behaviour-tree runtime: control nodes, decorators, clause conditions and action nodes.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,12 +73,28 @@ class ActionObserver {
   }
 };
 
+/// The most work one tick of a tree may do, counted in nodes ticked and nodes halted: a Retry
+/// over a child that fails at once retries within the tick, and nested Retries multiply, so
+/// without a bound one tick could run for hours. A tick that needs more fails the tree
+/// (Tree::over_work_limit), whatever the frame limit.
+inline constexpr std::int64_t kMaxTickWork = 1000000;
+
 /// What a tick needs: the action context (scene, actor, believed world, clock), the condition
 /// evaluator (required when the tree has conditions) and an optional observer.
 struct TickContext {
   ActionContext action;
   ConditionEvaluator* conditions = nullptr;
   ActionObserver* observer = nullptr;
+  std::int64_t work = 0;                   ///< nodes ticked and halted in this tick so far
+  std::int64_t work_limit = kMaxTickWork;  ///< Tree::tick fails the tree beyond it; 0: none
+};
+
+/// Thrown by a node's tick or halt when the tick's work passes TickContext::work_limit;
+/// Tree::tick catches it and fails the tree.
+struct TickWorkExceeded : std::runtime_error {
+  explicit TickWorkExceeded(const Node* at)
+      : std::runtime_error("a tick's work limit was reached"), node(at) {}
+  const Node* node;  ///< the node about to be ticked or halted
 };
 
 /// A node of a tree. Nodes own their children; copying a node copies its whole subtree with
@@ -203,6 +221,10 @@ class Inverter : public Node {
 /// rather than a risk to the reader's stack.
 inline constexpr int kMaxTreeDepth = 200;
 
+/// The most nodes a tree file may hold (SubTrees inlined), in JSON and XML alike: reading
+/// stops with an error at the first node past it.
+inline constexpr int kMaxTreeNodes = 100000;
+
 /// The most attempts a Retry read from a file may make: a child that fails at once is retried
 /// within one tick, so the count bounds the work of a tick.
 inline constexpr int kMaxRetryAttempts = 1000;
@@ -300,13 +322,20 @@ class Tree {
   Tree(Tree&&) = default;
   Tree& operator=(Tree&&) = default;
 
-  /// Ticks the root once (an empty tree succeeds).
+  /// Ticks the root once (an empty tree succeeds). A tick whose work passes
+  /// context.work_limit is cut there: everything is halted and the tree fails, with the node
+  /// where it was cut in failure_reason() and work_limit_node().
   Status tick(TickContext& context);
   /// Halts everything running and resets to idle.
   void halt(TickContext& context);
   /// compile_conditions on the whole tree.
   void compile_conditions(const SceneModel& scene, int agent);
-  Status status() const { return root_ ? root_->status() : Status::kIdle; }
+  Status status() const;
+  /// True when the last tick was cut at the work limit (the tree then failed).
+  bool over_work_limit() const { return !work_limit_node_.empty(); }
+  /// Where the cut tick stopped, as a JSON pointer into the tree's JSON form
+  /// ("/root/child/child"); empty unless over_work_limit().
+  const std::string& work_limit_node() const { return work_limit_node_; }
   bool empty() const { return !root_; }
   const Node& root() const { return *root_; }
   /// The BehaviorTree ID ("main" by default).
@@ -319,6 +348,8 @@ class Tree {
  private:
   std::string id_ = "main";
   std::unique_ptr<Node> root_;
+  std::string work_limit_node_;
+  std::string work_limit_reason_;
 };
 
 /// Children lists for the builders below.

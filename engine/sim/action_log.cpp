@@ -6,11 +6,16 @@
 namespace selfsim {
 
 void ActionLog::action_started(const Simulator& simulator, const bt::ActionNode& node) {
+  if (records_.size() >= kMaxActionRecords) {
+    ++omitted_;
+    return;
+  }
   ActionRecord record;
   record.action = node.action();
   record.params = node.params();
   record.start_frame = simulator.frame();
   record.start_s = simulator.time();
+  open_.push_back(records_.size());
   records_.push_back(std::move(record));
 }
 
@@ -26,16 +31,16 @@ void ActionLog::action_halted(const Simulator& simulator, const bt::ActionNode& 
 
 void ActionLog::close(const Simulator& simulator, const bt::ActionNode& node, Status outcome,
                       const std::string& reason) {
-  // The latest open record of this action with these parameters is the one that ended.
-  for (auto record = records_.rbegin(); record != records_.rend(); ++record) {
-    if (record->end_frame >= 0 || record->action != node.action() ||
-        record->params != node.params()) {
-      continue;
-    }
-    record->end_frame = simulator.frame();
-    record->end_s = simulator.time();
-    record->outcome = outcome;
-    record->reason = reason;
+  // The latest open record of this action with these parameters is the one that ended (only
+  // the running ones are searched: as many as run at once, not every action ever started).
+  for (std::size_t k = open_.size(); k-- > 0;) {
+    ActionRecord& record = records_[open_[k]];
+    if (record.action != node.action() || record.params != node.params()) continue;
+    record.end_frame = simulator.frame();
+    record.end_s = simulator.time();
+    record.outcome = outcome;
+    record.reason = reason;
+    open_.erase(open_.begin() + static_cast<std::ptrdiff_t>(k));
     return;
   }
 }

@@ -74,6 +74,8 @@ const char* run_status_name(RunStatus status) {
       return "stopped_by_hook";
     case RunStatus::kNoTree:
       return "no_tree";
+    case RunStatus::kWorkLimit:
+      return "work_limit";
   }
   return "?";
 }
@@ -202,6 +204,7 @@ RunStatus Simulator::run_until_idle(std::int64_t max_frames) {
     }
   }
   if (!idle()) return RunStatus::kFrameLimit;
+  if (state_.tree.over_work_limit()) return RunStatus::kWorkLimit;
   return state_.tree.status() == bt::Status::kSuccess ? RunStatus::kSucceeded : RunStatus::kFailed;
 }
 

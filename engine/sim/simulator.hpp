@@ -30,9 +30,10 @@ enum class RunStatus {
   kFrameLimit,     ///< still running at the frame limit
   kStoppedByHook,  ///< a frame hook asked to stop
   kNoTree,         ///< nothing to run
+  kWorkLimit,      ///< a tick passed bt::kMaxTickWork: the tree failed (Tree::over_work_limit)
 };
 
-/// "succeeded", "failed", "frame_limit", "stopped_by_hook", "no_tree".
+/// "succeeded", "failed", "frame_limit", "stopped_by_hook", "no_tree", "work_limit".
 const char* run_status_name(RunStatus status);
 
 /// The hypothetical robot (the paper's section 4.1): it starts from a copy of the robot's root

@@ -134,6 +134,43 @@ TEST_CASE("a retry reruns a failing child up to its attempts", "[bt]") {
   REQUIRE_THROWS_AS(retry(step("a", 1), 0), std::invalid_argument);
 }
 
+TEST_CASE("nested retries over an instant failure are cut at the work limit of one tick", "[bt]") {
+  // 1000^3 attempts in one tick before the limit: hours of work, whatever the frame limit.
+  TreeBench bench;
+  bench.context.observer = nullptr;
+  Tree tree("main", retry(retry(retry(step("flaky", 0, "failure"), 1000), 1000), 1000));
+  REQUIRE(bench.tick(tree) == Status::kFailure);
+  REQUIRE(bench.context.work == kMaxTickWork + 1);
+  REQUIRE(tree.over_work_limit());
+  REQUIRE(tree.status() == Status::kFailure);
+  REQUIRE(tree.failure_reason().find("one tick did more than 1000000 node ticks and halts") !=
+          std::string::npos);
+  REQUIRE(tree.failure_reason().find("/root/child/child") != std::string::npos);
+  REQUIRE(tree.work_limit_node().rfind("/root/child/child", 0) == 0);
+  REQUIRE(tree.running_actions().empty());
+  // A finished tree stays failed; halting it makes it new again.
+  REQUIRE(bench.tick(tree) == Status::kFailure);
+  tree.halt(bench.context);
+  REQUIRE_FALSE(tree.over_work_limit());
+  REQUIRE(tree.status() == Status::kIdle);
+}
+
+TEST_CASE("a tick that needs exactly the work limit runs whole; one less cuts it", "[bt]") {
+  TreeBench measure;
+  Tree tree("main", sequence(retry(step("flaky", 0, "failure"), 50), step("after", 0)));
+  REQUIRE(measure.tick(tree) == Status::kFailure);
+  const std::int64_t needed = measure.context.work;
+  REQUIRE(needed > 100);  // every attempt ticked and halted its child
+  for (const std::int64_t limit : {needed, needed - 1}) {
+    TreeBench bench;
+    bench.context.work_limit = limit;
+    Tree copy("main", sequence(retry(step("flaky", 0, "failure"), 50), step("after", 0)));
+    REQUIRE(bench.tick(copy) == Status::kFailure);
+    REQUIRE(copy.over_work_limit() == (limit < needed));
+    if (limit < needed) REQUIRE(bench.observer.log.back() == "halt flaky");
+  }
+}
+
 TEST_CASE("a condition answers at once and needs an evaluator", "[bt]") {
   TreeBench bench;
   bench.conditions.truth["cylinder in robot_goal"] = true;

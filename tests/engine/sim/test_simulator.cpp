@@ -223,6 +223,37 @@ TEST_CASE("frame hooks run after every frame and can stop the run", "[simulator]
   REQUIRE(simulator.frame() == 9);
 }
 
+TEST_CASE("the action log keeps its first actions and counts the rest", "[simulator]") {
+  Watched watched;
+  Simulator& simulator = watched.simulator;
+  using namespace selfsim::bt;
+  // 200,000 instant failures in one tick: within the tick's work limit, beyond the log's.
+  simulator.set_tree(Tree(
+      "t",
+      retry(retry(action(registry(), "scripted", {{"frames", "0"}, {"outcome", "failure"}}), 1000),
+            200)));
+  REQUIRE(simulator.run_until_idle() == RunStatus::kFailed);
+  REQUIRE(simulator.frame() == 1);
+  REQUIRE(watched.log.records().size() == kMaxActionRecords);
+  REQUIRE(watched.log.omitted() == 200000 - static_cast<std::int64_t>(kMaxActionRecords));
+  REQUIRE(watched.log.records().back().outcome == Status::kFailure);
+}
+
+TEST_CASE("a tick past the work limit ends the run as work_limit", "[simulator]") {
+  Simulator simulator = make_simulator();
+  using namespace selfsim::bt;
+  simulator.set_tree(Tree(
+      "t",
+      retry(retry(retry(action(registry(), "scripted", {{"frames", "0"}, {"outcome", "failure"}}),
+                        1000),
+                  1000),
+            1000)));
+  REQUIRE(simulator.run_until_idle() == RunStatus::kWorkLimit);
+  REQUIRE(simulator.frame() == 1);
+  REQUIRE(simulator.idle());
+  REQUIRE(simulator.failure_reason().find("the limit of a tick's work") != std::string::npos);
+}
+
 TEST_CASE("a new tree halts the running one and the timeline says so", "[simulator]") {
   Watched watched;
   Simulator& simulator = watched.simulator;
