@@ -135,6 +135,9 @@ class Reader {
     if (depth_ >= kMaxTreeDepth) {
       fail(pointer, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) + " nodes");
     }
+    if (++nodes_ > kMaxTreeNodes) {
+      fail(pointer, "the tree has more than " + std::to_string(kMaxTreeNodes) + " nodes");
+    }
     const DepthGuard guard(depth_);
     const std::string type =
         string_at(require(value, "type", pointer, "a node"), pointer + "/type");
@@ -260,6 +263,7 @@ class Reader {
   const std::string& file_;
   const TreeReadOptions& options_;
   mutable int depth_ = 0;
+  mutable int nodes_ = 0;
 };
 
 }  // namespace

@@ -23,8 +23,6 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-constexpr long kMaxNodes = 100000;
-
 const char* element_name(NodeKind kind) {
   switch (kind) {
     case NodeKind::kRetry:
@@ -132,12 +130,33 @@ class XmlReader {
   }
 
   std::unique_ptr<Node> tree_body(const XMLElement* tree) {
+    only_elements(tree);
     const XMLElement* first = tree->FirstChildElement();
     if (first == nullptr) fail(tree, "BehaviorTree '" + id_of(tree) + "' has no root node");
     if (first->NextSiblingElement() != nullptr) {
       fail(first->NextSiblingElement(), "a BehaviorTree has exactly one root node");
     }
     return node(first);
+  }
+
+  /// Fails at text or CDATA inside `element`: a tree is elements and attributes only, and
+  /// text there would be silently dropped (white space between elements is fine).
+  void only_elements(const XMLElement* element) const {
+    for (const tinyxml2::XMLNode* child = element->FirstChild(); child;
+         child = child->NextSibling()) {
+      const tinyxml2::XMLText* text = child->ToText();
+      if (text == nullptr) continue;
+      const std::string value = text->Value() != nullptr ? text->Value() : "";
+      if (!text->CData() && value.find_first_not_of(" \t\r\n") == std::string::npos) continue;
+      SourcePlace place;
+      place.file = file_;
+      place.line = text->GetLineNum();
+      throw InputError(
+          Diagnostic{place,
+                     std::string(text->CData() ? "CDATA" : "text") + " inside <" + element->Name() +
+                         ">: a tree holds only elements and attributes (parameters are attributes)",
+                     ""});
+    }
   }
 
   static std::string id_of(const XMLElement* element) {
@@ -189,10 +208,11 @@ class XmlReader {
 
   std::unique_ptr<Node> node(const XMLElement* element) {
     // SubTrees can multiply a small file into a huge tree: refuse beyond a bound.
-    if (++nodes_ > kMaxNodes) {
-      fail(element, "the tree has more than " + std::to_string(kMaxNodes) +
+    if (++nodes_ > kMaxTreeNodes) {
+      fail(element, "the tree has more than " + std::to_string(kMaxTreeNodes) +
                         " nodes once its SubTrees are inlined");
     }
+    only_elements(element);
     // Depth counts inlined SubTrees too: a chain of them nests as deep as one tree would.
     if (depth_ >= kMaxTreeDepth) {
       fail(element, "the tree is nested deeper than " + std::to_string(kMaxTreeDepth) +

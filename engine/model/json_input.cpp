@@ -6,8 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
-#include <set>
 #include <sstream>
 
 #include "dsl/input_file.hpp"
@@ -47,51 +45,91 @@ std::string parse_error_reason(const std::string& what) {
   throw InputError({place_at_byte(file, text, offset), message, line_at_byte(text, offset)});
 }
 
-// Thrown by DuplicateKeyCheck out of the parser.
+// Thrown by DocumentBuilder out of the parser.
 struct DuplicateKey {
   std::string object_pointer;
   std::string key;
 };
 
-// A parser callback that refuses a key given twice in one object (nlohmann would keep the last
-// silently), tracking the JSON pointer of each open object and array.
-class DuplicateKeyCheck {
+// Builds the document from the parser's events (nlohmann's SAX interface), refusing a key given
+// twice in one object (nlohmann would keep the last silently). Each event costs O(log n) at
+// most, so reading is linear in the text: nlohmann's own callback parser searches the whole
+// parent container at each value's end, quadratic in a wide array.
+class DocumentBuilder {
  public:
-  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        enter_element();
-        open_.push_back({event == Event::array_start, -1, {}, {}});
-        break;
-      case Event::object_end:
-      case Event::array_end:
-        open_.pop_back();
-        break;
-      case Event::key: {
-        Open& object = open_.back();
-        object.key = parsed.get<std::string>();
-        if (!object.keys.insert(object.key).second) throw DuplicateKey{pointer(), object.key};
-        break;
-      }
-      case Event::value:
-        enter_element();  // a scalar (no value event follows a container's end)
-        break;
-    }
+  using json = nlohmann::json;
+  explicit DocumentBuilder(json& root) : root_(root) {}
+
+  bool null() { return put(nullptr); }
+  bool boolean(bool value) { return put(value); }
+  bool number_integer(json::number_integer_t value) { return put(value); }
+  bool number_unsigned(json::number_unsigned_t value) { return put(value); }
+  bool number_float(json::number_float_t value, const json::string_t& /*text*/) {
+    return put(value);
+  }
+  bool string(json::string_t& value) { return put(std::move(value)); }
+  bool binary(json::binary_t& value) { return put(json::binary(std::move(value))); }
+  bool start_object(std::size_t /*size*/) {
+    put(json::object());
+    open_.push_back({last_, false, -1, {}});
     return true;
   }
+  bool key(json::string_t& key) {
+    Open& object = open_.back();
+    if (object.value->contains(key)) throw DuplicateKey{pointer(), key};
+    object.key = std::move(key);
+    return true;
+  }
+  bool end_object() {
+    open_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t /*size*/) {
+    put(json::array());
+    open_.push_back({last_, true, -1, {}});
+    return true;
+  }
+  bool end_array() {
+    open_.pop_back();
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& /*token*/,
+                   const nlohmann::detail::exception& error) {
+    error_position = position;
+    error_id = error.id;
+    error_what = error.what();
+    return false;
+  }
+
+  std::size_t error_position = 0;  ///< 1-based index of the last character read
+  int error_id = 0;                ///< nlohmann's error id (101: syntax, 406: number overflow)
+  std::string error_what;
 
  private:
   struct Open {
+    json* value;  // the container (stable: only the innermost container grows)
     bool is_array;
     int index;        // arrays: the element being read
     std::string key;  // objects: the key being read
-    std::set<std::string> keys;
   };
 
-  void enter_element() {
-    if (!open_.empty() && open_.back().is_array) ++open_.back().index;
+  bool put(json value) {
+    if (open_.empty()) {
+      root_ = std::move(value);
+      last_ = &root_;
+      return true;
+    }
+    Open& container = open_.back();
+    if (container.is_array) {
+      container.value->push_back(std::move(value));
+      ++container.index;
+      last_ = &container.value->back();
+    } else {
+      json& slot = (*container.value)[container.key];
+      slot = std::move(value);
+      last_ = &slot;
+    }
+    return true;
   }
 
   // The pointer of the innermost open object (RFC 6901 escapes).
@@ -104,6 +142,8 @@ class DuplicateKeyCheck {
     return out;
   }
 
+  json& root_;
+  json* last_ = nullptr;
   std::vector<Open> open_;
 };
 
@@ -113,35 +153,28 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
   // nlohmann stops at a NUL as at the end of the input: whatever follows would be ignored.
   const std::size_t nul = text.find('\0');
   if (nul != std::string::npos) fail_at_byte(file, text, nul, "invalid JSON: a NUL byte");
-  DuplicateKeyCheck duplicates;
+  nlohmann::json document;
+  DocumentBuilder builder(document);
+  bool parsed = false;
   try {
-    return nlohmann::json::parse(text, std::ref(duplicates));
+    parsed = nlohmann::json::sax_parse(text, &builder);
   } catch (const DuplicateKey& duplicate) {
     fail_at(file, duplicate.object_pointer.empty() ? "/" : duplicate.object_pointer,
             "the key \"" + duplicate.key + "\" is given twice (JSON keeps only the last)");
-  } catch (const nlohmann::json::parse_error& error) {
-    // error.byte is the 1-based index of the last character read.
-    fail_at_byte(file, text, error.byte == 0 ? 0 : error.byte - 1,
-                 "invalid JSON: " + parse_error_reason(error.what()));
-  } catch (const nlohmann::json::out_of_range& error) {
-    // A number too large for a double ("1e400"): nlohmann names the number but not its place,
-    // so find the number as written.
-    const std::string what = error.what();
-    const std::size_t open = what.find('\'');
-    const std::size_t close = what.rfind('\'');
-    if (open != std::string::npos && close > open) {
-      const std::string number = what.substr(open + 1, close - open - 1);
-      const std::size_t at = text.find(number);
-      fail_at_byte(file, text, at == std::string::npos ? 0 : at,
-                   "invalid JSON: the number " + number + " is too large");
-    }
-    fail_at_byte(file, text, 0, "invalid JSON: a number is too large");
-  } catch (const nlohmann::json::exception& error) {
-    std::string what = error.what();
-    const std::size_t cut = what.find("] ");
-    fail_at_byte(file, text, 0,
-                 "invalid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
   }
+  if (parsed) return document;
+  const std::size_t last = builder.error_position == 0 ? 0 : builder.error_position - 1;
+  if (builder.error_id == 406) {
+    // A number too large for a double ("1e400"): the parser stops just after it.
+    std::size_t begin = std::min(last + 1, text.size());
+    while (begin > 0 && std::strchr("0123456789+-.eE", text[begin - 1]) != nullptr) --begin;
+    std::size_t end = begin;
+    while (end < text.size() && std::strchr("0123456789+-.eE", text[end]) != nullptr) ++end;
+    fail_at_byte(file, text, begin,
+                 "invalid JSON: the number " + text.substr(begin, end - begin) + " is too large");
+  }
+  fail_at_byte(file, text, std::min(last, text.size()),
+               "invalid JSON: " + parse_error_reason(builder.error_what));
 }
 
 JsonDocument read_json_file(const std::string& path, const std::string& what) {

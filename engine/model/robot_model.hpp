@@ -12,6 +12,10 @@
 
 namespace selfsim {
 
+/// The most links a robot may have, and the most joints (a URDF with more is refused at the
+/// first element past the cap).
+inline constexpr int kMaxRobotLinks = 10000;
+
 /// A collision primitive attached to a link.
 struct LinkShape {
   Shape shape;

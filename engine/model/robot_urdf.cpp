@@ -6,10 +6,13 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <set>
+#include <vector>
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
@@ -28,11 +31,51 @@ class CollectingOutput : public console_bridge::OutputHandler {
   std::vector<std::string> messages_;
 };
 
-// The 1-based line of the first occurrence of `needle` in `text`, or 0.
+// The 1-based line of the element a needle `<KIND name="NAME"` names, or 0: found as written
+// first, else through TinyXML (any spacing and quoting), only when an error is reported.
 int line_of(const std::string& text, const std::string& needle) {
   const std::size_t at = text.find(needle);
-  if (at == std::string::npos) return 0;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  if (at != std::string::npos) {
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  }
+  const std::size_t space = needle.find(' ');
+  const std::size_t open = needle.find('"');
+  if (needle.empty() || needle[0] != '<' || space == std::string::npos ||
+      open == std::string::npos || needle.back() != '"') {
+    return 0;
+  }
+  const std::string kind = needle.substr(1, space - 1);
+  const std::string name = needle.substr(open + 1, needle.size() - open - 2);
+  TiXmlDocument document;
+  document.Parse(text.c_str());
+  const TiXmlElement* robot = document.RootElement();
+  if (robot == nullptr) return 0;
+  for (const TiXmlElement* element = robot->FirstChildElement(kind.c_str()); element;
+       element = element->NextSiblingElement(kind.c_str())) {
+    const char* value = element->Attribute("name");
+    if (value != nullptr && name == value) return element->Row();
+  }
+  return 0;
+}
+
+// The needles (`<link name="X"`, `<joint name="X"`) of the elements a urdfdom message names in
+// brackets ("Could not parse collision element for Link [base]"), in message order.
+std::vector<std::string> needles_in_message(const std::string& message) {
+  std::vector<std::string> needles;
+  for (std::size_t open = message.find('['); open != std::string::npos;
+       open = message.find('[', open + 1)) {
+    const std::size_t close = message.find(']', open);
+    if (close == std::string::npos) break;
+    std::string before = message.substr(open >= 7 ? open - 7 : 0, open >= 7 ? 7 : open);
+    std::transform(before.begin(), before.end(), before.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string name = message.substr(open + 1, close - open - 1);
+    if (name.empty()) continue;
+    if (before.find("joint") != std::string::npos)
+      needles.push_back("<joint name=\"" + name + "\"");
+    if (before.find("link") != std::string::npos) needles.push_back("<link name=\"" + name + "\"");
+  }
+  return needles;
 }
 
 [[noreturn]] void fail_urdf(const std::string& path, const std::string& text,
@@ -98,6 +141,26 @@ void check_xml_depth(const std::string& path, const std::string& text) {
   }
 }
 
+// Refuses a robot of more than kMaxRobotLinks links or joints, at the first one past the cap.
+void check_counts(const std::string& path, const TiXmlDocument& document) {
+  const TiXmlElement* robot = document.RootElement();
+  if (robot == nullptr) return;
+  for (const char* kind : {"link", "joint"}) {
+    int count = 0;
+    for (const TiXmlElement* element = robot->FirstChildElement(kind); element;
+         element = element->NextSiblingElement(kind)) {
+      if (++count <= kMaxRobotLinks) continue;
+      Diagnostic diagnostic;
+      diagnostic.place.file = path;
+      diagnostic.place.line = element->Row();
+      diagnostic.place.column = element->Column();
+      diagnostic.message = std::string("invalid URDF: the robot has more than ") +
+                           std::to_string(kMaxRobotLinks) + " " + kind + "s";
+      throw InputError(diagnostic);
+    }
+  }
+}
+
 // urdfdom reports XML syntax errors without a place; TinyXML (which it uses) knows the line.
 void check_xml(const std::string& path, const std::string& text) {
   const std::size_t nul = text.find('\0');
@@ -112,7 +175,10 @@ void check_xml(const std::string& path, const std::string& text) {
   check_xml_depth(path, text);
   TiXmlDocument document;
   document.Parse(text.c_str());
-  if (!document.Error()) return;
+  if (!document.Error()) {
+    check_counts(path, document);
+    return;
+  }
   Diagnostic diagnostic;
   diagnostic.place.file = path;
   diagnostic.place.line = document.ErrorRow();
@@ -150,16 +216,18 @@ urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& path, const std
     std::string needle;
     if (!output.messages_.empty()) {
       message += ": " + trim(output.messages_.front());
+      // "Could not parse collision element for Link [base_link]": place it at the first link
+      // or joint the messages name that the file has.
       for (const std::string& logged : output.messages_) {
-        // "Could not parse collision element for Link [base_link]": place it at the link.
-        const std::size_t open = logged.find("Link [");
-        const std::size_t close = logged.find(']', open);
-        if (open != std::string::npos && close != std::string::npos) {
-          const std::string link = logged.substr(open + 6, close - open - 6);
-          needle = "<link name=\"" + link + "\"";
-          message += " (link \"" + link + "\")";
+        for (const std::string& candidate : needles_in_message(logged)) {
+          if (line_of(text, candidate) == 0) continue;
+          needle = candidate;
+          const bool joint = needle.compare(0, 6, "<joint") == 0;
+          message += std::string(joint ? " (joint \"" : " (link \"") +
+                     needle.substr(needle.find('"') + 1) + ")";
           break;
         }
+        if (!needle.empty()) break;
       }
     }
     fail_urdf(path, text, needle, message);
@@ -259,16 +327,24 @@ RobotJoint::Type to_joint_type(const urdf::Joint& joint, const std::string& path
   }
 }
 
-// Adjacent links never collide: a link and the nearest ancestor that has shapes.
+// Adjacent links never collide: a link and its parent, and a link and the nearest ancestor that
+// has shapes (links without shapes between them do not keep them apart). Links come parents
+// first, so each link's nearest shaped ancestor follows from its parent's: linear in the links
+// (walking up from every link was quadratic in a long chain without shapes).
 void add_adjacent_pairs(RobotModel& model) {
+  const int count = static_cast<int>(model.links_.size());
+  std::vector<int> nearest_shaped(count, -1);  // the link itself if it has shapes
   std::set<std::pair<int, int>> pairs;
-  for (int link = 0; link < static_cast<int>(model.links_.size()); ++link) {
-    int ancestor = link;
-    while (model.links_[ancestor].parent_joint >= 0) {
-      ancestor = model.joints_[model.links_[ancestor].parent_joint].parent_link;
-      pairs.insert({std::min(link, ancestor), std::max(link, ancestor)});
-      if (!model.links_[ancestor].shapes.empty()) break;
+  for (int link = 0; link < count; ++link) {
+    const int joint = model.links_[link].parent_joint;
+    if (joint >= 0) {
+      const int parent = model.joints_[joint].parent_link;
+      pairs.insert({std::min(link, parent), std::max(link, parent)});
+      const int ancestor = nearest_shaped[parent];
+      if (ancestor >= 0) pairs.insert({std::min(link, ancestor), std::max(link, ancestor)});
+      nearest_shaped[link] = ancestor;
     }
+    if (!model.links_[link].shapes.empty()) nearest_shaped[link] = link;
   }
   model.allowed_.assign(pairs.begin(), pairs.end());
 }
@@ -325,7 +401,14 @@ void read_urdf(RobotModel& model, const std::string& path) {
           }
           j.lower = joint.limits->lower;
           j.upper = joint.limits->upper;
-          if (joint.limits->velocity > 0) j.max_velocity = joint.limits->velocity;
+          // A joint that may not move at all (or only backwards) is no joint: say so rather
+          // than plan with a made-up speed.
+          if (!(joint.limits->velocity > 0)) {
+            fail_urdf(path, text, joint_needle,
+                      "joint \"" + joint.name + "\": the velocity limit must be above 0, got " +
+                          format_number(joint.limits->velocity));
+          }
+          j.max_velocity = joint.limits->velocity;
         }
         if (j.type == RobotJoint::Type::kContinuous) {
           j.lower = -INFINITY;

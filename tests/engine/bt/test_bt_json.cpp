@@ -99,7 +99,8 @@ TEST_CASE("malformed JSON is reported with line and column", "[bt][json]") {
 
 TEST_CASE("a JSON tree with bytes that are not UTF-8 is refused at the first of them",
           "[bt][json]") {
-  REQUIRE(error_of("{\"id\": \"t\xff\"}") == "tree.json:1:10: error: the file is not valid UTF-8");
+  REQUIRE(error_of("{\"id\": \"t\xff\"}") ==
+          "tree.json:1:10: error: the text is not UTF-8 (byte 0xFF)");
 }
 
 TEST_CASE("a number too large for a double is invalid JSON with its place", "[bt][json]") {
@@ -203,4 +204,33 @@ TEST_CASE("a tree nested too deeply is refused, not a crash", "[bt][json]") {
   text += R"({"type": "Sequence", "children": []})";
   for (int i = 0; i < 300; ++i) text += "}";
   REQUIRE_THAT(error_of(wrap(text)), Catch::Contains("nested deeper than 200 nodes"));
+}
+
+namespace {
+// A Sequence of `count` scripted actions: `count + 1` nodes, one wide array (the shape that made
+// nlohmann's callback parser quadratic).
+std::string wide_tree(int count) {
+  std::string children;
+  children.reserve(static_cast<std::size_t>(count) * 40);
+  for (int i = 0; i < count; ++i) {
+    children +=
+        (i == 0 ? "" : ",") + std::string("{\"type\": \"Action\", \"action\": \"scripted\"}");
+  }
+  return wrap("{\"type\": \"Sequence\", \"children\": [" + children + "]}");
+}
+}  // namespace
+
+TEST_CASE("a JSON tree of as many nodes as the cap reads; one more is refused at that node",
+          "[bt][json]") {
+  const Tree full = load_tree_json(wide_tree(kMaxTreeNodes - 1), "tree.json", options());
+  REQUIRE(full.root().children().size() == static_cast<std::size_t>(kMaxTreeNodes - 1));
+  REQUIRE(error_of(wide_tree(kMaxTreeNodes)) ==
+          "tree.json: error: at /root/children/99999: the tree has more than 100000 nodes");
+}
+
+TEST_CASE("a JSON tree of a million nodes is parsed in one linear pass and refused at the cap",
+          "[bt][json]") {
+  // Quadratic before: nlohmann's callback parser searched the parent array at each value's end.
+  REQUIRE(error_of(wide_tree(1000000)) ==
+          "tree.json: error: at /root/children/99999: the tree has more than 100000 nodes");
 }

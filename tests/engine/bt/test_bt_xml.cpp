@@ -93,7 +93,7 @@ TEST_CASE("an XML tree with bytes that are not UTF-8 is refused at the first of 
           "[bt][xml]") {
   // Names reach JSON output (saved trees, traces), which must be UTF-8.
   REQUIRE(error_of(v4("<Action ID=\"wait\" name=\"x\x99\" seconds=\"1\"/>")) ==
-          "tree.xml:3:26: error: the file is not valid UTF-8");
+          "tree.xml:3:26: error: the text is not UTF-8 (byte 0x99)");
 }
 
 TEST_CASE("a chain of SubTrees deeper than the tree limit is refused, not a stack overflow",
@@ -169,4 +169,34 @@ TEST_CASE("SubTrees that multiply into a huge tree are refused", "[bt][xml]") {
   }
   text += "<BehaviorTree ID=\"t20\"><Sequence/></BehaviorTree>\n</root>";
   REQUIRE_THAT(error_of(text), Catch::Contains("more than 100000 nodes"));
+}
+
+TEST_CASE("an XML tree of as many nodes as the cap reads; one more is refused at its line",
+          "[bt][xml]") {
+  // The same cap as the JSON reader's, one node a line: the node past it is on line 100,003.
+  const auto wide = [](int count) {
+    std::string body = "<Sequence>\n";
+    for (int i = 0; i < count; ++i) body += "<scripted/>\n";
+    return v4(body + "</Sequence>");
+  };
+  const Tree full = load_tree_xml(wide(kMaxTreeNodes - 1), "tree.xml", options());
+  REQUIRE(full.root().children().size() == static_cast<std::size_t>(kMaxTreeNodes - 1));
+  REQUIRE(error_of(wide(kMaxTreeNodes)) ==
+          "tree.xml:100003: error: the tree has more than 100000 nodes once its SubTrees are "
+          "inlined");
+}
+
+TEST_CASE("text and CDATA inside a tree are refused at their line, not dropped", "[bt][xml]") {
+  REQUIRE(error_of(v4("<Sequence>\n  grab the cylinder\n  <scripted/>\n</Sequence>")) ==
+          "tree.xml:4: error: text inside <Sequence>: a tree holds only elements and attributes "
+          "(parameters are attributes)");
+  REQUIRE(error_of(v4("<scripted><![CDATA[frames=3]]></scripted>")) ==
+          "tree.xml:3: error: CDATA inside <scripted>: a tree holds only elements and attributes "
+          "(parameters are attributes)");
+  REQUIRE(error_of("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\nhello <scripted/>\n"
+                   "</BehaviorTree>\n</root>") ==
+          "tree.xml:3: error: text inside <BehaviorTree>: a tree holds only elements and "
+          "attributes (parameters are attributes)");
+  // White space between elements is layout, not text.
+  REQUIRE(error_of(v4("<Sequence>\n\t <scripted/>\r\n</Sequence>")) == "(no error)");
 }

@@ -1,7 +1,11 @@
 // The robot model: URDF and sidecar loading, forward kinematics against hand-computed
 // transforms, the named postures checked geometrically, and loading errors.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -303,7 +307,7 @@ const std::vector<BadRobot> kBadRobots = {
      kBadDir + "robot_nul.urdf:7: error: invalid URDF: the file contains a NUL byte"},
     {"a URDF with bytes that are not UTF-8 is an input error at the first of them",
      kBadDir + "robot_not_utf8.urdf", kSidecar,
-     kBadDir + "robot_not_utf8.urdf:6:19: error: the file is not valid UTF-8"},
+     kBadDir + "robot_not_utf8.urdf:6:19: error: the text is not UTF-8 (byte 0xE9)"},
     {"a URDF that is not well-formed XML is an input error at its line and column",
      kBadDir + "robot_unclosed.urdf", kSidecar,
      kBadDir +
@@ -341,11 +345,13 @@ TEST_CASE("every bad robot fails with its exact message and place") {
   }
 }
 
-TEST_CASE("a URDF joint naming a missing link is an input error") {
+TEST_CASE("a URDF joint naming a missing link is an input error at the joint") {
+  // urdfdom names only the file; the joint it names is found in the document for the line.
   const std::string message =
       load_error(kBadDir + "robot_missing_link.urdf", kRobotDir + "robot.sidecar.json");
   INFO(message);
-  CHECK(message.rfind(kBadDir + "robot_missing_link.urdf: error: invalid URDF: ", 0) == 0);
+  CHECK(message.rfind(kBadDir + "robot_missing_link.urdf:111: error: invalid URDF: ", 0) == 0);
+  CHECK(message.find("(joint \"left_elbow\")") != std::string::npos);
   CHECK(message.find("parent link [left_upperarm_link] of joint [left_elbow] not found") !=
         std::string::npos);
 }
@@ -357,4 +363,64 @@ TEST_CASE("a posture value outside its joint's limits is rejected with the limit
                          "sidecar_posture_limits.json: error: at /postures/right/side/3: value "
                          "-1 is outside the limits of joint \"right_elbow\"",
                      0) == 0);
+}
+
+namespace {
+
+// A chain of `links` links without collision shapes, joined by revolute joints whose velocity
+// limit is `velocity`; links on lines 2.., then joints; and a sidecar for it.
+struct Chain {
+  std::string urdf;
+  std::string sidecar;
+  Chain(int links, const std::string& velocity = "1") {
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / ("selfsim_chain_" + std::to_string(::getpid()) +
+                                                   "_" + std::to_string(links) + "_" + velocity))
+            .string();
+    std::filesystem::create_directories(dir);
+    urdf = dir + "/chain.urdf";
+    sidecar = dir + "/chain.sidecar.json";
+    std::string text = "<robot name=\"chain\">\n";
+    for (int i = 0; i < links; ++i) text += "<link name=\"l" + std::to_string(i) + "\"/>\n";
+    for (int i = 1; i < links; ++i) {
+      text += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"l" +
+              std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) +
+              "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"" +
+              velocity + "\"/></joint>\n";
+    }
+    std::ofstream(urdf) << text << "</robot>\n";
+    std::ofstream(sidecar) << "{\"hands\": [{\"name\": \"h\", \"link\": \"l" << links - 1
+                           << "\", \"arm_joints\": [\"j1\"]}], \"eyes\": {\"link\": \"l0\"}}";
+  }
+  ~Chain() { std::filesystem::remove_all(std::filesystem::path(urdf).parent_path()); }
+  Chain(const Chain&) = delete;
+  Chain& operator=(const Chain&) = delete;
+};
+
+}  // namespace
+
+TEST_CASE("a chain of as many links as the cap, none with shapes, loads with linear pairs") {
+  // Walking up to the nearest shaped ancestor from every link was quadratic (minutes here).
+  const Chain chain(kMaxRobotLinks);
+  const auto model = RobotModel::load(chain.urdf, chain.sidecar);
+  REQUIRE(model->links().size() == static_cast<std::size_t>(kMaxRobotLinks));
+  // Without shapes, only each link and its parent are adjacent.
+  CHECK(model->allowed_collisions().size() == static_cast<std::size_t>(kMaxRobotLinks - 1));
+}
+
+TEST_CASE("a robot of more links than the cap is refused at the first link past it") {
+  const Chain chain(kMaxRobotLinks + 1);
+  CHECK(
+      load_error(chain.urdf, chain.sidecar)
+          .rfind(chain.urdf + ":10002:1: error: invalid URDF: the robot has more than 10000 links",
+                 0) == 0);
+}
+
+TEST_CASE("a joint velocity limit of 0 or below is refused at the joint") {
+  for (const std::string velocity : {"0", "-1"}) {
+    const Chain chain(3, velocity);
+    CHECK(load_error(chain.urdf, chain.sidecar) ==
+          chain.urdf + ":5: error: joint \"j1\": the velocity limit must be above 0, got " +
+              velocity);
+  }
 }
