@@ -74,6 +74,12 @@ std::string format_diagnostic(const Diagnostic& diagnostic) {
     }
     text += ": error: " + diagnostic.message;
   }
+  // A control character in the message (a name quoted from the input) would cut or garble it:
+  // shown as '?', as in the source line.
+  for (char& c : text) {
+    const unsigned char byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\t' && c != '\n') || byte == 0x7F) c = '?';
+  }
   if (!diagnostic.source_line.empty()) {
     int caret = std::max(place.column, 1);
     const std::string line = shown_line(diagnostic.source_line, caret);

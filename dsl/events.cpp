@@ -9,6 +9,7 @@
 #include "dsl/input_file.hpp"
 #include "dsl/lexer.hpp"
 #include "dsl/names.hpp"
+#include "dsl/numbers.hpp"
 #include "dsl/parser.hpp"
 
 namespace selfsim {
@@ -276,12 +277,20 @@ Question parse_question(const std::string& text, const SourcePlace& start,
 EventScript parse_event_script(const std::string& text, const std::string& filename) {
   EventScript script;
   script.file = filename;
-  require_utf8(text, filename);
-  const std::vector<std::string> lines = split_lines(text);
+  // One check for every line-based format: UTF-8, no NUL or other control character, no lone
+  // carriage return; a byte-order mark at the start is skipped (columns count after it).
+  require_clean_text(text, filename);
+  std::vector<std::string> lines = split_lines(text);
+  if (bom_length(text) > 0) lines[0].erase(0, bom_length(text));
   std::optional<double> last_time;
   for (std::size_t l = 0; l < lines.size(); ++l) {
     LineReader reader(filename, static_cast<int>(l) + 1, lines[l], 1);
     if (reader.at_end()) continue;
+    if (script.items.size() >= static_cast<std::size_t>(kMaxScriptItems)) {
+      reader.fail(reader.peek().column, "the script holds more than " +
+                                            std::to_string(kMaxScriptItems) +
+                                            " events and questions");
+    }
     if (reader.peek().kind == Piece::Kind::kQuestion) {
       reader.take();
       script.questions.push_back(parse_question_at(reader));
@@ -292,13 +301,14 @@ EventScript parse_event_script(const std::string& text, const std::string& filen
     if (reader.peek_word("at")) {
       reader.take();
       const Piece time = reader.peek();
-      char* end = nullptr;
-      const double seconds =
-          time.kind == Piece::Kind::kWord ? std::strtod(time.text.c_str(), &end) : NAN;
-      if (time.kind != Piece::Kind::kWord || end == time.text.c_str() || *end != '\0' ||
-          !std::isfinite(seconds) || seconds < 0 || seconds > 1e6) {
+      const std::optional<double> read =
+          time.kind == Piece::Kind::kWord ? parse_decimal(time.text) : std::nullopt;
+      const double seconds = read ? *read : NAN;
+      if (!read || seconds < 0 || seconds > 1e6) {
+        const std::string why =
+            time.kind == Piece::Kind::kWord && !read ? " (" + decimal_problem(time.text) + ")" : "";
         reader.fail(time.column, "expected a time in seconds (0 to 1000000) after 'at', found " +
-                                     LineReader::describe(time));
+                                     LineReader::describe(time) + why);
       }
       if (last_time && seconds < *last_time) {
         std::ostringstream message;

@@ -65,6 +65,9 @@ struct EventScript {
   std::vector<ScriptItem> items;
 };
 
+/// The most events and questions an event script may hold: the line past it is an error.
+inline constexpr int kMaxScriptItems = 100000;
+
 /// Parses the text of an event script; throws InputError (`FILE:LINE:COL: error: ...`, the
 /// line and a caret, "did you mean" for misspelt words) on any malformed line.
 EventScript parse_event_script(const std::string& text, const std::string& filename);

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -78,10 +79,57 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   return text;
 }
 
+namespace {
+
+std::string byte_text(const char* prefix, unsigned char byte) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "%s%02X", prefix, byte);
+  return buffer;
+}
+
+}  // namespace
+
 void require_utf8(const std::string& text, const std::string& file) {
   const std::size_t invalid = find_invalid_utf8(text);
   if (invalid == std::string::npos) return;
-  throw InputError({place_at_byte(file, text, invalid), "the file is not valid UTF-8", ""});
+  throw InputError({place_at_byte(file, text, invalid),
+                    "the text is not UTF-8 (byte " +
+                        byte_text("0x", static_cast<unsigned char>(text[invalid])) + ")",
+                    ""});
+}
+
+std::size_t bom_length(const std::string& text) {
+  return text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+}
+
+TextProblem find_text_problem(const std::string& text) {
+  const std::size_t invalid = find_invalid_utf8(text);
+  // Control characters are single bytes, so one scan up to the first bad UTF-8 byte suffices.
+  const std::size_t end = invalid == std::string::npos ? text.size() : invalid;
+  for (std::size_t i = 0; i < end; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 || c == '\t' || c == '\n' || c == '\f' || c == '\v') continue;
+    if (c == '\r') {
+      if (i + 1 < text.size() && text[i + 1] == '\n') continue;
+      return {i, "a carriage return (U+000D) without a line feed: lines end with \\n or \\r\\n"};
+    }
+    return {i, "unexpected character " + byte_text("U+00", c)};
+  }
+  if (invalid == std::string::npos) return {};
+  return {invalid, "the text is not UTF-8 (byte " +
+                       byte_text("0x", static_cast<unsigned char>(text[invalid])) + ")"};
+}
+
+void require_clean_text(const std::string& text, const std::string& file) {
+  const TextProblem problem = find_text_problem(text);
+  if (!problem.found()) return;
+  SourcePlace place = place_at_byte(file, text, problem.byte);
+  std::string line = line_at_byte(text, problem.byte);
+  if (place.line == 1 && bom_length(text) > 0) {
+    place.column -= 3;
+    line.erase(0, 3);
+  }
+  throw InputError({place, problem.message, line});
 }
 
 }  // namespace selfsim

@@ -38,6 +38,8 @@ std::string lowercase(std::string text) {
 }  // namespace
 
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  // Nobody misspells a name of hundreds of bytes: no suggestion, and no edit distance over it.
+  if (word.size() > kMaxQuotedBytes) return "";
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(1, word.size() / 3) + 1;
   for (const std::string& candidate : candidates) {
@@ -56,7 +58,13 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   return best;
 }
 
-std::string quoted(const std::string& name) { return "`" + name + "`"; }
+std::string quoted(const std::string& name) {
+  if (name.size() <= kMaxQuotedBytes) return "`" + name + "`";
+  // Cut at a character's start, never inside a UTF-8 sequence.
+  std::size_t cut = kMaxQuotedBytes - 20;
+  while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+  return "`" + name.substr(0, cut) + "...` (" + std::to_string(name.size()) + " bytes)";
+}
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
   const std::string closest = closest_match(word, candidates);

@@ -2,6 +2,7 @@
 // among those of a kind, and the resolution of goals against the names a scene offers.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,11 @@ std::vector<std::string> names_of(const std::vector<Item>& items, std::string It
   return names;
 }
 
-/// A name as every message quotes it: `name` (backticks, as in the goal language's errors).
+/// The longest name quoted whole in a message; longer ones are cut (a 10 MB name is not echoed).
+inline constexpr std::size_t kMaxQuotedBytes = 100;
+
+/// A name as every message quotes it: `name` (backticks, as in the goal language's errors);
+/// a name over kMaxQuotedBytes is cut: `its first 80 bytes...` (N bytes).
 std::string quoted(const std::string& name);
 
 /// The end of a message about an unknown `word`: "; did you mean `CLOSEST`?", or "" when no

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "dsl/input_file.hpp"
 #include "dsl/lexer.hpp"
 #include "dsl/names.hpp"
 #include "dsl/printer.hpp"
@@ -71,16 +72,15 @@ class Parser {
         start_line_(std::move(start_line)),
         end_name_(std::move(end_name)) {
     if (!lines_.empty() && lines_[0].compare(0, 3, "\xEF\xBB\xBF") == 0) lines_[0].erase(0, 3);
-    const std::size_t bad = find_invalid_utf8(text);
-    if (bad != std::string::npos) {
-      const SourcePlace place = place_at_byte(file_, text, bad);
-      const int line = place.line;
+    // The one check every line-based format shares (UTF-8, control characters, lone carriage
+    // returns), placed in this text's own coordinates.
+    const TextProblem problem = find_text_problem(text);
+    if (problem.found()) {
+      const SourcePlace place = place_at_byte(file_, text, problem.byte);
       int column = place.column;
       // Columns count from after a byte order mark, as the lexer counts them.
-      if (line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) column -= 3;
-      char byte[8];
-      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
-      fail_at(line, column, std::string("the text is not UTF-8 (byte ") + byte + ")");
+      if (place.line == 1) column -= static_cast<int>(bom_length(text));
+      fail_at(place.line, column, problem.message);
     }
     tokens_ = tokenize(text);
   }

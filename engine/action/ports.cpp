@@ -8,6 +8,7 @@
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
+#include "dsl/numbers.hpp"
 
 namespace selfsim {
 
@@ -16,11 +17,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 std::optional<double> parse_number(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  // Within a million, as in scenes: 1e300 seconds would overflow the frame count.
-  if (end != text.c_str() + text.size() || !(std::abs(value) <= 1e6)) return std::nullopt;
+  // Decimal only (no hex, inf or nan); within a million, as in scenes: 1e300 seconds would
+  // overflow the frame count.
+  const std::optional<double> value = parse_decimal(text);
+  if (!value || !(std::abs(*value) <= 1e6)) return std::nullopt;
   return value;
 }
 

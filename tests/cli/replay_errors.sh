@@ -55,6 +55,6 @@ expect_error "missing script" \
   "$data/nonexistent.events: error: cannot read the event script: no such file" \
   "$scene" "$data/nonexistent.events"
 expect_error "bytes that are not UTF-8" \
-  "$data/not_utf8.events:1:7: error: the file is not valid UTF-8" \
+  "$data/not_utf8.events:1:7: error: the text is not UTF-8 (byte 0xFF)" \
   "$scene" "$data/not_utf8.events"
 exit $status

@@ -209,7 +209,7 @@ TEST_CASE("characters that are no part of the language are errors") {
 
 TEST_CASE("bytes that are not UTF-8 and missing files are errors") {
   CHECK(error_of("sally enters kitchen\nanne \xff enters\n")
-            .find("t.events:2:6: error: the file is not valid UTF-8") == 0);
+            .find("t.events:2:6: error: the text is not UTF-8 (byte 0xFF)") == 0);
   try {
     load_event_script("/nonexistent/x.events");
     FAIL("no error");
@@ -226,4 +226,39 @@ TEST_CASE("a where question longer than the clause depth limit is refused where 
   CHECK_THAT(error_of(question),
              Catch::Contains("t.events:1:") &&
                  Catch::Contains("error: the question goes more than 200 minds deep"));
+}
+
+TEST_CASE("one reader for every text format: NUL, control characters, lone CR and a BOM") {
+  // The NUL is refused where it stands, and the message is whole (not cut at the NUL).
+  const std::string nul = error_of(std::string("sally enters kitchen\nanne \0enters hall\n", 39));
+  CHECK(nul.find("t.events:2:6: error: unexpected character U+0000\n") == 0);
+  CHECK(nul.find('\0') == std::string::npos);
+  CHECK(error_of("sally enters\x01 kitchen\n")
+            .find("t.events:1:13: error: unexpected character "
+                  "U+0001") == 0);
+  CHECK(error_of("sally enters kitchen\ranne enters hall\n")
+            .find("t.events:1:21: error: a carriage return (U+000D) without a line feed") == 0);
+  // A byte-order mark is skipped, as in goal files: columns count after it.
+  const EventScript script = parse_event_script("\xEF\xBB\xBFsally enters kitchen\r\n", "t.events");
+  REQUIRE(script.events.size() == 1);
+  CHECK(script.events[0].actor.name == "sally");
+  CHECK(script.events[0].actor.place.column == 1);
+  CHECK(error_of("\xEF\xBB\xBFsally enters 5\n").find("t.events:1:14: error:") == 0);
+}
+
+TEST_CASE("times are decimal numbers: hex, inf and nan are refused at their place") {
+  CHECK(error_of("at 0x10: sally enters kitchen\n")
+            .find("t.events:1:4: error: expected a time in seconds (0 to 1000000) after 'at', "
+                  "found '0x10' (hex numbers are not read: write numbers in decimal)") == 0);
+  CHECK(error_of("at inf: sally enters kitchen\n").find("t.events:1:4: error:") == 0);
+  CHECK(error_of("at 1e: sally enters kitchen\n").find("t.events:1:4: error:") == 0);
+  CHECK(parse_event_script("at 2.5e1: sally enters kitchen\n", "t").events[0].at_seconds.value() ==
+        25.0);
+}
+
+TEST_CASE("a script of more events than the cap is refused at the first line past it") {
+  std::string text;
+  for (int i = 0; i <= kMaxScriptItems; ++i) text += "sally enters kitchen\n";
+  CHECK(error_of(text).find("t.events:100001:1: error: the script holds more than 100000 events "
+                            "and questions") == 0);
 }
