@@ -13,6 +13,7 @@
 #include "engine/model/json_input.hpp"
 #include "engine/model/scene.hpp"
 #include "planners/collision.hpp"
+#include "planners/placement.hpp"
 
 namespace selfsim::cli {
 
@@ -102,7 +103,18 @@ std::string start_collisions(const Scene& scene, const std::string& file) {
   std::string text;
   for (std::size_t i = 0; i < scene.model->agents.size(); ++i) {
     const AgentModel& agent = scene.model->agents[i];
-    if (agent.kind != AgentModel::Kind::kRobot || !scene.initial.agents[i].present) continue;
+    if (agent.kind != AgentModel::Kind::kRobot) {
+      // A human inside a wall sees from inside it: the scene is valid, but surely not meant.
+      const std::optional<std::string> contact =
+          human_body_contact(*scene.model, scene.initial, static_cast<int>(i));
+      if (contact) {
+        std::cerr << file << ": warning: at /agents/" << i << ": human '" << agent.name
+                  << "' stands inside a static body: " << *contact << "\n";
+        text += "  " + agent.name + " at its start: inside a static body: " + *contact + "\n";
+      }
+      continue;
+    }
+    if (!scene.initial.agents[i].present) continue;
     const AgentState& state = scene.initial.agents[i];
     const CollisionWorld world(scene.model, scene.initial, static_cast<int>(i));
     const std::optional<Contact> contact = world.first_contact(state.base, state.joints);

@@ -221,21 +221,26 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
       ->add_option("--actions", options->actions,
                    "The action types the search may use (default: all registered)")
       ->delimiter(',');
-  command->add_option("--seed", options->seed, "Seed of the motion planner and actions");
+  command->add_option("--seed", options->seed, "Seed of the motion planner and actions")
+      ->check(decimal());
   command
       ->add_option("--time-limit", options->time_limit_s,
                    "Wall-time safety limit in seconds (default 300): the best so far is "
                    "returned as not found")
+      ->check(decimal())
       ->check(CLI::Range(0.001, 1e6));
   command->add_option("--max-depth", options->max_depth, "Actions in a sequence at most (8)")
+      ->check(decimal())
       ->check(CLI::Range(1, 64));
   command
       ->add_option("--max-sequences", options->max_sequences,
                    "Sequences simulated at most (3000): the budget that decides")
+      ->check(decimal())
       ->check(CLI::Range(1LL, 100000000LL));
   command
       ->add_option("--motion-samples", options->motion_samples,
                    "Motion seeds a plan must keep hidden what it hides (default 1)")
+      ->check(decimal())
       ->check(CLI::Range(1, 64));
   command->add_flag("--json", options->json, "Print the plan object as JSON");
   command->add_option("--tree", options->tree, "Write the plan's tree here (.json)")

@@ -47,6 +47,11 @@ std::string text_report(const nlohmann::ordered_json& report, const SimulateOpti
         << report["stopped_at_frame_limit"].get<long long>() << " frames (--max-frames)\n";
   }
   out << "actions:\n";
+  if (report.contains("actions_omitted")) {
+    out << "  (only the first " << report["actions"].size()
+        << " are listed: " << report["actions_omitted"].get<long long>()
+        << " more started after that)\n";
+  }
   for (const auto& action : report["actions"]) {
     std::string params;
     for (const auto& [key, value] : action["params"].items()) {
@@ -139,7 +144,20 @@ int run_simulate(SimulateOptions options) {
               << " ms (" << fixed(simulator.frame() / wall_s, 0) << " frames/s)\n";
   }
 
+  if (run == RunStatus::kWorkLimit) {
+    // The tree asked for unbounded work in one tick: a fault of the tree file, placed in it.
+    SourcePlace place;
+    place.file = options.tree;
+    const bool json_tree =
+        options.tree.size() >= 5 && options.tree.compare(options.tree.size() - 5, 5, ".json") == 0;
+    if (json_tree) place.json_pointer = simulator.tree().work_limit_node();
+    std::string reason = simulator.failure_reason();
+    if (!json_tree) reason += " (a pointer into the tree as JSON: selfsim's tree format)";
+    throw InputError(
+        Diagnostic{place, "at frame " + std::to_string(simulator.frame()) + ", " + reason, ""});
+  }
   nlohmann::ordered_json report = report_json(simulator, log.records());
+  if (log.omitted() > 0) report["actions_omitted"] = log.omitted();
   if (run == RunStatus::kFrameLimit) report["stopped_at_frame_limit"] = options.max_frames;
   if (!options.trace.empty()) {
     write_file_atomically(options.trace, trace.trace_json(simulator, log.records()).dump());
@@ -189,6 +207,7 @@ void add_simulate_command(CLI::App& app, CommandBody& body) {
       ->add_option("--max-frames", options->max_frames,
                    "Stop a tree still running after this many frames (default 18000: 10 "
                    "minutes at 30 frames/s)")
+      ->check(decimal())
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}));
   command->add_flag("--timing", options->timing, "Print the simulation speed to stderr");
   command->callback([&body, options] { body = [options] { return run_simulate(*options); }; });

@@ -5,6 +5,8 @@
 #include <functional>
 #include <string>
 
+#include "dsl/numbers.hpp"
+
 namespace selfsim::cli {
 
 /// A subcommand's body, run after parsing; returns the exit status.
@@ -23,6 +25,17 @@ inline CLI::Validator non_empty() {
   return CLI::Validator(
       [](std::string& value) { return value.empty() ? std::string("must not be empty") : ""; }, "",
       "NONEMPTY");
+}
+
+/// Refuses an option value that is not a decimal number ("0x10", "1e", " 5"): CLI11 alone would
+/// read hex, octal and binary prefixes.
+inline CLI::Validator decimal() {
+  return CLI::Validator(
+      [](std::string& value) {
+        const std::string problem = decimal_problem(value);
+        return problem.empty() ? std::string() : problem + ", got '" + value + "'";
+      },
+      "", "DECIMAL");
 }
 
 /// Writes `text` to `path` all at once (temporary file, then rename): never a half-written file.

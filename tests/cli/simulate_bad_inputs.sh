@@ -42,7 +42,7 @@ expect_error "no goal set \`hiden\` in the file; did you mean \`hidden\`\?" $gam
   $game/trees/carry_hidden.json --goals $game/trees/carry.goals --goals-name hiden
 expect_error "several goal sets; choose one with --goals-name \(seen, hidden\)" $game/scene.json \
   $game/trees/carry_hidden.json --goals $game/trees/carry.goals
-expect_error "no-dir/trace.json.*cannot write" $game/scene.json $game/trees/carry_hidden.json \
+expect_error "no-dir/trace.json: error: cannot write the file: no such file or directory" $game/scene.json $game/trees/carry_hidden.json \
   --trace "$tmp/no-dir/trace.json"
 [ ! -e "$tmp/no-dir" ] || { echo "a partial trace was left"; exit 1; }
 # A scene without a robot has nothing to simulate: an input error at its agents, not a crash.
@@ -56,6 +56,18 @@ expect_error "--seed: must be a whole number from 0 to 18446744073709551615, got
   $game/scene.json $game/trees/carry_open.json --seed -1
 expect_error "--seed: must be a whole number .*, got '99999999999999999999999'" \
   $game/scene.json $game/trees/carry_open.json --seed 99999999999999999999999
+# Nested retries over an action that fails at once: one tick's work is bounded, and the tree
+# is blamed at the node where the tick was cut.
+cat > "$tmp/retries.json" <<'TREE'
+{"root": {"type": "Retry", "attempts": 1000, "child": {"type": "Retry", "attempts": 1000,
+  "child": {"type": "Retry", "attempts": 1000, "child": {"type": "Action", "action": "place",
+  "params": {"object": "cylinder", "region": "robot_goal"}}}}}}
+TREE
+expect_error "retries.json: error: at /root/child/child.*: at frame 1, one tick did more than 1000000 node ticks" \
+  $game/scene.json "$tmp/retries.json"
+# Numbers are decimal: CLI11 alone would read 0x10 as 16.
+expect_error "--max-frames: hex numbers are not read: write numbers in decimal, got '0x10'" \
+  $game/scene.json $game/trees/carry_open.json --max-frames 0x10
 # The trace may not replace an input file: the tree is left as it was.
 cp $game/trees/carry_open.json "$tmp/tree.json"
 expect_error "tree.json: error: cannot write the trace: it is the input file" \

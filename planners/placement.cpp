@@ -1,0 +1,53 @@
+// A human's body against the static bodies, by FCL, for `selfsim check`'s start warnings.
+#include "planners/placement.hpp"
+
+#include <fcl/fcl.h>
+
+#include <memory>
+#include <vector>
+
+#include "engine/model/bodies.hpp"
+
+namespace selfsim {
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> geometry_of(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
+    case ShapeKind::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+    case ShapeKind::kSphere:
+      return std::make_shared<fcl::Sphered>(shape.radius);
+    case ShapeKind::kCapsule:
+      return std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::optional<std::string> human_body_contact(const SceneModel& scene, const WorldState& world,
+                                              int agent) {
+  if (scene.agents[agent].kind == AgentModel::Kind::kRobot || !world.agents[agent].present) {
+    return std::nullopt;
+  }
+  std::vector<PlacedShape> body;
+  append_agent_shapes(scene, world, agent, body);
+  for (const PlacedShape& part : body) {
+    const fcl::CollisionObjectd part_object(geometry_of(part.shape), part.pose);
+    for (const StaticBody& wall : scene.bodies) {
+      const fcl::CollisionObjectd wall_object(geometry_of(wall.shape), wall.pose);
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      fcl::collide(&part_object, &wall_object, request, result);
+      if (!result.isCollision()) continue;
+      return std::string(part.owner.part == 1 ? "head" : "torso") + " touches static body '" +
+             wall.name + "'";
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace selfsim
