@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "dsl/names.hpp"
 #include "engine/model/bodies.hpp"
 
 namespace selfsim::actions {
@@ -37,7 +38,7 @@ Applicability robot_applicability(const ActionQuery& query) {
   }
   const AgentModel& agent = query.scene->agents[query.agent];
   if (agent.kind != AgentModel::Kind::kRobot || !agent.robot) {
-    return Applicability::no("'" + agent.name + "' is not a robot");
+    return Applicability::no(quoted(agent.name) + " is not a robot");
   }
   return Applicability::yes();
 }

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "actions/reach.hpp"
+#include "dsl/names.hpp"
 #include "engine/model/bodies.hpp"
 #include "planners/collision.hpp"
 
@@ -32,7 +33,7 @@ Expected<Vec3> target_point(const ActionQuery& query, const std::string& name) {
   }
   const int region = scene.find_region(name);
   if (region >= 0) return Vec3(scene.regions[region].pose.translation());
-  return Unexpected{"no object, agent or region '" + name + "'"};
+  return Unexpected{"no object, agent or region " + quoted(name)};
 }
 
 PortList LookAt::ports() {

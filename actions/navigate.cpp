@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "dsl/names.hpp"
 #include "planners/collision.hpp"
 
 namespace selfsim::actions {
@@ -67,7 +68,7 @@ ActionResult Navigate::plan(ActionContext& context, const ActionParams& params,
   const ActionQuery query = context.query();
   const SceneModel& scene = *query.scene;
   if (params.has("region") == params.has("pose")) {
-    return ActionResult::failure("give exactly one of 'region' and 'pose'");
+    return ActionResult::failure("give exactly one of `region` and `pose`");
   }
   Pose2 goal;
   std::string what;
@@ -76,11 +77,11 @@ ActionResult Navigate::plan(ActionContext& context, const ActionParams& params,
     if (!region.ok()) return ActionResult::failure(region.error());
     const std::optional<Pose2> pose = stand_pose(query, region.value(), planner.settings().padding);
     if (!pose) {
-      return ActionResult::failure("no free place to stand beside region '" +
-                                   scene.regions[region.value()].name + "'");
+      return ActionResult::failure("no free place to stand beside region " +
+                                   quoted(scene.regions[region.value()].name));
     }
     goal = *pose;
-    what = "to region '" + scene.regions[region.value()].name + "'";
+    what = "to region " + quoted(scene.regions[region.value()].name);
   } else {
     const Expected<Pose2> pose = params.pose("pose");
     if (!pose.ok()) return ActionResult::failure(pose.error());

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "dsl/names.hpp"
+
 namespace selfsim::actions {
 
 namespace {
@@ -58,7 +60,7 @@ ActionResult Posture::plan(ActionContext& context, const ActionParams& params,
       planner.plan_arm(*query.world, query.agent, hand.value(), posture.arm_values);
   if (!motion.solved()) {
     return ActionResult::failure(motion_failure(
-        "of the " + hand_name(query, hand.value()) + " arm to '" + posture.name + "'", motion));
+        "of the " + hand_name(query, hand.value()) + " arm to " + quoted(posture.name), motion));
   }
   return follow(std::move(motion.trajectory));
 }

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "dsl/names.hpp"
+
 namespace selfsim::actions {
 
 namespace {
@@ -39,7 +41,7 @@ ActionResult Turn::plan(ActionContext& context, const ActionParams& params,
                         MotionPlanner& planner) {
   const ActionQuery query = context.query();
   if (params.has("heading") == params.has("agent")) {
-    return ActionResult::failure("give exactly one of 'heading' and 'agent'");
+    return ActionResult::failure("give exactly one of `heading` and `agent`");
   }
   const Pose2 base = query.world->agents[query.agent].base;
   double heading = 0;
@@ -54,7 +56,8 @@ ActionResult Turn::plan(ActionContext& context, const ActionParams& params,
     if (!agent.ok()) return ActionResult::failure(agent.error());
     if (agent.value() == query.agent) return ActionResult::failure("an agent cannot face itself");
     if (!query.world->agents[agent.value()].present) {
-      return ActionResult::failure("agent '" + params.text("agent").value() + "' is not here");
+      return ActionResult::failure("agent " + quoted(params.text("agent").value()) +
+                                   " is not here");
     }
     heading = heading_to(*query.world, query.agent, agent.value());
     what = "to face " + params.text("agent").value();

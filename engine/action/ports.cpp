@@ -92,7 +92,7 @@ PortSpec choice_port(std::string choice, std::string key, PortType type, std::st
 
 Expected<std::string> ActionParams::text(const std::string& key) const {
   const auto found = values_.find(key);
-  if (found == values_.end()) return Unexpected{"missing parameter '" + key + "'"};
+  if (found == values_.end()) return Unexpected{"missing parameter " + quoted(key)};
   return found->second;
 }
 
@@ -101,7 +101,7 @@ Expected<double> ActionParams::number(const std::string& key) const {
   if (!value.ok()) return Unexpected{value.error()};
   const std::optional<double> number = parse_number(value.value());
   if (!number)
-    return Unexpected{"parameter '" + key + "' is not a number: '" + value.value() + "'"};
+    return Unexpected{"parameter " + quoted(key) + " is not a number: " + quoted(value.value())};
   return *number;
 }
 
@@ -110,8 +110,8 @@ Expected<Pose2> ActionParams::pose(const std::string& key) const {
   if (!value.ok()) return Unexpected{value.error()};
   const std::optional<Pose2> pose = parse_pose(value.value());
   if (!pose) {
-    return Unexpected{"parameter '" + key + "' is not a pose 'X Y YAW_DEG': '" + value.value() +
-                      "'"};
+    return Unexpected{"parameter " + quoted(key) +
+                      " is not a pose `X Y YAW_DEG`: " + quoted(value.value())};
   }
   return *pose;
 }
@@ -173,19 +173,19 @@ std::string check_port_value(const PortSpec& spec, const std::string& value,
     case PortType::kSeconds: {
       const std::optional<double> number = parse_number(value);
       if (!number || *number < 0) {
-        return "expected seconds (a number from 0 to 1000000), got '" + value + "'";
+        return "expected seconds (a number from 0 to 1000000), got " + quoted(value);
       }
       return "";
     }
     case PortType::kAngle:
     case PortType::kNumber:
       if (!parse_number(value)) {
-        return "expected a number from -1000000 to 1000000, got '" + value + "'";
+        return "expected a number from -1000000 to 1000000, got " + quoted(value);
       }
       return "";
     case PortType::kPose:
       if (!parse_pose(value)) {
-        return "expected a pose 'X Y YAW_DEG' (numbers within 1000000), got '" + value + "'";
+        return "expected a pose `X Y YAW_DEG` (numbers within 1000000), got " + quoted(value);
       }
       return "";
     case PortType::kText:
@@ -251,12 +251,12 @@ std::string check_params(const PortList& ports, const ActionParams& params, cons
                            did_you_mean(key, keys));
     }
     const std::string problem = check_port_value(ports[index], value, scene, agent);
-    if (!problem.empty()) return fail(key, "parameter '" + key + "': " + problem);
+    if (!problem.empty()) return fail(key, "parameter " + quoted(key) + ": " + problem);
   }
   for (const PortSpec& spec : ports) {
     if (spec.required && !params.has(spec.key)) {
-      return fail(spec.key, "missing parameter '" + spec.key + "' (" + port_type_name(spec.type) +
-                                ": " + spec.description + ")");
+      return fail(spec.key, "missing parameter " + quoted(spec.key) + " (" +
+                                port_type_name(spec.type) + ": " + spec.description + ")");
     }
   }
   // Choices: exactly one port of each.
@@ -266,10 +266,10 @@ std::string check_params(const PortList& ports, const ActionParams& params, cons
     int given = 0;
     for (const PortSpec& other : ports) {
       if (other.choice != spec.choice) continue;
-      members.push_back("'" + other.key + "'");
+      members.push_back(quoted(other.key));
       given += params.has(other.key) ? 1 : 0;
     }
-    if (members.front() != "'" + spec.key + "'") continue;  // each choice once
+    if (members.front() != quoted(spec.key)) continue;  // each choice once
     if (given != 1) {
       std::string list;
       for (std::size_t i = 0; i < members.size(); ++i) {

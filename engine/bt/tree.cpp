@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dsl/diagnostics.hpp"
+#include "dsl/names.hpp"
 #include "dsl/parser.hpp"
 
 namespace selfsim::bt {
@@ -247,7 +248,7 @@ ActionNode::ActionNode(const ActionRegistry& registry, std::string action, Actio
   const ActionType& type = registry.at(action_);
   const std::string problem = check_params(type.ports, params_, nullptr, -1);
   if (!problem.empty()) {
-    throw InputError(Diagnostic{SourcePlace{}, "action '" + action_ + "': " + problem, ""});
+    throw InputError(Diagnostic{SourcePlace{}, "action " + quoted(action_) + ": " + problem, ""});
   }
   instance_ = registry.create(action_);
 }

@@ -6,6 +6,7 @@
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
+#include "dsl/names.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/bt/tree_xml.hpp"
 
@@ -49,7 +50,7 @@ std::string check_action_node(const TreeReadOptions& options, const std::string&
   if (type == nullptr) return options.registry->unknown_message(action);
   const std::string problem =
       check_params(type->ports, params, options.scene, options.agent, bad_key);
-  return problem.empty() ? "" : "action '" + action + "': " + problem;
+  return problem.empty() ? "" : "action " + quoted(action) + ": " + problem;
 }
 
 std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& options,
@@ -57,8 +58,8 @@ std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& option
                                                    std::string* problem) {
   const auto placed = [&](const InputError& error) {
     const Diagnostic& diagnostic = error.diagnostic();
-    return "in the clause '" + clause + "', column " + std::to_string(diagnostic.place.column) +
-           ": " + diagnostic.message;
+    return "in the clause " + quoted(clause) + ", column " +
+           std::to_string(diagnostic.place.column) + ": " + diagnostic.message;
   };
   std::unique_ptr<ConditionNode> node;
   try {
@@ -75,14 +76,14 @@ std::unique_ptr<ConditionNode> make_condition_node(const TreeReadOptions& option
           clause, node->parsed_ptr(),
           compile_clause(node->parsed(), *options.scene, options.agent));
     } catch (const InputError& error) {
-      *problem = "in the clause '" + clause + "': " + error.diagnostic().message;
+      *problem = "in the clause " + quoted(clause) + ": " + error.diagnostic().message;
       return nullptr;
     }
   }
   if (options.check_clause) {
     const std::string extra = options.check_clause(clause);
     if (!extra.empty()) {
-      *problem = "in the clause '" + clause + "': " + extra;
+      *problem = "in the clause " + quoted(clause) + ": " + extra;
       return nullptr;
     }
   }

@@ -96,7 +96,7 @@ class Reader {
   const json& require(const json& object, const std::string& key, const std::string& pointer,
                       const std::string& what) const {
     const auto found = object.find(key);
-    if (found == object.end()) fail(pointer, what + " needs the key '" + key + "'");
+    if (found == object.end()) fail(pointer, what + " needs the key " + quoted(key));
     return *found;
   }
 

@@ -133,7 +133,7 @@ class XmlReader {
 
   std::unique_ptr<Node> tree_body(const XMLElement* tree) {
     const XMLElement* first = tree->FirstChildElement();
-    if (first == nullptr) fail(tree, "BehaviorTree '" + id_of(tree) + "' has no root node");
+    if (first == nullptr) fail(tree, "BehaviorTree " + quoted(id_of(tree)) + " has no root node");
     if (first->NextSiblingElement() != nullptr) {
       fail(first->NextSiblingElement(), "a BehaviorTree has exactly one root node");
     }
@@ -164,7 +164,7 @@ class XmlReader {
     char* end = nullptr;
     const long long value = std::strtoll(text, &end, 10);
     if (end == text || *end != '\0' || errno == ERANGE || value < INT_MIN || value > INT_MAX) {
-      fail(element, std::string("attribute '") + key + "' must be an integer, got '" + text + "'");
+      fail(element, "attribute " + quoted(key) + " must be an integer, got " + quoted(text));
     }
     return static_cast<int>(value);
   }
@@ -200,7 +200,7 @@ class XmlReader {
     }
     for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
       const std::string problem = check_tree_text(a->Value());
-      if (!problem.empty()) fail(element, std::string("attribute '") + a->Name() + "': " + problem);
+      if (!problem.empty()) fail(element, "attribute " + quoted(a->Name()) + ": " + problem);
     }
     ++depth_;  // an error ends the whole read: no need to unwind the count
     std::unique_ptr<Node> made = make(element);
@@ -217,7 +217,7 @@ class XmlReader {
       if (key == "ID" || key == "name") continue;
       const std::string value = a->Value();
       if (value.size() >= 2 && value.front() == '{' && value.back() == '}') {
-        fail(element, "port '" + key + "' refers to the blackboard (" + value +
+        fail(element, "port " + quoted(key) + " refers to the blackboard (" + value +
                           "); selfsim trees take literal values only");
       }
       params.set(key, value);
@@ -272,12 +272,12 @@ class XmlReader {
     }
     if (tag == "Condition" || tag == kClauseConditionId) {
       if (tag == "Condition" && id_of(element) != kClauseConditionId) {
-        fail(element, "unknown condition '" + id_of(element) + "'; selfsim conditions are <" +
+        fail(element, "unknown condition " + quoted(id_of(element)) + "; selfsim conditions are <" +
                           "Condition ID=\"" + kClauseConditionId + "\" clause=\"...\"/>");
       }
       only_attributes(element, {"ID", "name", "clause"});
       const char* clause = element->Attribute("clause");
-      if (clause == nullptr) fail(element, "a Condition needs the attribute 'clause'");
+      if (clause == nullptr) fail(element, "a Condition needs the attribute `clause`");
       std::string problem;
       std::unique_ptr<ConditionNode> made = make_condition_node(options_, clause, &problem);
       if (!made) fail(element, problem);
@@ -291,9 +291,9 @@ class XmlReader {
     if (tag == "SubTree") {
       const std::string id = id_of(element);
       const auto found = trees_.find(id);
-      if (found == trees_.end()) fail(element, "no BehaviorTree with ID '" + id + "'");
+      if (found == trees_.end()) fail(element, "no BehaviorTree with ID " + quoted(id));
       if (std::find(stack_.begin(), stack_.end(), id) != stack_.end()) {
-        fail(element, "SubTree '" + id + "' includes itself");
+        fail(element, "SubTree " + quoted(id) + " includes itself");
       }
       stack_.push_back(id);
       std::unique_ptr<Node> body = tree_body(found->second);
@@ -408,7 +408,7 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
     const std::string id = XmlReader::id_of(child);
     if (id.empty()) fail(child->GetLineNum(), "a BehaviorTree needs an ID");
     if (!trees.emplace(id, child).second) {
-      fail(child->GetLineNum(), "two BehaviorTrees with ID '" + id + "'");
+      fail(child->GetLineNum(), "two BehaviorTrees with ID " + quoted(id));
     }
     order.push_back(id);
   }

@@ -32,7 +32,7 @@ std::vector<EntityRef> resolve_term(const Term& term, const SceneModel& scene, i
                                     const std::string& role) {
   std::vector<EntityRef> entities;
   if (term.kind == Term::Kind::kMe) {
-    if (root_agent < 0) fail(term.place, "'me' names the root robot, but this scene has none");
+    if (root_agent < 0) fail(term.place, "`me` names the root robot, but this scene has none");
     entities.push_back({EntityRef::Kind::kAgent, root_agent});
   } else if (int o = scene.find_object(term.name); o >= 0) {
     entities.push_back({EntityRef::Kind::kObject, o});
@@ -52,7 +52,7 @@ std::vector<EntityRef> resolve_term(const Term& term, const SceneModel& scene, i
     if (kind == entities.front().kind) return entities;
   }
   fail(term.place,
-       "'" + term.text() + "' is " + entity_kind_name(entities.front().kind) + ", but " + role);
+       quoted(term.text()) + " is " + entity_kind_name(entities.front().kind) + ", but " + role);
 }
 
 ResolvedSpecifier resolve_specifier(const Specifier& specifier, const SceneModel& scene,
@@ -62,7 +62,7 @@ ResolvedSpecifier resolve_specifier(const Specifier& specifier, const SceneModel
     case Specifier::Kind::kMe:
       if (root_agent < 0) {
         fail(specifier.place,
-             "'" + specifier.text() + "' names the root robot, but this scene's minds have none");
+             quoted(specifier.text()) + " names the root robot, but this scene's minds have none");
       }
       resolved.agent = root_agent;
       return resolved;
@@ -105,7 +105,7 @@ struct Compiler {
         break;
       case Clause::Kind::kAttitude: {
         if (inside_sees) {
-          fail(clause.place, "'sees' takes an object or a fact, not another attitude");
+          fail(clause.place, "`sees` takes an object or a fact, not another attitude");
         }
         compiled->attitude = clause.attitude;
         compiled->agent = resolve_specifier(clause.agent, scene, root_agent);
@@ -166,7 +166,7 @@ struct Compiler {
         choices[0] = resolve_term(clause.args[0], scene, root_agent, {K::kObject, K::kAgent},
                                   "only objects and agents are in regions");
         choices[1] = resolve_term(clause.args[1], scene, root_agent, {K::kRegion, K::kObject},
-                                  "'in' needs a region or a container after it");
+                                  "`in` needs a region or a container after it");
         break;
       case Relation::kCarries:
         choices[0] = resolve_term(clause.args[0], scene, root_agent, {K::kAgent},

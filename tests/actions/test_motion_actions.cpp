@@ -58,12 +58,12 @@ TEST_CASE("navigate and turn take exactly one of their targets, checked when the
   // Choice ports: a tree with neither or both is refused when read, not when it runs.
   Game game;
   CHECK_THROWS_WITH(play(game, "navigate", {}),
-                    Catch::EndsWith("action 'navigate': give exactly one of 'region' and 'pose' "
+                    Catch::EndsWith("action `navigate`: give exactly one of `region` and `pose` "
                                     "(none given)"));
   CHECK_THROWS_WITH(play(game, "navigate", {{"region", "robot_goal"}, {"pose", "0 0 0"}}),
-                    Catch::EndsWith("give exactly one of 'region' and 'pose' (2 given)"));
+                    Catch::EndsWith("give exactly one of `region` and `pose` (2 given)"));
   CHECK_THROWS_WITH(play(game, "turn", {{"heading", "10"}, {"agent", "human"}}),
-                    Catch::EndsWith("give exactly one of 'heading' and 'agent' (2 given)"));
+                    Catch::EndsWith("give exactly one of `heading` and `agent` (2 given)"));
   CHECK(play(game, "turn", {{"heading", "10"}}).status == bt::Status::kSuccess);
 }
 
@@ -157,7 +157,7 @@ TEST_CASE("look_at turns the eyes onto the human") {
 TEST_CASE("look_at an unknown target fails with the name") {
   Game game;
   CHECK(play(game, "look_at", {{"target", "moon"}}).reason ==
-        "look_at: no object, agent or region 'moon'");
+        "look_at: no object, agent or region `moon`");
 }
 
 TEST_CASE("point_at stretches an arm along the line to the object") {

@@ -64,7 +64,7 @@ TEST_CASE("typed parameters resolve names against the scene with suggestions", "
   REQUIRE(params.number("wait").value() == 2.5);
   REQUIRE(params.pose("goal").value().y == 2.0);
   REQUIRE(params.pose("goal").value().yaw == Approx(3.14159265358979 / 2));
-  REQUIRE(params.text("missing").error() == "missing parameter 'missing'");
+  REQUIRE(params.text("missing").error() == "missing parameter `missing`");
   REQUIRE_FALSE(params.number("object").ok());
 }
 
@@ -77,20 +77,20 @@ TEST_CASE("parameter sets are checked against declared ports", "[action]") {
           "unknown parameter `objet` (this action takes: object, hand); did you mean `object`?");
   REQUIRE(key == "objet");
   REQUIRE(check_params(ports, {{"object", "cylinder"}}, scene.get(), 0) ==
-          "missing parameter 'hand' (hand: the hand to take it with)");
+          "missing parameter `hand` (hand: the hand to take it with)");
   REQUIRE(check_params(ports, {{"object", "cube"}, {"hand", "left"}}, scene.get(), 0) ==
-          "parameter 'object': no object `cube`");
+          "parameter `object`: no object `cube`");
   // Without a scene only the syntax is checked.
   REQUIRE(check_params(ports, {{"object", "cube"}, {"hand", "left"}}, nullptr, -1) == "");
   REQUIRE(check_port_value(port("t", PortType::kSeconds, ""), "-1", nullptr, -1) ==
-          "expected seconds (a number from 0 to 1000000), got '-1'");
+          "expected seconds (a number from 0 to 1000000), got `-1`");
   // Finite but huge values would overflow frame counts downstream (wait 1e300 s).
   REQUIRE(check_port_value(port("t", PortType::kSeconds, ""), "1e300", nullptr, -1) ==
-          "expected seconds (a number from 0 to 1000000), got '1e300'");
+          "expected seconds (a number from 0 to 1000000), got `1e300`");
   REQUIRE(check_port_value(port("a", PortType::kAngle, ""), "-2e6", nullptr, -1) ==
-          "expected a number from -1000000 to 1000000, got '-2e6'");
+          "expected a number from -1000000 to 1000000, got `-2e6`");
   REQUIRE(check_port_value(port("p", PortType::kPose, ""), "1 2 1e9", nullptr, -1) ==
-          "expected a pose 'X Y YAW_DEG' (numbers within 1000000), got '1 2 1e9'");
+          "expected a pose `X Y YAW_DEG` (numbers within 1000000), got `1 2 1e9`");
   REQUIRE(check_port_value(port("t", PortType::kSeconds, ""), "1000000", nullptr, -1).empty());
 }
 

@@ -165,7 +165,7 @@ TEST_CASE("an action that cannot apply fails with its reason", "[bt]") {
 
 TEST_CASE("an action node with wrong parameters is refused when built", "[bt]") {
   REQUIRE_THROWS_WITH(action(registry(), "grab", {{"object", "football"}}),
-                      Catch::Contains("action 'grab': missing parameter 'hand'"));
+                      Catch::Contains("action `grab`: missing parameter `hand`"));
   REQUIRE_THROWS_AS(action(registry(), "grap", {}), InputError);
 }
 

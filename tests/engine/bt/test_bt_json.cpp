@@ -121,11 +121,11 @@ TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
   REQUIRE(
       error_of(wrap(
           R"({"type": "Action", "action": "grab", "params": {"object": "cylinder", "hnd": "left"}})")) ==
-      "tree.json: error: at /root/params/hnd: action 'grab': unknown parameter `hnd` (this "
+      "tree.json: error: at /root/params/hnd: action `grab`: unknown parameter `hnd` (this "
       "action takes: object, hand); did you mean `hand`?");
   REQUIRE(
       error_of(wrap(R"({"type": "Action", "action": "grab", "params": {"object": "cylinder"}})")) ==
-      "tree.json: error: at /root/params/hand: action 'grab': missing parameter 'hand' (hand: "
+      "tree.json: error: at /root/params/hand: action `grab`: missing parameter `hand` (hand: "
       "the hand to take it with)");
   REQUIRE(
       error_of(wrap(
@@ -141,7 +141,7 @@ TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
           "type, name, child); did you mean `child`?");
   REQUIRE(error_of(wrap(R"({"type": "Condition", "clause": 3})")) ==
           "tree.json: error: at /root/clause: expected a string, got number 3");
-  REQUIRE(error_of(R"({"id": "t"})") == "tree.json: error: a tree needs the key 'root'");
+  REQUIRE(error_of(R"({"id": "t"})") == "tree.json: error: a tree needs the key `root`");
   REQUIRE(error_of(wrap(R"([])")) ==
           "tree.json: error: at /root: expected a node object, got array []");
 }
@@ -156,13 +156,13 @@ TEST_CASE("with a scene, names in parameters must exist in it", "[bt][json]") {
           wrap(
               R"({"type": "Action", "action": "grab", "params": {"object": "cylindr", "hand": "left"}})"),
           read) ==
-      "tree.json: error: at /root/params/object: action 'grab': parameter 'object': no object "
+      "tree.json: error: at /root/params/object: action `grab`: parameter `object`: no object "
       "`cylindr`; did you mean `cylinder`?");
 }
 
 TEST_CASE("a Condition whose clause does not parse is refused at its pointer", "[bt][json]") {
   REQUIRE_THAT(error_of(wrap(R"({"type": "Condition", "clause": "human sees"})")),
-               Catch::StartsWith("tree.json: error: at /root/clause: in the clause 'human sees', "
+               Catch::StartsWith("tree.json: error: at /root/clause: in the clause `human sees`, "
                                  "column 11: "));
 }
 
@@ -171,8 +171,8 @@ TEST_CASE("with a scene, names in a Condition's clause must exist in it", "[bt][
   TreeReadOptions read = options();
   read.scene = scene.get();
   REQUIRE_THAT(error_of(wrap(R"({"type": "Condition", "clause": "cylinder in robot_gaol"})"), read),
-               Catch::StartsWith("tree.json: error: at /root/clause: in the clause 'cylinder in "
-                                 "robot_gaol', column 13: ") &&
+               Catch::StartsWith("tree.json: error: at /root/clause: in the clause `cylinder in "
+                                 "robot_gaol`, column 13: ") &&
                    Catch::Contains("robot_goal"));
   REQUIRE_NOTHROW(load_tree_json(
       wrap(R"({"type": "Condition", "clause": "cylinder in robot_goal"})"), "t", read));
@@ -181,10 +181,10 @@ TEST_CASE("with a scene, names in a Condition's clause must exist in it", "[bt][
 TEST_CASE("an extra clause check rejects a Condition at its pointer", "[bt][json]") {
   TreeReadOptions read = options();
   read.check_clause = [](const std::string& clause) {
-    return clause == "a in b" ? std::string() : "only 'a in b' here";
+    return clause == "a in b" ? std::string() : "only `a in b` here";
   };
   REQUIRE(error_of(wrap(R"({"type": "Condition", "clause": "c in d"})"), read) ==
-          "tree.json: error: at /root/clause: in the clause 'c in d': only 'a in b' here");
+          "tree.json: error: at /root/clause: in the clause `c in d`: only `a in b` here");
   REQUIRE_NOTHROW(load_tree_json(wrap(R"({"type": "Condition", "clause": "a in b"})"), "t", read));
 }
 

@@ -93,10 +93,10 @@ TEST_CASE("characters XML cannot hold are refused in JSON trees with their place
 
 TEST_CASE("characters XML cannot hold are refused in XML trees with their line", "[bt][xml]") {
   REQUIRE_THAT(error_of(xml_tree("t", "<Sequence name=\"a&#1;\"/>")),
-               Catch::Contains("tree.xml:3") && Catch::Contains("attribute 'name'") &&
+               Catch::Contains("tree.xml:3") && Catch::Contains("attribute `name`") &&
                    Catch::Contains("U+0001"));
   REQUIRE_THAT(error_of(xml_tree("t", "<Action ID=\"scripted\" label=\"\x02\"/>")),
-               Catch::Contains("tree.xml:3") && Catch::Contains("attribute 'label'") &&
+               Catch::Contains("tree.xml:3") && Catch::Contains("attribute `label`") &&
                    Catch::Contains("U+0002"));
   REQUIRE_THAT(error_of(xml_tree("t&#27;", "<Sequence/>")),
                Catch::Contains("tree.xml:2") && Catch::Contains("U+001B"));

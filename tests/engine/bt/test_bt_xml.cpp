@@ -118,9 +118,9 @@ TEST_CASE("XML integers are read strictly and Retry attempts are bounded", "[bt]
   };
   // tinyxml2's own query would read 1.5 as 1 and wrap 4294967297 to 1.
   REQUIRE(retry("1.5") ==
-          "tree.xml:3: error: attribute 'num_attempts' must be an integer, got '1.5'");
+          "tree.xml:3: error: attribute `num_attempts` must be an integer, got `1.5`");
   REQUIRE(retry("4294967297") ==
-          "tree.xml:3: error: attribute 'num_attempts' must be an integer, got '4294967297'");
+          "tree.xml:3: error: attribute `num_attempts` must be an integer, got `4294967297`");
   REQUIRE(retry("1001") ==
           "tree.xml:3: error: num_attempts must be from 1 to 1000 (no endless retries), got 1001");
   REQUIRE(retry("1000") == "(no error)");
@@ -139,21 +139,21 @@ TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
           "ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, Condition, Action, SubTree "
           "and registered actions); did you mean `Sequence`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"cylinder\" hnd=\"left\"/>")) ==
-          "tree.xml:3: error: action 'grab': unknown parameter `hnd` (this action takes: object, "
+          "tree.xml:3: error: action `grab`: unknown parameter `hnd` (this action takes: object, "
           "hand); did you mean `hand`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"{target}\" hand=\"left\"/>")) ==
-          "tree.xml:3: error: port 'object' refers to the blackboard ({target}); selfsim trees "
+          "tree.xml:3: error: port `object` refers to the blackboard ({target}); selfsim trees "
           "take literal values only");
   REQUIRE(error_of(v4("<Inverter>\n<Condition ID=\"Clause\" clause=\"a in b\"/>\n<Condition "
                       "ID=\"Clause\" clause=\"b in c\"/>\n</Inverter>")) ==
           "tree.xml:3: error: <Inverter> needs exactly one child, has 2");
   REQUIRE(error_of(v4(
               "<RetryUntilSuccessful num_attempts=\"many\"><Sequence/></RetryUntilSuccessful>")) ==
-          "tree.xml:3: error: attribute 'num_attempts' must be an integer, got 'many'");
+          "tree.xml:3: error: attribute `num_attempts` must be an integer, got `many`");
   REQUIRE(error_of(v4("<Condition ID=\"IsDoorOpen\"/>")) ==
-          "tree.xml:3: error: unknown condition 'IsDoorOpen'; selfsim conditions are <Condition "
+          "tree.xml:3: error: unknown condition `IsDoorOpen`; selfsim conditions are <Condition "
           "ID=\"Clause\" clause=\"...\"/>");
-  REQUIRE(error_of(v4("<SubTree ID=\"t\"/>")) == "tree.xml:3: error: SubTree 't' includes itself");
+  REQUIRE(error_of(v4("<SubTree ID=\"t\"/>")) == "tree.xml:3: error: SubTree `t` includes itself");
   REQUIRE(error_of("<root BTCPP_format=\"4\" main_tree_to_execute=\"mainn\"><BehaviorTree "
                    "ID=\"main\"><Sequence/></BehaviorTree></root>") ==
           "tree.xml:1: error: main_tree_to_execute names `mainn`, which is not a BehaviorTree "

@@ -118,20 +118,20 @@ TEST_CASE("unknown and misplaced names are errors with their place and a suggest
   CHECK(compile_error(w, "anne believes ball in front", -1)
             .find("q:1:1: error: unknown agent `anne`; did you mean `ann`?") == 0);
   CHECK(compile_error(w, "ann believes ball in bob", -1)
-            .find("q:1:22: error: 'bob' is an agent, but 'in' needs a region or a container after "
+            .find("q:1:22: error: `bob` is an agent, but `in` needs a region or a container after "
                   "it") == 0);
   CHECK(compile_error(w, "front carries ball", -1)
-            .find("q:1:1: error: 'front' is a region, but only agents carry things") == 0);
+            .find("q:1:1: error: `front` is a region, but only agents carry things") == 0);
   CHECK(compile_error(w, "ann sees front", -1).find("only objects and agents can be seen") !=
         std::string::npos);
   CHECK(compile_error(w, "ann sees bob believes ball in front", -1)
-            .find("'sees' takes an object or a fact") != std::string::npos);
+            .find("`sees` takes an object or a fact") != std::string::npos);
 }
 
 TEST_CASE("me needs a root robot, and paths deeper than the minds are errors") {
   MindWorld w;
   CHECK(
-      compile_error(w, "me believes ball in front", -1).find("q:1:1: error: 'me' names the root") ==
+      compile_error(w, "me believes ball in front", -1).find("q:1:1: error: `me` names the root") ==
       0);
   CHECK(compile_error(w, "bob believes me believes ball in front", kAnn).empty());
   CHECK(compile_error(w, "ann believes bob believes ball in front", -1).empty());
