@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "actions/reach.hpp"
+#include "dsl/numbers.hpp"
 
 namespace selfsim::actions {
 
@@ -35,11 +35,8 @@ std::string grab_problem(const ActionQuery& query, int object, int hand) {
   if (state.holder >= 0) return model.id + " is held by " + scene.agents[state.holder].name;
   const double distance = (state.pose.translation() - grasp_point(query, hand)).norm();
   if (distance > robot_hand.reach) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "%s is out of reach of the %s hand (%.2f m away, reach %.2f m)", model.id.c_str(),
-                  robot_hand.name.c_str(), distance, robot_hand.reach);
-    return text;
+    return model.id + " is out of reach of the " + robot_hand.name + " hand (" +
+           fixed(distance, 2) + " m away, reach " + fixed(robot_hand.reach, 2) + " m)";
   }
   return "";
 }

@@ -2,10 +2,10 @@
 #include "actions/place.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "actions/grab.hpp"
 #include "actions/reach.hpp"
+#include "dsl/numbers.hpp"
 #include "engine/model/bodies.hpp"
 #include "planners/collision.hpp"
 
@@ -75,11 +75,8 @@ std::string Place::problem(const ActionQuery& query, int object, int region) con
   const RobotHand& hand = scene.agents[query.agent].robot->hands()[state.hand];
   const double distance = (pose->translation() - grasp_point(query, state.hand)).norm();
   if (distance > hand.reach) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "%s is out of reach of the %s hand (%.2f m away, reach %.2f m)",
-                  scene.regions[region].name.c_str(), hand.name.c_str(), distance, hand.reach);
-    return text;
+    return scene.regions[region].name + " is out of reach of the " + hand.name + " hand (" +
+           fixed(distance, 2) + " m away, reach " + fixed(hand.reach, 2) + " m)";
   }
   return "";
 }

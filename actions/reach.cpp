@@ -4,10 +4,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <optional>
 
+#include "dsl/numbers.hpp"
 #include "engine/model/robot_model.hpp"
 #include "planners/collision.hpp"
 
@@ -52,11 +52,7 @@ double solve(const RobotModel& robot, const std::vector<int>& indices, Eigen::Ve
   return e.norm();
 }
 
-std::string metres(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f m", value);
-  return text;
-}
+std::string metres(double value) { return fixed(value, 3) + " m"; }
 
 // Tries each seed of the arm in turn; the first converged, collision-free solution wins.
 Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,

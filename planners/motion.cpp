@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <sstream>
 
+#include "dsl/numbers.hpp"
 #include "planners/motion_cache.hpp"
 #include "planners/motion_search.hpp"
 
@@ -26,13 +26,6 @@ struct QueryEnds {
   Path direct;                      // the path when the snapped ends coincide (the exact ends)
   std::string what;                 // "base path", "path for arm 'right'", for messages
 };
-
-std::string format_number(double v) {
-  std::ostringstream out;
-  out.precision(4);
-  out << v;
-  return out.str();
-}
 
 MotionResult failure(MotionStatus status, std::string reason) {
   MotionResult result;
