@@ -17,8 +17,6 @@ class Wait : public ClonableAction<Wait> {
   void valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const override;
   ActionResult start(ActionContext& context, const ActionParams& params) override;
   ActionResult tick(ActionContext& context) override;
-  /// Frames still to wait.
-  std::int64_t remaining_frames() const { return remaining_; }
 
  private:
   std::int64_t remaining_ = 0;

@@ -161,10 +161,6 @@ bool in_region(const SceneModel& scene, const WorldState& world, EntityRef entit
   return false;
 }
 
-bool believed_in(const SceneModel& scene, const Mind& mind, EntityRef entity, int region) {
-  return in_region(scene, mind.believed(), entity, region);
-}
-
 bool fact_holds_in(const CompiledClause& clause, const SceneModel& scene, const WorldState& world) {
   switch (clause.relation) {
     case Relation::kIn: {

@@ -28,9 +28,6 @@ bool in_region(const SceneModel& scene, const WorldState& world, EntityRef entit
 /// no region.) A fact asked of a mind is this, on its believed world.
 bool fact_holds_in(const CompiledClause& clause, const SceneModel& scene, const WorldState& world);
 
-/// Is the believed entity inside region `region` (or one of the regions inside it)?
-bool believed_in(const SceneModel& scene, const Mind& mind, EntityRef entity, int region);
-
 /// The model reached from `mind` by one agent after another (an agent's own name stays in its
 /// own mind), or null when the path leaves the depth of the minds.
 const Mind* follow_path(const Mind& mind, const std::vector<int>& agents);
