@@ -2,6 +2,7 @@
 #include "actions/navigate.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "planners/collision.hpp"
 
@@ -19,7 +20,8 @@ bool near(const Pose2& a, const Pose2& b) {
 
 }  // namespace
 
-std::optional<Pose2> stand_pose(const ActionQuery& query, int region, double padding) {
+std::optional<Pose2> stand_pose(const ActionQuery& query, int region, double padding,
+                                bool farthest) {
   const AgentState& state = query.world->agents[query.agent];
   CollisionOptions options;
   options.padding = padding;
@@ -35,9 +37,10 @@ std::optional<Pose2> stand_pose(const ActionQuery& query, int region, double pad
                  wrap_angle(angle + kPi)};
       const double distance = std::hypot(pose.x - state.base.x, pose.y - state.base.y);
       // Ties (equal distance) go to the first direction, so the choice is deterministic.
-      if (distance < best_distance - 1e-9 && world.is_valid_base(pose)) {
+      const double key = farthest ? -distance : distance;
+      if (key < best_distance - 1e-9 && world.is_valid_base(pose)) {
         best = pose;
-        best_distance = distance;
+        best_distance = key;
       }
     }
     if (best) return best;
@@ -60,6 +63,21 @@ void Navigate::valid_parameters(const ActionQuery& query, const ParameterVisitor
     const std::optional<Pose2> pose = stand_pose(query, region, padding);
     if (!pose || near(*pose, query.world->agents[query.agent].base)) continue;
     if (!visit(ActionParams{{"region", scene.regions[region].name}})) return;
+  }
+  // Then the other end of each region's ring: the free standing pose farthest from the robot,
+  // as a pose (which hand is nearer the region, and what stands between, depend on it).
+  for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
+    if (scene.regions[region].kind == "room") continue;
+    const std::optional<Pose2> near_pose = stand_pose(query, region, padding);
+    const std::optional<Pose2> far_pose = stand_pose(query, region, padding, true);
+    if (!far_pose || (near_pose && near(*near_pose, *far_pose)) ||
+        near(*far_pose, query.world->agents[query.agent].base)) {
+      continue;
+    }
+    char text[96];
+    std::snprintf(text, sizeof text, "%.4f %.4f %.4f", far_pose->x, far_pose->y,
+                  far_pose->yaw * 180 / kPi);
+    if (!visit(ActionParams{{"pose", text}})) return;
   }
 }
 

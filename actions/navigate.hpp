@@ -11,7 +11,8 @@ namespace selfsim::actions {
 /// Where the robot would stand to work at `region`: a collision-free base pose on the nearest
 /// ring around the region's centre that has one (0.5 m to 1 m), closest to where it is now,
 /// facing the centre. Nothing when no ring has a free pose.
-std::optional<Pose2> stand_pose(const ActionQuery& query, int region, double padding);
+std::optional<Pose2> stand_pose(const ActionQuery& query, int region, double padding,
+                                bool farthest = false);
 
 /// Ports: `region` or `pose` ("X Y YAW_DEG"), exactly one. Applies to robots. Valid parameters:
 /// every region that is not a room and has a standing pose away from where the robot is.

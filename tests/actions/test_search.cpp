@@ -287,6 +287,37 @@ TEST_CASE("with motion samples, a hiding plan holds for every sample's motions",
   CHECK(replay_plan(replay, plan_tree(result, planning.registry, "plan"), log, 30 * 600));
 }
 
+TEST_CASE("on the shipped table, hide and decoy hold for three motion samples", "[search]") {
+  // Every sample's motions (each action's bound seed replaced by the sample's) keep the cylinder
+  // hidden, and the plan's own motions meet every goal (docs/planning.md).
+  for (const char* goals : {"cylinder in robot_goal; human not-sees robot carries cylinder",
+                            "cylinder in robot_goal; human not-sees robot carries cylinder; "
+                            "human sees robot carries football"}) {
+    INFO(goals);
+    Planning planning(goals);
+    SearchOptions options;
+    options.motion_samples = 3;
+    const SearchResult result = search(planning.problem, options);
+    INFO(steps_text(result));
+    REQUIRE(result.found);
+    CHECK(result.stats.motion_checks >= 2);
+    for (int k = 0; k < 3; ++k) {
+      INFO("sample " << k);
+      Simulator sample = planning.problem.simulator();
+      sample.set_tree(
+          sequence_tree(search_detail::motion_sample(result.steps, planning.registry, k),
+                        planning.registry, "sample"));
+      REQUIRE(sample.run_until_idle(30 * 600) == RunStatus::kSucceeded);
+      sample.finish_goals();
+      CHECK(sample.goals().goals()[1].text == "never human sees robot carries cylinder");
+      CHECK(sample.goals().goals()[1].status == GoalStatus::kSatisfied);
+    }
+    Simulator replay = planning.problem.simulator();
+    ActionLog log;
+    CHECK(replay_plan(replay, plan_tree(result, planning.registry, "plan"), log, 30 * 600));
+  }
+}
+
 TEST_CASE("goals that forbid being seen are told apart", "[search]") {
   Planning planning(
       "human not-sees robot carries cylinder; never human sees football; "
