@@ -7,11 +7,12 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <utility>
 
 #include "engine/model/bodies.hpp"
 #include "engine/model/robot_model.hpp"
+#include "planners/box_overlap.hpp"
+#include "planners/collision_pairs.hpp"
 
 namespace selfsim {
 namespace {
@@ -47,24 +48,46 @@ struct CollisionWorld::Impl {
   struct WorldEntry {
     std::unique_ptr<fcl::CollisionObjectd> object;
     ShapeOwner owner;
+    Vec3 half = Vec3::Zero();  // of its bounding box (box_overlap.hpp)
+    Pose pose = Pose::Identity();
+    Aabb box;  // around that bounding box
   };
   // A shape that moves with a robot link: a link's primitive or a held object.
   struct RobotShape {
     std::unique_ptr<fcl::CollisionObjectd> object;       // grown by the world padding
     std::unique_ptr<fcl::CollisionObjectd> self_object;  // grown by the self padding, if other
     fcl::CollisionObjectd* self() const { return self_object ? self_object.get() : object.get(); }
+    Vec3 half = Vec3::Zero();       // of the bounding box, world padding
+    Vec3 self_half = Vec3::Zero();  // the same with the self padding
     int link = 0;
     Pose origin = Pose::Identity();  // link from shape
     ShapeOwner owner;
     double radius = 0;                // bounding sphere radius (padded)
     Pose in_base = Pose::Identity();  // base from shape, with the joints of fix_joints
     bool moving = true;               // moved by the arm of fix_base_for_arm
-    void set_pose(const Pose& pose) const {
-      object->setTransform(pose);
+    // Where the shape is and the axis-aligned boxes around its bounding boxes. The arm's fast
+    // path moves only these, and the FCL objects when an exact test needs them (`synced`).
+    mutable Pose placed = Pose::Identity();
+    mutable Aabb box, self_box;
+    mutable bool synced = true;
+    void place(const Pose& pose) const {
+      placed = pose;
+      box = box_around(pose, half);
+      self_box = box_around(pose, self_half);
+      synced = false;
+    }
+    void sync() const {
+      if (synced) return;
+      synced = true;
+      object->setTransform(placed);
       object->computeAABB();
       if (!self_object) return;
-      self_object->setTransform(pose);
+      self_object->setTransform(placed);
       self_object->computeAABB();
+    }
+    void set_pose(const Pose& pose) const {
+      place(pose);
+      sync();
     }
   };
 
@@ -89,20 +112,7 @@ struct CollisionWorld::Impl {
   mutable bool placed_for_arm = false;
 
   std::string describe(const ShapeOwner& owner) const {
-    switch (owner.kind) {
-      case ShapeOwner::Kind::kStatic:
-        return "static body '" + scene->bodies[owner.index].name + "'";
-      case ShapeOwner::Kind::kObject:
-        return "object '" + scene->objects[owner.index].id + "'";
-      case ShapeOwner::Kind::kAgent: {
-        const AgentModel& model = scene->agents[owner.index];
-        if (owner.index == agent && robot) return "link '" + robot->links()[owner.part].name + "'";
-        if (model.robot)
-          return "agent '" + model.name + "' link '" + model.robot->links()[owner.part].name + "'";
-        return "agent '" + model.name + (owner.part == 1 ? "' head" : "' torso");
-      }
-    }
-    return "?";
+    return describe_owner(*scene, agent, owner);
   }
 
   void place_shapes(const Pose2& base, const Eigen::VectorXd& q) const {
@@ -111,8 +121,44 @@ struct CollisionWorld::Impl {
     for (const RobotShape& s : shapes) s.set_pose(link_world[s.link] * s.origin);
   }
 
-  bool pair_hits(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
+  bool exact_hit(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
+    ++tests;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(a, b, request, result);
+    return result.isCollision();
+  }
+
+  // The arm's fast path: are the moving shapes free of the world and of the robot? Boxes first
+  // (axis-aligned, then oriented), FCL's exact test only for the pairs they cannot tell apart.
+  bool moving_shapes_free() const {
+    for (const RobotShape& s : shapes) {
+      if (!s.moving) continue;
+      for (const WorldEntry& w : world) {
+        if (!overlaps(s.box, w.box) || boxes_apart(s.placed, s.half, w.pose, w.half)) continue;
+        s.sync();
+        if (exact_hit(s.object.get(), w.object.get())) return false;
+      }
+    }
+    for (const auto& [i, k] : moving_pairs) {
+      const RobotShape& a = shapes[i];
+      const RobotShape& b = shapes[k];
+      if (!overlaps(a.self_box, b.self_box) ||
+          boxes_apart(a.placed, a.self_half, b.placed, b.self_half))
+        continue;
+      a.sync();
+      b.sync();
+      if (exact_hit(a.self(), b.self())) return false;
+    }
+    return true;
+  }
+
+  // An exact test of two placed shapes, after the cheap rejections: their axis-aligned boxes,
+  // then their oriented bounding boxes (half extents `ha`, `hb`).
+  bool pair_hits(const fcl::CollisionObjectd* a, const Vec3& ha, const fcl::CollisionObjectd* b,
+                 const Vec3& hb) const {
     if (!a->getAABB().overlap(b->getAABB())) return false;
+    if (boxes_apart(a->getTransform(), ha, b->getTransform(), hb)) return false;
     ++tests;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
@@ -136,12 +182,18 @@ struct CollisionWorld::Impl {
   struct HitData {
     const Impl* impl;
     const fcl::CollisionObjectd* robot_object;
+    Vec3 robot_half;
     const fcl::CollisionObjectd* hit = nullptr;
   };
 
   static bool hit_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
     auto* hit = static_cast<HitData*>(data);
     const fcl::CollisionObjectd* other = o1 == hit->robot_object ? o2 : o1;
+    const WorldEntry& entry = hit->impl->world[world_index(other)];
+    if (boxes_apart(hit->robot_object->getTransform(), hit->robot_half, other->getTransform(),
+                    entry.half)) {
+      return false;
+    }
     ++hit->impl->tests;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
@@ -150,12 +202,16 @@ struct CollisionWorld::Impl {
     return hit->hit != nullptr;  // true stops the traversal
   }
 
+  static int world_index(const fcl::CollisionObjectd* o) {
+    return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData())) - 1;
+  }
+
   // The world entry the shape touches, or -1.
   int world_hit(const RobotShape& s) const {
-    HitData data{this, s.object.get()};
+    HitData data{this, s.object.get(), s.half};
     manager.collide(s.object.get(), &data, &hit_callback);
     if (!data.hit) return -1;
-    return static_cast<int>(reinterpret_cast<std::intptr_t>(data.hit->getUserData())) - 1;
+    return world_index(data.hit);
   }
 
   std::optional<Contact> contact(bool only_moving, bool include_self) const {
@@ -168,7 +224,7 @@ struct CollisionWorld::Impl {
     }
     if (!include_self) return std::nullopt;
     for (const auto& [i, j] : only_moving ? moving_pairs : self_pairs) {
-      if (pair_hits(shapes[i].self(), shapes[j].self()))
+      if (pair_hits(shapes[i].self(), shapes[i].self_half, shapes[j].self(), shapes[j].self_half))
         return Contact{shapes[i].owner, shapes[j].owner,
                        describe(shapes[i].owner) + " touches " + describe(shapes[j].owner)};
     }
@@ -192,6 +248,9 @@ void CollisionWorld::Impl::build(const WorldState& state) {
         reinterpret_cast<void*>(static_cast<std::intptr_t>(world.size()) + 1));
     entry.object->computeAABB();
     entry.owner = owner;
+    entry.half = bounding_half_extents(shape, 0);
+    entry.pose = pose;
+    entry.box = box_around(pose, entry.half);
     world.push_back(std::move(entry));
   };
   for (std::size_t i = 0; i < s.bodies.size(); ++i)
@@ -229,6 +288,8 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       r.origin = ls.origin;
       r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};
       r.radius = bounding_radius(ls.shape) + options.padding;
+      r.half = bounding_half_extents(ls.shape, options.padding);
+      r.self_half = bounding_half_extents(ls.shape, options.self_padding);
       shapes.push_back(std::move(r));
     }
   }
@@ -258,42 +319,17 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       r.origin = hand.grasp;
       r.owner = ShapeOwner{ShapeOwner::Kind::kObject, object, 0};
       r.radius = bounding_radius(s.objects[object].shape) + options.padding;
+      r.half = bounding_half_extents(s.objects[object].shape, options.padding);
+      r.self_half = bounding_half_extents(s.objects[object].shape, options.self_padding);
       shapes.push_back(std::move(r));
       held_hand_link.push_back(hand.link);
     }
   }
 
-  // Allowed pairs of links: the model's list and adjacent links.
-  std::set<std::pair<int, int>> allowed;
-  auto allow = [&](int a, int b) { allowed.insert({std::min(a, b), std::max(a, b)}); };
-  for (const auto& [a, b] : robot->allowed_collisions()) allow(a, b);
-  for (const RobotJoint& j : robot->joints()) allow(j.parent_link, j.child_link);
-  std::vector<std::vector<int>> adjacent(robot->links().size());
-  for (const RobotJoint& j : robot->joints()) {
-    adjacent[j.parent_link].push_back(j.child_link);
-    adjacent[j.child_link].push_back(j.parent_link);
-  }
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    for (std::size_t k = i + 1; k < shapes.size(); ++k) {
-      const RobotShape& a = shapes[i];
-      const RobotShape& b = shapes[k];
-      const bool a_held = a.owner.kind == ShapeOwner::Kind::kObject;
-      const bool b_held = b.owner.kind == ShapeOwner::Kind::kObject;
-      if (!a_held && !b_held) {
-        if (a.link == b.link || allowed.count({std::min(a.link, b.link), std::max(a.link, b.link)}))
-          continue;
-      } else if (a_held != b_held) {
-        // A held object may touch its own hand link and the links next to it.
-        const int hand_link = a_held ? held_hand_link[i] : held_hand_link[k];
-        const int other_link = a_held ? b.link : a.link;
-        const auto& next = adjacent[hand_link];
-        if (other_link == hand_link ||
-            std::find(next.begin(), next.end(), other_link) != next.end())
-          continue;
-      }
-      self_pairs.emplace_back(static_cast<int>(i), static_cast<int>(k));
-    }
-  }
+  std::vector<SelfShape> self_shapes;
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    self_shapes.push_back(SelfShape{shapes[i].link, held_hand_link[i]});
+  self_pairs = self_collision_pairs(*robot, self_shapes);
   moving_pairs = self_pairs;
 }
 
@@ -374,7 +410,8 @@ bool CollisionWorld::is_valid_base(const Pose2& base) const {
     s.object->setTransform(lift * s.in_base);
     s.object->computeAABB();
     for (int c : m.candidates)
-      if (m.pair_hits(s.object.get(), m.world[c].object.get())) return false;
+      if (m.pair_hits(s.object.get(), s.half, m.world[c].object.get(), m.world[c].half))
+        return false;
   }
   return true;
 }
@@ -438,10 +475,9 @@ bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
     m.link_world[joint.child_link] = m.link_world[joint.parent_link] * joint.origin * motion;
   }
   for (const auto& s : m.shapes) {
-    if (!s.moving) continue;
-    s.set_pose(m.link_world[s.link] * s.origin);
+    if (s.moving) s.place(m.link_world[s.link] * s.origin);
   }
-  return !m.contact(true, true).has_value();
+  return m.moving_shapes_free();
 }
 
 double CollisionWorld::arm_lever() const { return impl_->lever; }
