@@ -13,6 +13,7 @@
 
 #include "engine/model/seeds.hpp"
 #include "planners/search_estimate.hpp"
+#include "planners/search_runs.hpp"
 #include "planners/search_samples.hpp"
 
 namespace selfsim {
@@ -20,29 +21,30 @@ namespace selfsim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using search_detail::BoundaryPtr;
 using search_detail::Entities;
+using search_detail::StepFrames;
 
-constexpr double kSecondsPerStep = 30.0;  // what one action still needed is taken to cost
+constexpr double kSecondsPerStep = 30.0;     // what one action still needed is taken to cost
 constexpr double kGuessActionSeconds = 1.0;  // an action not simulated yet is taken to last
 constexpr double kSecondsPerAction = 1.0;    // what each action of a sequence adds besides its time
 constexpr int kProgressEvery = 16;           // simulations between progress calls
 
-// An action boundary: the state on the frame the last action ended, before that frame's
-// minds and goals were updated (a Sequence starts its next child on that same frame).
-struct Node {
-  Simulator::Snapshot state;
-  bool initial = false;  // the start: the first action starts on the next frame
+// An action boundary (search_runs.hpp) and how the search reached it.
+struct Node : search_detail::Boundary, std::enable_shared_from_this<Node> {
   std::vector<PlanStep> steps;
-  double g = 0;  // simulated seconds
-  int h = 0;     // the estimate, in actions
+  double g = 0;                        // simulated seconds
+  int h = 0;                           // the estimate, in actions
+  std::shared_ptr<const Node> parent;  // the boundary before the last step (null at the start)
 };
 using NodePtr = std::shared_ptr<const Node>;
 
 struct Candidate {
   const ActionType* type = nullptr;
   ActionParams params;
-  int tier = 0;      // 0 relevant, 1 not
-  int estimate = 0;  // open goals' actions after its stated expectations
+  int tier = 0;         // 0 relevant, 1 not
+  int estimate = 0;     // open goals' actions after its stated expectations
+  WorldState expected;  // the boundary's believed world with those expectations applied
 };
 
 enum class End { kContinues, kActionFailed, kViolated, kTooLong, kBudget, kRepeats };
@@ -55,22 +57,6 @@ struct Outcome {
   int goals_met = 0;
   std::int64_t frame = 0;
   std::string reason;
-};
-
-// A listener for the literal loop: when each action of the Sequence starts and ends.
-class StepFrames : public SimulationListener {
- public:
-  void action_started(const Simulator& simulator, const bt::ActionNode& node) override {
-    (void)node;
-    starts.push_back(simulator.frame());
-  }
-  void action_ended(const Simulator& simulator, const bt::ActionNode& node,
-                    const ActionResult& result) override {
-    (void)node;
-    (void)result;
-    ends.push_back(simulator.frame());
-  }
-  std::vector<std::int64_t> starts, ends;
 };
 
 class Searcher {
@@ -88,7 +74,6 @@ class Searcher {
       instances_.emplace(name, type.factory());
     }
     initial_ = sim_.snapshot();
-    entities_ = search_detail::goal_entities(problem.model(), sim_.goals());
     result_.seed = problem.options().seed;
     result_.stats.strategy = strategy_name(options.strategy);
     for (const GoalProgress& goal : sim_.goals().goals()) {
@@ -139,8 +124,9 @@ class Searcher {
 
   int estimate(const Node& node, const WorldState& world) const {
     return search_detail::open_goal_steps(problem_.model(), node.state.goals, node.state.mind,
-                                          world, sim_.agent());
+                                          world, sim_.agent(), failed_concealments_);
   }
+  int estimate(const Node& node) const { return estimate(node, node.state.mind.believed()); }
 
   // Stops for a counted budget first (deterministic); the wall clock and Ctrl-C only as safety.
   bool stopped() {
@@ -164,14 +150,16 @@ class Searcher {
     const ActionQuery query{sim_.scene_ptr(), sim_.agent(), &node.state.mind.believed(), sim_.dt(),
                             &sim_.services()};
     std::vector<Candidate> list;
+    // Goals already decided (an `eventually` met) no longer make a candidate relevant.
+    const Entities entities = search_detail::goal_entities(problem_.model(), node.state.goals);
     for (const std::string& name : types_) {
       const Action& action = *instances_.at(name);
       const ActionType& type = problem_.registry().at(name);
       if (!action.applicable(query).applicable) continue;
       for (const ActionParams& params : all_valid_parameters(action, query)) {
-        Candidate candidate{&type, params, 0, 0};
+        Candidate candidate{&type, params, 0, 0, {}};
         if (options_.relevance != Relevance::kOff &&
-            !search_detail::relevant(type, params, problem_.model(), entities_, sim_.agent(),
+            !search_detail::relevant(type, params, problem_.model(), entities, sim_.agent(),
                                      node.state.mind.believed())) {
           if (options_.relevance == Relevance::kPrune) continue;
           candidate.tier = 1;
@@ -181,6 +169,7 @@ class Searcher {
           apply_expectation(e, expected);
         }
         candidate.estimate = estimate(node, expected);
+        candidate.expected = std::move(expected);
         list.push_back(std::move(candidate));
       }
     }
@@ -201,6 +190,10 @@ class Searcher {
       if (!sim_.goals().any_failed()) return false;
       out.end = End::kViolated;
       out.frame = sim_.frame();
+      if (search_detail::learn_failed_concealments(problem_.model(), sim_.goals(), sim_.world(),
+                                                   sim_.agent(), failed_concealments_)) {
+        ++lessons_;
+      }
       return true;
     };
     while (status == bt::Status::kRunning) {
@@ -210,8 +203,8 @@ class Searcher {
       if (violated()) return out;
       if (frames > options_.max_action_frames) {
         out.end = End::kTooLong;
-        out.reason = "still running after " + std::to_string(options_.max_action_frames) +
-                     " frames";
+        out.reason =
+            "still running after " + std::to_string(options_.max_action_frames) + " frames";
         return out;
       }
       if (result_.stats.frames >= options_.max_frames) {
@@ -228,6 +221,7 @@ class Searcher {
     }
     auto next = std::make_shared<Node>();
     next->state = sim_.snapshot();
+    next->parent = parent.weak_from_this().lock();  // none for the literal loop's stand-in
     next->steps = parent.steps;
     next->steps.push_back(PlanStep{candidate.type->name, candidate.params, start, sim_.frame()});
     sim_.settle();
@@ -247,8 +241,9 @@ class Searcher {
 
   Outcome simulate_from_snapshot(const Node& parent, const Candidate& candidate) {
     sim_.restore(parent.state);
-    sim_.set_tree(bt::Tree(candidate.type->name,
-                           bt::action(problem_.registry(), candidate.type->name, candidate.params)));
+    sim_.set_tree(
+        bt::Tree(candidate.type->name,
+                 bt::action(problem_.registry(), candidate.type->name, candidate.params)));
     const std::int64_t start = parent.initial ? sim_.frame() + 1 : sim_.frame();
     const bt::Status status = parent.initial ? sim_.advance() : sim_.tick_in_frame();
     return finish_action(parent, candidate, start, status);
@@ -282,41 +277,37 @@ class Searcher {
     return finish_action(start_node, candidate, frames.starts.back(), status);
   }
 
-  // Simulates `steps` from the start as one Sequence; true when the tree succeeds and every goal
-  // is met. The steps' frames are set to those of this run.
-  bool meets_goals_from_start(std::vector<PlanStep>& steps) {
-    sim_.restore(initial_);
-    sim_.set_tree(sequence_tree(steps, problem_.registry(), "check"));
-    StepFrames frames;
-    sim_.add_listener(&frames);
-    while (!sim_.idle() && !sim_.goals().any_failed()) {
-      sim_.step();
-      ++result_.stats.frames;
-    }
-    sim_.remove_listener(&frames);
-    if (sim_.goals().any_failed() || sim_.tree().status() != bt::Status::kSuccess) {
-      return false;
-    }
-    GoalTracker ended = sim_.goals();
-    ended.finish(sim_.frame());
-    if (count_met(ended) != static_cast<int>(ended.goals().size())) return false;
-    for (std::size_t i = 0; i < steps.size() && i < frames.starts.size(); ++i) {
-      steps[i].start_frame = frames.starts[i];
-      steps[i].end_frame = i < frames.ends.size() ? frames.ends[i] : -1;
-    }
-    return true;
+  // The boundaries of the found plan, from the start to its end; empty when some are not kept
+  // (the literal loop keeps none).
+  std::vector<BoundaryPtr> found_chain() const {
+    std::vector<BoundaryPtr> chain;
+    for (NodePtr node = found_; node; node = node->parent) chain.push_back(node);
+    std::reverse(chain.begin(), chain.end());
+    if (chain.size() != result_.steps.size() + 1 || !chain.front()->initial) chain.clear();
+    return chain;
   }
 
   // A found plan loses every action it does not need: each in turn is left out, and the plan
-  // without it is kept when it still meets every goal (from the start, for every motion sample).
+  // without it is kept when it still meets every goal (for every motion sample). The plan
+  // without step i is simulated from the boundary before step i, which it shares with the plan
+  // (from the start when the search did not keep the boundaries).
   void minimise() {
     std::vector<PlanStep>& steps = result_.steps;
+    std::vector<BoundaryPtr> chain = found_chain();
     for (std::size_t i = 0; i < steps.size() && steps.size() > 1;) {
       std::vector<PlanStep> shorter = steps;
       shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(i));
       ++result_.stats.minimise_checks;
-      if (meets_goals_from_start(shorter) && holds_for_motion_samples(shorter)) {
+      std::vector<BoundaryPtr> trial(
+          chain.begin(), chain.begin() + static_cast<std::ptrdiff_t>(chain.empty() ? 0 : i + 1));
+      long long& frames = result_.stats.frames;
+      const bool met = chain.empty() ? search_detail::meets_goals_from_start(
+                                           sim_, initial_, problem_.registry(), shorter, frames)
+                                     : search_detail::meets_goals_from(sim_, problem_.registry(),
+                                                                       shorter, trial, i, frames);
+      if (met && holds_for_motion_samples(shorter)) {
         steps = shorter;
+        if (!chain.empty()) chain = std::move(trial);
       } else {
         ++i;
       }
@@ -355,13 +346,16 @@ class Searcher {
     if (out.met && !holds_for_motion_samples(out.steps)) out.met = false;
     // A state reached before (by a sequence tried earlier) is not expanded again.
     if (!out.met && out.end == End::kContinues &&
-        !seen_.insert(search_detail::state_key(out.node->state.mind.believed(),
-                                               out.node->state.goals)).second) {
+        !seen_
+             .insert(
+                 search_detail::state_key(out.node->state.mind.believed(), out.node->state.goals))
+             .second) {
       out.end = End::kRepeats;
       ++stats.repeated_states;
     }
     if (out.met) {
       result_.found = true;
+      found_ = out.node;
       result_.steps = out.steps;
       result_.goals_met = out.goals_met;
     } else {
@@ -372,9 +366,9 @@ class Searcher {
         best_steps_ = out.steps;
       }
     }
-    if (progress_ && stats.simulations % kProgressEvery == 0) {
-      progress_(SearchProgress{stats, depth, best_goals_met_,
-                               static_cast<int>(result_.fates.size())});
+    if (progress_ && stats.simulations % kProgressEvery == 1) {  // the first, then every 16th
+      progress_(
+          SearchProgress{stats, depth, best_goals_met_, static_cast<int>(result_.fates.size())});
     }
     return out;
   }
@@ -419,37 +413,59 @@ class Searcher {
   // Lazy best-first: a boundary is expanded into its candidates without simulating them; a
   // candidate is simulated when it comes first. Priority: simulated seconds plus the estimate
   // (kSecondsPerStep per action still needed); ties in the order they were made.
+  //
+  // What the search learns (failed concealments) only raises estimates; an entry queued before
+  // the last lesson has its priority worked out again when it comes first, and goes back into
+  // the queue if it rose.
   void best_first(const NodePtr& root) {
     struct Entry {
       double f;
       long long order;
       NodePtr node;
       std::shared_ptr<Candidate> candidate;  // null: expand `node`
+      int tier = 0;                          // of the candidate, or of the one that made `node`
+      long long lessons = 0;                 // lessons_ when f was worked out
     };
     const auto later = [](const Entry& a, const Entry& b) {
       return a.f != b.f ? a.f > b.f : a.order > b.order;
     };
+    const auto priority = [this](const Entry& e) {
+      if (!e.candidate)
+        return cost(*e.node) + estimate(*e.node) * kSecondsPerStep + e.tier * 1000.0;
+      return cost(*e.node) + kGuessActionSeconds + kSecondsPerAction +
+             estimate(*e.node, e.candidate->expected) * kSecondsPerStep + e.tier * 1000.0;
+    };
     std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
     long long order = 0;
-    open.push(Entry{cost(*root) + root->h * kSecondsPerStep, order++, root, nullptr});
+    open.push(Entry{cost(*root) + root->h * kSecondsPerStep, order++, root, nullptr, 0, lessons_});
     while (!open.empty() && !stopped()) {
-      const Entry entry = open.top();
+      Entry entry = open.top();
       open.pop();
+      if (entry.lessons != lessons_) {
+        const double f = priority(entry);
+        entry.lessons = lessons_;
+        if (f > entry.f) {
+          entry.f = f;
+          open.push(std::move(entry));
+          continue;
+        }
+      }
       if (!entry.candidate) {
         if (static_cast<int>(entry.node->steps.size()) >= options_.max_depth) continue;
         for (Candidate& candidate : candidates(*entry.node)) {
           const double f = cost(*entry.node) + kGuessActionSeconds + kSecondsPerAction +
                            candidate.estimate * kSecondsPerStep + candidate.tier * 1000.0;
-          open.push(Entry{f, order++, entry.node, std::make_shared<Candidate>(std::move(candidate))});
+          const int tier = candidate.tier;
+          open.push(Entry{f, order++, entry.node, std::make_shared<Candidate>(std::move(candidate)),
+                          tier, lessons_});
         }
         continue;
       }
       const Outcome out = attempt(*entry.node, *entry.candidate);
       if (result_.found) return;
       if (out.end == End::kContinues) {
-        open.push(Entry{cost(*out.node) + out.node->h * kSecondsPerStep +
-                            entry.candidate->tier * 1000.0,
-                        order++, out.node, nullptr});
+        open.push(Entry{cost(*out.node) + out.node->h * kSecondsPerStep + entry.tier * 1000.0,
+                        order++, out.node, nullptr, entry.tier, lessons_});
       }
     }
   }
@@ -461,10 +477,12 @@ class Searcher {
   Simulator::Snapshot initial_;
   std::vector<std::string> types_;
   std::map<std::string, std::unique_ptr<Action>> instances_;
-  Entities entities_;
   SearchResult result_;
   std::vector<PlanStep> best_steps_;
-  std::unordered_set<std::uint64_t> seen_;  // state keys of the boundaries reached
+  std::unordered_set<std::uint64_t> seen_;                 // state keys of the boundaries reached
+  search_detail::FailedConcealments failed_concealments_;  // learnt from broken goals
+  NodePtr found_;                                          // the boundary at the found plan's end
+  long long lessons_ = 0;  // how many times failed_concealments_ grew
   int best_goals_met_ = 0;
   Clock::time_point started_;
 };

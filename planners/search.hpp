@@ -42,12 +42,12 @@ enum class Relevance {
 /// What the search is given besides the problem.
 struct SearchOptions {
   SearchStrategy strategy = SearchStrategy::kBestFirst;
-  int max_depth = 8;                  ///< actions in one sequence at most
-  long long max_sequences = 3000;     ///< sequences simulated at most (the budget that decides)
-  long long max_frames = 3'000'000;   ///< frames simulated at most, all sequences together
+  int max_depth = 8;                 ///< actions in one sequence at most
+  long long max_sequences = 3000;    ///< sequences simulated at most (the budget that decides)
+  long long max_frames = 3'000'000;  ///< frames simulated at most, all sequences together
   std::int64_t max_action_frames = 30 * 120;  ///< one action still running after these fails
-  double time_limit_s = 300;          ///< wall-time safety limit only: reported when it stops
-  int motion_samples = 1;             ///< motion seeds a candidate must hold for (see below)
+  double time_limit_s = 300;  ///< wall-time safety limit only: reported when it stops
+  int motion_samples = 1;     ///< motion seeds a candidate must hold for (see below)
   Relevance relevance = Relevance::kOrder;
   /// The action types the search may use; empty: every type in the problem's registry.
   std::vector<std::string> actions;
@@ -87,11 +87,11 @@ struct GoalFate {
   std::int64_t earliest_violation_frame = -1;
 };
 
-/// Called now and then while searching (about every 16 simulations).
+/// Called now and then while searching (after the first simulation, then every 16).
 struct SearchProgress {
   const SearchStats& stats;
-  int depth = 0;               ///< of the sequence just simulated
-  int best_goals_met = 0;      ///< goals met by the closest sequence so far
+  int depth = 0;           ///< of the sequence just simulated
+  int best_goals_met = 0;  ///< goals met by the closest sequence so far
   int goals = 0;
 };
 using ProgressCallback = std::function<void(const SearchProgress&)>;

@@ -7,12 +7,14 @@
 #include "engine/goals/compile.hpp"
 #include "engine/goals/evaluate.hpp"
 #include "engine/model/robot_model.hpp"
+#include "planners/search_samples.hpp"
 
 namespace selfsim::search_detail {
 
 namespace {
 
-constexpr double kNavigateDistance = 1.0;  // metres: the farthest ring navigate stands on
+constexpr double kNavigateDistance = 1.0;   // metres: the farthest ring navigate stands on
+constexpr double kPostureTolerance = 1e-6;  // radians: an arm at a named posture (as `posture`)
 
 void add_entity(const EntityRef& entity, Entities& entities) {
   if (entity.index >= 0) entities.insert({static_cast<int>(entity.kind), entity.index});
@@ -120,12 +122,97 @@ int steps(const CompiledClause& clause, const SceneModel& scene, const Mind& roo
   return 1;
 }
 
+// The objects a sight clause is about: `A sees O`, or the objects of the facts `A sees P` names.
+void sight_objects(const CompiledClause& clause, std::vector<int>& objects) {
+  if (clause.kind == Clause::Kind::kFact) {
+    for (const EntityRef& arg : clause.args) {
+      if (arg.kind == EntityRef::Kind::kObject && arg.index >= 0) objects.push_back(arg.index);
+    }
+  }
+  if (clause.kind == Clause::Kind::kAttitude && clause.object) {
+    objects.push_back(clause.object->index);
+  }
+  for (const CompiledClausePtr& operand : clause.operands) sight_objects(*operand, objects);
+}
+
+// The objects a goal that forbids being seen is about (search_samples.hpp), or none.
+std::vector<int> hidden_objects(const GoalProgress& goal) {
+  std::vector<int> objects;
+  if (goal.clause && forbids_being_seen(goal)) sight_objects(*goal.clause, objects);
+  return objects;
+}
+
+// The named posture (an index into the robot's postures) the arm of `hand` is at, or -1.
+int named_posture(const RobotModel& robot, const AgentState& me, int hand) {
+  const std::vector<int>& indices = robot.hands()[hand].arm_q_indices;
+  for (std::size_t p = 0; p < robot.postures().size(); ++p) {
+    const RobotPosture& posture = robot.postures()[p];
+    if (posture.hand != hand) continue;
+    bool same = true;
+    for (std::size_t k = 0; k < indices.size() && same; ++k) {
+      same = std::abs(me.joints[indices[k]] - posture.arm_values[k]) <= kPostureTolerance;
+    }
+    if (same) return static_cast<int>(p);
+  }
+  return -1;
+}
+
+// The hand of the acting robot holding `object`, or -1.
+int holding_hand(const RobotModel& robot, const WorldState& world, int object, int agent) {
+  const ObjectState& state = world.objects[object];
+  if (state.holder != agent || state.hand < 0) return -1;
+  return state.hand < static_cast<int>(robot.hands().size()) ? state.hand : -1;
+}
+
+// The objects that open goals want somewhere they are not: `O in R` facts, anywhere in a pending
+// `finally`/`eventually` goal, that do not hold in `world`.
+void objects_to_move(const CompiledClause& clause, const SceneModel& scene, const WorldState& world,
+                     std::vector<int>& objects) {
+  if (clause.kind == Clause::Kind::kFact) {
+    if (clause.relation == Relation::kIn && clause.args[0].kind == EntityRef::Kind::kObject &&
+        clause.args[0].index >= 0 && !fact_holds_in(clause, scene, world)) {
+      objects.push_back(clause.args[0].index);
+    }
+    return;
+  }
+  for (const CompiledClausePtr& operand : clause.operands) {
+    objects_to_move(*operand, scene, world, objects);
+  }
+}
+
+// 1 when the goal forbids a sight of an object the robot carries, or is to carry (an open goal
+// wants it elsewhere), and it is not carried in an arm at one of the robot's named postures, or
+// only at one that failed to hide it (docs/planning.md, "The estimate"); else 0.
+int concealment_steps(const GoalProgress& goal, const GoalTracker& goals, const SceneModel& scene,
+                      const WorldState& world, int agent, const FailedConcealments& failed) {
+  const RobotModel* robot = scene.agents[agent].robot.get();
+  const std::vector<int> objects = hidden_objects(goal);
+  if (robot == nullptr || robot->postures().empty() || objects.empty()) return 0;
+  std::vector<int> moved;
+  for (const GoalProgress& other : goals.goals()) {
+    if (other.status != GoalStatus::kPending || !other.clause) continue;
+    if (other.modality == Modality::kFinally || other.modality == Modality::kEventually) {
+      objects_to_move(*other.clause, scene, world, moved);
+    }
+  }
+  for (int object : objects) {
+    const int hand = holding_hand(*robot, world, object, agent);
+    if (hand < 0) {
+      if (std::find(moved.begin(), moved.end(), object) != moved.end()) return 1;
+      continue;
+    }
+    const int posture = named_posture(*robot, world.agents[agent], hand);
+    if (posture < 0 || failed.count({object, hand, posture}) > 0) return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Entities goal_entities(const SceneModel& scene, const GoalTracker& goals) {
   Entities entities;
   for (const GoalProgress& goal : goals.goals()) {
-    if (goal.clause) collect(scene, *goal.clause, entities);
+    if (goal.clause && goal.status == GoalStatus::kPending) collect(scene, *goal.clause, entities);
   }
   return entities;
 }
@@ -160,14 +247,33 @@ bool relevant(const ActionType& type, const ActionParams& params, const SceneMod
 }
 
 int open_goal_steps(const SceneModel& scene, const GoalTracker& goals, const Mind& root,
-                    const WorldState& world, int agent) {
+                    const WorldState& world, int agent, const FailedConcealments& failed) {
   int total = 0;
   for (const GoalProgress& goal : goals.goals()) {
     if (goal.status == GoalStatus::kSatisfied || !goal.clause) continue;
-    if (goal.modality == Modality::kAlways || goal.modality == Modality::kNever) continue;
+    if (goal.modality == Modality::kAlways || goal.modality == Modality::kNever) {
+      total += concealment_steps(goal, goals, scene, world, agent, failed);
+      continue;
+    }
     total += steps(*goal.clause, scene, root, world, agent);
   }
   return total;
+}
+
+bool learn_failed_concealments(const SceneModel& scene, const GoalTracker& goals,
+                               const WorldState& world, int agent, FailedConcealments& failed) {
+  const RobotModel* robot = scene.agents[agent].robot.get();
+  if (robot == nullptr) return false;
+  bool learnt = false;
+  for (const GoalProgress& goal : goals.goals()) {
+    if (goal.status != GoalStatus::kFailed) continue;
+    for (int object : hidden_objects(goal)) {
+      const int hand = holding_hand(*robot, world, object, agent);
+      const int posture = hand < 0 ? -1 : named_posture(*robot, world.agents[agent], hand);
+      if (posture >= 0) learnt |= failed.insert({object, hand, posture}).second;
+    }
+  }
+  return learnt;
 }
 
 std::uint64_t state_key(const WorldState& world, const GoalTracker& goals) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "engine/action/ports.hpp"
@@ -27,6 +28,10 @@ Entities goal_entities(const SceneModel& scene, const GoalTracker& goals);
 bool relevant(const ActionType& type, const ActionParams& params, const SceneModel& scene,
               const Entities& entities, int agent, const WorldState& world);
 
+/// Named postures the search saw fail to hide an object: (object, hand, index into the robot's
+/// postures). The search learns them as it goes (learn_failed_concealments).
+using FailedConcealments = std::set<std::tuple<int, int, int>>;
+
 /// The estimate of the actions still needed for the goals not met if the sequence ended now,
 /// counted on the robot's believed `world` (which may carry an action's stated expectations)
 /// and the minds of `root` (docs/planning.md, "The estimate"):
@@ -34,9 +39,19 @@ bool relevant(const ActionType& type, const ActionParams& params, const SceneMod
 ///   when the robot stands farther than 1 m from R's centre; `A carries O`: 1; `X near Y`: 1;
 ///   an attitude (`knows`, `believes`, `sees`, `not-sees`) not holding: 1 + what its inner
 ///   clause needs; `not`: 1; `and`: the sum; `or`: the least. `always`/`never` goals not yet
-///   broken need nothing; `finally`/`eventually` goals need their clause's count.
+///   broken need nothing, except a goal that forbids being seen (`not-sees`, `never ... sees`):
+///   1 while an object it is about is carried by the robot, or is to be carried (an open
+///   `O in R` does not hold), and not in an arm at one of the robot's named postures, or only
+///   at one in `failed`; `finally`/`eventually` goals need their clause's count.
 int open_goal_steps(const SceneModel& scene, const GoalTracker& goals, const Mind& root,
-                    const WorldState& world, int agent);
+                    const WorldState& world, int agent,
+                    const FailedConcealments& failed = FailedConcealments());
+
+/// After a sequence was cut because a goal that forbids being seen broke, on the frame `world`
+/// and `goals` show: every named posture in which the robot carried, on that frame, an object
+/// the broken goal is about joins `failed`. True when one was new.
+bool learn_failed_concealments(const SceneModel& scene, const GoalTracker& goals,
+                               const WorldState& world, int agent, FailedConcealments& failed);
 
 /// What makes two action boundaries the same state for the search: the robot's believed world
 /// (every agent's base to 1 cm and 0.01 rad, joints and gazes to 0.01 rad, who holds which object
