@@ -9,20 +9,21 @@
 #include "dsl/parser.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/goals/evaluate.hpp"
+#include "engine/model/robot_model.hpp"
+#include "engine/model/seeds.hpp"
 #include "engine/sim/action_log.hpp"
 #include "engine/sim/problem.hpp"
 #include "planners/motion.hpp"
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
-#include "engine/model/robot_model.hpp"
 #include "planners/search_estimate.hpp"
 #include "planners/search_samples.hpp"
-#include "engine/model/seeds.hpp"
 
 namespace selfsim {
 namespace {
 
-const std::string kScene = std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json";
+const std::string kScene =
+    std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json";
 
 // A problem on the competitive game with `goals` (goal-language text of one set).
 struct Planning {
@@ -69,7 +70,8 @@ std::string steps_text(const SearchResult& result) {
 
 int object_region(const Simulator& simulator, const std::string& id) {
   const SceneModel& scene = simulator.scene();
-  return region_of(scene, simulator.world(), EntityRef{EntityRef::Kind::kObject, scene.find_object(id)});
+  return region_of(scene, simulator.world(),
+                   EntityRef{EntityRef::Kind::kObject, scene.find_object(id)});
 }
 
 }  // namespace
@@ -202,12 +204,13 @@ TEST_CASE("relevance: parameters naming what no goal names are not relevant", "[
                                 robot, simulator.world()));
   CHECK_FALSE(search_detail::relevant(grab, {{"object", "football"}, {"hand", "right"}}, scene,
                                       entities, robot, simulator.world()));
-  CHECK(search_detail::relevant(navigate, {{"region", "robot_goal"}}, scene, entities, robot, simulator.world()));
-  CHECK_FALSE(
-      search_detail::relevant(navigate, {{"region", "human_goal"}}, scene, entities, robot, simulator.world()));
+  CHECK(search_detail::relevant(navigate, {{"region", "robot_goal"}}, scene, entities, robot,
+                                simulator.world()));
+  CHECK_FALSE(search_detail::relevant(navigate, {{"region", "human_goal"}}, scene, entities, robot,
+                                      simulator.world()));
   // A free hand matters while an object the goals name is not held; a posture names nothing.
-  CHECK(search_detail::relevant(posture, {{"hand", "left"}, {"posture", "behind"}}, scene,
-                                entities, robot, simulator.world()));
+  CHECK(search_detail::relevant(posture, {{"hand", "left"}, {"posture", "behind"}}, scene, entities,
+                                robot, simulator.world()));
   WorldState holding = simulator.world();
   const int cylinder = scene.find_object("cylinder");
   const int right = scene.agents[robot].robot->find_hand("right");
@@ -246,6 +249,52 @@ TEST_CASE("the estimate counts the actions a world fact still needs", "[search]"
   world.agents[robot].base = Pose2{1.2, 0.9, -1.5707963};
   CHECK(search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot) ==
         1);
+}
+
+TEST_CASE("the estimate counts hiding what a goal forbids being seen, and learns", "[search]") {
+  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder");
+  const SceneModel& scene = planning.problem.model();
+  const Simulator simulator = planning.problem.simulator();
+  const int robot = scene.find_agent("robot");
+  const int cylinder = scene.find_object("cylinder");
+  const RobotModel& model = *scene.agents[robot].robot;
+  const int right = model.find_hand("right");
+  const auto steps = [&](const WorldState& world, const search_detail::FailedConcealments& f) {
+    return search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot,
+                                          f);
+  };
+  search_detail::FailedConcealments failed;
+  WorldState world = simulator.world();
+  // To be carried, so to be hidden: grab, navigate, place, and a posture to carry it in.
+  CHECK(steps(world, failed) == 4);
+  world.objects[cylinder].holder = robot;
+  world.objects[cylinder].hand = right;
+  world.agents[robot].held[right] = cylinder;
+  const std::vector<int>& arm = model.hands()[right].arm_q_indices;
+  for (int q : arm) world.agents[robot].joints[q] += 0.3;  // where a grab might leave it
+  CHECK(steps(world, failed) == 3);
+  int side = -1;
+  for (std::size_t p = 0; p < model.postures().size(); ++p) {
+    if (model.postures()[p].hand == right && model.postures()[p].name == "side")
+      side = static_cast<int>(p);
+  }
+  REQUIRE(side >= 0);
+  for (std::size_t k = 0; k < arm.size(); ++k)
+    world.agents[robot].joints[arm[k]] = model.postures()[side].arm_values[k];
+  CHECK(steps(world, failed) == 2);  // carried in a named posture
+  // A sequence cut by the goal while the cylinder was carried at `side`: side no longer counts.
+  CHECK_FALSE(
+      search_detail::learn_failed_concealments(scene, simulator.goals(), world, robot, failed));
+  GoalTracker cut = simulator.goals();
+  // The tracker has no setter: the goal is marked broken by hand, as on the frame it broke.
+  const_cast<GoalProgress&>(cut.goals()[1]).status = GoalStatus::kFailed;
+  CHECK(search_detail::learn_failed_concealments(scene, cut, world, robot, failed));
+  CHECK_FALSE(search_detail::learn_failed_concealments(scene, cut, world, robot, failed));
+  CHECK(steps(world, failed) == 3);
+  // Without such a goal nothing is counted for carrying.
+  Planning plain("cylinder in robot_goal");
+  CHECK(search_detail::open_goal_steps(scene, plain.problem.simulator().goals(), simulator.mind(),
+                                       world, robot, failed) == 2);
 }
 
 }  // namespace selfsim
