@@ -462,17 +462,20 @@ bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
     m.place_shapes(m.base_for_arm, m.q_for_arm);
     m.placed_for_arm = true;
   }
+  // parent * origin * motion, written out (the same products, inlined).
   for (int j : m.arm_chain) {
     const RobotJoint& joint = m.robot->joints()[j];
-    Pose motion = Pose::Identity();
-    if (joint.q_index >= 0) {
-      const double value = q[joint.q_index];
-      if (joint.type == RobotJoint::Type::kPrismatic)
-        motion.translation() = joint.axis * value;
-      else
-        motion.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
-    }
-    m.link_world[joint.child_link] = m.link_world[joint.parent_link] * joint.origin * motion;
+    const Pose& parent = m.link_world[joint.parent_link];
+    Pose& child = m.link_world[joint.child_link];
+    const Eigen::Matrix3d r = parent.linear() * joint.origin.linear();
+    child.translation() = parent.linear() * joint.origin.translation() + parent.translation();
+    child.linear() = r;
+    if (joint.q_index < 0) continue;
+    const double value = q[joint.q_index];
+    if (joint.type == RobotJoint::Type::kPrismatic)
+      child.translation() = r * (joint.axis * value) + child.translation();
+    else
+      child.linear() = r * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
   }
   for (const auto& s : m.shapes) {
     if (s.moving) s.place(m.link_world[s.link] * s.origin);
