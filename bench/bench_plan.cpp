@@ -1,6 +1,11 @@
 // The search on the paper's three conditions: plan time and sequences tried with each strategy
 // (a fresh motion planner each time, so motion planning is paid in full), and the paper's literal
-// loop (every sequence re-simulated from the start) against the snapshot search on the same goals.
+// loop (every sequence re-simulated from the start) against the snapshot search on the same goals,
+// with the motion cache and without it (the paper's loop has no memo of motions: each re-run
+// plans every motion again). Times are wall time and this thread's CPU time (what one core
+// spent, less disturbed by a busy machine).
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -18,16 +23,25 @@ const std::string kGame = std::string(SELFSIM_SOURCE_DIR) + "/examples/competiti
 
 struct Run {
   SearchResult result;
-  double ms = 0;
+  double ms = 0;      // wall
+  double cpu_ms = 0;  // this thread's CPU time
 };
 
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 Run plan(const std::string& goals, SearchStrategy strategy, const std::vector<std::string>& actions,
-         int max_depth, long long max_sequences) {
+         int max_depth, long long max_sequences, bool motion_cache = true) {
   ActionRegistry registry;
   register_builtin_actions(registry);
   Problem problem = Problem::load(kGame + "scene.json", registry);
   problem.load_goals(kGame + "game.goals", goals);
-  MotionPlanner planner(problem.scene().model, 1);
+  MotionSettings settings;
+  settings.use_cache = motion_cache;
+  MotionPlanner planner(problem.scene().model, 1, settings);
   problem.services().provide(&planner);
   SearchOptions options;
   options.strategy = strategy;
@@ -35,8 +49,10 @@ Run plan(const std::string& goals, SearchStrategy strategy, const std::vector<st
   options.max_depth = max_depth;
   options.max_sequences = max_sequences;
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_ms();
   Run run;
   run.result = search(problem, options);
+  run.cpu_ms = thread_cpu_ms() - cpu_start;
   run.ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return run;
@@ -44,35 +60,55 @@ Run plan(const std::string& goals, SearchStrategy strategy, const std::vector<st
 
 void print(const char* goals, const char* strategy, const Run& run) {
   const SearchStats& s = run.result.stats;
-  std::printf("%-6s %-20s %-9s %6zu actions %7lld sequences %9lld frames %9.1f ms%s%s\n", goals,
-              strategy, run.result.found ? "found" : "NOT FOUND", run.result.steps.size(),
-              s.simulations, s.frames, run.ms, s.stopped_by.empty() ? "" : "  stopped by ",
-              s.stopped_by.c_str());
+  std::printf(
+      "%-6s %-22s %-9s %2zu actions %5lld sequences %7lld frames %9.1f ms wall %9.1f ms cpu%s%s\n",
+      goals, strategy, run.result.found ? "found" : "NOT FOUND", run.result.steps.size(),
+      s.simulations, s.frames, run.ms, run.cpu_ms, s.stopped_by.empty() ? "" : "  stopped by ",
+      s.stopped_by.c_str());
 }
 
 }  // namespace
 
-int main() {
+// bench_plan [all | best-first | literal]: everything (the default), or one part.
+int main(int argc, char** argv) {
+  const std::string part = argc > 1 ? argv[1] : "all";
   std::printf("== each condition, each strategy (all built-in actions, depth 8, 3000 sequences)\n");
   for (const char* goals : {"open", "hide", "decoy"}) {
     for (SearchStrategy strategy : {SearchStrategy::kBestFirst, SearchStrategy::kDepthFirst,
                                     SearchStrategy::kIterativeDeepening}) {
+      if (part == "literal" || (part == "best-first" && strategy != SearchStrategy::kBestFirst))
+        continue;
       print(goals, strategy_name(strategy), plan(goals, strategy, {}, 8, 3000));
     }
   }
+  if (part == "best-first") return 0;
+  // The literal loop tries the sequences dfs tries, in the same order: the comparison holds on a
+  // budget of sequences too, when neither finds a plan (decoy: deeper sequences).
+  struct Comparison {
+    const char* goals;
+    int depth;
+    long long sequences;
+  };
   std::printf(
-      "\n== the literal loop against snapshots (dfs order; grab, navigate, place, posture;"
-      " depth 5, 300 sequences)\n");
-  for (const char* goals : {"open", "hide"}) {
+      "\n== the literal loop against snapshots (dfs order; grab, navigate, place, posture)\n");
+  for (const Comparison& c :
+       {Comparison{"open", 5, 300}, Comparison{"hide", 5, 300}, Comparison{"decoy", 7, 120}}) {
+    const char* goals = c.goals;
+    std::printf("-- %s: depth %d, %lld sequences at most\n", goals, c.depth, c.sequences);
     const std::vector<std::string> actions = {"grab", "navigate", "place", "posture"};
-    const Run snapshots = plan(goals, SearchStrategy::kDepthFirst, actions, 5, 300);
-    const Run literal = plan(goals, SearchStrategy::kLiteral, actions, 5, 300);
-    print(goals, "dfs (snapshots)", snapshots);
-    print(goals, "literal", literal);
-    std::printf("%-6s literal / snapshots: %.2fx the time, %.2fx the frames\n", goals,
-                literal.ms / snapshots.ms,
-                static_cast<double>(literal.result.stats.frames) /
-                    static_cast<double>(snapshots.result.stats.frames));
+    const Run snapshots = plan(goals, SearchStrategy::kDepthFirst, actions, c.depth, c.sequences);
+    const Run literal = plan(goals, SearchStrategy::kLiteral, actions, c.depth, c.sequences);
+    const Run paper = plan(goals, SearchStrategy::kLiteral, actions, c.depth, c.sequences, false);
+    print(goals, "dfs (snapshots, cache)", snapshots);
+    print(goals, "literal, motion cache", literal);
+    print(goals, "literal, no cache", paper);
+    const double frames = static_cast<double>(literal.result.stats.frames) /
+                          static_cast<double>(snapshots.result.stats.frames);
+    std::printf(
+        "%-6s literal with the cache / snapshots: %.2fx cpu, %.2fx wall, %.2fx the frames\n", goals,
+        literal.cpu_ms / snapshots.cpu_ms, literal.ms / snapshots.ms, frames);
+    std::printf("%-6s literal without it / snapshots:   %.2fx cpu, %.2fx wall (the same frames)\n",
+                goals, paper.cpu_ms / snapshots.cpu_ms, paper.ms / snapshots.ms);
   }
   return 0;
 }
