@@ -87,7 +87,7 @@ struct GoalFate {
   std::int64_t earliest_violation_frame = -1;
 };
 
-/// Called now and then while searching (about every 16 simulations).
+/// Called now and then while searching (after the first simulation, then every 16).
 struct SearchProgress {
   const SearchStats& stats;
   int depth = 0;           ///< of the sequence just simulated

@@ -251,6 +251,52 @@ TEST_CASE("the estimate counts the actions a world fact still needs", "[search]"
         1);
 }
 
+TEST_CASE("the estimate counts hiding what a goal forbids being seen, and learns", "[search]") {
+  Planning planning("cylinder in robot_goal; human not-sees robot carries cylinder");
+  const SceneModel& scene = planning.problem.model();
+  const Simulator simulator = planning.problem.simulator();
+  const int robot = scene.find_agent("robot");
+  const int cylinder = scene.find_object("cylinder");
+  const RobotModel& model = *scene.agents[robot].robot;
+  const int right = model.find_hand("right");
+  const auto steps = [&](const WorldState& world, const search_detail::FailedConcealments& f) {
+    return search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot,
+                                          f);
+  };
+  search_detail::FailedConcealments failed;
+  WorldState world = simulator.world();
+  // To be carried, so to be hidden: grab, navigate, place, and a posture to carry it in.
+  CHECK(steps(world, failed) == 4);
+  world.objects[cylinder].holder = robot;
+  world.objects[cylinder].hand = right;
+  world.agents[robot].held[right] = cylinder;
+  const std::vector<int>& arm = model.hands()[right].arm_q_indices;
+  for (int q : arm) world.agents[robot].joints[q] += 0.3;  // where a grab might leave it
+  CHECK(steps(world, failed) == 3);
+  int side = -1;
+  for (std::size_t p = 0; p < model.postures().size(); ++p) {
+    if (model.postures()[p].hand == right && model.postures()[p].name == "side")
+      side = static_cast<int>(p);
+  }
+  REQUIRE(side >= 0);
+  for (std::size_t k = 0; k < arm.size(); ++k)
+    world.agents[robot].joints[arm[k]] = model.postures()[side].arm_values[k];
+  CHECK(steps(world, failed) == 2);  // carried in a named posture
+  // A sequence cut by the goal while the cylinder was carried at `side`: side no longer counts.
+  CHECK_FALSE(
+      search_detail::learn_failed_concealments(scene, simulator.goals(), world, robot, failed));
+  GoalTracker cut = simulator.goals();
+  // The tracker has no setter: the goal is marked broken by hand, as on the frame it broke.
+  const_cast<GoalProgress&>(cut.goals()[1]).status = GoalStatus::kFailed;
+  CHECK(search_detail::learn_failed_concealments(scene, cut, world, robot, failed));
+  CHECK_FALSE(search_detail::learn_failed_concealments(scene, cut, world, robot, failed));
+  CHECK(steps(world, failed) == 3);
+  // Without such a goal nothing is counted for carrying.
+  Planning plain("cylinder in robot_goal");
+  CHECK(search_detail::open_goal_steps(scene, plain.problem.simulator().goals(), simulator.mind(),
+                                       world, robot, failed) == 2);
+}
+
 }  // namespace selfsim
 
 namespace selfsim {
