@@ -128,6 +128,7 @@ int planning_robot(const SceneModel& scene) {
 }
 
 int run_check(const CheckOptions& options) {
+  const InputScope scope(options.scene, "checking the scene");
   const Scene scene = load_scene(options.scene);
   std::string text = summary(*scene.model, scene.initial);
   text += start_collisions(scene, options.scene);

@@ -11,6 +11,7 @@
 
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "cli/plan_events.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
@@ -120,6 +121,7 @@ void show_progress(const SearchProgress& progress) {
 }
 
 int run_plan(const PlanOptions& options) {
+  const InputScope scope(options.goals, "planning for the goal file");
   SearchOptions search_options;
   const std::optional<SearchStrategy> strategy = strategy_from_name(options.strategy);
   if (!strategy) {
@@ -155,6 +157,10 @@ int run_plan(const PlanOptions& options) {
   }
   MotionPlanner planner(problem.scene().model, options.seed);
   problem.services().provide(&planner);
+  // A target that cannot be written is refused before the search, not after it.
+  for (const std::string* output : {&options.tree, &options.bt_xml, &options.trace}) {
+    if (!output->empty()) check_output_target(*output);
+  }
 
   const bool progress = isatty(STDERR_FILENO) == 1;
   std::signal(SIGINT, on_interrupt);
@@ -168,8 +174,13 @@ int run_plan(const PlanOptions& options) {
   const bt::Tree tree = plan_tree(result, registry, id);
   Simulator replay = problem.simulator();
   ActionLog log;
-  TraceRecorder trace;
-  if (!options.trace.empty()) replay.add_listener(&trace);
+  std::unique_ptr<OutputFile> trace_file;
+  std::unique_ptr<TraceWriter> trace;
+  if (!options.trace.empty()) {
+    trace_file = std::make_unique<OutputFile>(options.trace);
+    trace = std::make_unique<TraceWriter>(trace_file->stream());
+    replay.add_listener(trace.get());
+  }
   const bool replay_met = replay_plan(replay, tree, log, 30 * 600);
   if (result.found && !replay_met) {
     std::cerr << "selfsim plan: warning: the plan did not meet its goals when simulated again; "
@@ -183,8 +194,9 @@ int run_plan(const PlanOptions& options) {
   if (!options.bt_xml.empty()) {
     write_file_atomically(options.bt_xml, bt::save_tree_xml(tree, &registry));
   }
-  if (!options.trace.empty()) {
-    write_file_atomically(options.trace, trace.trace_json(replay, log.records()).dump());
+  if (trace) {
+    trace->finish(replay, log.records());
+    trace_file->commit();
   }
   if (options.json) {
     std::cout << plan.dump(2) << "\n";

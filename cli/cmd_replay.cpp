@@ -20,6 +20,7 @@ struct ReplayOptions {
 };
 
 int run_replay(const ReplayOptions& options) {
+  const InputScope scope(options.events, "replaying the event script");
   const Scene scene = load_scene(options.scene);
   const EventScript script = load_event_script(options.events);
   std::vector<Question> extra;

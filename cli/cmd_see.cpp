@@ -99,6 +99,7 @@ std::string as_text(const nlohmann::json& report) {
 }
 
 int run_see(const SeeOptions& options) {
+  const InputScope scope(options.scene, "perceiving the scene");
   const Scene scene = load_scene(options.scene);
   const SceneModel& model = *scene.model;
   std::vector<int> observers;

@@ -12,6 +12,7 @@
 
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/numbers.hpp"
 #include "engine/sim/action_log.hpp"
@@ -98,6 +99,7 @@ std::string text_report(const nlohmann::ordered_json& report, const SimulateOpti
 }
 
 int run_simulate(SimulateOptions options) {
+  const InputScope scope(options.tree, "simulating the tree");
   // The trace must not replace an input (a slip of the command line would destroy it).
   for (const std::string& input : {options.scene, options.tree, options.goals}) {
     std::error_code error;
@@ -125,9 +127,15 @@ int run_simulate(SimulateOptions options) {
   Simulator simulator = problem.simulator();
   simulator.set_tree(tree);
   ActionLog log;
-  TraceRecorder trace;
   simulator.add_listener(&log);
-  if (!options.trace.empty()) simulator.add_listener(&trace);
+  // The trace goes to its file frame by frame (a long run must not fill the memory).
+  std::unique_ptr<OutputFile> trace_file;
+  std::unique_ptr<TraceWriter> trace;
+  if (!options.trace.empty()) {
+    trace_file = std::make_unique<OutputFile>(options.trace);
+    trace = std::make_unique<TraceWriter>(trace_file->stream());
+    simulator.add_listener(trace.get());
+  }
 
   const auto started = std::chrono::steady_clock::now();
   const RunStatus run = simulator.run_until_idle(options.max_frames);
@@ -141,8 +149,9 @@ int run_simulate(SimulateOptions options) {
 
   nlohmann::ordered_json report = report_json(simulator, log.records());
   if (run == RunStatus::kFrameLimit) report["stopped_at_frame_limit"] = options.max_frames;
-  if (!options.trace.empty()) {
-    write_file_atomically(options.trace, trace.trace_json(simulator, log.records()).dump());
+  if (trace) {
+    trace->finish(simulator, log.records());
+    trace_file->commit();
   }
   if (options.json) {
     std::cout << report.dump(2) << "\n";

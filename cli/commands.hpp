@@ -18,14 +18,30 @@ void add_replay_command(CLI::App& app, CommandBody& body);
 void add_simulate_command(CLI::App& app, CommandBody& body);
 void add_plan_command(CLI::App& app, CommandBody& body);
 
+/// The input a command is working on, named in the error when memory runs out (main.cpp):
+/// `FILE: error: out of memory while DOING`. Scopes nest; the innermost one that the exception
+/// left is named.
+class InputScope {
+ public:
+  InputScope(std::string file, std::string doing);
+  ~InputScope();
+  InputScope(const InputScope&) = delete;
+  InputScope& operator=(const InputScope&) = delete;
+  /// The message for the innermost scope open ("" when none is).
+  static std::string out_of_memory_message();
+
+ private:
+  std::string file_;
+  std::string doing_;
+  const InputScope* outer_;
+  int exceptions_;  // uncaught when opened: more when closed means an exception left it
+};
+
 /// Refuses an empty option value: `--agent ""` must not quietly mean "every agent".
 inline CLI::Validator non_empty() {
   return CLI::Validator(
       [](std::string& value) { return value.empty() ? std::string("must not be empty") : ""; }, "",
       "NONEMPTY");
 }
-
-/// Writes `text` to `path` all at once (temporary file, then rename): never a half-written file.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace selfsim::cli

@@ -104,8 +104,10 @@ bool TraceRecorder::frame_done(const Simulator& simulator) {
   return true;
 }
 
-ordered_json TraceRecorder::trace_json(const Simulator& simulator,
-                                       const std::vector<ActionRecord>& actions) const {
+namespace {
+
+// The trace's opening members, before `frames`.
+ordered_json trace_header(const Simulator& simulator) {
   const SceneModel& scene = simulator.scene();
   ordered_json out;
   out["format"] = "selfsim-trace";
@@ -122,11 +124,43 @@ ordered_json TraceRecorder::trace_json(const Simulator& simulator,
     statics.push_back(shape_json(scene, placed));
   }
   out["static_shapes"] = statics;
+  return out;
+}
+
+ordered_json records_json(const std::vector<ActionRecord>& actions) {
   ordered_json records = ordered_json::array();
   for (const ActionRecord& record : actions) records.push_back(record_json(record));
-  out["actions"] = records;
+  return records;
+}
+
+}  // namespace
+
+ordered_json TraceRecorder::trace_json(const Simulator& simulator,
+                                       const std::vector<ActionRecord>& actions) const {
+  ordered_json out = trace_header(simulator);
   out["frames"] = frames_;
+  out["actions"] = records_json(actions);
   return out;
+}
+
+void TraceWriter::begin(const Simulator& simulator) {
+  std::string header = trace_header(simulator).dump();
+  header.pop_back();  // the closing brace: the members that follow are written as they come
+  out_ << header << ",\"frames\":[";
+  begun_ = true;
+}
+
+bool TraceWriter::frame_done(const Simulator& simulator) {
+  if (!begun_) begin(simulator);
+  if (frames_ > 0) out_ << ',';
+  out_ << frame_json(simulator).dump();
+  ++frames_;
+  return true;
+}
+
+void TraceWriter::finish(const Simulator& simulator, const std::vector<ActionRecord>& actions) {
+  if (!begun_) begin(simulator);
+  out_ << "],\"actions\":" << records_json(actions).dump() << '}';
 }
 
 }  // namespace selfsim

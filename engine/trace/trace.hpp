@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <vector>
 
 #include "engine/sim/action_log.hpp"
@@ -24,20 +25,41 @@ nlohmann::ordered_json frame_json(const Simulator& simulator);
 nlohmann::ordered_json report_json(const Simulator& simulator,
                                    const std::vector<ActionRecord>& actions);
 
-/// Records every frame while attached to a simulator (Simulator::add_listener), outside its
-/// snapshots: the trace of `selfsim simulate --trace`.
+/// Keeps every frame in memory while attached to a simulator (Simulator::add_listener), outside
+/// its snapshots: for tests and short runs (a frame of the competitive game is tens of KB).
 class TraceRecorder : public SimulationListener {
  public:
   bool frame_done(const Simulator& simulator) override;
   /// Frames recorded so far.
   const std::vector<nlohmann::ordered_json>& frames() const { return frames_; }
   void clear();
-  /// The trace file's JSON: the scene's static shapes once, `actions`, then every frame.
+  /// The trace file's JSON: the scene's static shapes once, every frame, then `actions`.
   nlohmann::ordered_json trace_json(const Simulator& simulator,
                                     const std::vector<ActionRecord>& actions) const;
 
  private:
   std::vector<nlohmann::ordered_json> frames_;
+};
+
+/// Writes the trace to `out` as frames are made, keeping none of them: the text of
+/// TraceRecorder::trace_json(...).dump(), byte for byte, in memory that does not grow with the
+/// run (the trace of `selfsim simulate --trace` and `selfsim plan --trace`). Attach it before
+/// the first frame and call finish() once after the last.
+class TraceWriter : public SimulationListener {
+ public:
+  explicit TraceWriter(std::ostream& out) : out_(out) {}
+  bool frame_done(const Simulator& simulator) override;
+  /// Writes `actions` and closes the JSON; the header too when no frame was made.
+  void finish(const Simulator& simulator, const std::vector<ActionRecord>& actions);
+  /// Frames written so far.
+  long long frames() const { return frames_; }
+
+ private:
+  void begin(const Simulator& simulator);
+
+  std::ostream& out_;
+  long long frames_ = 0;
+  bool begun_ = false;
 };
 
 }  // namespace selfsim

@@ -1,5 +1,6 @@
 // The hypothetical robot: the frame loop, the action timeline, expectations, snapshots, goals.
 #include <catch2/catch.hpp>
+#include <sstream>
 
 #include "dsl/parser.hpp"
 #include "engine/model/bodies.hpp"
@@ -289,4 +290,34 @@ TEST_CASE("the same tree from the same state gives the same trace, byte for byte
     trace = watched.trace.trace_json(watched.simulator, watched.log.records()).dump();
   }
   REQUIRE(traces[0] == traces[1]);
+}
+
+TEST_CASE("the streamed trace is the recorded trace, written as the frames are made",
+          "[simulator]") {
+  Watched watched;
+  std::ostringstream streamed;
+  TraceWriter writer(streamed);
+  watched.simulator.add_listener(&writer);
+  watched.simulator.set_tree(carry_tree());
+  for (int frame = 0; frame < 5; ++frame) watched.simulator.step();
+  // Five frames are in the text already: none is kept back for the end.
+  REQUIRE(writer.frames() == 5);
+  const std::string early = streamed.str();
+  REQUIRE(nlohmann::ordered_json::parse(early + "]}")["frames"].size() == 5);
+  watched.simulator.run_until_idle();
+  writer.finish(watched.simulator, watched.log.records());
+  REQUIRE(streamed.str() ==
+          watched.trace.trace_json(watched.simulator, watched.log.records()).dump());
+  REQUIRE(streamed.str().compare(0, early.size(), early) == 0);
+}
+
+TEST_CASE("a streamed trace of no frames is still a whole trace", "[simulator]") {
+  Watched watched;
+  std::ostringstream streamed;
+  TraceWriter writer(streamed);
+  writer.finish(watched.simulator, {});
+  const nlohmann::ordered_json trace = nlohmann::ordered_json::parse(streamed.str());
+  REQUIRE(trace["format"] == "selfsim-trace");
+  REQUIRE(trace["frames"].empty());
+  REQUIRE(trace["actions"].empty());
 }
