@@ -1,6 +1,7 @@
 // `selfsim parse FILE [--json] [--goals NAME]`: a goal file's canonical form or its JSON.
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "dsl/names.hpp"
@@ -18,6 +19,7 @@ struct ParseOptions {
 };
 
 int run_parse(const ParseOptions& options) {
+  const InputScope scope(options.file, "parsing the goal file");
   const GoalFile file = load_goal_file(options.file);
   const GoalSet* only = nullptr;
   if (!options.goals.empty()) {
@@ -29,12 +31,17 @@ int run_parse(const ParseOptions& options) {
       throw InputError(diagnostic);
     }
   }
+  // Printed a goal set at a time (the JSON a goal at a time): memory stays that of the tree.
+  std::vector<const GoalSet*> sets;
+  for (const GoalSet& set : file.sets) {
+    if (!only || &set == only) sets.push_back(&set);
+  }
   if (options.json) {
-    nlohmann::json out = to_json(file);
-    if (only) out = {{"goal_sets", nlohmann::json::array({to_json(*only)})}};
-    std::cout << out.dump(2) << "\n";
+    write_json(std::cout, sets);
+    std::cout << "\n";
   } else {
-    std::cout << (only ? canonical(*only) : canonical(file));
+    for (std::size_t i = 0; i < sets.size(); ++i)
+      std::cout << (i == 0 ? "" : "\n") << canonical(*sets[i]);
   }
   return 0;
 }

@@ -96,4 +96,27 @@ Modality default_modality(const Clause& clause) {
   }
 }
 
+namespace {
+
+// Depth first from `clause` with the specifiers above it in `path`; true when `node` is found.
+bool find_path(const Clause& clause, const Clause& node, std::vector<Specifier>& path) {
+  const bool attitude = clause.kind == Clause::Kind::kAttitude;
+  if (attitude) path.push_back(clause.agent);
+  if (&clause == &node) return attitude;
+  if (clause.inner && find_path(*clause.inner, node, path)) return true;
+  for (const ClausePtr& operand : clause.operands) {
+    if (find_path(*operand, node, path)) return true;
+  }
+  if (attitude) path.pop_back();
+  return false;
+}
+
+}  // namespace
+
+std::vector<Specifier> attitude_path(const Clause& root, const Clause& node) {
+  std::vector<Specifier> path;
+  if (!find_path(root, node, path)) path.clear();
+  return path;
+}
+
 }  // namespace selfsim

@@ -62,9 +62,6 @@ struct Clause {
 
   AttitudeKind attitude = AttitudeKind::kKnows;  ///< kAttitude
   Specifier agent;                               ///< kAttitude: the specifier of this step
-  /// kAttitude: every specifier from the root down to this one (outermost first, the implicit
-  /// root left out): in `human knows robot knows X` the inner attitude's path is [human, robot].
-  std::vector<Specifier> path;
   std::optional<Term> object;  ///< kAttitude with `sees O` / `not-sees O`; then `inner` is null
 
   ClausePtr inner;                  ///< kAttitude (unless `object`) and kNot
@@ -100,6 +97,13 @@ struct GoalFile {
 
 /// The shared, constant form of a goal file that the engine keeps.
 using GoalFilePtr = std::shared_ptr<const GoalFile>;
+
+/// The path of attitude `node` inside the clause tree `root`: every specifier from the root down
+/// to `node`'s own (outermost first, the implicit root left out): in `human knows robot knows X`
+/// the inner attitude's path is [human, robot]. Empty when `node` is not an attitude under
+/// `root`. Computed, not stored: a stored path per node would grow with the square of the
+/// nesting.
+std::vector<Specifier> attitude_path(const Clause& root, const Clause& node);
 
 /// The language's spelling of each enum value: `finally`, `not-sees`, `carries`, `human`.
 std::string to_string(Modality modality);

@@ -7,6 +7,10 @@
 
 namespace selfsim {
 
+GoalFile parse_goal_file(const std::string& text, const std::string& filename) {
+  return parse_goal_file(std::string(text), filename);
+}
+
 GoalFile load_goal_file(const std::string& path) {
   return parse_goal_file(read_input_file(path, "the goal file"), path);
 }

@@ -1,6 +1,7 @@
 // The lexer of the goal language: words, braces, parentheses, separators, comments, UTF-8.
 #include "dsl/lexer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace selfsim {
@@ -96,32 +97,34 @@ std::vector<std::string> split_lines(const std::string& text) {
   return lines;
 }
 
-std::vector<Token> tokenize(const std::string& text) {
-  std::vector<Token> tokens;
-  int line = 1;
-  int column = 1;
-  std::size_t i = 0;
+Lexer::Lexer(const std::string& text) : text_(text) {
   // A byte-order mark at the very start is not part of the text.
-  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;
-  const auto push = [&](TokenKind kind, std::string word) {
-    tokens.push_back({kind, std::move(word), line, column});
-  };
+  if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) i_ = 3;
+}
+
+Token Lexer::next() {
+  const std::string& text = text_;
+  std::size_t& i = i_;
+  int& line = line_;
+  int& column = column_;
+  if (done_) return {TokenKind::kEnd, "", line, column};
   while (i < text.size()) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') {
-      ++i;  // `\r\n`: the line ends where the `\r` stands
-      push(TokenKind::kNewline, "\n");
-      ++i;
+      Token token{TokenKind::kNewline, "\n", line, column};  // `\r\n` ends where `\r` stands
+      i += 2;
       ++line;
       column = 1;
+      return token;
     } else if (c == ' ' || c == '\t' || c == '\f' || c == '\v') {  // a lone \r is an error
       ++i;
       ++column;
     } else if (c == '\n') {
-      push(TokenKind::kNewline, "\n");
+      Token token{TokenKind::kNewline, "\n", line, column};
       ++i;
       ++line;
       column = 1;
+      return token;
     } else if (c == '#') {
       while (i < text.size() && text[i] != '\n') {
         ++i;
@@ -130,9 +133,10 @@ std::vector<Token> tokenize(const std::string& text) {
     } else if (word_start(c)) {
       std::size_t end = i;
       while (end < text.size() && word_part(static_cast<unsigned char>(text[end]))) ++end;
-      push(TokenKind::kWord, text.substr(i, end - i));
+      Token token{TokenKind::kWord, text.substr(i, end - i), line, column};
       column += static_cast<int>(end - i);
       i = end;
+      return token;
     } else {
       TokenKind kind = TokenKind::kError;
       switch (c) {
@@ -155,16 +159,42 @@ std::vector<Token> tokenize(const std::string& text) {
           break;
       }
       if (kind == TokenKind::kError) {
-        push(kind, unexpected_character(text, i));
-        return tokens;
+        done_ = true;
+        return {kind, unexpected_character(text, i), line, column};
       }
-      push(kind, std::string(1, static_cast<char>(c)));
+      Token token{kind, std::string(1, static_cast<char>(c)), line, column};
       ++i;
       ++column;
+      return token;
     }
   }
-  push(TokenKind::kEnd, "");
+  done_ = true;
+  return {TokenKind::kEnd, "", line, column};
+}
+
+std::vector<Token> tokenize(const std::string& text) {
+  std::vector<Token> tokens;
+  Lexer lexer(text);
+  for (;;) {
+    tokens.push_back(lexer.next());
+    if (tokens.back().kind == TokenKind::kEnd || tokens.back().kind == TokenKind::kError) break;
+  }
   return tokens;
+}
+
+std::string line_of_text(const std::string& text, int line) {
+  if (line < 1) return "";
+  std::size_t begin = 0;
+  for (int at = 1; at < line; ++at) {
+    begin = text.find('\n', begin);
+    if (begin == std::string::npos) return "";
+    ++begin;
+  }
+  std::size_t end = text.find('\n', begin);
+  if (end == std::string::npos) end = text.size();
+  if (end > begin && text[end - 1] == '\r') --end;
+  if (begin == 0 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) begin = std::min<std::size_t>(3, end);
+  return text.substr(begin, end - begin);
 }
 
 std::string describe(const Token& token) {

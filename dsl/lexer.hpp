@@ -29,6 +29,23 @@ struct Token {
   int column = 1;
 };
 
+/// Cuts a text into tokens one at a time, as tokenize() does, without holding them all: a
+/// parser keeps only the few it looks ahead at. `text` must outlive the lexer.
+class Lexer {
+ public:
+  explicit Lexer(const std::string& text);
+  /// The next token: kEnd at the end (and ever after), or kError at the first character that
+  /// cannot start a token (then kEnd).
+  Token next();
+
+ private:
+  const std::string& text_;
+  std::size_t i_ = 0;
+  int line_ = 1;
+  int column_ = 1;
+  bool done_ = false;
+};
+
 /// Cuts `text` into tokens; comments (`#` to the end of the line) and blanks are dropped. The
 /// list always ends with kEnd, or with kError at the first character that cannot start a token.
 std::vector<Token> tokenize(const std::string& text);
@@ -38,6 +55,10 @@ std::size_t find_invalid_utf8(const std::string& text, std::size_t from = 0);
 
 /// Splits `text` into its lines, without the line ends (`\n` or `\r\n`).
 std::vector<std::string> split_lines(const std::string& text);
+
+/// Line `line` (1-based) of `text` without its line end or a byte-order mark; "" past the end.
+/// Found by scanning, for messages: no copy of the lines is kept.
+std::string line_of_text(const std::string& text, int line);
 
 /// A readable rendering of a token for messages: `word`, `{`, "end of line", "end of file".
 std::string describe(const Token& token);

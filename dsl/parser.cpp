@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <map>
 
 #include "dsl/lexer.hpp"
@@ -65,24 +66,22 @@ class Parser {
  public:
   Parser(const std::string& text, std::string file, SourcePlace start, std::string start_line,
          std::string end_name)
-      : file_(std::move(file)),
-        lines_(split_lines(text)),
+      : text_(text),
+        lexer_(text),
+        file_(std::move(file)),
         start_(std::move(start)),
         start_line_(std::move(start_line)),
         end_name_(std::move(end_name)) {
-    if (!lines_.empty() && lines_[0].compare(0, 3, "\xEF\xBB\xBF") == 0) lines_[0].erase(0, 3);
     const std::size_t bad = find_invalid_utf8(text);
     if (bad != std::string::npos) {
       const SourcePlace place = place_at_byte(file_, text, bad);
-      const int line = place.line;
-      int column = place.column;
       // Columns count from after a byte order mark, as the lexer counts them.
-      if (line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) column -= 3;
+      const bool mark = place.line == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0;
       char byte[8];
       std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
-      fail_at(line, column, std::string("the text is not UTF-8 (byte ") + byte + ")");
+      fail_at(place.line, place.column - (mark ? 3 : 0),
+              std::string("the text is not UTF-8 (byte ") + byte + ")");
     }
-    tokens_ = tokenize(text);
   }
 
   GoalFile goal_file() {
@@ -118,17 +117,23 @@ class Parser {
     if (is_word_among(peek(), kModalities)) {
       fail(peek(), "a modality may only begin a goal statement, not a clause");
     }
-    ClausePtr clause = disjunction({}, 0);
+    ClausePtr clause = disjunction(0);
     while (peek().kind == TokenKind::kNewline) take();
     if (peek().kind != TokenKind::kEnd) expect_clause_end(peek(), end_name_);
     return clause;
   }
 
  private:
+  // Tokens are lexed as the parser looks at them: memory does not grow with the input.
   const Token& peek(std::size_t ahead = 0) {
-    for (std::size_t i = position_;; ++i) {
-      if (i >= tokens_.size()) return tokens_.back();
-      const Token& token = tokens_[i];
+    for (std::size_t i = 0;; ++i) {
+      while (i >= ahead_.size()) {
+        // Inside parentheses a line end means nothing: never kept, however many there are.
+        Token token = lexer_.next();
+        const bool dropped = token.kind == TokenKind::kNewline && paren_depth_ > 0;
+        dropped ? void(++position_) : ahead_.push_back(std::move(token));
+      }
+      const Token& token = ahead_[i];
       if (token.kind == TokenKind::kError) fail(token, token.text);
       if (token.kind == TokenKind::kNewline && paren_depth_ > 0) continue;
       if (token.kind == TokenKind::kEnd || ahead == 0) return token;
@@ -138,10 +143,13 @@ class Parser {
 
   Token take() {
     const Token& token = peek();
-    while (&tokens_[position_] != &token) ++position_;
-    if (token.kind != TokenKind::kEnd) ++position_;
     last_ = token;
-    return token;
+    std::size_t count = 0;  // the line ends skipped inside parentheses go with it
+    while (&ahead_[count] != &token) ++count;
+    if (last_.kind != TokenKind::kEnd) ++count;  // the end of the text is never taken
+    ahead_.erase(ahead_.begin(), ahead_.begin() + static_cast<std::ptrdiff_t>(count));
+    position_ += count;
+    return last_;
   }
 
   void skip_separators() {
@@ -159,8 +167,7 @@ class Parser {
   SourcePlace place_of(const Token& token) const { return place_of(token.line, token.column); }
 
   [[noreturn]] void fail_at(int line, int column, const std::string& message) const {
-    std::string source;
-    if (line >= 1 && line <= static_cast<int>(lines_.size())) source = lines_[line - 1];
+    std::string source = line_of_text(text_, line);
     if (line == 1 && start_.column > 1) {
       source = start_line_.empty() ? std::string(start_.column - 1, ' ') + source : start_line_;
     }
@@ -234,7 +241,7 @@ class Parser {
         fail(second, "modality given twice: `" + second.text + "` after `" + first.text + "`");
       }
     }
-    ClausePtr clause = disjunction({}, 0);
+    ClausePtr clause = disjunction(0);
     const Token& end = peek();
     if (end.kind != TokenKind::kNewline && end.kind != TokenKind::kSemicolon &&
         end.kind != TokenKind::kRightBrace && end.kind != TokenKind::kEnd) {
@@ -255,7 +262,6 @@ class Parser {
         }
       };
       flip(seeing->agent);
-      if (!seeing->path.empty()) flip(seeing->path.back());
       clause = seeing;
     }
     goal.clause = clause;
@@ -275,16 +281,12 @@ class Parser {
                     describe_token(token));
   }
 
-  ClausePtr disjunction(const std::vector<Specifier>& prefix, int depth) {
-    return chain(prefix, depth, "or", Clause::Kind::kOr);
-  }
+  ClausePtr disjunction(int depth) { return chain(depth, "or", Clause::Kind::kOr); }
 
   // `first OP second OP ...`: a conjunction of unaries, or a disjunction of conjunctions.
-  ClausePtr chain(const std::vector<Specifier>& prefix, int depth, const std::string& op,
-                  Clause::Kind kind) {
+  ClausePtr chain(int depth, const std::string& op, Clause::Kind kind) {
     const auto operand = [&] {
-      return kind == Clause::Kind::kOr ? chain(prefix, depth, "and", Clause::Kind::kAnd)
-                                       : unary(prefix, depth);
+      return kind == Clause::Kind::kOr ? chain(depth, "and", Clause::Kind::kAnd) : unary(depth);
     };
     ClausePtr first = operand();
     if (!is_word(peek(), op)) return first;
@@ -299,26 +301,26 @@ class Parser {
     return node;
   }
 
-  ClausePtr unary(const std::vector<Specifier>& prefix, int depth) {
+  ClausePtr unary(int depth) {
     if (depth > kMaxClauseDepth) {
       fail(peek(), "the clause is nested too deeply (more than " + std::to_string(kMaxClauseDepth) +
                        " levels)");
     }
-    if (!is_word(peek(), "not")) return primary(prefix, depth);
+    if (!is_word(peek(), "not")) return primary(depth);
     const Token word = take();
     auto node = std::make_shared<Clause>();
     node->kind = Clause::Kind::kNot;
     node->place = place_of(word);
-    node->inner = unary(prefix, depth + 1);
+    node->inner = unary(depth + 1);
     return node;
   }
 
-  ClausePtr primary(const std::vector<Specifier>& prefix, int depth) {
+  ClausePtr primary(int depth) {
     const Token token = peek();
     if (token.kind == TokenKind::kLeftParen) {
       take();
       ++paren_depth_;
-      ClausePtr inner = disjunction(prefix, depth + 1);
+      ClausePtr inner = disjunction(depth + 1);
       const Token& close = peek();
       if (close.kind != TokenKind::kRightParen) {
         const SourcePlace at = place_of(close);
@@ -343,7 +345,7 @@ class Parser {
     if (among(word, kVerbs)) fail(token, "missing the agent before `" + word + "`");
     if (among(word, kRelations)) fail(token, "missing operand before `" + word + "`");
     if (word == "goals") fail(token, "`goals` may only begin a goal set");
-    if (word == "every" || word == "some") return quantified(prefix, depth);
+    if (word == "every" || word == "some") return quantified(depth);
     const Token& next = peek(1);
     if (is_word_among(next, kVerbs)) {
       take();
@@ -351,7 +353,7 @@ class Parser {
       agent.kind = word == "me" || word == "self" ? Specifier::Kind::kMe : Specifier::Kind::kName;
       if (agent.kind == Specifier::Kind::kName) agent.name = word;
       agent.place = place_of(token);
-      return attitude(agent, prefix, depth);
+      return attitude(agent, depth);
     }
     if (is_word_among(next, kRelations)) return fact();
     if (next.kind == TokenKind::kWord && position_ == statement_start_) {
@@ -372,7 +374,7 @@ class Parser {
                    describe_token(next));
   }
 
-  ClausePtr quantified(const std::vector<Specifier>& prefix, int depth) {
+  ClausePtr quantified(int depth) {
     const Token quantifier = take();
     const Token kind = peek();
     if (kind.kind != TokenKind::kWord || !among(kind.text, kKinds)) {
@@ -400,10 +402,10 @@ class Parser {
       fail(verb, "expected a verb (" + quoted_list(kVerbs) + ") after `" + agent.text() +
                      "`, found " + describe_token(verb));
     }
-    return attitude(agent, prefix, depth);
+    return attitude(agent, depth);
   }
 
-  ClausePtr attitude(const Specifier& agent, const std::vector<Specifier>& prefix, int depth) {
+  ClausePtr attitude(const Specifier& agent, int depth) {
     const Token verb = take();
     auto node = std::make_shared<Clause>();
     node->kind = Clause::Kind::kAttitude;
@@ -411,8 +413,6 @@ class Parser {
     node->attitude = static_cast<AttitudeKind>(std::find(kVerbs.begin(), kVerbs.end(), verb.text) -
                                                kVerbs.begin());
     node->agent = agent;
-    node->path = prefix;
-    node->path.push_back(agent);
     const Token operand = peek();
     if (is_term(operand) && ends_clause(peek(1))) {
       if (node->attitude == AttitudeKind::kKnows || node->attitude == AttitudeKind::kBelieves) {
@@ -423,7 +423,7 @@ class Parser {
       node->object = term(take());
       return node;
     }
-    node->inner = unary(node->path, depth + 1);
+    node->inner = unary(depth + 1);
     return node;
   }
 
@@ -465,13 +465,14 @@ class Parser {
     return result;
   }
 
+  const std::string& text_;  // the caller's: it outlives the parser
+  Lexer lexer_;
+  std::deque<Token> ahead_;  // the tokens lexed and not yet taken
   std::string file_;
-  std::vector<std::string> lines_;
-  SourcePlace start_;       // where the text begins in its file
-  std::string start_line_;  // the whole first source line, when the text is part of it
-  std::string end_name_;    // how the end of the text is called in messages
-  std::vector<Token> tokens_;
-  std::size_t position_ = 0;
+  SourcePlace start_;         // where the text begins in its file
+  std::string start_line_;    // the whole first source line, when the text is part of it
+  std::string end_name_;      // how the end of the text is called in messages
+  std::size_t position_ = 0;  // tokens taken (and line ends skipped) so far
   std::size_t statement_start_ = static_cast<std::size_t>(-1);
   int paren_depth_ = 0;
   Token last_;  // the token taken last, for "expected a clause after `and`"
@@ -479,10 +480,10 @@ class Parser {
 
 }  // namespace
 
-GoalFile parse_goal_file(const std::string& text, const std::string& filename) {
+GoalFile parse_goal_file(std::string&& text, const std::string& filename) {
   if (text.empty()) throw InputError({{filename, 1, 1, ""}, "the file is empty", ""});
   GoalFile file = Parser(text, filename, SourcePlace{}, "", "the end of the file").goal_file();
-  file.source = text;
+  file.source = std::move(text);
   return file;
 }
 

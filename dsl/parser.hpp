@@ -13,6 +13,8 @@ constexpr int kMaxClauseDepth = 200;
 /// Parses the text of a goal file; `filename` is used in diagnostics. Throws InputError
 /// (`FILE:LINE:COL: error: ...` with the line and a caret) on any malformed input.
 GoalFile parse_goal_file(const std::string& text, const std::string& filename);
+/// The same, keeping `text` itself as the file's source rather than a copy of it.
+GoalFile parse_goal_file(std::string&& text, const std::string& filename);
 
 /// Reads and parses a goal file. A missing or unreadable file, bytes that are not UTF-8 and an
 /// empty file are InputErrors like any syntax error.

@@ -1,6 +1,8 @@
 // The canonical printer and the JSON form of the goal language's tree.
 #include "dsl/printer.hpp"
 
+#include <ostream>
+
 namespace selfsim {
 
 namespace {
@@ -63,7 +65,10 @@ std::string canonical(const GoalFile& file) {
   return text;
 }
 
-nlohmann::json to_json(const Clause& clause) {
+namespace {
+
+// The JSON of `clause` under the attitudes whose specifiers `path` holds (outermost first).
+nlohmann::json clause_json(const Clause& clause, std::vector<std::string>& path) {
   nlohmann::json node;
   switch (clause.kind) {
     case Clause::Kind::kFact:
@@ -76,41 +81,85 @@ nlohmann::json to_json(const Clause& clause) {
       node["kind"] = "attitude";
       node["attitude"] = to_string(clause.attitude);
       node["agent"] = clause.agent.text();
-      node["path"] = nlohmann::json::array();
-      for (const Specifier& step : clause.path) node["path"].push_back(step.text());
+      path.push_back(clause.agent.text());
+      node["path"] = path;
       if (clause.object) {
         node["object"] = clause.object->text();
       } else {
-        node["clause"] = to_json(*clause.inner);
+        node["clause"] = clause_json(*clause.inner, path);
       }
+      path.pop_back();
       break;
     case Clause::Kind::kNot:
       node["kind"] = "not";
-      node["clause"] = to_json(*clause.inner);
+      node["clause"] = clause_json(*clause.inner, path);
       break;
     case Clause::Kind::kAnd:
     case Clause::Kind::kOr:
       node["kind"] = clause.kind == Clause::Kind::kAnd ? "and" : "or";
       node["operands"] = nlohmann::json::array();
-      for (const ClausePtr& operand : clause.operands)
-        node["operands"].push_back(to_json(*operand));
+      for (const ClausePtr& operand : clause.operands) {
+        node["operands"].push_back(clause_json(*operand, path));
+      }
       break;
   }
   return node;
 }
 
+}  // namespace
+
+nlohmann::json to_json(const Clause& clause) {
+  std::vector<std::string> path;
+  return clause_json(clause, path);
+}
+
+namespace {
+
+nlohmann::json goal_json(const Goal& goal) {
+  return {{"modality", to_string(goal.modality)},
+          {"explicit", goal.explicit_modality},
+          {"text", goal.text},
+          {"line", goal.place.line},
+          {"column", goal.place.column},
+          {"clause", to_json(*goal.clause)}};
+}
+
+// `json.dump(2)` with every line after the first indented by `indent` more spaces (a JSON text
+// holds no raw line end inside a string, so every line end is the layout's).
+void write_indented(std::ostream& out, const nlohmann::json& json, const std::string& indent) {
+  const std::string text = json.dump(2);
+  std::size_t begin = 0;
+  for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1) {
+    out.write(text.data() + begin, static_cast<std::streamsize>(end + 1 - begin));
+    out << indent;
+  }
+  out.write(text.data() + begin, static_cast<std::streamsize>(text.size() - begin));
+}
+
+}  // namespace
+
 nlohmann::json to_json(const GoalSet& set) {
   nlohmann::json goals = nlohmann::json::array();
-  for (const Goal& goal : set.goals) {
-    goals.push_back({{"modality", to_string(goal.modality)},
-                     {"explicit", goal.explicit_modality},
-                     {"text", goal.text},
-                     {"line", goal.place.line},
-                     {"column", goal.place.column},
-                     {"clause", to_json(*goal.clause)}});
-  }
+  for (const Goal& goal : set.goals) goals.push_back(goal_json(goal));
   return {
       {"name", set.name}, {"line", set.place.line}, {"column", set.place.column}, {"goals", goals}};
+}
+
+void write_json(std::ostream& out, const std::vector<const GoalSet*>& sets) {
+  // The members in the order nlohmann::json keeps them (sorted), laid out as dump(2) does.
+  out << "{\n  \"goal_sets\": [";
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const GoalSet& set = *sets[i];
+    out << (i == 0 ? "\n" : ",\n") << "    {\n      \"column\": " << set.place.column
+        << ",\n      \"goals\": [";
+    for (std::size_t g = 0; g < set.goals.size(); ++g) {
+      out << (g == 0 ? "\n        " : ",\n        ");
+      write_indented(out, goal_json(set.goals[g]), "        ");
+    }
+    out << (set.goals.empty() ? "]" : "\n      ]") << ",\n      \"line\": " << set.place.line
+        << ",\n      \"name\": " << nlohmann::json(set.name).dump() << "\n    }";
+  }
+  out << (sets.empty() ? "]" : "\n  ]") << "\n}";
 }
 
 nlohmann::json to_json(const GoalFile& file) {

@@ -20,9 +20,10 @@ selfsim::Goal goal_of(const std::string& statement) {
   return file.sets[0].goals[0];
 }
 
-std::vector<std::string> path_of(const Clause& clause) {
+// The path of attitude `clause` inside the goal clause `root`.
+std::vector<std::string> path_of(const Clause& root, const Clause& clause) {
   std::vector<std::string> steps;
-  for (const Specifier& step : clause.path) steps.push_back(step.text());
+  for (const Specifier& step : selfsim::attitude_path(root, clause)) steps.push_back(step.text());
   return steps;
 }
 
@@ -42,11 +43,11 @@ TEST_CASE("a nested attitude's path lists its specifiers outermost first without
   const auto goal = goal_of("human knows robot knows football in robot_goal");
   const Clause& outer = *goal.clause;
   REQUIRE(outer.kind == Clause::Kind::kAttitude);
-  CHECK(path_of(outer) == std::vector<std::string>{"human"});
+  CHECK(path_of(outer, outer) == std::vector<std::string>{"human"});
   const Clause& inner = *outer.inner;
   REQUIRE(inner.kind == Clause::Kind::kAttitude);
   CHECK(inner.agent.name == "robot");
-  CHECK(path_of(inner) == std::vector<std::string>{"human", "robot"});
+  CHECK(path_of(outer, inner) == std::vector<std::string>{"human", "robot"});
   REQUIRE(inner.inner->kind == Clause::Kind::kFact);
   CHECK(inner.inner->args[0].name == "football");
   CHECK(inner.inner->args[1].name == "robot_goal");
@@ -56,10 +57,10 @@ TEST_CASE("attitudes under and, or and not inherit the enclosing path") {
   const auto goal = goal_of("human knows (robot knows a in b or not every robot sees c)");
   const Clause& either = *goal.clause->inner;
   REQUIRE(either.kind == Clause::Kind::kOr);
-  CHECK(path_of(*either.operands[0]) == std::vector<std::string>{"human", "robot"});
+  CHECK(path_of(*goal.clause, *either.operands[0]) == std::vector<std::string>{"human", "robot"});
   const Clause& negated = *either.operands[1];
   REQUIRE(negated.kind == Clause::Kind::kNot);
-  CHECK(path_of(*negated.inner) == std::vector<std::string>{"human", "every robot"});
+  CHECK(path_of(*goal.clause, *negated.inner) == std::vector<std::string>{"human", "every robot"});
   CHECK(negated.inner->agent.kind == Specifier::Kind::kEvery);
   CHECK(negated.inner->agent.agent_kind == selfsim::AgentKind::kRobot);
   REQUIRE(negated.inner->object);
@@ -71,7 +72,7 @@ TEST_CASE("a path may be deeper than any mind depth: nesting is not capped at tw
   const Clause* node = goal.clause.get();
   for (int level = 1; level <= 5; ++level) {
     REQUIRE(node->kind == Clause::Kind::kAttitude);
-    CHECK(node->path.size() == static_cast<std::size_t>(level));
+    CHECK(selfsim::attitude_path(*goal.clause, *node).size() == static_cast<std::size_t>(level));
     node = node->inner.get();
   }
   CHECK(node->kind == Clause::Kind::kFact);
@@ -137,7 +138,7 @@ TEST_CASE("me and self both name the planning robot and print as me") {
   const auto goal = goal_of("self knows human sees self carries x");
   CHECK(goal.clause->agent.kind == Specifier::Kind::kMe);
   CHECK(goal.text == "finally me knows human sees me carries x");
-  CHECK(path_of(*goal.clause->inner) == std::vector<std::string>{"me", "human"});
+  CHECK(path_of(*goal.clause, *goal.clause->inner) == std::vector<std::string>{"me", "human"});
 }
 
 TEST_CASE("sees takes a bare object only when nothing follows the name") {
