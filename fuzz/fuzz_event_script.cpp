@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes given to the event-script parser give a script or an InputError;
-// a short script that parses is then run in the false-belief world, which must answer every
-// question or refuse the script with an InputError (unknown names, impossible events), never
-// crash or hang.
+// a script that parses is then run in the false-belief world for a few simulated frames, which
+// must answer every question or refuse the script with an InputError (unknown names,
+// impossible events, more frames than the budget), never crash or hang.
 #include <cstdint>
 #include <string>
 
@@ -27,12 +27,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const selfsim::InputError&) {
     return 0;  // bad input is expected; only crashes and hangs are findings
   }
-  // Running costs simulated frames; a few events keep each input quick while still reaching
-  // every kind of event and question.
-  if (script.events.size() > 6) return 0;
+  // Running costs simulated frames (four minds perceiving on each): a budget of a few keeps
+  // each input quick while every kind of event starts and every question is answered.
+  constexpr std::int64_t kFrames = 6;
   const selfsim::Scene& scene = false_belief_world();
   try {
     selfsim::Observer observer(scene.model, scene.initial);
+    observer.limit_frames(kFrames);
     (void)observer.replay(script, {});
   } catch (const selfsim::InputError&) {
   }

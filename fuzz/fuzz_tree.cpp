@@ -1,8 +1,10 @@
 // libFuzzer target: any bytes given to the behaviour-tree readers (JSON, or BehaviorTree.CPP v4
 // XML when the text starts with '<') give a tree or an InputError; a tree that loads saves to
-// JSON that loads back to the same JSON, and to XML that loads back to it too (round trips).
-// Actions are described with the built-ins' names and ports, names checked against the
-// competitive game as `selfsim simulate` checks them.
+// JSON that loads back to the same JSON, and to XML that loads back to it too (round trips);
+// then the tree runs in the competitive game's hypothetical robot for a few frames (its
+// conditions evaluated on the minds, its actions ticked). Actions are described with the
+// built-ins' names and ports, names checked against the game as `selfsim simulate` checks
+// them, and run as scripted stand-ins (no motion planning: thousands of inputs a second).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +19,7 @@
 #include "engine/goals/evaluate.hpp"
 #include "engine/goals/tracker.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/sim/simulator.hpp"
 #include "tests/engine/bt/test_bt_fixtures.hpp"
 
 namespace {
@@ -27,6 +30,7 @@ struct Setup {
   Scene scene = load_scene(SELFSIM_SOURCE_DIR "/examples/competitive_game/scene.json");
   ActionRegistry registry;
   bt::TreeReadOptions options;
+  Simulator start = Simulator::from_scene(scene);
 
   Setup() {
     const auto add = [&](const std::string& name, PortList ports) {
@@ -62,6 +66,24 @@ struct Setup {
   }
 };
 
+// Frames each tree runs: enough for conditions, Sequences, Parallels and Retries to act.
+constexpr std::int64_t kFrames = 4;
+
+// The most child ticks one tick of `node` can make when every action fails at once: Retry
+// multiplies its child's. Trees over a bound are read but not run, because one tick of nested
+// Retries does every attempt inside that tick (issue 10, "work inside one tick is unbounded"):
+// three levels of 1000 attempts would hang the fuzzer on a known bug. Lower the bound once a
+// tick's work is bounded by the engine.
+double worst_tick_work(const bt::Node& node) {
+  double children = 0;
+  for (const auto& child : node.children()) children += worst_tick_work(*child);
+  if (node.kind() == bt::NodeKind::kRetry) {
+    return 1 + static_cast<const bt::Retry&>(node).attempts() * children;
+  }
+  return 1 + children;
+}
+constexpr double kMaxTickWork = 20000;
+
 [[noreturn]] void round_trip_broken(const char* what, const std::string& a, const std::string& b) {
   std::fprintf(stderr, "%s round trip changed the tree:\n%s\n---\n%s\n", what, a.c_str(),
                b.c_str());
@@ -92,6 +114,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const InputError& error) {
     std::fprintf(stderr, "a saved tree does not load back: %s\n%s\n", error.what(), json.c_str());
     std::abort();
+  }
+  if (tree.empty() || worst_tick_work(tree.root()) > kMaxTickWork) return 0;
+  Simulator simulator = setup.start;
+  try {
+    simulator.set_tree(std::move(tree));
+    (void)simulator.run_until_idle(kFrames);
+  } catch (const InputError&) {
+    // a condition naming what the robot's minds cannot hold is refused when it runs
   }
   return 0;
 }

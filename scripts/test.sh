@@ -34,6 +34,7 @@ cmake --build build-asan -j2
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j2 -L unit -E "scenario:"
 
-echo "== fuzzing: the goal parser, then event scripts, scenes and behaviour trees"
+echo "== fuzzing: the goal parser, then event scripts, scenes, behaviour trees and URDF robots"
 scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-60}" goal_parser
-scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-30}" event_script scene tree
+# 22 s each: the four together take the 90 s that three of 30 took.
+scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-22}" event_script scene tree urdf

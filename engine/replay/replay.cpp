@@ -356,7 +356,18 @@ bool Observer::advance(Task& task) {
   return ++task.next >= task.steps.size();
 }
 
+void Observer::limit_frames(std::int64_t frames) {
+  frame_limit_ = frames < 0 ? -1 : frames_simulated_ + frames;
+}
+
 void Observer::frame() {
+  if (frame_limit_ >= 0 && frames_simulated_ >= frame_limit_) {
+    tasks_.clear();
+    throw InputError({SourcePlace{},
+                      "the events need more than the " + std::to_string(frame_limit_) +
+                          " simulated frames allowed",
+                      ""});
+  }
   ++frames_simulated_;
   try {
     for (std::size_t i = 0; i < tasks_.size();) {

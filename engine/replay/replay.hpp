@@ -55,6 +55,10 @@ class Observer {
   double time_seconds() const { return static_cast<double>(world_.frame) / scene_->frame_rate; }
   /// Frames actually simulated so far (stretches where nothing runs are skipped, not simulated).
   std::int64_t frames_simulated() const { return frames_simulated_; }
+  /// Simulates at most `frames` more frames (-1: no limit): a frame beyond them throws
+  /// InputError ("the events need more than N simulated frames"). For callers that must bound
+  /// their work, such as the event-script fuzzer.
+  void limit_frames(std::int64_t frames);
 
  private:
   /// One part of an event for one agent; walks take frames, the others one frame.
@@ -97,6 +101,7 @@ class Observer {
   std::shared_ptr<const SceneModel> scene_;
   WorldState world_;
   std::int64_t frames_simulated_ = 0;
+  std::int64_t frame_limit_ = -1;  // frames_simulated_ may not pass it (-1: no limit)
   Mind root_;
   std::vector<Task> tasks_;
   std::vector<Pose2> came_from_;  ///< per agent: where it stood before it last entered a region

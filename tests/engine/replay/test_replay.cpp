@@ -171,3 +171,19 @@ TEST_CASE("an agent knows where she put an object down, though she did not see i
   CHECK(observer.ask("where does sally think marble is") == "basket");
   CHECK(observer.ask("sally believes marble in basket") == "yes");
 }
+
+TEST_CASE("a frame budget stops events that need more frames, with an input error") {
+  Observer observer = make_observer();
+  observer.limit_frames(10);
+  std::string message;
+  try {
+    observer.run_events("sally enters kitchen\n");  // a walk of many more than 10 frames
+  } catch (const InputError& error) {
+    message = error.what();
+  }
+  CHECK(message.find("need more than the 10 simulated frames allowed") != std::string::npos);
+  CHECK(observer.frames_simulated() == 10);
+  observer.limit_frames(-1);  // no limit: the same walk runs to its end
+  observer.run_events("sally enters kitchen\n");
+  CHECK(observer.ask("sally believes marble in cupboard") == "no");
+}
