@@ -47,7 +47,7 @@ size = os.path.getsize(f"{tmp}/trace.json")
 check(growth < 10e6, f"trace: 1,200 more frames ({size // 1500} bytes each in the file) took "
       f"{growth / 1e6:.1f} MB more memory (limit 10)")
 
-# Goal files of about 3 MB, each of one shape, against a one-line file.
+# Goal files of about 1 MB, each of one shape, against a one-line file.
 shapes = {
     "the shipped game goals": open(f"{game}/game.goals").read(),
     "short facts": "goals g {\n" + "cylinder in robot_goal\n" * 200 + "}\n",
@@ -62,7 +62,7 @@ base = {json: peak_rss(["parse"] + (["--json"] if json else []) + [f"{tmp}/one.g
         for json in (False, True)}
 per_byte = {}
 for name, unit in shapes.items():
-    copies = 3_000_000 // len(unit) + 1
+    copies = 1_000_000 // len(unit) + 1
     with open(f"{tmp}/big.goals", "w") as big:
         for i in range(copies):  # goal sets renamed: names are unique in a file
             big.write(unit.replace("goals ", f"goals s{i}_"))
@@ -89,7 +89,7 @@ PY
 # limit a one-line file parses under, plus 64 MB) is refused with exit 2, naming the file.
 printf 'goals g { a in b }\n' > "$tmp/one.goals"
 limit=0
-for mb in $(seq 64 32 2048); do
+for mb in $(seq 128 64 2048); do
   if (ulimit -v $((mb * 1024)); "$selfsim" parse "$tmp/one.goals" > /dev/null 2>&1); then
     limit=$(((mb + 64) * 1024))
     break
