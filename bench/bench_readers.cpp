@@ -1,11 +1,12 @@
 // How the readers scale: each input read at size N and 4N in the same run; linear readers take
 // about 4x as long for 4x the input (a quadratic one 16x). JSON trees (one wide array, the shape
 // nlohmann's callback parser was quadratic on), URDF chains of links without shapes, event
-// scripts, goal files.
+// scripts, goal files. Times are CPU time of this process, the best of three.
 #include <unistd.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -21,13 +22,20 @@ using namespace selfsim;
 
 namespace {
 
+// This process's CPU time (s): on a machine busy with other work, wall time mostly measures the
+// wait for a core.
+double cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
+
 double best_seconds(const std::function<void()>& work, int repeats = 3) {
   double best = 1e300;
   for (int i = 0; i < repeats; ++i) {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = cpu_seconds();
     work();
-    best = std::min(
-        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    best = std::min(best, cpu_seconds() - start);
   }
   return best;
 }

@@ -1,6 +1,7 @@
 // The event-script parser: one event or question a line, with goal-language diagnostics.
 #include "dsl/events.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -282,6 +283,9 @@ EventScript parse_event_script(const std::string& text, const std::string& filen
   require_clean_text(text, filename);
   std::vector<std::string> lines = split_lines(text);
   if (bom_length(text) > 0) lines[0].erase(0, bom_length(text));
+  // Events are large values: grown one by one, the vector's reallocations dominated long
+  // scripts. Reserved once, bounded by the cap (a file of empty lines reserves little).
+  script.events.reserve(std::min(lines.size(), static_cast<std::size_t>(kMaxScriptItems)));
   std::optional<double> last_time;
   for (std::size_t l = 0; l < lines.size(); ++l) {
     LineReader reader(filename, static_cast<int>(l) + 1, lines[l], 1);
