@@ -450,6 +450,7 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
     fail(trees.at(main)->GetLineNum(), "the BehaviorTree ID: " + problem);
   }
   XmlReader reader(file, options, trees);
+  reader.only_elements(root);
   return Tree(main, reader.tree_body(trees.at(main)));
 }
 

@@ -197,6 +197,10 @@ TEST_CASE("text and CDATA inside a tree are refused at their line, not dropped",
                    "</BehaviorTree>\n</root>") ==
           "tree.xml:3: error: text inside <BehaviorTree>: a tree holds only elements and "
           "attributes (parameters are attributes)");
+  REQUIRE(error_of("<root BTCPP_format=\"4\">\nstray words\n<BehaviorTree ID=\"t\"><scripted/>"
+                   "</BehaviorTree>\n</root>") ==
+          "tree.xml:2: error: text inside <root>: a tree holds only elements and attributes "
+          "(parameters are attributes)");
   // White space between elements is layout, not text.
   REQUIRE(error_of(v4("<Sequence>\n\t <scripted/>\r\n</Sequence>")) == "(no error)");
 }
