@@ -152,7 +152,7 @@ int run_simulate(SimulateOptions options) {
         options.tree.size() >= 5 && options.tree.compare(options.tree.size() - 5, 5, ".json") == 0;
     if (json_tree) place.json_pointer = simulator.tree().work_limit_node();
     std::string reason = simulator.failure_reason();
-    if (!json_tree) reason += " (a pointer into the tree as JSON: selfsim's tree format)";
+    if (!json_tree) reason += " (the node's JSON pointer in the tree's JSON form)";
     throw InputError(
         Diagnostic{place, "at frame " + std::to_string(simulator.frame()) + ", " + reason, ""});
   }
