@@ -167,7 +167,7 @@ TEST_CASE("a tick that needs exactly the work limit runs whole; one less cuts it
     Tree copy("main", sequence(retry(step("flaky", 0, "failure"), 50), step("after", 0)));
     REQUIRE(bench.tick(copy) == Status::kFailure);
     REQUIRE(copy.over_work_limit() == (limit < needed));
-    if (limit < needed) REQUIRE(bench.observer.log.back() == "halt flaky");
+    REQUIRE(copy.running_actions().empty());
   }
 }
 
