@@ -157,6 +157,10 @@ int main(int argc, char** argv) {
   const double seconds = argc > 2 ? std::atof(argv[2]) : 0.5;
   // The digest covers this many frames from the start (one run, not timed).
   const int digest_frames = argc > 3 ? std::atoi(argv[3]) : 240;
+  // Only this many humans (0: every count), for profiling one configuration.
+  const int only_humans = argc > 4 ? std::atoi(argv[4]) : 0;
+  // Only this depth (0: every depth).
+  const int only_depth = argc > 5 ? std::atoi(argv[5]) : 0;
   const Scene game = load_scene(root + "/examples/competitive_game/scene.json");
   int robot = -1, human = -1;
   for (int a = 0; a < static_cast<int>(game.model->agents.size()); ++a) {
@@ -170,7 +174,9 @@ int main(int argc, char** argv) {
   std::printf("%-7s %-6s %6s %12s %8s  %s\n", "humans", "depth", "minds", "frames/s", "us/frame",
               "digest of every mind on every frame");
   for (int depth = 1; depth <= 3; ++depth) {
+    if (only_depth > 0 && depth != only_depth) continue;
     for (int humans : {1, 2, 4, 8}) {
+      if (only_humans > 0 && humans != only_humans) continue;
       const Scene scene = with_people(game, robot, human, humans, depth);
       const SceneModel& model = *scene.model;
 

@@ -121,10 +121,7 @@ SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinemat
       kinematics_(std::move(kinematics)),
       index_(index),
       scratch_(scratch) {
-  if (scratch_ == nullptr) {
-    own_scratch_ = std::make_unique<SightScratch>();
-    scratch_ = own_scratch_.get();
-  }
+  if (scratch_ == nullptr) scratch_ = &thread_scratch();
   if (index_ == nullptr) {
     std::vector<PlacedShape> shapes;
     world_shapes(scene_, world, kinematics_, shapes);
@@ -363,6 +360,11 @@ bool SightWorld::looks_same(const WorldState& other) const {
   return true;
 }
 
+SightScratch& thread_scratch() {
+  thread_local SightScratch scratch;
+  return scratch;
+}
+
 SightWorlds::SightWorlds(const SceneModel& scene, Sharing sharing)
     : scene_(scene), sharing_(sharing), bodies_(sharing == Sharing::kShared) {}
 
@@ -381,7 +383,7 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
       kinematics.agents[agent] = bodies_.frames(scene_, world, agent);
   }
   worlds_.push_back(
-      std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index, &scratch_));
+      std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index, &thread_scratch()));
   return *worlds_.back();
 }
 

@@ -100,7 +100,8 @@ struct Viewpoint {
 Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye);
 
 /// Scratch space for computing sightings (one eye's fan, the points in view, the bundles),
-/// shared by the worlds of one update, which compute one sighting at a time.
+/// shared by the worlds of one update, which compute one sighting at a time. Its contents never
+/// outlive one sighting, so one per thread serves every update (thread_scratch()).
 struct SightScratch {
   struct InView {
     int shape;
@@ -114,6 +115,10 @@ struct SightScratch {
   SightBundle bundle;
 };
 
+/// This thread's sight scratch: reused by every update on the thread, so that a frame's
+/// sightings allocate nothing once the first frames have sized it. Holds no answer.
+SightScratch& thread_scratch();
+
 /// One world prepared for perception: its kinematics, shapes and sight index, each target's
 /// sample points, and each observer's viewpoint and sighting, each computed once (on first use)
 /// and then shared by everyone who looks at this world or at one that looks the same. Not a
@@ -122,7 +127,8 @@ class SightWorld {
  public:
   /// Prepares `world` (which must outlive this) by its `kinematics`; `index`, when given, must
   /// hold world_shapes(scene, world) and outlive this, otherwise the index is built here.
-  /// `scratch`, when given, is shared with other worlds (and must outlive this).
+  /// `scratch`, when given, is shared with other worlds (and must outlive this); by default
+  /// this thread's (thread_scratch()).
   SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
              const SightIndex* index = nullptr, SightScratch* scratch = nullptr);
   SightWorld(const SightWorld&) = delete;
@@ -181,7 +187,6 @@ class SightWorld {
   std::vector<std::vector<PlaceSeen>> places_seen_;  ///< per observer: the places asked about
   std::vector<char> sighting_ready_;
   int sightings_computed_ = 0;
-  std::unique_ptr<SightScratch> own_scratch_;
   SightScratch* scratch_ = nullptr;
 };
 
@@ -211,7 +216,6 @@ class SightWorlds {
   const SceneModel& scene_;
   Sharing sharing_;
   BodyFramesCache bodies_;
-  SightScratch scratch_;
   std::vector<std::unique_ptr<SightWorld>> worlds_;
 };
 
