@@ -116,60 +116,72 @@ Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye)
 
 SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
                        const SightIndex* index, SightScratch* scratch)
-    : scene_(scene),
-      world_(&world),
-      kinematics_(std::move(kinematics)),
-      index_(index),
-      scratch_(scratch) {
-  if (scratch_ == nullptr) scratch_ = &thread_scratch();
+    : scene_(&scene), world_(&world), kinematics_(std::move(kinematics)) {
+  reset(world, index, scratch);
+}
+
+void SightWorld::reset(const WorldState& world, const SightIndex* index, SightScratch* scratch) {
+  const SceneModel& scene = *scene_;
+  world_ = &world;
+  index_ = index;
+  scratch_ = scratch != nullptr ? scratch : &thread_scratch();
+  own_index_.reset();
   if (index_ == nullptr) {
     std::vector<PlacedShape> shapes;
-    world_shapes(scene_, world, kinematics_, shapes);
+    world_shapes(scene, world, kinematics_, shapes);
     own_index_ = std::make_unique<SightIndex>(std::move(shapes));
     index_ = own_index_.get();
   }
   // Each owner's shapes, grouped (a counting sort that keeps the index's order within one).
   const std::vector<PlacedShape>& shapes = index_->shapes();
-  const int owners = int(scene_.objects.size() + scene_.agents.size());
+  const int owners = int(scene.objects.size() + scene.agents.size());
   owner_first_.assign(owners + 1, 0);
   for (const PlacedShape& shape : shapes) {
-    const int slot = owner_slot(scene_, shape.owner);
+    const int slot = owner_slot(scene, shape.owner);
     if (slot >= 0) ++owner_first_[slot + 1];
   }
   for (int slot = 0; slot < owners; ++slot) owner_first_[slot + 1] += owner_first_[slot];
   by_owner_.resize(owner_first_[owners]);
   std::vector<int> next(owner_first_.begin(), owner_first_.end() - 1);
   for (int i = 0; i < int(shapes.size()); ++i) {
-    const int slot = owner_slot(scene_, shapes[i].owner);
+    const int slot = owner_slot(scene, shapes[i].owner);
     if (slot >= 0) by_owner_[next[slot]++] = i;
   }
   point_first_.assign(shapes.size(), -1);
+  points_.clear();
   points_.reserve(by_owner_.size() * (1 + kObjectSurfacePoints));
   radii_.resize(shapes.size());
   for (std::size_t i = 0; i < shapes.size(); ++i) radii_[i] = bounding_radius(shapes[i].shape);
-  viewpoints_.resize(scene_.agents.size());
-  viewpoint_ready_.assign(scene_.agents.size(), 0);
-  sightings_.resize(scene_.agents.size());
-  places_seen_.resize(scene_.agents.size());
-  sighting_ready_.assign(scene_.agents.size(), 0);
+  const std::size_t agents = scene.agents.size();
+  viewpoints_.resize(agents);
+  viewpoint_ready_.assign(agents, 0);
+  sightings_.resize(agents);
+  for (Sighting& sighting : sightings_) {
+    sighting.objects.clear();
+    sighting.agents.clear();
+  }
+  places_seen_.resize(agents);
+  for (std::vector<PlaceSeen>& asked : places_seen_) asked.clear();
+  sighting_ready_.assign(agents, 0);
+  sightings_computed_ = 0;
 }
 
 bool SightWorld::places(int observer) const {
-  return observer >= 0 && observer < int(scene_.agents.size()) &&
+  return observer >= 0 && observer < int(scene_->agents.size()) &&
          observer < int(world_->agents.size()) && world_->agents[observer].present;
 }
 
 const Viewpoint& SightWorld::viewpoint(int observer) {
   assert(places(observer));
   if (!viewpoint_ready_[observer]) {
-    viewpoints_[observer] = make_viewpoint(scene_, observer, kinematics_.agents[observer].eye);
+    viewpoints_[observer] = make_viewpoint(*scene_, observer, kinematics_.agents[observer].eye);
     viewpoint_ready_[observer] = 1;
   }
   return viewpoints_[observer];
 }
 
 std::pair<int, int> SightWorld::shapes_of(const ShapeOwner& target) const {
-  const int slot = owner_slot(scene_, target);
+  const int slot = owner_slot(*scene_, target);
   if (slot < 0) return {0, 0};
   return {owner_first_[slot], owner_first_[slot + 1]};
 }
@@ -274,7 +286,7 @@ const Sighting& SightWorld::sighting(int observer) {
   index_->look_from(viewpoint(observer).eye, scratch_->fan);
   sighting.objects.reserve(world_->objects.size());
   sighting.agents.reserve(world_->agents.size());
-  const double threshold = scene_.visibility_threshold;
+  const double threshold = scene_->visibility_threshold;
   for (int object = 0; object < int(world_->objects.size()); ++object) {
     if (!world_->objects[object].present) continue;
     const double fraction =
@@ -347,8 +359,8 @@ bool SightWorld::looks_same(const WorldState& other) const {
   // With every base the same, a human tracking a present agent looks the same way in both
   // (gaze_yaw() computes it from the bases alone); any other looks where its state records.
   for (int a = 0; a < int(mine.agents.size()); ++a) {
-    if (!mine.agents[a].present || scene_.agents[a].kind != AgentModel::Kind::kHuman) continue;
-    if (tracks_by_bases(scene_, mine, a)) continue;
+    if (!mine.agents[a].present || scene_->agents[a].kind != AgentModel::Kind::kHuman) continue;
+    if (tracks_by_bases(*scene_, mine, a)) continue;
     if (!same_bits(&mine.agents[a].gaze_yaw, &other.agents[a].gaze_yaw, 1)) return false;
   }
   for (std::size_t o = 0; o < mine.objects.size(); ++o) {
@@ -365,8 +377,28 @@ SightScratch& thread_scratch() {
   return scratch;
 }
 
+namespace {
+
+// Worlds spent by this thread's last pools, kept for their storage (their vectors keep their
+// capacity): a frame's worlds then allocate little. Never read for an answer: reset first.
+constexpr std::size_t kSpareWorlds = 64;
+std::vector<std::unique_ptr<SightWorld>>& spare_worlds() {
+  thread_local std::vector<std::unique_ptr<SightWorld>> spare;
+  return spare;
+}
+
+}  // namespace
+
 SightWorlds::SightWorlds(const SceneModel& scene, Sharing sharing)
     : scene_(scene), sharing_(sharing), bodies_(sharing == Sharing::kShared) {}
+
+SightWorlds::~SightWorlds() {
+  std::vector<std::unique_ptr<SightWorld>>& spare = spare_worlds();
+  for (std::unique_ptr<SightWorld>& world : worlds_) {
+    if (spare.size() >= kSpareWorlds) break;
+    spare.push_back(std::move(world));
+  }
+}
 
 SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
                                  const SightIndex* index) {
@@ -376,15 +408,39 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
       if (prepared.get() != likely && prepared->looks_same(world)) return *prepared;
     }
   }
-  Kinematics kinematics;
-  kinematics.agents.resize(world.agents.size());
-  for (int agent = 0; agent < int(world.agents.size()); ++agent) {
-    if (world.agents[agent].present)
-      kinematics.agents[agent] = bodies_.frames(scene_, world, agent);
+  std::vector<std::unique_ptr<SightWorld>>& spare = spare_worlds();
+  if (spare.empty()) {
+    Kinematics kinematics;
+    kinematics.agents.resize(world.agents.size());
+    for (int agent = 0; agent < int(world.agents.size()); ++agent) {
+      if (world.agents[agent].present) {
+        kinematics.agents[agent] = bodies_.frames(scene_, world, agent);
+      }
+    }
+    worlds_.push_back(std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index,
+                                                   &thread_scratch()));
+    return *worlds_.back();
   }
-  worlds_.push_back(
-      std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index, &thread_scratch()));
-  return *worlds_.back();
+  worlds_.push_back(std::move(spare.back()));
+  spare.pop_back();
+  SightWorld& prepared = *worlds_.back();
+  // Every agent's frames written over the spent world's (its storage kept); an absent agent's
+  // emptied, as a fresh world has them.
+  std::vector<BodyFrames>& frames = prepared.kinematics_.agents;
+  frames.resize(world.agents.size());
+  for (int agent = 0; agent < int(world.agents.size()); ++agent) {
+    if (world.agents[agent].present) {
+      frames[agent] = bodies_.frames(scene_, world, agent);
+    } else {
+      frames[agent].links.clear();
+      frames[agent].eye = Pose::Identity();
+      frames[agent].gaze_yaw = 0;
+      frames[agent].hands.clear();
+    }
+  }
+  prepared.scene_ = &scene_;
+  prepared.reset(world, index, &thread_scratch());
+  return prepared;
 }
 
 int SightWorlds::sightings_computed() const {

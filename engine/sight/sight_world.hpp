@@ -134,7 +134,7 @@ class SightWorld {
   SightWorld(const SightWorld&) = delete;
   SightWorld& operator=(const SightWorld&) = delete;
 
-  const SceneModel& scene() const { return scene_; }
+  const SceneModel& scene() const { return *scene_; }
   const Kinematics& kinematics() const { return kinematics_; }
   const SightIndex& index() const { return *index_; }
   /// Whether `observer` is an agent this world places (otherwise it perceives nothing).
@@ -166,8 +166,12 @@ class SightWorld {
   const Vec3* sample_points(int shape, int surface_points);
   /// The shapes of `target`, as a range of `by_owner_`.
   std::pair<int, int> shapes_of(const ShapeOwner& target) const;
+  /// Prepares `world` by the kinematics already in kinematics_, forgetting every answer of the
+  /// world prepared before (the storage is kept: SightWorlds reuses spent worlds).
+  void reset(const WorldState& world, const SightIndex* index, SightScratch* scratch);
+  friend class SightWorlds;
 
-  const SceneModel& scene_;
+  const SceneModel* scene_;
   const WorldState* world_;
   Kinematics kinematics_;
   std::unique_ptr<SightIndex> own_index_;
@@ -197,6 +201,8 @@ class SightWorld {
 class SightWorlds {
  public:
   explicit SightWorlds(const SceneModel& scene, Sharing sharing = Sharing::kShared);
+  /// Hands its worlds' storage on to the next pool of this thread (no answer is kept).
+  ~SightWorlds();
   SightWorlds(const SightWorlds&) = delete;
   SightWorlds& operator=(const SightWorlds&) = delete;
 
