@@ -100,7 +100,8 @@ struct Viewpoint {
 Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye);
 
 /// Scratch space for computing sightings (one eye's fan, the points in view, the bundles),
-/// shared by the worlds of one update, which compute one sighting at a time.
+/// shared by the worlds of one update, which compute one sighting at a time. Its contents never
+/// outlive one sighting, so one per thread serves every update (thread_scratch()).
 struct SightScratch {
   struct InView {
     int shape;
@@ -114,6 +115,10 @@ struct SightScratch {
   SightBundle bundle;
 };
 
+/// This thread's sight scratch: reused by every update on the thread, so that a frame's
+/// sightings allocate nothing once the first frames have sized it. Holds no answer.
+SightScratch& thread_scratch();
+
 /// One world prepared for perception: its kinematics, shapes and sight index, each target's
 /// sample points, and each observer's viewpoint and sighting, each computed once (on first use)
 /// and then shared by everyone who looks at this world or at one that looks the same. Not a
@@ -122,13 +127,14 @@ class SightWorld {
  public:
   /// Prepares `world` (which must outlive this) by its `kinematics`; `index`, when given, must
   /// hold world_shapes(scene, world) and outlive this, otherwise the index is built here.
-  /// `scratch`, when given, is shared with other worlds (and must outlive this).
+  /// `scratch`, when given, is shared with other worlds (and must outlive this); by default
+  /// this thread's (thread_scratch()).
   SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
              const SightIndex* index = nullptr, SightScratch* scratch = nullptr);
   SightWorld(const SightWorld&) = delete;
   SightWorld& operator=(const SightWorld&) = delete;
 
-  const SceneModel& scene() const { return scene_; }
+  const SceneModel& scene() const { return *scene_; }
   const Kinematics& kinematics() const { return kinematics_; }
   const SightIndex& index() const { return *index_; }
   /// Whether `observer` is an agent this world places (otherwise it perceives nothing).
@@ -160,8 +166,12 @@ class SightWorld {
   const Vec3* sample_points(int shape, int surface_points);
   /// The shapes of `target`, as a range of `by_owner_`.
   std::pair<int, int> shapes_of(const ShapeOwner& target) const;
+  /// Prepares `world` by the kinematics already in kinematics_, forgetting every answer of the
+  /// world prepared before (the storage is kept: SightWorlds reuses spent worlds).
+  void reset(const WorldState& world, const SightIndex* index, SightScratch* scratch);
+  friend class SightWorlds;
 
-  const SceneModel& scene_;
+  const SceneModel* scene_;
   const WorldState* world_;
   Kinematics kinematics_;
   std::unique_ptr<SightIndex> own_index_;
@@ -181,7 +191,6 @@ class SightWorld {
   std::vector<std::vector<PlaceSeen>> places_seen_;  ///< per observer: the places asked about
   std::vector<char> sighting_ready_;
   int sightings_computed_ = 0;
-  std::unique_ptr<SightScratch> own_scratch_;
   SightScratch* scratch_ = nullptr;
 };
 
@@ -192,6 +201,8 @@ class SightWorld {
 class SightWorlds {
  public:
   explicit SightWorlds(const SceneModel& scene, Sharing sharing = Sharing::kShared);
+  /// Hands its worlds' storage on to the next pool of this thread (no answer is kept).
+  ~SightWorlds();
   SightWorlds(const SightWorlds&) = delete;
   SightWorlds& operator=(const SightWorlds&) = delete;
 
@@ -211,7 +222,6 @@ class SightWorlds {
   const SceneModel& scene_;
   Sharing sharing_;
   BodyFramesCache bodies_;
-  SightScratch scratch_;
   std::vector<std::unique_ptr<SightWorld>> worlds_;
 };
 
