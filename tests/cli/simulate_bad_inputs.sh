@@ -42,7 +42,7 @@ expect_error "no goal set \`hiden\` in the file; did you mean \`hidden\`\?" $gam
   $game/trees/carry_hidden.json --goals $game/trees/carry.goals --goals-name hiden
 expect_error "several goal sets; choose one with --goals-name \(seen, hidden\)" $game/scene.json \
   $game/trees/carry_hidden.json --goals $game/trees/carry.goals
-expect_error "no-dir/trace.json: error: cannot write the file: no such file or directory" $game/scene.json $game/trees/carry_hidden.json \
+expect_error "no-dir/trace.json: error: cannot write the file: .*no such file or directory" $game/scene.json $game/trees/carry_hidden.json \
   --trace "$tmp/no-dir/trace.json"
 [ ! -e "$tmp/no-dir" ] || { echo "a partial trace was left"; exit 1; }
 # A scene without a robot has nothing to simulate: an input error at its agents, not a crash.
