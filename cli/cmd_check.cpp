@@ -108,8 +108,8 @@ std::string start_collisions(const Scene& scene, const std::string& file) {
       const std::optional<std::string> contact =
           human_body_contact(*scene.model, scene.initial, static_cast<int>(i));
       if (contact) {
-        std::cerr << file << ": warning: at /agents/" << i << ": human '" << agent.name
-                  << "' stands inside a static body: " << *contact << "\n";
+        std::cerr << file << ": warning: at /agents/" << i << ": human " << quoted(agent.name)
+                  << " stands inside a static body: " << *contact << "\n";
         text += "  " + agent.name + " at its start: inside a static body: " + *contact + "\n";
       }
       continue;
@@ -119,8 +119,8 @@ std::string start_collisions(const Scene& scene, const std::string& file) {
     const CollisionWorld world(scene.model, scene.initial, static_cast<int>(i));
     const std::optional<Contact> contact = world.first_contact(state.base, state.joints);
     if (contact) {
-      std::cerr << file << ": warning: at /agents/" << i << ": robot '" << agent.name
-                << "' starts in collision: " << contact->description
+      std::cerr << file << ": warning: at /agents/" << i << ": robot " << quoted(agent.name)
+                << " starts in collision: " << contact->description
                 << " (no motion can be planned from there)\n";
       text += "  " + agent.name + " at its start: in collision: " + contact->description + "\n";
     } else {

@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/output_file.hpp"
 #include "dsl/diagnostics.hpp"
+#include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
 #include "engine/sim/action_log.hpp"
 #include "engine/sim/problem.hpp"
@@ -208,8 +209,8 @@ void add_simulate_command(CLI::App& app, CommandBody& body) {
             if (digits) (void)std::strtoull(value.c_str(), nullptr, 10);
             return digits && errno != ERANGE
                        ? std::string()
-                       : "must be a whole number from 0 to 18446744073709551615, got '" + value +
-                             "'";
+                       : "must be a whole number from 0 to 18446744073709551615, got " +
+                             selfsim::quoted(value);
           },
           "", "SEED"));
   command

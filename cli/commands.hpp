@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
 
 namespace selfsim::cli {
@@ -52,7 +53,7 @@ inline CLI::Validator decimal() {
   return CLI::Validator(
       [](std::string& value) {
         const std::string problem = decimal_problem(value);
-        return problem.empty() ? std::string() : problem + ", got '" + value + "'";
+        return problem.empty() ? std::string() : problem + ", got " + selfsim::quoted(value);
       },
       "", "DECIMAL");
 }

@@ -69,14 +69,14 @@ class LineReader {
       case Piece::Kind::kEnd:
         return "the end of the line";
       case Piece::Kind::kColon:
-        return "':'";
+        return "`:`";
       case Piece::Kind::kQuestion:
-        return "'?'";
+        return "`?`";
       case Piece::Kind::kWord:
       case Piece::Kind::kSymbol:
         break;
     }
-    return "'" + piece.text + "'";
+    return quoted(piece.text);
   }
 
   /// A name (not a keyword) or an error saying what was expected after `after`.
@@ -85,7 +85,7 @@ class LineReader {
     if (piece.kind != Piece::Kind::kWord || is_keyword(piece.text) ||
         !(std::isalpha(static_cast<unsigned char>(piece.text[0])) || piece.text[0] == '_')) {
       const std::string where =
-          after.empty() ? " at the start of the event" : " after '" + after + "'";
+          after.empty() ? " at the start of the event" : " after " + quoted(after);
       fail(piece.column, "expected " + what + where + ", found " + describe(piece));
     }
     Piece taken = take();
@@ -96,7 +96,7 @@ class LineReader {
   void keyword(const char* word, const std::string& after) {
     if (!peek_word(word)) {
       fail(peek().column,
-           std::string("expected '") + word + "' after '" + after + "', found " + describe(peek()));
+           "expected " + quoted(word) + " after " + quoted(after) + ", found " + describe(peek()));
     }
     take();
   }
@@ -172,8 +172,8 @@ Event parse_event(LineReader& reader) {
   event.actor = reader.name("an agent or object name", "");
   const Piece verb = reader.peek();
   if (verb.kind != Piece::Kind::kWord) {
-    reader.fail(verb.column, "expected an event after '" + event.actor.name +
-                                 "' (enters, exits, is in, moves, picks up, puts), found " +
+    reader.fail(verb.column, "expected an event after " + quoted(event.actor.name) +
+                                 " (enters, exits, is in, moves, picks up, puts), found " +
                                  LineReader::describe(verb));
   }
   reader.take();
@@ -217,7 +217,7 @@ Question parse_where(LineReader& reader, Question question) {
     return question;
   }
   if (!reader.peek_word("does")) {
-    reader.fail(reader.peek().column, "expected 'is' or 'does' after 'where', found " +
+    reader.fail(reader.peek().column, "expected `is` or `does` after `where`, found " +
                                           LineReader::describe(reader.peek()));
   }
   reader.take();
@@ -234,8 +234,8 @@ Question parse_where(LineReader& reader, Question question) {
       return question;
     }
     if (!reader.peek_word("thinks")) {
-      reader.fail(reader.peek().column, "expected 'thinks' or 'is' after '" + name.name +
-                                            "', found " + LineReader::describe(reader.peek()));
+      reader.fail(reader.peek().column, "expected `thinks` or `is` after " + quoted(name.name) +
+                                            ", found " + LineReader::describe(reader.peek()));
     }
     reader.take();
     question.path.push_back(std::move(name));
@@ -248,7 +248,7 @@ Question parse_where(LineReader& reader, Question question) {
 
 Question parse_question_at(LineReader& reader) {
   Question question;
-  if (reader.at_end()) reader.fail(reader.peek().column, "expected a question after '?'");
+  if (reader.at_end()) reader.fail(reader.peek().column, "expected a question after `?`");
   const int column = reader.peek().column;
   question.place = reader.place(column);
   question.source_line = reader.text();
@@ -311,7 +311,7 @@ EventScript parse_event_script(const std::string& text, const std::string& filen
       if (!read || seconds < 0 || seconds > 1e6) {
         const std::string why =
             time.kind == Piece::Kind::kWord && !read ? " (" + decimal_problem(time.text) + ")" : "";
-        reader.fail(time.column, "expected a time in seconds (0 to 1000000) after 'at', found " +
+        reader.fail(time.column, "expected a time in seconds (0 to 1000000) after `at`, found " +
                                      LineReader::describe(time) + why);
       }
       if (last_time && seconds < *last_time) {
@@ -322,8 +322,8 @@ EventScript parse_event_script(const std::string& text, const std::string& filen
       }
       reader.take();
       if (reader.peek().kind != Piece::Kind::kColon) {
-        reader.fail(reader.peek().column, "expected ':' after 'at " + time.text + "', found " +
-                                              LineReader::describe(reader.peek()));
+        reader.fail(reader.peek().column, "expected `:` after " + quoted("at " + time.text) +
+                                              ", found " + LineReader::describe(reader.peek()));
       }
       reader.take();
       if (reader.peek().kind == Piece::Kind::kQuestion) {
@@ -331,7 +331,8 @@ EventScript parse_event_script(const std::string& text, const std::string& filen
                     "a question takes no time: it is asked when the events before it are done");
       }
       if (reader.at_end()) {
-        reader.fail(reader.peek().column, "expected an event after 'at " + time.text + ":'");
+        reader.fail(reader.peek().column,
+                    "expected an event after " + quoted("at " + time.text + ":"));
       }
       at = seconds;
       last_time = seconds;

@@ -101,7 +101,6 @@ struct CollisionWorld::Impl {
   std::vector<std::pair<int, int>> self_pairs;    // shape indices checked against each other
   std::vector<std::pair<int, int>> moving_pairs;  // those with at least one moving shape
   mutable std::vector<Pose> link_world;
-  mutable long long tests = 0;
   double fixed_radius = 0;
   double lever = 0;
   Pose2 base_for_arm;
@@ -122,7 +121,6 @@ struct CollisionWorld::Impl {
   }
 
   bool exact_hit(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
-    ++tests;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(a, b, request, result);
@@ -159,7 +157,6 @@ struct CollisionWorld::Impl {
                  const Vec3& hb) const {
     if (!a->getAABB().overlap(b->getAABB())) return false;
     if (boxes_apart(a->getTransform(), ha, b->getTransform(), hb)) return false;
-    ++tests;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(a, b, request, result);
@@ -194,7 +191,6 @@ struct CollisionWorld::Impl {
                     entry.half)) {
       return false;
     }
-    ++hit->impl->tests;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(o1, o2, request, result);
@@ -362,7 +358,6 @@ double CollisionWorld::min_distance(const Pose2& base, const Eigen::VectorXd& q)
   fcl::DistanceRequestd request;
   auto measure = [&](const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
     fcl::DistanceResultd result;
-    ++impl_->tests;
     best = std::min(best, fcl::distance(a, b, request, result));
   };
   for (const auto& s : impl_->shapes)
@@ -484,8 +479,6 @@ bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
 }
 
 double CollisionWorld::arm_lever() const { return impl_->lever; }
-
-long long CollisionWorld::narrow_phase_tests() const { return impl_->tests; }
 
 bool shapes_overlap(const PlacedShape& a, const PlacedShape& b) {
   const fcl::CollisionObjectd oa(make_geometry(a.shape, 0), a.pose);

@@ -73,9 +73,6 @@ class CollisionWorld {
   /// fix_base_for_arm (a bound on how far a point moves per radian).
   double arm_lever() const;
 
-  /// Number of FCL narrow-phase tests run so far (for benchmarks).
-  long long narrow_phase_tests() const;
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <set>
 
+#include "dsl/names.hpp"
+
 namespace selfsim {
 
 std::vector<std::pair<int, int>> self_collision_pairs(const RobotModel& robot,
@@ -46,16 +48,17 @@ std::vector<std::pair<int, int>> self_collision_pairs(const RobotModel& robot,
 std::string describe_owner(const SceneModel& scene, int agent, const ShapeOwner& owner) {
   switch (owner.kind) {
     case ShapeOwner::Kind::kStatic:
-      return "static body '" + scene.bodies[owner.index].name + "'";
+      return "static body " + quoted(scene.bodies[owner.index].name);
     case ShapeOwner::Kind::kObject:
-      return "object '" + scene.objects[owner.index].id + "'";
+      return "object " + quoted(scene.objects[owner.index].id);
     case ShapeOwner::Kind::kAgent: {
       const AgentModel& model = scene.agents[owner.index];
       if (owner.index == agent && model.robot)
-        return "link '" + model.robot->links()[owner.part].name + "'";
+        return "link " + quoted(model.robot->links()[owner.part].name);
       if (model.robot)
-        return "agent '" + model.name + "' link '" + model.robot->links()[owner.part].name + "'";
-      return "agent '" + model.name + (owner.part == 1 ? "' head" : "' torso");
+        return "agent " + quoted(model.name) + " link " +
+               quoted(model.robot->links()[owner.part].name);
+      return "agent " + quoted(model.name) + (owner.part == 1 ? " head" : " torso");
     }
   }
   return "?";

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
 #include "planners/motion_cache.hpp"
 #include "planners/motion_search.hpp"
@@ -94,10 +95,11 @@ struct MotionPlanner::Impl {
       return failure(MotionStatus::kInvalidRequest, "no agent " + std::to_string(agent));
     const AgentModel& model = scene->agents[agent];
     if (!model.robot)
-      return failure(MotionStatus::kInvalidRequest, "agent '" + model.name + "' is not a robot");
+      return failure(MotionStatus::kInvalidRequest,
+                     "agent " + quoted(model.name) + " is not a robot");
     if (world.agents[agent].joints.size() != model.robot->dof())
       return failure(MotionStatus::kInvalidRequest,
-                     "agent '" + model.name + "' has " +
+                     "agent " + quoted(model.name) + " has " +
                          std::to_string(world.agents[agent].joints.size()) +
                          " joint values, its robot " + std::to_string(model.robot->dof()));
     return std::nullopt;
@@ -304,13 +306,13 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
   const RobotModel& robot = *m.scene->agents[agent].robot;
   if (hand < 0 || hand >= static_cast<int>(robot.hands().size()))
     return failure(MotionStatus::kInvalidRequest,
-                   "robot '" + robot.name() + "' has no hand " + std::to_string(hand));
+                   "robot " + quoted(robot.name()) + " has no hand " + std::to_string(hand));
   const RobotHand& h = robot.hands()[hand];
   const std::size_t n = h.arm_q_indices.size();
   if (goal_values.size() != n)
     return failure(MotionStatus::kInvalidRequest,
-                   "hand '" + h.name + "' has " + std::to_string(n) + " arm joints, the goal " +
-                       std::to_string(goal_values.size()) + " values");
+                   "hand " + quoted(h.name) + " has " + std::to_string(n) +
+                       " arm joints, the goal " + std::to_string(goal_values.size()) + " values");
   const AgentState& me = world.agents[agent];
   const double qr = m.settings.cache_quantum_rad;
   std::vector<double> start(n), lower(n), upper(n), snapped_start(n), snapped_goal(n);
@@ -333,10 +335,10 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     const std::string limits = " outside its limits [" + format_number(joint.lower) + ", " +
                                format_number(joint.upper) + "]";
     if (outside(start[i]))
-      return failure(MotionStatus::kStartInvalid,
-                     "start: joint '" + joint.name + "' at " + format_number(start[i]) + limits);
+      return failure(MotionStatus::kStartInvalid, "start: joint " + quoted(joint.name) + " at " +
+                                                      format_number(start[i]) + limits);
     if (outside(goal_values[i]))
-      return failure(MotionStatus::kGoalInvalid, "goal: joint '" + joint.name + "' at " +
+      return failure(MotionStatus::kGoalInvalid, "goal: joint " + quoted(joint.name) + " at " +
                                                      format_number(goal_values[i]) + limits);
     snapped_start[i] = std::clamp(snapped_start[i], lower[i], upper[i]);
     snapped_goal[i] = std::clamp(snapped_goal[i], lower[i], upper[i]);
@@ -363,7 +365,7 @@ MotionResult MotionPlanner::plan_arm(const WorldState& world, int agent, int han
     ends.start = snapped_start;
     ends.goal = snapped_goal;
     ends.direct = {start, goal_values};
-    ends.what = "path for arm '" + h.name + "'";
+    ends.what = "path for arm " + quoted(h.name);
     collision.emplace(m.scene, world, agent, m.collision_options(request, false));
     if (auto contact = collision->first_contact(me.base, me.joints))
       return failure(MotionStatus::kStartInvalid, "start: " + contact->description);

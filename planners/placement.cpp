@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "dsl/names.hpp"
 #include "engine/model/bodies.hpp"
 
 namespace selfsim {
@@ -43,8 +44,8 @@ std::optional<std::string> human_body_contact(const SceneModel& scene, const Wor
       fcl::CollisionResultd result;
       fcl::collide(&part_object, &wall_object, request, result);
       if (!result.isCollision()) continue;
-      return std::string(part.owner.part == 1 ? "head" : "torso") + " touches static body '" +
-             wall.name + "'";
+      return std::string(part.owner.part == 1 ? "head" : "torso") + " touches static body " +
+             quoted(wall.name);
     }
   }
   return std::nullopt;

@@ -125,7 +125,8 @@ Expected<std::uint64_t> ActionParams::seed(const std::string& key) const {
   const Expected<std::string> value = text(key);
   if (!value.ok()) return Unexpected{value.error()};
   const std::optional<std::uint64_t> seed = parse_seed(value.value());
-  if (!seed) return Unexpected{"parameter '" + key + "' is not a seed: '" + value.value() + "'"};
+  if (!seed)
+    return Unexpected{"parameter " + quoted(key) + " is not a seed: " + quoted(value.value())};
   return *seed;
 }
 
@@ -216,8 +217,8 @@ std::string check_port_value(const PortSpec& spec, const std::string& value,
       return "";
     case PortType::kSeed:
       if (!parse_seed(value)) {
-        return "expected a seed (a decimal integer from 0 to 18446744073709551615), got '" + value +
-               "'";
+        return "expected a seed (a decimal integer from 0 to 18446744073709551615), got " +
+               quoted(value);
       }
       return "";
     default:

@@ -17,9 +17,9 @@ set +e
 status=$?
 set -e
 [ "$status" = 0 ] || { echo "robot_in_wall: exit $status, expected 0"; cat "$err"; exit 1; }
-grep -Eq "^$scene: warning: at /agents/0: robot 'robot' starts in collision: link '[a-z_]+' touches static body 'wall' \(no motion can be planned from there\)$" "$err" \
+grep -Eq "^$scene: warning: at /agents/0: robot \`robot\` starts in collision: link \`[a-z_]+\` touches static body \`wall\` \(no motion can be planned from there\)$" "$err" \
   || { echo "robot_in_wall: unexpected stderr: $(cat "$err")"; exit 1; }
-grep -Eq "^  robot at its start: in collision: link '[a-z_]+' touches static body 'wall'$" "$out" \
+grep -Eq "^  robot at its start: in collision: link \`[a-z_]+\` touches static body \`wall\`$" "$out" \
   || { echo "robot_in_wall: unexpected summary:"; cat "$out"; exit 1; }
 
 # A human standing inside the wall gets a warning too (the scene stays valid: exit 0).
@@ -29,8 +29,8 @@ sed -e "s|\.\./\.\./\.\./robots|$PWD/robots|g" \
     -e 's|"base": {"x": 3, "y": 0, "yaw_deg": 180}|"base": {"x": 2.1, "y": 0.5, "yaw_deg": 180}|' \
     $scene > "$human"
 "$selfsim" check "$human" >"$out" 2>"$err" || { echo "human in wall: exit $?"; cat "$err"; exit 1; }
-grep -Fqx "$human: warning: at /agents/1: human 'sally' stands inside a static body: torso touches static body 'wall'" "$err" \
+grep -Fqx "$human: warning: at /agents/1: human \`sally\` stands inside a static body: torso touches static body \`wall\`" "$err" \
   || { echo "human in wall: unexpected stderr: $(cat "$err")"; exit 1; }
-grep -Fqx "  sally at its start: inside a static body: torso touches static body 'wall'" "$out" \
+grep -Fqx "  sally at its start: inside a static body: torso touches static body \`wall\`" "$out" \
   || { echo "human in wall: unexpected summary:"; cat "$out"; exit 1; }
 echo "ok"

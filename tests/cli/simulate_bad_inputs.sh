@@ -52,9 +52,9 @@ expect_error "false_belief/scene.json: error: at /agents: the scene has no robot
 expect_error "--goals: must not be empty" $game/scene.json $game/trees/carry_open.json --goals ""
 expect_error "--goals-name requires --goals" $game/scene.json $game/trees/carry_open.json \
   --goals-name hide
-expect_error "--seed: must be a whole number from 0 to 18446744073709551615, got '-1'" \
+expect_error "--seed: must be a whole number from 0 to 18446744073709551615, got \`-1\`" \
   $game/scene.json $game/trees/carry_open.json --seed -1
-expect_error "--seed: must be a whole number .*, got '99999999999999999999999'" \
+expect_error "--seed: must be a whole number .*, got \`99999999999999999999999\`" \
   $game/scene.json $game/trees/carry_open.json --seed 99999999999999999999999
 # Nested retries over an action that fails at once: one tick's work is bounded, and the tree
 # is blamed at the node where the tick was cut.
@@ -66,7 +66,7 @@ TREE
 expect_error "retries.json: error: at /root/child/child.*: at frame 1, one tick did more than 1000000 node ticks" \
   $game/scene.json "$tmp/retries.json"
 # Numbers are decimal: CLI11 alone would read 0x10 as 16.
-expect_error "--max-frames: hex numbers are not read: write numbers in decimal, got '0x10'" \
+expect_error "--max-frames: hex numbers are not read: write numbers in decimal, got \`0x10\`" \
   $game/scene.json $game/trees/carry_open.json --max-frames 0x10
 # The trace may not replace an input file: the tree is left as it was.
 cp $game/trees/carry_open.json "$tmp/tree.json"

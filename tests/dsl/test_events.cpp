@@ -107,7 +107,7 @@ TEST_CASE("a question from the command line is placed in its own text") {
     parse_question("where dose sally think marble is", SourcePlace{"--ask", 1, 1, ""});
     FAIL("no error");
   } catch (const InputError& error) {
-    CHECK(std::string(error.what()).find("--ask:1:7: error: expected 'is' or 'does'") == 0);
+    CHECK(std::string(error.what()).find("--ask:1:7: error: expected `is` or `does`") == 0);
   }
 }
 
@@ -126,45 +126,45 @@ TEST_CASE("a misspelt event gets a suggestion at the word's place") {
 TEST_CASE("a missing name is reported where it should be") {
   CHECK(error_of("sally enters\n")
             .find("t.events:1:13: error: expected a region name after "
-                  "'enters', found the end of the line") == 0);
+                  "`enters`, found the end of the line") == 0);
   CHECK(error_of("anne moves to box\n")
             .find("1:12: error: expected an object name after "
-                  "'moves', found 'to'") != std::string::npos);
-  CHECK(error_of("sally\n").find("1:6: error: expected an event after 'sally'") !=
+                  "`moves`, found `to`") != std::string::npos);
+  CHECK(error_of("sally\n").find("1:6: error: expected an event after `sally`") !=
         std::string::npos);
   CHECK(error_of("enters kitchen\n")
             .find("1:1: error: expected an agent or object name at the "
-                  "start of the event, found 'enters'") != std::string::npos);
+                  "start of the event, found `enters`") != std::string::npos);
 }
 
 TEST_CASE("a missing keyword of a two-word event is reported") {
-  CHECK(error_of("marble is basket\n").find("1:11: error: expected 'in' after 'is'") !=
+  CHECK(error_of("marble is basket\n").find("1:11: error: expected `in` after `is`") !=
         std::string::npos);
   CHECK(error_of("anne moves marble into box\n")
-            .find("1:19: error: expected 'to' after 'moves marble', found 'into'") !=
+            .find("1:19: error: expected `to` after `moves marble`, found `into`") !=
         std::string::npos);
-  CHECK(error_of("tom picks key\n").find("1:11: error: expected 'up' after 'picks'") !=
+  CHECK(error_of("tom picks key\n").find("1:11: error: expected `up` after `picks`") !=
         std::string::npos);
-  CHECK(error_of("tom puts key drawer\n").find("1:14: error: expected 'in' after 'puts key'") !=
+  CHECK(error_of("tom puts key drawer\n").find("1:14: error: expected `in` after `puts key`") !=
         std::string::npos);
 }
 
 TEST_CASE("words after a complete event are an error") {
   CHECK(error_of("sally enters kitchen now\n")
-            .find("1:22: error: unexpected 'now' after the event") != std::string::npos);
+            .find("1:22: error: unexpected `now` after the event") != std::string::npos);
   CHECK(error_of("sally enters kitchen; anne enters kitchen\n")
-            .find("1:21: error: unexpected ';' after the event") != std::string::npos);
+            .find("1:21: error: unexpected `;` after the event") != std::string::npos);
 }
 
 TEST_CASE("bad times are errors") {
   CHECK(error_of("at soon: sally enters kitchen\n")
-            .find("1:4: error: expected a time in seconds (0 to 1000000) after 'at', found "
-                  "'soon'") != std::string::npos);
+            .find("1:4: error: expected a time in seconds (0 to 1000000) after `at`, found "
+                  "`soon`") != std::string::npos);
   CHECK(error_of("at -1: sally enters kitchen\n").find("1:4: error: expected a time") !=
         std::string::npos);
   CHECK(error_of("at 3 sally enters kitchen\n")
-            .find("1:6: error: expected ':' after 'at 3', found 'sally'") != std::string::npos);
-  CHECK(error_of("at 3:\n").find("1:6: error: expected an event after 'at 3:'") !=
+            .find("1:6: error: expected `:` after `at 3`, found `sally`") != std::string::npos);
+  CHECK(error_of("at 3:\n").find("1:6: error: expected an event after `at 3:`") !=
         std::string::npos);
   CHECK(error_of("at 5: sally enters kitchen\nat 2: anne enters kitchen\n")
             .find("2:4: error: time 2 is before the time of an earlier event (5 s)") !=
@@ -174,23 +174,23 @@ TEST_CASE("bad times are errors") {
 }
 
 TEST_CASE("bad where questions are errors") {
-  CHECK(error_of("?\n").find("1:2: error: expected a question after '?'") != std::string::npos);
+  CHECK(error_of("?\n").find("1:2: error: expected a question after `?`") != std::string::npos);
   CHECK(error_of("? where marble\n")
-            .find("1:9: error: expected 'is' or 'does' after 'where', found 'marble'") !=
+            .find("1:9: error: expected `is` or `does` after `where`, found `marble`") !=
         std::string::npos);
-  CHECK(error_of("? where is\n").find("1:11: error: expected an object or agent name after 'is'") !=
+  CHECK(error_of("? where is\n").find("1:11: error: expected an object or agent name after `is`") !=
         std::string::npos);
   CHECK(error_of("? where does sally marble is\n")
-            .find("1:20: error: expected 'think' after 'does sally', found 'marble'") !=
+            .find("1:20: error: expected `think` after `does sally`, found `marble`") !=
         std::string::npos);
   CHECK(error_of("? where does anne think sally marble is\n")
-            .find("1:31: error: expected 'thinks' or 'is' after 'sally', found 'marble'") !=
+            .find("1:31: error: expected `thinks` or `is` after `sally`, found `marble`") !=
         std::string::npos);
   CHECK(error_of("? where does anne think sally thinks\n")
-            .find("1:37: error: expected an agent or object name after 'thinks'") !=
+            .find("1:37: error: expected an agent or object name after `thinks`") !=
         std::string::npos);
   CHECK(error_of("? where is marble now\n")
-            .find("1:19: error: unexpected 'now' after the question") != std::string::npos);
+            .find("1:19: error: unexpected `now` after the question") != std::string::npos);
 }
 
 TEST_CASE("a bad clause question gets the goal language's diagnostic on the script's line") {
@@ -200,11 +200,11 @@ TEST_CASE("a bad clause question gets the goal language's diagnostic on the scri
 }
 
 TEST_CASE("characters that are no part of the language are errors") {
-  CHECK(error_of("sally enters kitch$en\n").find("1:19: error: unexpected '$' after the event") !=
+  CHECK(error_of("sally enters kitch$en\n").find("1:19: error: unexpected `$` after the event") !=
         std::string::npos);
   const std::string error = error_of("s\xc3\xa4lly enters kitchen\n");
-  CHECK(error.find("1:2: error: expected an event after 's'") != std::string::npos);
-  CHECK(error.find("found '\xc3\xa4'") != std::string::npos);
+  CHECK(error.find("1:2: error: expected an event after `s`") != std::string::npos);
+  CHECK(error.find("found `\xc3\xa4`") != std::string::npos);
 }
 
 TEST_CASE("bytes that are not UTF-8 and missing files are errors") {
@@ -248,8 +248,8 @@ TEST_CASE("one reader for every text format: NUL, control characters, lone CR an
 
 TEST_CASE("times are decimal numbers: hex, inf and nan are refused at their place") {
   CHECK(error_of("at 0x10: sally enters kitchen\n")
-            .find("t.events:1:4: error: expected a time in seconds (0 to 1000000) after 'at', "
-                  "found '0x10' (hex numbers are not read: write numbers in decimal)") == 0);
+            .find("t.events:1:4: error: expected a time in seconds (0 to 1000000) after `at`, "
+                  "found `0x10` (hex numbers are not read: write numbers in decimal)") == 0);
   CHECK(error_of("at inf: sally enters kitchen\n").find("t.events:1:4: error:") == 0);
   CHECK(error_of("at 1e: sally enters kitchen\n").find("t.events:1:4: error:") == 0);
   CHECK(parse_event_script("at 2.5e1: sally enters kitchen\n", "t").events[0].at_seconds.value() ==

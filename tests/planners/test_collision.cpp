@@ -38,7 +38,7 @@ TEST_CASE("an arm folded into the torso collides with the robot itself", "[colli
   CollisionWorld world(t.model, t.world, 0);
   const auto contact = world.first_contact(Pose2{0, 0, 0}, arm(0.8, 2.6));
   REQUIRE(contact.has_value());
-  CHECK(contact->description.find("link 'torso'") != std::string::npos);
+  CHECK(contact->description.find("link `torso`") != std::string::npos);
 }
 
 TEST_CASE("adjacent links may overlap without being a collision", "[collision]") {
@@ -59,7 +59,7 @@ TEST_CASE("the other agents' bodies are obstacles", "[collision]") {
   CollisionWorld world(t.model, t.world, 0);
   const auto contact = world.first_contact(Pose2{4.5, 2.4, 0}, arm(0, 0));
   REQUIRE(contact.has_value());
-  CHECK(contact->description.find("agent 'human'") != std::string::npos);
+  CHECK(contact->description.find("agent `human`") != std::string::npos);
 }
 
 TEST_CASE("a held object collides with the world but not with its own hand", "[collision]") {
@@ -76,7 +76,7 @@ TEST_CASE("a held object collides with the world but not with its own hand", "[c
   CollisionWorld world(t.model, t.world, 0);
   const auto contact = world.first_contact(Pose2{0, 0, 0}, arm(0, 0));
   REQUIRE(contact.has_value());
-  CHECK(contact->description == "object 'stick' touches static body 'pole'");
+  CHECK(contact->description == "object `stick` touches static body `pole`");
   // Without the stick, the bare arm stops short of the pole.
   CHECK(world.is_valid(Pose2{0, 0, 0}, arm(-0.5, 0)));
   CollisionOptions bare;

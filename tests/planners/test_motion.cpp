@@ -135,10 +135,10 @@ TEST_CASE("arm goals in self-collision or beyond the limits fail with the reason
   MotionPlanner planner(t.model, 1);
   const MotionResult folded = planner.plan_arm(t.world, 0, 0, {0.8, 2.6});
   CHECK(folded.status == MotionStatus::kGoalInvalid);
-  CHECK(folded.reason.find("link 'torso'") != std::string::npos);
+  CHECK(folded.reason.find("link `torso`") != std::string::npos);
   const MotionResult beyond = planner.plan_arm(t.world, 0, 0, {3.0, 0.0});
   CHECK(beyond.status == MotionStatus::kGoalInvalid);
-  CHECK(beyond.reason.find("joint 'shoulder'") != std::string::npos);
+  CHECK(beyond.reason.find("joint `shoulder`") != std::string::npos);
   CHECK(beyond.reason.find("outside its limits") != std::string::npos);
 }
 
@@ -246,7 +246,7 @@ TEST_CASE("a held object is carried clear of walls in a base motion", "[motion]"
   // The stick reaches 1.1 m ahead of the base: facing the east wall 1 m away, only it touches.
   const MotionResult blocked = planner.plan_base(t.world, 0, Pose2{4.9, 1.0, 0});
   CHECK(blocked.status == MotionStatus::kGoalInvalid);
-  CHECK(blocked.reason == "goal: object 'stick' touches static body 'wall_east'");
+  CHECK(blocked.reason == "goal: object `stick` touches static body `wall_east`");
   MotionRequest bare;
   bare.check_held_objects = false;
   CHECK(planner.plan_base(t.world, 0, Pose2{4.9, 1.0, 0}, bare).solved());
