@@ -172,7 +172,8 @@ TEST_CASE("a goal on what the robot itself will see is met by looking, and its e
   const int robot = c.problem.agent();
   const int cup = scene.find_object("cup");
   {
-    const WorldState& start = c.problem.simulator().mind().believed();
+    const Simulator at_start = c.problem.simulator();
+    const WorldState& start = at_start.mind().believed();
     const SightIndex index(world_shapes(scene, start));
     REQUIRE_FALSE(perceive(scene, start, index, robot).sees_object(cup));
   }
