@@ -233,9 +233,9 @@ TEST_CASE("arm motions with a held object are cached and reproducible", "[motion
   CHECK(test::same_bytes(a.trajectory, b.trajectory));
   MotionSettings no_cache;
   no_cache.use_cache = false;
-  CHECK(
-      test::same_bytes(MotionPlanner(t.model, 9, no_cache).plan_arm(t.world, 0, 0, {0.0, 0.0}).trajectory,
-                 a.trajectory));
+  CHECK(test::same_bytes(
+      MotionPlanner(t.model, 9, no_cache).plan_arm(t.world, 0, 0, {0.0, 0.0}).trajectory,
+      a.trajectory));
 }
 
 TEST_CASE("a held object is carried clear of walls in a base motion", "[motion]") {
