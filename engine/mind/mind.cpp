@@ -90,11 +90,7 @@ void Mind::update_models(const SceneModel& scene, Sharing sharing) {
   Update update(scene, sharing);
   if (own_sight) {
     // What its eyes will see of the world it imagines: percepts only, nothing learnt.
-    update.held.clear();
-    for (int object = 0; object < static_cast<int>(believed_.objects.size()); ++object) {
-      const ObjectState& belief = believed_.objects[object];
-      if (belief.present && belief.holder == owner_) update.held.push_back(object);
-    }
+    believed_held(update.held);
     SightWorld& mine = update.worlds.prepare(believed_, nullptr);
     perceive(mine, believed_, owner_, update.held, percepts_);
     update_models_from(update, &mine);
@@ -121,14 +117,18 @@ void Mind::update_from(Update& update, const WorldState& source, SightWorld& see
     return;
   }
   // Its own hands are felt: of what it believes it holds, it learns where what it let go of lies.
-  update.held.clear();
-  for (int object = 0; object < static_cast<int>(believed_.objects.size()); ++object) {
-    const ObjectState& belief = believed_.objects[object];
-    if (belief.present && belief.holder == owner_) update.held.push_back(object);
-  }
+  believed_held(update.held);
   perceive(seen, source, owner_, update.held, percepts_);
   learn(update, Eyes(seen, owner_));
   update_models_from(update, &seen);
+}
+
+void Mind::believed_held(std::vector<int>& out) const {
+  out.clear();
+  for (int object = 0; object < static_cast<int>(believed_.objects.size()); ++object) {
+    const ObjectState& belief = believed_.objects[object];
+    if (belief.present && belief.holder == owner_) out.push_back(object);
+  }
 }
 
 void Mind::update_models_from(Update& update, SightWorld* source_seen) {

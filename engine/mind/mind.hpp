@@ -102,6 +102,8 @@ class Mind {
   void learn_agents(Update& update, const Eyes& eyes);
   void learn_objects(Update& update, const Eyes& eyes);
   void follow_hands(Update& update);
+  /// The objects this mind believes its owner holds, into `out` (reusing its storage).
+  void believed_held(std::vector<int>& out) const;
   void sync_held_lists();
 
   int owner_ = kAllSeeing;
