@@ -17,6 +17,7 @@
 #include "engine/model/bodies.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sight/perception.hpp"
+#include "tests/support/crowded_game.hpp"
 
 using namespace selfsim;
 
@@ -30,45 +31,12 @@ double cpu_seconds() {
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-constexpr double kPi = 3.14159265358979323846;
 
-/// Where the humans stand, in the order they are added: the game's own human first (across the
-/// table from the robot), then behind the robot, at both ends of the table and at its corners.
-/// Every one tracks the robot with its gaze, as the game's human does.
-struct Place {
-  double x, y, yaw_deg;
-};
-constexpr Place kPlaces[8] = {{0, -1.3, 90},    {0, 2.3, -90},    {-2.4, 0, 0},
-                              {2.4, 0, 180},    {-1.6, -1.5, 60}, {1.6, -1.5, 120},
-                              {-1.6, 2.2, -60}, {1.6, 2.2, -120}};
-
-/// The game with `humans` humans (the first is the game's own) and minds `depth` deep; the robot
+/// The game with `humans` humans (the first is the game's own, the others at the places of
+/// tests/support/crowded_game.hpp, all tracking the robot) and minds `depth` deep; the robot
 /// carries the cylinder in its right hand.
-Scene with_people(const Scene& game, int robot, int human, int humans, int depth) {
-  auto model = std::make_shared<SceneModel>(*game.model);
-  model->mind_depth = depth;
-  WorldState world = game.initial;
-  for (int extra = 1; extra < humans; ++extra) {
-    AgentModel copy = model->agents[human];
-    copy.name = "human" + std::to_string(extra + 1);
-    model->agents.push_back(copy);
-    world.agents.push_back(world.agents[human]);
-  }
-  int placed = 0;
-  for (int a = 0; a < static_cast<int>(model->agents.size()); ++a) {
-    if (a == robot) continue;
-    const Place& place = kPlaces[placed++];
-    world.agents[a].base = Pose2{place.x, place.y, place.yaw_deg * kPi / 180};
-    world.agents[a].gaze_yaw = world.agents[a].base.yaw;
-  }
-  const int cylinder = model->find_object("cylinder");
-  const int right = 1;
-  world.objects[cylinder].holder = robot;
-  world.objects[cylinder].hand = right;
-  world.agents[robot].held[right] = cylinder;
-  update_gazes(*model, world);
-  apply_holding(*model, world);
-  return Scene{model, world};
+Scene with_people(const std::string& scene, int humans, int depth) {
+  return testing::crowded_game({humans, depth, true, true, scene});
 }
 
 /// One frame of the hypothetical robot, as the simulator steps it: the robot walks back and
@@ -177,7 +145,8 @@ int main(int argc, char** argv) {
     if (only_depth > 0 && depth != only_depth) continue;
     for (int humans : {1, 2, 4, 8}) {
       if (only_humans > 0 && humans != only_humans) continue;
-      const Scene scene = with_people(game, robot, human, humans, depth);
+      const Scene scene =
+          with_people(root + "/examples/competitive_game/scene.json", humans, depth);
       const SceneModel& model = *scene.model;
 
       Mind checked(model, robot, scene.initial, depth);

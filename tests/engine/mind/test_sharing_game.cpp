@@ -8,44 +8,16 @@
 #include "engine/model/bodies.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/trace/json_parts.hpp"
+#include "tests/support/crowded_game.hpp"
 
 using namespace selfsim;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The game with `humans` humans around the table (copies of its own human, each tracking the
 // robot) and minds `depth` deep; the robot holds the cylinder in its right hand.
-Scene crowded_game(int humans, int depth) {
-  const Scene game =
-      load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
-  auto model = std::make_shared<SceneModel>(*game.model);
-  model->mind_depth = depth;
-  WorldState world = game.initial;
-  const int robot = model->find_agent("robot");
-  const int human = model->find_agent("human");
-  for (int extra = 1; extra < humans; ++extra) {
-    AgentModel copy = model->agents[human];
-    copy.name = "human" + std::to_string(extra + 1);
-    model->agents.push_back(copy);
-    world.agents.push_back(world.agents[human]);
-  }
-  const double places[][3] = {{0, -1.3, 90}, {0, 2.3, -90}, {-2.4, 0, 0}, {2.4, 0, 180}};
-  int placed = 0;
-  for (int a = 0; a < static_cast<int>(model->agents.size()); ++a) {
-    if (a == robot) continue;
-    const double* place = places[placed++ % 4];
-    world.agents[a].base = Pose2{place[0], place[1], place[2] * kPi / 180};
-  }
-  const int cylinder = model->find_object("cylinder");
-  world.objects[cylinder].holder = robot;
-  world.objects[cylinder].hand = 1;
-  world.agents[robot].held[1] = cylinder;
-  update_gazes(*model, world);
-  apply_holding(*model, world);
-  return Scene{model, world};
-}
+Scene crowded_game(int humans, int depth) { return testing::crowded_game({humans, depth}); }
 
 // The robot walks along the table and back, turning every two seconds; returns every mind of
 // the tree as JSON on every tenth frame.

@@ -10,6 +10,7 @@
 #include "engine/model/scene.hpp"
 #include "engine/sight/perception.hpp"
 #include "engine/sight/sight_world.hpp"
+#include "tests/support/crowded_game.hpp"
 
 using namespace selfsim;
 
@@ -19,21 +20,9 @@ constexpr double kPi = 3.14159265358979323846;
 
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// The competitive game with three more humans, all tracking the robot.
-Scene crowded_game() {
-  const Scene game =
-      load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
-  auto model = std::make_shared<SceneModel>(*game.model);
-  WorldState world = game.initial;
-  const int human = model->find_agent("human");
-  for (int extra = 2; extra <= 4; ++extra) {
-    AgentModel copy = model->agents[human];
-    copy.name = "human" + std::to_string(extra);
-    model->agents.push_back(copy);
-    world.agents.push_back(world.agents[human]);
-  }
-  return Scene{model, world};
-}
+// The competitive game with three more humans, all tracking the robot (where the game's human
+// stands: the tests put everyone in random states).
+Scene crowded_game() { return testing::crowded_game({4, -1, false, false}); }
 
 // A seeded random state of the crowded game: people anywhere around the table looking any
 // way, the robot anywhere with its arms anyhow, objects on the table or in the robot's hands.
