@@ -51,6 +51,11 @@ function(selfsim_module name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/selfsim>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(selfsim_${name} PRIVATE ${SELFSIM_WARNINGS})
+  if(SELFSIM_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # libFuzzer's coverage in the modules themselves, so the fuzz targets (fuzz/) link them
+    # rather than compiling every source a second time; other executables run them unfuzzed.
+    target_compile_options(selfsim_${name} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
   target_link_libraries(selfsim_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   if(ARG_PRIVATE_INCLUDES)
     target_include_directories(selfsim_${name} SYSTEM PRIVATE ${ARG_PRIVATE_INCLUDES})

@@ -4,20 +4,9 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 
-# The module sources are compiled again here, with libFuzzer's coverage instrumentation, so
-# that the fuzzer sees inside the parsers and loaders (the shared libraries are built without
-# it). Object libraries: each source is compiled once for all the targets.
-file(GLOB dsl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/dsl/*.cpp)
-file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.cpp)
-add_library(fuzz_dsl OBJECT ${dsl_sources})
-target_include_directories(fuzz_dsl PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fuzz_dsl PUBLIC nlohmann_json::nlohmann_json)
-add_library(fuzz_engine OBJECT ${engine_sources})
-target_link_libraries(fuzz_engine PUBLIC fuzz_dsl Eigen3::Eigen fcl urdfdom::urdfdom_model
-  tinyxml2::tinyxml2)
-foreach(library fuzz_dsl fuzz_engine)
-  target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${SELFSIM_WARNINGS})
-endforeach()
+# The modules are built with libFuzzer's coverage instrumentation when SELFSIM_BUILD_FUZZ is on
+# (-fsanitize=fuzzer-no-link, in the top-level CMakeLists.txt), so the fuzzer sees inside the
+# parsers and loaders of the shared libraries the targets link.
 
 # fuzz_NAME from fuzz_NAME.cpp, linked with the instrumented modules it uses.
 function(selfsim_fuzz_target name)
@@ -28,8 +17,8 @@ function(selfsim_fuzz_target name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-selfsim_fuzz_target(fuzz_goal_parser fuzz_dsl)
-selfsim_fuzz_target(fuzz_event_script fuzz_engine fuzz_dsl)
-selfsim_fuzz_target(fuzz_scene fuzz_engine fuzz_dsl)
-selfsim_fuzz_target(fuzz_tree fuzz_engine fuzz_dsl)
-selfsim_fuzz_target(fuzz_urdf fuzz_engine fuzz_dsl)
+selfsim_fuzz_target(fuzz_goal_parser selfsim::dsl)
+selfsim_fuzz_target(fuzz_event_script selfsim::engine)
+selfsim_fuzz_target(fuzz_scene selfsim::engine)
+selfsim_fuzz_target(fuzz_tree selfsim::engine)
+selfsim_fuzz_target(fuzz_urdf selfsim::engine)
