@@ -24,6 +24,7 @@
 #include "planners/motion.hpp"
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
+#include "planners/search_log.hpp"
 
 namespace selfsim::cli {
 
@@ -50,6 +51,7 @@ struct PlanOptions {
   std::string tree;
   std::string bt_xml;
   std::string trace;
+  long long trace_shapes_every = 1;
 };
 
 std::string params_text(const nlohmann::ordered_json& params) {
@@ -145,6 +147,8 @@ int run_plan(const PlanOptions& options) {
   search_options.motion_samples = options.motion_samples;
   search_options.actions = options.actions;
   search_options.interrupt = &interrupted;
+  SearchLog search_log;
+  if (!options.trace.empty()) search_options.listener = &search_log;
 
   SimulatorOptions simulator_options;
   simulator_options.seed = options.seed;
@@ -178,7 +182,11 @@ int run_plan(const PlanOptions& options) {
   std::unique_ptr<TraceWriter> trace;
   if (!options.trace.empty()) {
     trace_file = std::make_unique<OutputFile>(options.trace);
-    trace = std::make_unique<TraceWriter>(trace_file->stream());
+    TraceSettings settings;
+    settings.kind = "plan";
+    settings.shapes_every = options.trace_shapes_every;
+    settings.search = search_json(search_log, result.stats.strategy);
+    trace = std::make_unique<TraceWriter>(trace_file->stream(), std::move(settings));
     replay.add_listener(trace.get());
   }
   const bool replay_met = replay_plan(replay, tree, log, 30 * 600);
@@ -261,8 +269,15 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
       ->add_option("--bt-xml", options->bt_xml,
                    "Write the plan's tree here as BehaviorTree.CPP v4 XML")
       ->check(non_empty());
-  command->add_option("--trace", options->trace, "Write the plan's frames here (JSON)")
+  command
+      ->add_option("--trace", options->trace,
+                   "Write the plan's frames and the search's sequences here (docs/trace.md)")
       ->check(non_empty());
+  command
+      ->add_option("--trace-shapes-every", options->trace_shapes_every,
+                   "Shapes in the trace only every N frames (default 1: every frame)")
+      ->check(decimal())
+      ->check(CLI::Range(1LL, 1000000000LL));
   command->callback([&body, options] { body = [options] { return run_plan(*options); }; });
 }
 

@@ -4,9 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "dsl/events.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/replay/replay.hpp"
+#include "engine/trace/trace.hpp"
 
 namespace selfsim::cli {
 
@@ -17,6 +19,8 @@ struct ReplayOptions {
   std::string events;
   std::vector<std::string> asks;
   bool json = false;
+  std::string trace;
+  long long trace_shapes_every = 1;
 };
 
 int run_replay(const ReplayOptions& options) {
@@ -36,8 +40,33 @@ int run_replay(const ReplayOptions& options) {
     extra.push_back(parse_question(
         text.substr(column - 1), SourcePlace{"--ask", static_cast<int>(i) + 1, column, ""}, text));
   }
+  if (!options.trace.empty()) check_output_target(options.trace);
   Observer observer(scene.model, scene.initial);
+  // The observer's frames go to the trace as they are perceived, frame 0 first.
+  std::unique_ptr<OutputFile> trace_file;
+  std::unique_ptr<TraceWriter> trace;
+  if (!options.trace.empty()) {
+    trace_file = std::make_unique<OutputFile>(options.trace);
+    TraceSettings settings;
+    settings.kind = "replay";
+    settings.shapes_every = options.trace_shapes_every;
+    trace = std::make_unique<TraceWriter>(trace_file->stream(), std::move(settings));
+    const std::string root =
+        observer.root().owner() < 0 ? "" : scene.model->agents[observer.root().owner()].name;
+    trace->begin(trace_header(*scene.model, root, nullptr, trace->settings()));
+    TraceWriter* writer = trace.get();
+    const auto add = [writer](const Observer& watched) {
+      writer->add_frame(
+          world_frame_json(watched.scene(), watched.world(), watched.root(), nullptr));
+    };
+    add(observer);
+    observer.set_frame_hook(add);
+  }
   const std::vector<QuestionAnswer> answers = observer.replay(script, extra);
+  if (trace) {
+    trace->finish(nlohmann::ordered_json::array(), nlohmann::ordered_json::array());
+    trace_file->commit();
+  }
   if (options.json) {
     nlohmann::json out = nlohmann::json::array();
     for (const QuestionAnswer& answer : answers) {
@@ -66,6 +95,15 @@ void add_replay_command(CLI::App& app, CommandBody& body) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command->add_flag("--json", options->json, "Print a JSON list of {question, answer}");
+  command
+      ->add_option("--trace", options->trace,
+                   "Write the observer's frames, with what every mind sees, here (docs/trace.md)")
+      ->check(non_empty());
+  command
+      ->add_option("--trace-shapes-every", options->trace_shapes_every,
+                   "Shapes in the trace only every N frames (default 1: every frame)")
+      ->check(decimal())
+      ->check(CLI::Range(1LL, 1000000000LL));
   command->callback([&body, options] { body = [options] { return run_replay(*options); }; });
 }
 

@@ -33,6 +33,7 @@ struct SimulateOptions {
   std::string goals_name;
   bool json = false;
   std::string trace;
+  long long trace_shapes_every = 1;
   std::uint64_t seed = 1;
   bool timing = false;
   std::int64_t max_frames = 30 * 600;
@@ -139,7 +140,9 @@ int run_simulate(SimulateOptions options) {
   std::unique_ptr<TraceWriter> trace;
   if (!options.trace.empty()) {
     trace_file = std::make_unique<OutputFile>(options.trace);
-    trace = std::make_unique<TraceWriter>(trace_file->stream());
+    TraceSettings settings;
+    settings.shapes_every = options.trace_shapes_every;
+    trace = std::make_unique<TraceWriter>(trace_file->stream(), std::move(settings));
     simulator.add_listener(trace.get());
   }
 
@@ -198,8 +201,13 @@ void add_simulate_command(CLI::App& app, CommandBody& body) {
       ->check(non_empty())
       ->needs(goals);
   command->add_flag("--json", options->json, "Print the report as JSON (docs/simulator.md)");
-  command->add_option("--trace", options->trace, "Write every frame to this file (JSON)")
+  command->add_option("--trace", options->trace, "Write every frame to this file (docs/trace.md)")
       ->check(non_empty());
+  command
+      ->add_option("--trace-shapes-every", options->trace_shapes_every,
+                   "Shapes in the trace only every N frames (default 1: every frame)")
+      ->check(decimal())
+      ->check(CLI::Range(1LL, 1000000000LL));
   command->add_option("--seed", options->seed, "Seed of the motion planner and actions")
       ->check(CLI::Validator(
           [](std::string& value) {

@@ -35,6 +35,7 @@ struct Node : search_detail::Boundary, std::enable_shared_from_this<Node> {
   double g = 0;                        // simulated seconds
   int h = 0;                           // the estimate, in actions
   std::shared_ptr<const Node> parent;  // the boundary before the last step (null at the start)
+  long long sequence = -1;             // the id of the tried sequence that reached it
 };
 using NodePtr = std::shared_ptr<const Node>;
 
@@ -81,9 +82,7 @@ class Searcher {
       hides_something_ = hides_something_ || search_detail::forbids_being_seen(goal);
     }
     // The empty sequence is the closest until something beats it.
-    GoalTracker ended = sim_.goals();
-    ended.finish(sim_.frame());
-    best_goals_met_ = count_met(ended);
+    best_goals_met_ = search_detail::goals_met_if_ended(sim_.goals(), sim_.frame());
   }
 
   SearchResult run() {
@@ -117,12 +116,6 @@ class Searcher {
   }
 
  private:
-  static int count_met(const GoalTracker& goals) {
-    int met = 0;
-    for (const GoalProgress& goal : goals.goals()) met += goal.status == GoalStatus::kSatisfied;
-    return met;
-  }
-
   int estimate(const Node& node, const WorldState& world) const {
     return search_detail::open_goal_steps(problem_.model(), node.state.goals, node.state.mind,
                                           world, sim_.agent(), failed_concealments_);
@@ -227,16 +220,15 @@ class Searcher {
     auto next = std::make_shared<Node>();
     next->state = sim_.snapshot();
     next->parent = parent.weak_from_this().lock();  // none for the literal loop's stand-in
+    next->sequence = result_.stats.simulations;
     next->steps = parent.steps;
     next->steps.push_back(PlanStep{candidate.type->name, candidate.params, start, sim_.frame()});
     sim_.settle();
     ++result_.stats.frames;
     out.steps = next->steps;
     if (violated()) return out;
-    GoalTracker ended = sim_.goals();
-    ended.finish(sim_.frame());
-    out.goals_met = count_met(ended);
-    out.met = out.goals_met == static_cast<int>(ended.goals().size());
+    out.goals_met = search_detail::goals_met_if_ended(sim_.goals(), sim_.frame());
+    out.met = out.goals_met == static_cast<int>(sim_.goals().goals().size());
     next->g = sim_.time();
     next->h = estimate(*next, next->state.mind.believed());
     out.frame = sim_.frame();
@@ -319,14 +311,6 @@ class Searcher {
     }
   }
 
-  void book_sample_break(const search_detail::SampleBreak& broken) {
-    GoalFate& fate = result_.fates[static_cast<std::size_t>(broken.goal)];
-    ++fate.violated;
-    if (fate.earliest_violation_frame < 0 || broken.frame < fate.earliest_violation_frame) {
-      fate.earliest_violation_frame = broken.frame;
-    }
-  }
-
   // Does the plan hold for the other motion samples (search_samples.hpp)? A goal that forbids
   // being seen broken in one is booked in its fate.
   bool holds_for_motion_samples(const std::vector<PlanStep>& steps) {
@@ -381,11 +365,27 @@ class Searcher {
         best_steps_ = out.steps;
       }
     }
+    if (options_.listener != nullptr) tell(parent, candidate, out);
     if (progress_ && stats.simulations % kProgressEvery == 1) {  // the first, then every 16th
       progress_(
           SearchProgress{stats, depth, best_goals_met_, static_cast<int>(result_.fates.size())});
     }
     return out;
+  }
+
+  // Tells the listener what became of the sequence just simulated (search.hpp, TriedSequence).
+  void tell(const Node& parent, const Candidate& candidate, const Outcome& out) const {
+    static const char* const kEnds[] = {"unmet",    "action_failed", "violated",
+                                        "too_long", "cut",           "repeated"};
+    TriedSequence tried{result_.stats.simulations - 1,
+                        parent.sequence,
+                        parent.steps,
+                        out.met ? "met" : kEnds[static_cast<int>(out.end)],
+                        "",
+                        sim_.frame()};
+    tried.steps.push_back(PlanStep{candidate.type->name, candidate.params, 0, 0});
+    tried.goal = search_detail::telling_goal(sim_.goals(), sim_.frame(), tried.end);
+    options_.listener->sequence_tried(tried);
   }
 
   void book_fates(const Outcome& out) {

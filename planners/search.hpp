@@ -39,6 +39,32 @@ enum class Relevance {
   kOff,    ///< tried in the actions' own order
 };
 
+/// One action of a plan, as the search simulated it.
+struct PlanStep {
+  std::string action;
+  ActionParams params;
+  std::int64_t start_frame = 0;
+  std::int64_t end_frame = 0;
+};
+
+/// One sequence the search simulated, in the order it did (docs/trace.md, "SEARCH").
+struct TriedSequence {
+  long long id = 0;             ///< from 0, in the order simulated
+  long long parent = -1;        ///< the sequence it extends by one action, or -1
+  std::vector<PlanStep> steps;  ///< its actions with their parameters (frames not kept)
+  std::string end;              ///< met, unmet, violated, action_failed, too_long, cut, repeated
+  std::string goal;             ///< the goal broken, or the first one open; "" when none
+  std::int64_t frame = -1;      ///< the frame it ended on
+};
+
+/// Told of every sequence the search simulates (not owned; outside the search's state, as a
+/// simulator's listeners are). Re-simulations for motion samples and minimising are not told.
+class SearchListener {
+ public:
+  virtual ~SearchListener() = default;
+  virtual void sequence_tried(const TriedSequence& sequence) = 0;
+};
+
 /// What the search is given besides the problem.
 struct SearchOptions {
   SearchStrategy strategy = SearchStrategy::kBestFirst;
@@ -53,6 +79,8 @@ struct SearchOptions {
   std::vector<std::string> actions;
   /// Set from outside (a Ctrl-C handler) to stop the search with the best so far.
   const std::atomic<bool>* interrupt = nullptr;
+  /// Told of every sequence tried (a trace's `search`); null: nobody.
+  SearchListener* listener = nullptr;
 };
 
 /// Figures of the search, for the report and the progress line.
@@ -68,14 +96,6 @@ struct SearchStats {
   int max_depth_reached = 0;
   double wall_ms = 0;
   std::string stopped_by;  ///< "", "max_sequences", "max_frames", "time_limit", "interrupt"
-};
-
-/// One action of a plan, as the search simulated it.
-struct PlanStep {
-  std::string action;
-  ActionParams params;
-  std::int64_t start_frame = 0;
-  std::int64_t end_frame = 0;
 };
 
 /// What became of one goal over the search: in how many tried sequences it was violated (an

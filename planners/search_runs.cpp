@@ -105,4 +105,20 @@ void book_fates(const GoalTracker& goals, std::int64_t frame, bool violated,
   }
 }
 
+std::string telling_goal(const GoalTracker& goals, std::int64_t frame, const std::string& end) {
+  if (end == "violated") {
+    for (const GoalProgress& goal : goals.goals()) {
+      if (goal.status == GoalStatus::kFailed) return goal.text;
+    }
+    return "";
+  }
+  if (end != "unmet" && end != "repeated") return "";
+  GoalTracker ended = goals;
+  ended.finish(frame);
+  for (const GoalProgress& goal : ended.goals()) {
+    if (goal.status != GoalStatus::kSatisfied) return goal.text;
+  }
+  return "";
+}
+
 }  // namespace selfsim::search_detail

@@ -33,6 +33,11 @@ class StepFrames : public SimulationListener {
 /// How many goals would be met if the plan ended on the tracker's last frame.
 int goals_met_if_ended(const GoalTracker& goals, std::int64_t frame);
 
+/// The goal that tells how a tried sequence ended (`end` as in TriedSequence): for `violated`,
+/// the first goal failed; for `unmet` and `repeated`, the first not met had it ended on `frame`;
+/// otherwise (and when there is none) "".
+std::string telling_goal(const GoalTracker& goals, std::int64_t frame, const std::string& end);
+
 /// Books a sequence's end in each goal's fate: with `violated`, every goal failed on it counts
 /// a violation (and its frame the earliest, if it is); otherwise every goal the plan would not
 /// meet if it ended on `frame` counts as unmet.

@@ -81,6 +81,7 @@ void Observer::perceive_all() {
   apply_holding(*scene_, world_);
   const SightIndex index(world_shapes(*scene_, world_));
   root_.update(*scene_, world_, index);
+  if (frame_hook_) frame_hook_(*this);
 }
 
 void Observer::check_names(const Event& event) const {

@@ -1,6 +1,7 @@
 // The observer mode: a scripted world run frame by frame, minds watching it, questions answered.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,10 @@ class Observer {
   /// InputError ("the events need more than N simulated frames"). For callers that must bound
   /// their work, such as the event-script fuzzer.
   void limit_frames(std::int64_t frames);
+  /// Called with this observer after every frame once every mind has perceived it (a trace's
+  /// writer, say; frame 0, perceived by the constructor, is the caller's to take). Outside the
+  /// observer's state: it never changes what is perceived.
+  void set_frame_hook(std::function<void(const Observer&)> hook) { frame_hook_ = std::move(hook); }
 
  private:
   /// One part of an event for one agent; walks take frames, the others one frame.
@@ -101,7 +106,9 @@ class Observer {
   std::shared_ptr<const SceneModel> scene_;
   WorldState world_;
   std::int64_t frames_simulated_ = 0;
-  std::int64_t frame_limit_ = -1;  // frames_simulated_ may not pass it (-1: no limit)
+  std::int64_t frame_limit_ = -1;
+  std::function<void(const Observer&)>
+      frame_hook_;  // frames_simulated_ may not pass it (-1: no limit)
   Mind root_;
   std::vector<Task> tasks_;
   std::vector<Pose2> came_from_;  ///< per agent: where it stood before it last entered a region

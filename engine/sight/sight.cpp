@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 namespace selfsim {
 
@@ -370,6 +371,75 @@ bool SightIndex::line_clear(const SightBundle& bundle, const Vec3& to) const {
     if (blocks(shape, from, candidate.origin, delta)) return false;
   }
   return true;
+}
+
+namespace {
+
+// The parameter at which origin + t * delta first lies strictly inside the open ball, t in
+// [0, 1], when it does for a stretch of positive length.
+std::optional<double> ball_entry(const Vec3& origin, const Vec3& delta, const Vec3& centre,
+                                 double radius) {
+  const Vec3 offset = origin - centre;
+  const double a = delta.squaredNorm();
+  const double b = offset.dot(delta);
+  const double c = offset.squaredNorm() - radius * radius;
+  if (a == 0) return c < 0 ? std::optional<double>(0.0) : std::nullopt;
+  const double discriminant = b * b - a * c;
+  if (discriminant <= 0) return std::nullopt;
+  const double root = std::sqrt(discriminant);
+  const double lo = std::max(0.0, (-b - root) / a);
+  const double hi = std::min(1.0, (-b + root) / a);
+  if (!(lo < hi)) return std::nullopt;
+  return lo;
+}
+
+}  // namespace
+
+std::optional<double> segment_entry(const PlacedShape& placed, const Vec3& from, const Vec3& to) {
+  const Vec3 delta = to - from;
+  if (placed.shape.kind == ShapeKind::kSphere) {
+    return ball_entry(from, delta, placed.pose.translation(), placed.shape.radius);
+  }
+  const Eigen::Matrix3d inverse = placed.pose.linear().transpose();
+  const Vec3 origin = inverse * (from - placed.pose.translation());
+  const Vec3 direction = inverse * delta;
+  const double radius = placed.shape.radius;
+  const double half_length = placed.shape.length / 2;
+  double lo = 0;
+  double hi = 1;
+  switch (placed.shape.kind) {
+    case ShapeKind::kBox: {
+      const Vec3 half = placed.shape.size / 2;
+      if (clip_slab(origin.x(), direction.x(), half.x(), lo, hi) &&
+          clip_slab(origin.y(), direction.y(), half.y(), lo, hi) &&
+          clip_slab(origin.z(), direction.z(), half.z(), lo, hi)) {
+        return lo;
+      }
+      return std::nullopt;
+    }
+    case ShapeKind::kCylinder:
+      if (clip_slab(origin.z(), direction.z(), half_length, lo, hi) &&
+          clip_cylinder_side(origin, direction, radius, lo, hi)) {
+        return lo;
+      }
+      return std::nullopt;
+    case ShapeKind::kCapsule: {
+      std::optional<double> first;
+      if (clip_slab(origin.z(), direction.z(), half_length, lo, hi) &&
+          clip_cylinder_side(origin, direction, radius, lo, hi)) {
+        first = lo;
+      }
+      const Vec3 cap(0, 0, half_length);
+      for (const Vec3& centre : {cap, Vec3(-cap)}) {
+        const std::optional<double> t = ball_entry(origin, direction, centre, radius);
+        if (t && (!first || *t < *first)) first = t;
+      }
+      return first;
+    }
+    case ShapeKind::kSphere:
+      break;
+  }
+  return std::nullopt;
 }
 
 }  // namespace selfsim

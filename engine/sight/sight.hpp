@@ -1,6 +1,7 @@
 // Sight lines: is the segment from an eye to a point clear of every shape but the ignored ones?
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "engine/model/geometry.hpp"
@@ -159,5 +160,10 @@ class SightIndex {
   std::vector<float> bounds_;
   int padded_ = 0;
 };
+
+/// Where the segment from `from` to `to` first enters the interior of `placed`, as the fraction
+/// t of the way along it (0 when `from` is inside), or nullopt when it does not pass through the
+/// interior: the test of SightIndex::line_clear, for one shape, telling where (for traces).
+std::optional<double> segment_entry(const PlacedShape& placed, const Vec3& from, const Vec3& to);
 
 }  // namespace selfsim

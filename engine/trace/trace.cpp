@@ -4,6 +4,7 @@
 #include "engine/goals/evaluate.hpp"
 #include "engine/model/bodies.hpp"
 #include "engine/trace/json_parts.hpp"
+#include "engine/trace/sight_json.hpp"
 
 namespace selfsim {
 
@@ -22,12 +23,11 @@ ordered_json state_json(const Simulator& simulator) {
   return out;
 }
 
-ordered_json frame_json(const Simulator& simulator) {
-  const SceneModel& scene = simulator.scene();
-  const WorldState& world = simulator.world();
+ordered_json world_frame_json(const SceneModel& scene, const WorldState& world, const Mind& root,
+                              const GoalTracker* goals) {
   ordered_json out;
   out["frame"] = world.frame;
-  out["time_s"] = simulator.time();
+  out["time_s"] = static_cast<double>(world.frame) / scene.frame_rate;
   ordered_json shapes = ordered_json::array();
   for (std::size_t i = 0; i < world.objects.size(); ++i) {
     if (!world.objects[i].present) continue;
@@ -48,10 +48,24 @@ ordered_json frame_json(const Simulator& simulator) {
                        {"object", object_name(scene, static_cast<int>(i))}});
   }
   out["holding"] = holding;
+  out["eyes"] = eyes_json(scene, world);
   ordered_json sees = ordered_json::array();
-  sees_json(scene, simulator.mind(), ordered_json::array(), sees);
+  sees_json(scene, root, ordered_json::array(), sees);
   out["sees"] = sees;
-  out["goals"] = goals_json(simulator.goals());
+  if (goals != nullptr) {
+    out["sight_lines"] = sight_lines_json(scene, root, *goals);
+    out["goals"] = goals_json(*goals);
+  } else {
+    out["sight_lines"] = ordered_json::array();
+    out["goals"] = ordered_json::array();
+  }
+  return out;
+}
+
+ordered_json frame_json(const Simulator& simulator) {
+  ordered_json out =
+      world_frame_json(simulator.scene(), simulator.world(), simulator.mind(), &simulator.goals());
+  out["time_s"] = simulator.time();
   ordered_json running = ordered_json::array();
   for (const bt::ActionNode* node : simulator.tree().running_actions()) {
     running.push_back({{"action", node->action()}, {"params", node->params().to_string()}});
@@ -104,17 +118,23 @@ bool TraceRecorder::frame_done(const Simulator& simulator) {
   return true;
 }
 
-namespace {
-
-// The trace's opening members, before `frames`.
-ordered_json trace_header(const Simulator& simulator) {
-  const SceneModel& scene = simulator.scene();
+ordered_json trace_header(const SceneModel& scene, const std::string& agent,
+                          const GoalTracker* goals, const TraceSettings& settings) {
   ordered_json out;
   out["format"] = "selfsim-trace";
-  out["version"] = 1;
+  out["version"] = 2;
+  out["kind"] = settings.kind;
   out["scene"] = scene.name;
   out["frame_rate"] = scene.frame_rate;
-  out["agent"] = agent_name(scene, simulator.agent());
+  out["agent"] = agent;
+  if (goals != nullptr && !goals->goals().empty()) {
+    ordered_json declared = ordered_json::array();
+    for (const GoalProgress& goal : goals->goals()) {
+      declared.push_back({{"goal", goal.text}, {"mode", to_string(goal.modality)}});
+    }
+    out["goals_declared"] = declared;
+  }
+  if (!settings.search.is_null()) out["search"] = settings.search;
   ordered_json statics = ordered_json::array();
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     PlacedShape placed;
@@ -127,6 +147,13 @@ ordered_json trace_header(const Simulator& simulator) {
   return out;
 }
 
+namespace {
+
+ordered_json simulator_header(const Simulator& simulator, const TraceSettings& settings) {
+  return trace_header(simulator.scene(), agent_name(simulator.scene(), simulator.agent()),
+                      &simulator.goals(), settings);
+}
+
 ordered_json records_json(const std::vector<ActionRecord>& actions) {
   ordered_json records = ordered_json::array();
   for (const ActionRecord& record : actions) records.push_back(record_json(record));
@@ -137,30 +164,52 @@ ordered_json records_json(const std::vector<ActionRecord>& actions) {
 
 ordered_json TraceRecorder::trace_json(const Simulator& simulator,
                                        const std::vector<ActionRecord>& actions) const {
-  ordered_json out = trace_header(simulator);
+  ordered_json out = simulator_header(simulator, TraceSettings{});
   out["frames"] = frames_;
   out["actions"] = records_json(actions);
+  out["goals"] = goals_json(simulator.goals());
   return out;
 }
 
-void TraceWriter::begin(const Simulator& simulator) {
-  std::string header = trace_header(simulator).dump();
-  header.pop_back();  // the closing brace: the members that follow are written as they come
-  out_ << header << ",\"frames\":[";
+void TraceWriter::begin(const ordered_json& header) {
+  if (begun_) return;
+  std::string text = header.dump();
+  text.pop_back();  // the closing brace: the members that follow are written as they come
+  out_ << text << ",\"frames\":[";
   begun_ = true;
 }
 
-bool TraceWriter::frame_done(const Simulator& simulator) {
-  if (!begun_) begin(simulator);
-  if (frames_ > 0) out_ << ',';
-  out_ << frame_json(simulator).dump();
+void TraceWriter::write_pending(bool last) {
+  if (pending_.is_null()) return;
+  const long long every = settings_.shapes_every < 1 ? 1 : settings_.shapes_every;
+  const bool first = frames_written_ == 0;
+  if (!last && !first && pending_["frame"].get<long long>() % every != 0) pending_.erase("shapes");
+  if (frames_written_ > 0) out_ << ',';
+  out_ << pending_.dump();
+  ++frames_written_;
+  pending_ = nullptr;
+}
+
+void TraceWriter::add_frame(ordered_json frame) {
+  write_pending(false);
+  pending_ = std::move(frame);
   ++frames_;
+}
+
+bool TraceWriter::frame_done(const Simulator& simulator) {
+  if (!begun_) begin(simulator_header(simulator, settings_));
+  add_frame(frame_json(simulator));
   return true;
 }
 
+void TraceWriter::finish(const ordered_json& actions, const ordered_json& goals) {
+  write_pending(true);
+  out_ << "],\"actions\":" << actions.dump() << ",\"goals\":" << goals.dump() << '}';
+}
+
 void TraceWriter::finish(const Simulator& simulator, const std::vector<ActionRecord>& actions) {
-  if (!begun_) begin(simulator);
-  out_ << "],\"actions\":" << records_json(actions).dump() << '}';
+  if (!begun_) begin(simulator_header(simulator, settings_));
+  finish(records_json(actions), goals_json(simulator.goals()));
 }
 
 }  // namespace selfsim
