@@ -189,7 +189,8 @@ ordered_json eyes_json(const SceneModel& scene, const WorldState& world) {
                    {"up", vector_json(rotation.col(2))},
                    {"fov_deg", scene.agents[agent].fov_horizontal_deg},
                    {"vfov_deg", scene.agents[agent].fov_vertical_deg},
-                   {"range", scene.agents[agent].range}});
+                   {"range", scene.agents[agent].range},
+                   {"head", owner_json(scene, view.head)["part"]}});
   }
   return out;
 }

@@ -144,6 +144,14 @@ ordered_json trace_header(const SceneModel& scene, const std::string& agent,
     statics.push_back(shape_json(scene, placed));
   }
   out["static_shapes"] = statics;
+  ordered_json regions = ordered_json::array();
+  for (const Region& region : scene.regions) {
+    ordered_json entry = {{"name", region.name}};
+    entry.update(shape_json(scene, PlacedShape{region.shape, region.pose, {}}));
+    entry.erase("owner");
+    regions.push_back(entry);
+  }
+  out["regions"] = regions;
   return out;
 }
 
