@@ -64,6 +64,8 @@ done
 "$selfsim" plan $game/scene.json $game/game.goals --goals open --trace "$tmp/open.trace.json" > /dev/null
 [ "$(field "$tmp/open.trace.json" "d['format'] == 'selfsim-trace' and len(d['frames']) == d['frames'][-1]['frame'] and len(d['actions']) == 3")" = True ] \
   || fail "open: the trace does not hold every frame and the plan's actions"
+python3 tests/tools/validate_trace.py . "$tmp/open.trace.json" > /dev/null \
+  || fail "open: the trace does not validate against docs/trace.schema.json"
 
 # On a terminal a progress line while searching; nothing of it when stderr is not one.
 if command -v script > /dev/null; then

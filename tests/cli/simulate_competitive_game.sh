@@ -37,6 +37,8 @@ grab_end=$(field "$tmp/open.json" "d['actions'][0]['end_frame']")
   || { echo "hidden: unexpected goal text"; exit 1; }
 frames=$(field "$tmp/hidden.json" "d['frames']")
 [ "$(field "$tmp/trace.json" "len(d['frames'])")" -ge "$frames" ] || { echo "trace too short"; exit 1; }
+python3 tests/tools/validate_trace.py . "$tmp/trace.json" > /dev/null \
+  || { echo "the trace does not validate against docs/trace.schema.json"; exit 1; }
 
 # The same tree as BehaviorTree.CPP XML gives the same report; the same seed the same bytes.
 "$selfsim" simulate $game/scene.json $game/trees/carry_hidden.xml \
