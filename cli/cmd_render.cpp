@@ -20,6 +20,8 @@ struct RenderOptions {
   std::string out;
 };
 
+std::string render_view(const TraceFile& file, const RenderOptions& options, int index);
+
 int run_render(const RenderOptions& options) {
   const InputScope scope(options.trace, "reading the trace");
   if (options.view != "top" && options.view != "eyes" && options.view != "timeline" &&
@@ -42,6 +44,24 @@ int run_render(const RenderOptions& options) {
       index = default_frame_index(file);
     }
   }
+  std::string svg;
+  try {
+    svg = render_view(file, options, index);
+  } catch (const nlohmann::json::exception& error) {
+    // A member of an unexpected shape that no check above placed: still the trace's fault.
+    throw InputError(Diagnostic{
+        SourcePlace{options.trace, 0, 0, ""},
+        "the trace is not as docs/trace.md describes (" + std::string(error.what()) + ")", ""});
+  }
+  if (options.out.empty()) {
+    std::cout << svg;
+  } else {
+    write_file_atomically(options.out, svg);
+  }
+  return 0;
+}
+
+std::string render_view(const TraceFile& file, const RenderOptions& options, int index) {
   std::string svg;
   if (options.view == "top") {
     svg = render_top(file, index);
@@ -66,12 +86,7 @@ int run_render(const RenderOptions& options) {
   } else {
     svg = render_search(file);
   }
-  if (options.out.empty()) {
-    std::cout << svg;
-  } else {
-    write_file_atomically(options.out, svg);
-  }
-  return 0;
+  return svg;
 }
 
 }  // namespace

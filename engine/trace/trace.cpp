@@ -202,6 +202,9 @@ void TraceWriter::add_frame(ordered_json frame) {
   write_pending(false);
   pending_ = std::move(frame);
   ++frames_;
+  // Every frame keeps its shapes: none is held back. Otherwise one is, until the next shows
+  // whether it was the last (which keeps its shapes).
+  if (settings_.shapes_every <= 1) write_pending(true);
 }
 
 bool TraceWriter::frame_done(const Simulator& simulator) {

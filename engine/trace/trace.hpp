@@ -61,7 +61,8 @@ class TraceRecorder : public SimulationListener {
   std::vector<nlohmann::ordered_json> frames_;
 };
 
-/// Writes the trace to `out` as frames are made, keeping one at most: with default settings the
+/// Writes the trace to `out` as frames are made (with `shapes_every` above 1, the last one made
+/// is held until the next): with default settings the
 /// text of TraceRecorder::trace_json(...).dump(), byte for byte, in memory that does not grow
 /// with the run (the trace of `selfsim simulate`, `plan` and `replay --trace`). Attach it before
 /// the first frame and call finish() once after the last. Without a simulator (the observer),

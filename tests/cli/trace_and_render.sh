@@ -162,6 +162,11 @@ python3 -c "
 import json; t = json.load(open('$tmp/decoy.json')); del t['frames'][0]['shapes'][0]['position']
 json.dump(t, open('$tmp/noposition.json', 'w'))"
 expect2 "a shape without position" "/frames/0/shapes/0/position" "$tmp/noposition.json" --frame 1
+python3 -c "
+import json; t = json.load(open('$tmp/decoy.json')); t['frames'][1] = 5; t['frames'][2]['goals'] = {}
+json.dump(t, open('$tmp/oddframes.json', 'w'))"
+expect2 "frames of the wrong shape" "oddframes.json: error" "$tmp/oddframes.json" --view timeline
+expect2 "frames of the wrong shape (top)" "oddframes.json: error" "$tmp/oddframes.json" --view top
 expect2 "no search" "only \`selfsim plan --trace\`" "$tmp/simulate.json" --view search
 expect2 "unknown view" "view" "$tmp/decoy.json" --view side
 expect2 "no such frame" "no frame 99999" "$tmp/decoy.json" --frame 99999
