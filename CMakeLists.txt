@@ -15,6 +15,7 @@ option(SELFSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(SELFSIM_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(SELFSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SELFSIM_UNIT_TESTS_ONLY "Build only the libraries and unit tests (sanitizer runs)" OFF)
+option(SELFSIM_BUILD_VIEWER "Build the page of `selfsim view` (needs node and npm)" ON)
 
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -91,6 +92,7 @@ target_link_libraries(selfsim PRIVATE selfsim::selfsim CLI11::CLI11)
 target_compile_options(selfsim PRIVATE ${SELFSIM_WARNINGS})
 target_compile_definitions(selfsim PRIVATE SELFSIM_VERSION="${PROJECT_VERSION}")
 install(TARGETS selfsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+include(cmake/viewer.cmake)  # the page of `selfsim view`, built from viewer/ with npm
 install(DIRECTORY robots examples DESTINATION ${CMAKE_INSTALL_DATADIR}/selfsim)
 
 # The package config, for find_package(selfsim).
