@@ -5,9 +5,12 @@ packages=(
   build-essential cmake ninja-build clang libclang-rt-14-dev
   libeigen3-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libfcl-dev liburdfdom-dev nlohmann-json3-dev catch2 libcli11-dev libtinyxml2-dev
-  python3-jsonschema
+  python3-jsonschema chromium
 )
 missing=()
+# The viewer's page is built with node and npm (docs/viewer.md): Debian's, unless some are there.
+command -v node >/dev/null || missing+=(nodejs)
+command -v npm >/dev/null || missing+=(npm)
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
     missing+=("$package")

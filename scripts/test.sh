@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 root=$(pwd)
 
-echo "== Release build and ctest"
+echo "== Release build and ctest (the browser test of the viewer too: label browser)"
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j2
 

@@ -43,3 +43,17 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME "layout: includes follow README.md, files under 500 lines" COMMAND ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
 set_tests_properties("layout: includes follow README.md, files under 500 lines" PROPERTIES LABELS unit)
+
+# The viewer's page in headless Chromium (tests/viewer/, label browser). Without node, the npm
+# packages or Chromium it fails: a CI that cannot run it must not pass.
+if(NOT SELFSIM_UNIT_TESTS_ONLY)
+  if(SELFSIM_VIEWER_BUILT)
+    add_test(NAME "browser: view of the decoy plan" COMMAND ${SELFSIM_NODE}
+      ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.mjs $<TARGET_FILE:selfsim> ${PROJECT_SOURCE_DIR}
+      ${SELFSIM_VIEWER_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/test)
+  else()
+    add_test(NAME "browser: view of the decoy plan" COMMAND sh -c
+      "echo 'FAIL: selfsim was built without the viewer (node and npm not found; docs/viewer.md)'; exit 1")
+  endif()
+  set_tests_properties("browser: view of the decoy plan" PROPERTIES LABELS browser TIMEOUT 120)
+endif()
