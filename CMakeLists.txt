@@ -71,7 +71,7 @@ endfunction()
 selfsim_module(dsl PUBLIC_DEPS nlohmann_json::nlohmann_json)
 selfsim_module(engine
   PUBLIC_DEPS selfsim::dsl Eigen3::Eigen
-  PRIVATE_DEPS fcl urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  PRIVATE_DEPS fcl urdfdom::urdfdom_model tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
 selfsim_module(planners
   PUBLIC_DEPS selfsim::engine
   PRIVATE_DEPS fcl ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system

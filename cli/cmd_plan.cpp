@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
@@ -16,6 +17,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
+#include "engine/action/plugin.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/bt/tree_xml.hpp"
 #include "engine/sim/action_log.hpp"
@@ -50,6 +52,7 @@ struct PlanOptions {
   std::string tree;
   std::string bt_xml;
   std::string trace;
+  std::vector<std::string> plugins;  // --plugin LIB.so, in order
 };
 
 std::string params_text(const nlohmann::ordered_json& params) {
@@ -150,6 +153,7 @@ int run_plan(const PlanOptions& options) {
   simulator_options.seed = options.seed;
   ActionRegistry registry;
   register_builtin_actions(registry);
+  for (const std::string& plugin : options.plugins) load_plugin(plugin, registry);
   Problem problem = Problem::load(options.scene, registry, simulator_options);
   problem.load_goals(options.goals, options.goals_name);
   if (!options.events.empty()) {
@@ -261,6 +265,12 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
       ->add_option("--bt-xml", options->bt_xml,
                    "Write the plan's tree here as BehaviorTree.CPP v4 XML")
       ->check(non_empty());
+  command
+      ->add_option("--plugin", options->plugins,
+                   "Load actions from this shared library (repeatable; docs/actions.md)")
+      ->check(non_empty())
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command->add_option("--trace", options->trace, "Write the plan's frames here (JSON)")
       ->check(non_empty());
   command->callback([&body, options] { body = [options] { return run_plan(*options); }; });

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
@@ -16,6 +17,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
+#include "engine/action/plugin.hpp"
 #include "engine/sim/action_log.hpp"
 #include "engine/sim/problem.hpp"
 #include "engine/sim/simulator.hpp"
@@ -33,6 +35,7 @@ struct SimulateOptions {
   std::string goals_name;
   bool json = false;
   std::string trace;
+  std::vector<std::string> plugins;  // --plugin LIB.so, in order
   std::uint64_t seed = 1;
   bool timing = false;
   std::int64_t max_frames = 30 * 600;
@@ -119,6 +122,7 @@ int run_simulate(SimulateOptions options) {
   simulator_options.seed = options.seed;
   ActionRegistry registry;
   register_builtin_actions(registry);
+  for (const std::string& plugin : options.plugins) load_plugin(plugin, registry);
   Problem problem = Problem::load(options.scene, registry, simulator_options);
   MotionPlanner planner(problem.scene().model, options.seed);
   problem.services().provide(&planner);
@@ -198,6 +202,12 @@ void add_simulate_command(CLI::App& app, CommandBody& body) {
       ->check(non_empty())
       ->needs(goals);
   command->add_flag("--json", options->json, "Print the report as JSON (docs/simulator.md)");
+  command
+      ->add_option("--plugin", options->plugins,
+                   "Load actions from this shared library (repeatable; docs/actions.md)")
+      ->check(non_empty())
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command->add_option("--trace", options->trace, "Write every frame to this file (JSON)")
       ->check(non_empty());
   command->add_option("--seed", options->seed, "Seed of the motion planner and actions")

@@ -19,13 +19,27 @@ foreach(module dsl engine planners actions)
   endif()
 endforeach()
 
-# The user's own action of examples/custom_action: built against the library, run in a tree.
-add_executable(custom_action_example ${PROJECT_SOURCE_DIR}/examples/custom_action/wave.cpp)
+# The user's own action of examples/custom_action: a plugin built against the library, loaded
+# through the API by the example's controller and run in a tree.
+add_library(selfsim_wave MODULE ${PROJECT_SOURCE_DIR}/examples/custom_action/wave.cpp)
+target_link_libraries(selfsim_wave PRIVATE selfsim::actions)
+add_executable(custom_action_example ${PROJECT_SOURCE_DIR}/examples/custom_action/run_wave.cpp)
 target_link_libraries(custom_action_example PRIVATE selfsim::actions)
-add_test(NAME "example: custom_action" COMMAND custom_action_example
+add_test(NAME "example: custom_action" COMMAND custom_action_example $<TARGET_FILE:selfsim_wave>
   ${PROJECT_SOURCE_DIR}/examples/competitive_game/scene.json
   ${PROJECT_SOURCE_DIR}/examples/custom_action/wave.json)
 set_tests_properties("example: custom_action" PROPERTIES LABELS unit)
+
+# Plugins the loader must refuse (tests/plugins/bad_plugin.cpp, one per BAD_PLUGIN value).
+set(bad_plugins "")
+foreach(kind no_entry wrong_abi throws taken_name)
+  list(LENGTH bad_plugins index)
+  math(EXPR value "${index} + 1")
+  add_library(selfsim_bad_plugin_${kind} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/plugins/bad_plugin.cpp)
+  target_compile_definitions(selfsim_bad_plugin_${kind} PRIVATE BAD_PLUGIN=${value})
+  target_link_libraries(selfsim_bad_plugin_${kind} PRIVATE selfsim::actions)
+  list(APPEND bad_plugins $<TARGET_FILE:selfsim_bad_plugin_${kind}>)
+endforeach()
 
 # The command line, end to end: golden files and exit statuses (not run in the sanitizer build).
 if(NOT SELFSIM_UNIT_TESTS_ONLY)
@@ -36,6 +50,11 @@ if(NOT SELFSIM_UNIT_TESTS_ONLY)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties("cli: ${test_name}" PROPERTIES LABELS cli)
   endforeach()
+  # --plugin on simulate and plan: the example's plugin loaded, the bad ones refused.
+  add_test(NAME "cli: plugins" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/plugins.sh
+    $<TARGET_FILE:selfsim> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:selfsim_wave> ${bad_plugins}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("cli: plugins" PROPERTIES LABELS cli)
 endif()
 
 # The one-way rules of README.md's layout tables (modules and engine rooms).

@@ -1,17 +1,13 @@
-// A user's own action in one class, registered by one line, run in a tree by the simulator:
-// `wave` raises an arm and swings the forearm a few times, every swing a planned arm motion.
+// A user's own action in one class, registered by one line, as a plugin: `wave` raises an arm
+// and swings the forearm a few times, every swing a planned arm motion. Built as a shared library
+// (libselfsim_wave.so), it is loaded by the command or by the embedding API:
 //
-//   custom_action_example SCENE TREE   (e.g. examples/competitive_game/scene.json wave.json)
-#include <cstdio>
-#include <iostream>
+//   selfsim simulate examples/competitive_game/scene.json examples/custom_action/wave.json \
+//     --plugin build/tests/libselfsim_wave.so
 #include <vector>
 
-#include "actions/builtins.hpp"
 #include "actions/motion_action.hpp"
-#include "dsl/diagnostics.hpp"
-#include "engine/sim/action_log.hpp"
-#include "engine/sim/problem.hpp"
-#include "engine/sim/simulator.hpp"
+#include "engine/action/plugin.hpp"
 #include "planners/motion.hpp"
 
 namespace {
@@ -86,36 +82,5 @@ class Wave : public ClonableAction<Wave, actions::MotionAction> {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: custom_action_example SCENE TREE\n";
-    return 2;
-  }
-  try {
-    ActionRegistry registry;
-    register_builtin_actions(registry);
-    registry.add<Wave>("wave");  // one line
-
-    // The planner is a mutable service: the simulator hands it to actions through their context
-    // and never copies it into a snapshot.
-    Problem problem = Problem::load(argv[1], registry);
-    MotionPlanner planner(problem.scene().model, 1);
-    problem.services().provide(&planner);
-    Simulator simulator = problem.simulator();
-    simulator.set_tree(problem.load_tree(argv[2]));
-    ActionLog log;
-    simulator.add_listener(&log);
-    const RunStatus status = simulator.run_until_idle();
-    for (const ActionRecord& record : log.records()) {
-      std::printf("%6.3f s .. %6.3f s  %s %s: %s\n", record.start_s, record.end_s,
-                  record.action.c_str(), record.params.to_string().c_str(),
-                  status_name(record.outcome));
-    }
-    std::printf("%s after %lld frames\n", run_status_name(status),
-                static_cast<long long>(simulator.frame()));
-    return status == RunStatus::kSucceeded ? 0 : 1;
-  } catch (const InputError& error) {
-    std::cerr << error.what() << "\n";
-    return 2;
-  }
-}
+// The plugin's entry point (docs/actions.md, "Plugins"): one line per action.
+SELFSIM_REGISTER_ACTIONS(registry) { registry.add<Wave>("wave"); }

@@ -12,6 +12,7 @@
 
 // engine: scenes, bodies, perception, minds, goals, behaviour trees, the simulator.
 #include "engine/action/action.hpp"
+#include "engine/action/plugin.hpp"
 #include "engine/action/registry.hpp"
 #include "engine/bt/tree.hpp"
 #include "engine/bt/tree_io.hpp"
