@@ -72,8 +72,9 @@ int run_view(const ViewOptions& options) {
   OutputFile page(path);
   page.stream() << viewer_page_before() << escape_for_script(text) << viewer_page_after();
   page.commit();
-  std::cout << "wrote " << path << " (" << document.root["frames"].size()
-            << " frames; open it in a browser, from file:// too)\n";
+  const std::size_t frames = document.root["frames"].size();
+  std::cout << "wrote " << path << " (" << frames << (frames == 1 ? " frame" : " frames")
+            << "; open it in a browser, from file:// too)\n";
   return 0;
 }
 

@@ -68,7 +68,10 @@ void check_shape(const JsonValue& shape) {
 void check_frame(const JsonValue& frame) {
   check_integer(frame.at("frame"));
   (void)frame.at("time_s").as_number();
-  for (const JsonValue& shape : frame.at("shapes").as_array()) check_shape(shape);
+  // Absent on the frames --trace-shapes-every N skips: the page draws the last frame's shapes.
+  if (frame.has("shapes")) {
+    for (const JsonValue& shape : frame.at("shapes").as_array()) check_shape(shape);
+  }
   if (frame.has("goals")) {
     for (const JsonValue& goal : frame.at("goals").as_array()) {
       check_string(goal.at("goal"));
@@ -100,6 +103,7 @@ void check_frame(const JsonValue& frame) {
       check_vector(eye.at("forward"), 3);
       if (eye.has("up")) check_vector(eye.at("up"), 3);
       if (eye.has("fov_deg")) (void)eye.at("fov_deg").as_positive();
+      if (eye.has("vfov_deg")) (void)eye.at("vfov_deg").as_positive();
       if (eye.has("range")) (void)eye.at("range").as_positive();
     }
   }
@@ -110,6 +114,9 @@ void check_frame(const JsonValue& frame) {
       check_vector(line.at("from"), 3);
       check_vector(line.at("to"), 3);
       check_bool(line.at("visible"));
+      if (line.has("in_view")) check_bool(line.at("in_view"));
+      if (line.has("seen")) check_bool(line.at("seen"));
+      if (line.has("world")) check_strings(line.at("world"));
       if (line.has("blocked_at") && !line.at("blocked_at").raw().is_null()) {
         check_vector(line.at("blocked_at"), 3);
       }

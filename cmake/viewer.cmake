@@ -26,6 +26,11 @@ if(SELFSIM_BUILD_VIEWER AND NOT SELFSIM_UNIT_TESTS_ONLY AND SELFSIM_NODE AND SEL
     COMMENT "viewer: bundling viewer/src with esbuild"
     VERBATIM)
   target_sources(selfsim PRIVATE ${viewer_out}/viewer_page.cpp)
+  # GCC and clang take literals of any length; clang's -Wpedantic would still say so.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set_source_files_properties(${viewer_out}/viewer_page.cpp PROPERTIES COMPILE_OPTIONS
+      -Wno-overlength-strings)
+  endif()
   set(SELFSIM_VIEWER_BUILT ON)
 else()
   if(SELFSIM_BUILD_VIEWER AND NOT SELFSIM_UNIT_TESTS_ONLY)

@@ -46,45 +46,57 @@ const seenIndex = trace.frames.findIndex((frame) =>
   frame.sees.some((s) => s.path.join('/') === 'human' && s.objects.some((o) => o.object === 'football')));
 check(seenIndex > 0, `the human first sees the football on frame ${trace.frames[seenIndex]?.frame}`);
 
-// A version 2 trace of the same run (the fields docs/trace.md adds): eyes, sight lines, search.
+// A version 2 trace of the same run (docs/trace.md): the plan's own when it is one already,
+// else made here from the version 1 trace, with eyes, the deciding sight lines (the blocked
+// point is made up: the page only draws it), a small search, and shapes on every other frame only
+// (as --trace-shapes-every 2 writes them).
 function versionTwo(original) {
+  if (original.version >= 2) return original;
   const copy = structuredClone(original);
   copy.version = 2;
   copy.kind = 'plan';
-  for (const frame of copy.frames) {
+  copy.frames.forEach((frame, index) => {
     const head = frame.shapes.find((s) => s.owner.name === 'human' && s.owner.part === 'head');
     const centre = (name) => frame.shapes.find((s) => s.owner.name === name)?.position;
     const eye = [head.position[0], head.position[1], 1.6];
-    frame.eyes = [{ agent: 'human', position: eye, forward: [0, 1, 0], up: [0, 0, 1], fov_deg: 120, range: 12 }];
+    frame.eyes = [{ agent: 'human', position: eye, forward: [0, 1, 0], up: [0, 0, 1], fov_deg: 120,
+      vfov_deg: 100, range: 12 }];
     const seen = frame.sees.find((s) => s.path.join('/') === 'human');
     const sees = (name) => seen.objects.some((o) => o.object === name);
     const cylinder = centre('cylinder');
     const midway = eye.map((v, i) => (v + cylinder[i]) / 2);
+    const line = (goal, name, visible, blockedAt, blocker) => ({
+      path: ['human'], goal, target: { kind: 'object', name }, world: [], from: eye, to: centre(name),
+      in_view: true, visible, blocked_at: blockedAt, blocker, seen: visible, visible_fraction: visible ? 1 : 0 });
     frame.sight_lines = [
-      { path: ['human'], goal: 'never human sees robot carries cylinder',
-        target: { kind: 'object', name: 'cylinder' }, from: eye, to: cylinder, visible: sees('cylinder'),
-        blocked_at: sees('cylinder') ? null : midway,
-        blocker: sees('cylinder') ? null : { kind: 'agent', name: 'robot', part: 'torso_link' } },
-      { path: ['human'], goal: 'eventually human sees robot carries football',
-        target: { kind: 'object', name: 'football' }, from: eye, to: centre('football'),
-        visible: sees('football'), blocked_at: null, blocker: null },
+      line('never human sees robot carries cylinder', 'cylinder', sees('cylinder'),
+        sees('cylinder') ? null : midway,
+        sees('cylinder') ? null : { kind: 'agent', name: 'robot', part: 'torso_link' }),
+      line('eventually human sees robot carries football', 'football', sees('football'), null, null),
     ];
-  }
+    if (index % 2 === 1 && index + 1 < copy.frames.length) delete frame.shapes;
+  });
   copy.search = {
     strategy: 'best-first',
+    limit: 10000,
+    omitted: 0,
     chosen: 2,
     sequences: [
-      { id: 0, parent: null, actions: [], end: 'unmet' },
-      { id: 1, parent: 0, actions: [{ action: 'grab', params: { hand: 'left', object: 'cylinder' } }],
+      { id: 0, parent: -1, actions: [{ action: 'grab', params: { hand: 'right', object: 'cylinder' } }],
+        end: 'unmet', goal: 'finally cylinder in robot_goal', frame: 17 },
+      { id: 1, parent: 0, actions: [{ action: 'grab', params: { hand: 'right', object: 'cylinder' } },
+        { action: 'navigate', params: { region: 'robot_goal' } }],
         end: 'violated', goal: 'never human sees robot carries cylinder', frame: 40 },
-      { id: 2, parent: 0, actions: [{ action: 'grab', params: { hand: 'right', object: 'cylinder' } }],
+      { id: 2, parent: 0, actions: [{ action: 'grab', params: { hand: 'right', object: 'cylinder' } },
+        { action: 'grab', params: { hand: 'left', object: 'football' } }],
         end: 'met', goal: null, frame: 255 },
     ],
   };
   return copy;
 }
 const trace2Path = path.join(work, 'decoy.v2.trace.json');
-writeFileSync(trace2Path, JSON.stringify(versionTwo(trace)));
+const trace2 = versionTwo(trace);
+writeFileSync(trace2Path, JSON.stringify(trace2));
 
 function view(input, out) {
   execFileSync(selfsim, ['view', input, '--out', out], { stdio: ['ignore', 'ignore', 'inherit'] });
@@ -185,11 +197,20 @@ try {
   await page.goto(pathToFileURL(page2).href);
   await page.waitForSelector('body[data-ready=true]', { timeout: 20000 });
   await scrub(seenIndex);
+  // Each of the frame's sight lines listed, seen or blocked as the trace says, by what.
   const lines = await page.$$eval('#sight-list li', (items) => items.map((li) => [li.className, li.textContent]));
-  check(lines.some(([kind, text]) => kind === 'seen' && text.startsWith('human → football: seen')),
-    'version 2: the football line is listed as seen');
-  check(lines.some(([kind, text]) => kind === 'blocked' && text.includes('blocked by robot torso_link at')),
-    'version 2: the cylinder line is listed as blocked, by what and where');
+  const expected = trace2.frames[seenIndex].sight_lines;
+  check(expected.some((l) => l.visible) && expected.some((l) => !l.visible),
+    'version 2: on that frame one deciding line is clear and one is not');
+  for (const line of expected) {
+    const who = line.path.length > 0 ? line.path.join(' → ') : trace2.agent;
+    const start = `${who} → ${line.target.part ? `${line.target.name} ${line.target.part}` : line.target.name}: `;
+    const shown = lines.find(([, text]) => text.startsWith(start));
+    const blockedBy = line.blocker ? `blocked by ${line.blocker.name}` : '';
+    check(shown !== undefined && shown[0] === (line.visible ? 'seen' : 'blocked') &&
+      (line.visible || line.in_view === false || shown[1].includes(blockedBy)),
+      `version 2: the line ${start}is listed as ${line.visible ? 'seen' : `not seen (${blockedBy || 'out of view'})`}`);
+  }
   // The arrows: green and red pixels that go when the sight lines are switched off.
   const overview = async () => readPng(await page.locator('#view canvas').screenshot());
   const arrowPixels = (image) => {
@@ -211,13 +232,25 @@ try {
   check(withLines.red > withoutLines.red + 10, `red arrows drawn (${withLines.red} vs ${withoutLines.red} without)`);
 
   check(await page.isVisible('#search'), 'version 2 plan: the search panel is shown');
+  const sequences = trace2.search.sequences;
   await page.click('#search-next');
+  const second = sequences[1];
   const end = await page.getAttribute('#search-end', 'data-end');
   const endText = await page.textContent('#search-end');
-  check(end === 'violated' && endText.includes(cylinderGoal) && endText.includes('frame 40'),
+  check(end === second.end && (!second.goal || endText.includes(second.goal)) &&
+    (second.frame < 0 || endText.includes(`frame ${second.frame}`)),
     `stepping to the second sequence shows how it ended (${endText})`);
-  await page.click('#search-next');
-  check((await page.textContent('#search-position')).startsWith('sequence 3 of 3'), 'and on to the third');
+  const steps = await page.$$eval('#search-detail ol li', (items) => items.map((li) => li.textContent));
+  check(steps.length === second.actions.length && steps.every((text, i) => text.startsWith(second.actions[i].action)),
+    `and its actions (${steps.join('; ')})`);
+  await page.click(`#search-tree li[data-id="${trace2.search.chosen}"]`);
+  check((await page.getAttribute('#search-end', 'data-end')) === 'met' &&
+    (await page.getAttribute(`#search-tree li[data-id="${trace2.search.chosen}"]`, 'class')).includes('chosen'),
+    'the chosen sequence is marked and met');
+  await page.click('#search-prev');
+  check((await page.textContent('#search-position')).startsWith(
+    `sequence ${sequences.findIndex((q) => q.id === trace2.search.chosen)} of ${sequences.length}`),
+    'previous steps back');
 
   check(errors.length === 0, `no console errors${errors.length ? `: ${errors.join(' | ')}` : ''}`);
 } finally {

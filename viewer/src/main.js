@@ -60,7 +60,7 @@ function start() {
       }
     }
     renderer.render(world.scene, camera);
-    renderSightLines(document.getElementById('sight-list'), world.lines, frame?.derivedSight);
+    renderSightLines(document.getElementById('sight-list'), world.lines, frame?.derivedSight, trace.root);
   }
 
   function setFrame(index) {

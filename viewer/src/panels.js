@@ -31,15 +31,21 @@ export function renderGoals(list, frame) {
 }
 
 /** The frame's sight lines in words: who looks at what, seen, or blocked by what and where. */
-export function renderSightLines(list, lines, derived) {
+export function renderSightLines(list, lines, derived, root) {
   list.replaceChildren();
   for (const line of lines ?? []) {
-    const who = line.path.join(' → ');
+    // An empty path is the root's own eyes.
+    const who = line.path.length > 0 ? line.path.join(' → ') : root || 'the root';
     const target = line.target.part ? `${line.target.name} ${line.target.part}` : line.target.name;
     let text = `${who} → ${target}: `;
     if (line.visible) text += 'seen';
+    else if (line.in_view === false) text += 'out of view';
     else if (line.blocked_at) text += `blocked by ${ownerText(line.blocker)} at ${round(line.blocked_at)}`;
     else text += 'not seen (out of view or too little of it visible)';
+    if (typeof line.visible_fraction === 'number') {
+      text += ` (${Math.round(line.visible_fraction * 100)}% of it visible${line.seen ? ', seen' : ', not seen'})`;
+    }
+    if (line.world && line.world.length > 0) text += ` [in ${line.world.join(' → ')}'s believed world]`;
     if (line.goal) text += ` — for “${line.goal}”`;
     list.append(element('li', { class: line.visible ? 'seen' : 'blocked' }, text));
   }
@@ -88,8 +94,9 @@ export class SearchPanel {
       const parent = this.depths.get(sequence.parent);
       this.depths.set(sequence.id, parent === undefined ? 0 : parent + 1);
     }
+    const omitted = search.omitted > 0 ? ` (and ${search.omitted} more not recorded)` : '';
     root.querySelector('#search-strategy').textContent =
-      `${search.strategy ?? 'search'}: ${search.sequences.length} sequences tried`;
+      `${search.strategy ?? 'search'}: ${search.sequences.length} sequences tried${omitted}`;
     const list = root.querySelector('#search-tree');
     list.replaceChildren();
     search.sequences.forEach((sequence, index) => {

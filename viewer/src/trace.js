@@ -74,13 +74,26 @@ function derivedSightLines(frame, eyes) {
 
 /** Reads the parsed trace into the page's form. */
 export function readTrace(raw) {
-  const frames = raw.frames ?? [];
+  // A frame without shapes (--trace-shapes-every N) is drawn with the last frame's that had them.
+  let lastShapes = [];
+  const frames = (raw.frames ?? []).map((frame) => {
+    lastShapes = frame.shapes ?? lastShapes;
+    return { ...frame, shapes: lastShapes, ownShapes: frame.shapes !== undefined };
+  });
+  // Every agent of the run, in the order they first appear (in a replay they come and go).
   const agents = [];
-  for (const frame of frames.slice(0, 1)) {
+  const seenShapes = new Set();
+  for (const frame of frames) {
+    if (seenShapes.has(frame.shapes)) continue;
+    seenShapes.add(frame.shapes);
     for (const s of frame.shapes) {
       if (s.owner.kind === 'agent' && !agents.includes(s.owner.name)) agents.push(s.owner.name);
     }
+    for (const eye of frame.eyes ?? []) {
+      if (!agents.includes(eye.agent)) agents.push(eye.agent);
+    }
   }
+  // The root mind's owner; "" in a replay whose root is the all-seeing observer.
   const root = raw.agent ?? agents[0] ?? '';
   const prepared = frames.map((frame) => {
     const eyes = frame.eyes ?? derivedEyes(frame, agents);
@@ -94,6 +107,7 @@ export function readTrace(raw) {
   return {
     version: raw.version ?? 1,
     kind: raw.kind ?? null,
+    goalsDeclared: raw.goals_declared ?? [],
     scene: raw.scene ?? '',
     frameRate: raw.frame_rate ?? 30,
     root,
