@@ -53,8 +53,8 @@ std::string page_path(const ViewOptions& options) {
 
 int run_view(const ViewOptions& options) {
   if (!viewer_built()) {
-    std::cerr << "selfsim: error: this selfsim was built without the viewer (node and npm were "
-                 "not found when it was built; see docs/viewer.md)\n";
+    std::cerr << "selfsim: error: this selfsim was built without the viewer (SELFSIM_BUILD_VIEWER "
+                 "was off, or node and npm were not found; see docs/viewer.md)\n";
     return 1;
   }
   const InputScope scope(options.trace, "reading the trace");

@@ -72,7 +72,7 @@ if(NOT SELFSIM_UNIT_TESTS_ONLY)
       ${SELFSIM_VIEWER_NODE_MODULES} ${PROJECT_BINARY_DIR}/viewer/test)
   else()
     add_test(NAME "browser: view of the decoy plan" COMMAND sh -c
-      "echo 'FAIL: selfsim was built without the viewer (node and npm not found; docs/viewer.md)'; exit 1")
+      "echo 'FAIL: selfsim was built without the viewer (SELFSIM_BUILD_VIEWER off, or no node and npm; docs/viewer.md)'; exit 1")
   endif()
   set_tests_properties("browser: view of the decoy plan" PROPERTIES LABELS browser TIMEOUT 120)
 endif()
