@@ -7,6 +7,7 @@
 #include "dsl/events.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/replay/replay.hpp"
+#include "planners/walks.hpp"
 
 namespace selfsim::cli {
 
@@ -36,7 +37,8 @@ int run_replay(const ReplayOptions& options) {
     extra.push_back(parse_question(
         text.substr(column - 1), SourcePlace{"--ask", static_cast<int>(i) + 1, column, ""}, text));
   }
-  Observer observer(scene.model, scene.initial);
+  PlannedWalks walks;
+  Observer observer(scene.model, scene.initial, &walks);
   const std::vector<QuestionAnswer> answers = observer.replay(script, extra);
   if (options.json) {
     nlohmann::json out = nlohmann::json::array();

@@ -5,6 +5,7 @@
 #include "dsl/events.hpp"
 #include "dsl/names.hpp"
 #include "engine/replay/replay.hpp"
+#include "planners/walks.hpp"
 
 namespace selfsim::cli {
 
@@ -25,7 +26,8 @@ Mind story_mind(const Problem& problem, const std::string& scene_file,
                       ""});
   }
   const EventScript script = load_event_script(events_file);
-  Observer observer(problem.scene().model, problem.scene().initial);
+  PlannedWalks walks;
+  Observer observer(problem.scene().model, problem.scene().initial, &walks);
   observer.replay(script);
   return observer.root();
 }

@@ -25,14 +25,15 @@ struct Piece {
 };
 
 const std::vector<std::string>& event_verbs() {
-  static const std::vector<std::string> verbs = {"enters", "exits", "is", "moves", "picks", "puts"};
+  static const std::vector<std::string> verbs = {"enters", "exits", "is",    "moves", "picks",
+                                                 "puts",   "goes",  "opens", "closes"};
   return verbs;
 }
 
 bool is_keyword(const std::string& word) {
-  static const std::vector<std::string> keywords = {"enters", "exits", "is",    "in",    "moves",
-                                                    "to",     "picks", "up",    "puts",  "at",
-                                                    "where",  "does",  "think", "thinks"};
+  static const std::vector<std::string> keywords = {
+      "enters", "exits", "is",   "in",    "moves",  "to",   "picks", "up",    "puts",
+      "at",     "where", "does", "think", "thinks", "goes", "opens", "closes"};
   for (const std::string& keyword : keywords) {
     if (word == keyword) return true;
   }
@@ -115,6 +116,9 @@ class LineReader {
 
   SourcePlace place(int column) const { return SourcePlace{file_, line_, column, ""}; }
 
+  /// A reader of the rest of the line, from the next piece on.
+  LineReader from_here() const { return LineReader(file_, line_, text_, peek().column); }
+
  private:
   void cut(int first_column) {
     std::size_t i = static_cast<std::size_t>(first_column - 1);
@@ -173,13 +177,25 @@ Event parse_event(LineReader& reader) {
   const Piece verb = reader.peek();
   if (verb.kind != Piece::Kind::kWord) {
     reader.fail(verb.column, "expected an event after " + quoted(event.actor.name) +
-                                 " (enters, exits, is in, moves, picks up, puts), found " +
+                                 " (enters, exits, goes to, is in, moves, picks up, puts, opens, "
+                                 "closes), found " +
                                  LineReader::describe(verb));
   }
   reader.take();
   if (verb.text == "enters" || verb.text == "exits") {
     event.kind = verb.text == "enters" ? Event::Kind::kEnters : Event::Kind::kExits;
     event.region = reader.name("a region name", verb.text);
+    if (event.kind == Event::Kind::kExits && reader.peek_word("to")) {
+      reader.take();
+      event.to = reader.name("a region name", "to");
+    }
+  } else if (verb.text == "goes") {
+    event.kind = Event::Kind::kGoesTo;
+    reader.keyword("to", "goes");
+    event.region = reader.name("a region name", "to");
+  } else if (verb.text == "opens" || verb.text == "closes") {
+    event.kind = verb.text == "opens" ? Event::Kind::kOpens : Event::Kind::kCloses;
+    event.door = reader.name("a door name", verb.text);
   } else if (verb.text == "is") {
     event.kind = Event::Kind::kIsIn;
     reader.keyword("in", "is");
@@ -200,12 +216,70 @@ Event parse_event(LineReader& reader) {
     event.region = reader.name("a region name", "in");
   } else {
     reader.fail(verb.column, "unknown event " + quoted(verb.text) +
-                                 " (expected enters, exits, is in, moves, picks up or puts)" +
+                                 " (expected enters, exits, goes to, is in, moves, picks up, "
+                                 "puts, opens or closes)" +
                                  did_you_mean(verb.text, event_verbs()));
   }
   reader.finish("the event");
   event.text = join_words(reader, start);
   return event;
+}
+
+// The moment of a question about the past: `at the beginning`, `when EVENT`, `at line N`,
+// `at SECONDS`; `after` names what it follows, for messages.
+void parse_moment(LineReader& reader, Question& question, const std::string& after) {
+  question.when_place = reader.place(reader.peek().column);
+  if (reader.peek_word("when")) {
+    reader.take();
+    if (reader.at_end()) reader.fail(reader.peek().column, "expected an event after `when`");
+    LineReader event_reader = reader.from_here();
+    const Event event = parse_event(event_reader);
+    question.when = Question::When::kEvent;
+    question.when_event = event.text;
+    return;
+  }
+  if (!reader.peek_word("at")) {
+    reader.fail(reader.peek().column, "expected `at` or `when` after " + quoted(after) +
+                                          " (a question about the past says when), found " +
+                                          LineReader::describe(reader.peek()));
+  }
+  reader.take();
+  if (reader.peek_word("the")) {
+    reader.take();
+    if (!reader.peek_word("beginning") && !reader.peek_word("start")) {
+      reader.fail(reader.peek().column, "expected `beginning` after `at the`, found " +
+                                            LineReader::describe(reader.peek()));
+    }
+    reader.take();
+    question.when = Question::When::kBeginning;
+  } else if (reader.peek_word("line")) {
+    reader.take();
+    const Piece number = reader.peek();
+    const std::optional<double> read =
+        number.kind == Piece::Kind::kWord ? parse_decimal(number.text) : std::nullopt;
+    if (!read || *read < 1 || *read > 1e7 || std::floor(*read) != *read) {
+      reader.fail(number.column,
+                  "expected a line number after `at line`, found " + LineReader::describe(number));
+    }
+    reader.take();
+    question.when = Question::When::kLine;
+    question.when_line = static_cast<int>(*read);
+  } else {
+    const Piece time = reader.peek();
+    const std::optional<double> read =
+        time.kind == Piece::Kind::kWord ? parse_decimal(time.text) : std::nullopt;
+    if (!read || *read < 0 || *read > 1e6) {
+      reader.fail(time.column,
+                  "expected `the beginning`, `line N` or a time in seconds (0 to 1000000) after "
+                  "`at`, found " +
+                      LineReader::describe(time));
+    }
+    reader.take();
+    if (reader.peek_word("s")) reader.take();
+    question.when = Question::When::kTime;
+    question.when_seconds = *read;
+  }
+  reader.finish("the question");
 }
 
 Question parse_where(LineReader& reader, Question question) {
@@ -216,26 +290,42 @@ Question parse_where(LineReader& reader, Question question) {
     reader.finish("the question");
     return question;
   }
-  if (!reader.peek_word("does")) {
-    reader.fail(reader.peek().column, "expected `is` or `does` after `where`, found " +
-                                          LineReader::describe(reader.peek()));
+  if (reader.peek_word("was")) {
+    reader.take();
+    question.object = reader.name("an object or agent name", "was");
+    parse_moment(reader, question, question.object.name);
+    return question;
+  }
+  const bool past = reader.peek_word("did");
+  if (!reader.peek_word("does") && !past) {
+    reader.fail(reader.peek().column,
+                "expected `is`, `was`, `does` or `did` after `where`, found " +
+                    LineReader::describe(reader.peek()));
   }
   reader.take();
-  question.path.push_back(reader.name("an agent name", "does"));
-  reader.keyword("think", "does " + question.path.back().name);
+  const std::string helper = past ? "did" : "does";
+  question.path.push_back(reader.name("an agent name", helper));
+  reader.keyword("think", helper + " " + question.path.back().name);
+  const char* verb = past ? "was" : "is";
+  const char* thinking = past ? "thought" : "thinks";
   for (;;) {
     NameRef name =
         reader.name("an agent or object name",
-                    question.path.size() == 1 ? std::string("think") : std::string("thinks"));
-    if (reader.peek_word("is")) {
+                    question.path.size() == 1 ? std::string("think") : std::string(thinking));
+    if (reader.peek_word(verb)) {
       reader.take();
       question.object = std::move(name);
-      reader.finish("the question");
+      if (past) {
+        parse_moment(reader, question, question.object.name);
+      } else {
+        reader.finish("the question");
+      }
       return question;
     }
-    if (!reader.peek_word("thinks")) {
-      reader.fail(reader.peek().column, "expected `thinks` or `is` after " + quoted(name.name) +
-                                            ", found " + LineReader::describe(reader.peek()));
+    if (!reader.peek_word(thinking)) {
+      reader.fail(reader.peek().column, "expected " + quoted(thinking) + " or " + quoted(verb) +
+                                            " after " + quoted(name.name) + ", found " +
+                                            LineReader::describe(reader.peek()));
     }
     reader.take();
     question.path.push_back(std::move(name));

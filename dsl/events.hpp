@@ -21,7 +21,10 @@ struct NameRef {
 struct Event {
   enum class Kind {
     kEnters,   ///< `A enters REGION`: A walks into the region
-    kExits,    ///< `A exits REGION`: A walks back out (to where it came in from)
+    kExits,    ///< `A exits REGION [to PLACE]`: A walks out through a door, to the space outside
+    kGoesTo,   ///< `A goes to PLACE`: A walks to its place in any region
+    kOpens,    ///< `A opens DOOR`: A walks to the door and opens it
+    kCloses,   ///< `A closes DOOR`: A walks to the door and closes it
     kIsIn,     ///< `X is in REGION`: object or agent X is placed there at once
     kMoves,    ///< `A moves O to REGION`: A walks to O, picks it up, carries it there, puts it
     kPicksUp,  ///< `A picks up O`: A walks to O and takes it in a free hand
@@ -30,7 +33,9 @@ struct Event {
   Kind kind = Kind::kEnters;
   NameRef actor;                     ///< the agent (kIsIn: the object or agent placed)
   NameRef object;                    ///< kMoves, kPicksUp, kPutsIn
-  NameRef region;                    ///< every kind but kPicksUp
+  NameRef region;                    ///< every kind but kPicksUp, kOpens and kCloses
+  NameRef to;                        ///< kExits with `to PLACE`: where A goes (else: empty)
+  NameRef door;                      ///< kOpens, kCloses
   std::optional<double> at_seconds;  ///< `at 4.5:`: when it starts (else: after the one before)
   SourcePlace place;                 ///< where the event's first word is
   std::string text;                  ///< the event as written, without time or comment
@@ -43,11 +48,19 @@ struct Question {
     kClause,  ///< any clause of the goal language, answered yes / no
   };
   Kind kind = Kind::kWhere;
+  /// kWhere: the moment asked about (`where was O at the beginning`, `... when EVENT`,
+  /// `... at line N`, `... at SECONDS`), or now.
+  enum class When { kNow, kBeginning, kEvent, kLine, kTime };
   std::vector<NameRef> path;  ///< kWhere: the agents whose thoughts, outermost first
   NameRef object;             ///< kWhere
-  ClausePtr clause;           ///< kClause
-  std::string text;           ///< the question as written, without `?`, trimmed
-  SourcePlace place;          ///< where the question's text begins
+  When when = When::kNow;
+  std::string when_event;   ///< kEvent: the event's words, as a script's Event::text has them
+  int when_line = 0;        ///< kLine: a line of the script holding an event
+  double when_seconds = 0;  ///< kTime: seconds on the replay's clock
+  SourcePlace when_place;   ///< where the moment is written, for messages
+  ClausePtr clause;         ///< kClause
+  std::string text;         ///< the question as written, without `?`, trimmed
+  SourcePlace place;        ///< where the question's text begins
   std::string source_line;
 };
 

@@ -250,8 +250,9 @@ void CollisionWorld::Impl::build(const WorldState& state) {
     world.push_back(std::move(entry));
   };
   for (std::size_t i = 0; i < s.bodies.size(); ++i)
-    add_world(s.bodies[i].shape, s.bodies[i].pose,
-              ShapeOwner{ShapeOwner::Kind::kStatic, static_cast<int>(i), 0});
+    if (body_present(s, state, static_cast<int>(i)))
+      add_world(s.bodies[i].shape, s.bodies[i].pose,
+                ShapeOwner{ShapeOwner::Kind::kStatic, static_cast<int>(i), 0});
   const AgentState& me = state.agents[agent];
   for (std::size_t i = 0; i < s.objects.size() && i < state.objects.size(); ++i) {
     const ObjectState& o = state.objects[i];

@@ -116,6 +116,8 @@ void Mind::update_from(Update& update, const WorldState& source, SightWorld& see
     for (Mind& model : models_) model.update_from(update, believed_, seen);
     return;
   }
+  // Doors are part of the building, as walls are: every mind has them as the world has them.
+  believed_.doors_closed = source.doors_closed;
   // Its own hands are felt: of what it believes it holds, it learns where what it let go of lies.
   believed_held(update.held);
   perceive(seen, source, owner_, update.held, percepts_);

@@ -215,6 +215,16 @@ PlacedShape object_shape(const SceneModel& scene, const WorldState& world, int o
   return placed;
 }
 
+bool door_closed(const SceneModel& scene, const WorldState& world, int door) {
+  if (door < static_cast<int>(world.doors_closed.size())) return world.doors_closed[door] != 0;
+  return scene.doors[door].closed;
+}
+
+bool body_present(const SceneModel& scene, const WorldState& world, int body) {
+  const int door = scene.bodies[body].door;
+  return door < 0 || door_closed(scene, world, door);
+}
+
 std::vector<PlacedShape> world_shapes(const SceneModel& scene, const WorldState& world) {
   Kinematics kinematics;
   compute_kinematics(scene, world, kinematics);
@@ -228,6 +238,7 @@ void world_shapes(const SceneModel& scene, const WorldState& world, const Kinema
   shapes.clear();
   shapes.reserve(scene.bodies.size() + scene.objects.size() + 16 * scene.agents.size());
   for (int i = 0; i < static_cast<int>(scene.bodies.size()); ++i) {
+    if (!body_present(scene, world, i)) continue;
     PlacedShape placed;
     placed.shape = scene.bodies[i].shape;
     placed.pose = scene.bodies[i].pose;

@@ -100,7 +100,15 @@ void append_agent_shapes(const SceneModel& scene, const WorldState& world, int a
 /// The placed shape of one movable object (owner kObject) at its pose in `world`.
 PlacedShape object_shape(const SceneModel& scene, const WorldState& world, int object);
 
-/// Every shape in the world: static bodies, present objects, every present agent's body.
+/// Whether door `door` is closed in `world` (as the scene starts it when the world records no
+/// doors).
+bool door_closed(const SceneModel& scene, const WorldState& world, int door);
+
+/// Whether static body `body` is in `world`: always, but for an open door's body.
+bool body_present(const SceneModel& scene, const WorldState& world, int body);
+
+/// Every shape in the world: static bodies (an open door's body left out), present objects, every
+/// present agent's body.
 std::vector<PlacedShape> world_shapes(const SceneModel& scene, const WorldState& world);
 
 /// The same, in the same order, placed by `world`'s kinematics (into `out`, cleared first).

@@ -19,6 +19,19 @@ struct StaticBody {
   std::string name;
   Shape shape;
   Pose pose = Pose::Identity();
+  int door = -1;  ///< the door this body closes (present only while it is closed), or -1
+};
+
+/// A doorway in a wall of a room: an opening people walk through, optionally closed by a door
+/// body (which blocks sight and walking while it is closed; WorldState::doors_closed).
+struct Door {
+  std::string name;
+  int region = -1;                                     ///< the room whose wall it is in
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();        ///< the opening's middle on the floor
+  Eigen::Vector2d outward = Eigen::Vector2d::UnitX();  ///< its wall's normal, out of the room
+  double width = 1;                                    ///< the opening's width (m)
+  int body = -1;        ///< the door body (index into SceneModel::bodies), or -1: an opening only
+  bool closed = false;  ///< how it starts (a door without a body is always open)
 };
 
 /// A named volume: a goal area, a repository, a room, or a container that holds objects.
@@ -77,11 +90,14 @@ struct SceneModel {
   int mind_depth = 2;                 ///< levels of minds modelling minds
   double visibility_threshold = 0.3;  ///< fraction of sample points that must be in sight
   int root_agent = -1;                ///< observer mode: a robot whose mind is the root, or -1
+  double walking_speed = 1.4;         ///< observer mode: how fast people walk (m/s)
   std::vector<StaticBody> bodies;
   std::vector<Region> regions;
   std::vector<ObjectModel> objects;
   std::vector<AgentModel> agents;
+  std::vector<Door> doors;  ///< every room's doors, in the order the rooms declare them
 
+  int find_door(const std::string& name) const;  ///< -1 if absent
   int find_object(const std::string& id) const;  ///< -1 if absent
   int find_agent(const std::string& name) const;
   int find_region(const std::string& name) const;

@@ -53,7 +53,15 @@ void SceneNames::add(const JsonValue& value, const std::string& name, const std:
 
 void SceneLoader::load_settings(const JsonValue& settings, std::string& root_agent_name,
                                 JsonValue& root_agent_value) {
-  settings.allow_only({"frame_rate", "mind_depth", "visibility_threshold", "root_agent"});
+  settings.allow_only(
+      {"frame_rate", "mind_depth", "visibility_threshold", "root_agent", "walking_speed"});
+  if (settings.has("walking_speed")) {
+    const JsonValue speed = settings.at("walking_speed");
+    scene.walking_speed = speed.as_positive();
+    if (scene.walking_speed < 0.1 || scene.walking_speed > 10) {
+      speed.fail("expected a walking speed from 0.1 to 10 m/s, got " + speed.raw().dump());
+    }
+  }
   if (settings.has("frame_rate")) {
     const JsonValue rate = settings.at("frame_rate");
     scene.frame_rate = rate.as_positive();
@@ -94,7 +102,7 @@ void SceneLoader::load_bodies(const JsonValue& list) {
 
 void SceneLoader::load_regions(const JsonValue& list) {
   for (const JsonValue& item : list.as_array()) {
-    item.allow_only({"name", "kind", "shape", "pose"});
+    item.allow_only({"name", "kind", "shape", "pose", "doors"});
     Region region;
     region.name = read_scene_name(item.at("name"));
     names.add(item.at("name"), region.name, "region");
@@ -102,8 +110,11 @@ void SceneLoader::load_regions(const JsonValue& list) {
     region.shape = read_shape(item.at("shape"));
     if (item.has("pose")) region.pose = read_pose(item.at("pose"));
     scene.regions.push_back(region);
+    if (item.has("doors")) load_doors(item.at("doors"), int(scene.regions.size()) - 1);
   }
   compute_region_parents();
+  world.doors_closed.clear();
+  for (const Door& door : scene.doors) world.doors_closed.push_back(door.closed ? 1 : 0);
 }
 
 // A region's parent is the smallest other region whose volume holds its bounding box.

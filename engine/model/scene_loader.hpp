@@ -47,6 +47,8 @@ struct SceneLoader {
   void load_bodies(const JsonValue& list);
   /// The regions, then which region contains which.
   void load_regions(const JsonValue& list);
+  /// The doors of region `region` (scene_doors.cpp): each on a side of its box, with its body.
+  void load_doors(const JsonValue& list, int region);
   /// A region's parent is the smallest other region whose volume holds its bounding box.
   void compute_region_parents();
   /// The region a string value names, or a failure with "did you mean".

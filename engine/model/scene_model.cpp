@@ -37,6 +37,13 @@ int SceneModel::find_agent(const std::string& agent_name) const {
   return -1;
 }
 
+int SceneModel::find_door(const std::string& door_name) const {
+  for (int i = 0; i < static_cast<int>(doors.size()); ++i) {
+    if (doors[i].name == door_name) return i;
+  }
+  return -1;
+}
+
 int SceneModel::find_region(const std::string& region_name) const {
   for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
     if (regions[i].name == region_name) return i;

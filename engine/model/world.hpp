@@ -31,6 +31,9 @@ struct WorldState {
   std::int64_t frame = 0;
   std::vector<ObjectState> objects;  ///< indexed like SceneModel::objects
   std::vector<AgentState> agents;    ///< indexed like SceneModel::agents
+  /// Per door of SceneModel::doors: 1 while its door body is closed. Empty: every door as the
+  /// scene starts it (door_closed() in bodies.hpp reads either).
+  std::vector<std::uint8_t> doors_closed;
 };
 
 }  // namespace selfsim

@@ -1,4 +1,4 @@
-// Where people stand, put things and walk through in the observer mode: spots, drops, doors.
+// Where people stand, put things and walk to in the observer mode: places, drops, doors' sides.
 #include "engine/replay/places.hpp"
 
 #include <algorithm>
@@ -9,10 +9,21 @@ namespace selfsim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kSpacing = 0.8;   // between neighbours on a ring of places (m)
+constexpr double kReach = 0.45;    // how close someone stands to what it reaches for (m)
+constexpr double kPastDoor = 0.8;  // how far past a door someone stands outside it (m)
+constexpr double kGridStep = 0.5;  // the spacing of the other places tried in a region (m)
+constexpr int kMostPlaces = 400;   // of those, the nearest kept
+
+int depth_of(const SceneModel& scene, int region) {
+  int depth = 0;
+  for (int r = scene.regions[region].parent; r >= 0 && depth < 1000; r = scene.regions[r].parent)
+    ++depth;
+  return depth;
+}
 
 }  // namespace
 
-// Half extents of a region on the floor.
 Eigen::Vector2d planar_half_extents(const Region& region) {
   if (region.shape.kind == ShapeKind::kBox) return region.shape.size.head<2>() / 2;
   return Eigen::Vector2d(region.shape.radius, region.shape.radius);
@@ -20,16 +31,70 @@ Eigen::Vector2d planar_half_extents(const Region& region) {
 
 Eigen::Vector2d centre_of(const Region& region) { return region.pose.translation().head<2>(); }
 
-// Where an agent stands in a region: on a ring around its centre, one place per agent.
-Eigen::Vector2d standing_spot(const SceneModel& scene, int region, int agent) {
-  const Region& r = scene.regions[region];
-  const double radius = 0.6 * planar_half_extents(r).minCoeff();
-  const int places = std::max<int>(4, static_cast<int>(scene.agents.size()));
-  const double angle = -kPi / 2 + 2 * kPi * agent / places;
-  return centre_of(r) + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+int floor_region(const SceneModel& scene, const Eigen::Vector2d& point) {
+  int best = -1;
+  for (int r = 0; r < static_cast<int>(scene.regions.size()); ++r) {
+    const Region& region = scene.regions[r];
+    const Vec3 at(point.x(), point.y(), region.pose.translation().z());
+    if (!contains(PlacedShape{region.shape, region.pose, {}}, at)) continue;
+    if (best < 0 || depth_of(scene, r) > depth_of(scene, best)) best = r;
+  }
+  return best;
 }
 
-// Where an object is put in a region: at its centre, objects side by side.
+bool region_within(const SceneModel& scene, int inner, int outer) {
+  for (int r = inner, guard = 0; r >= 0 && guard < 1000; r = scene.regions[r].parent, ++guard) {
+    if (r == outer) return true;
+  }
+  return false;
+}
+
+std::vector<Eigen::Vector2d> points_round(const Eigen::Vector2d& target,
+                                          const Eigen::Vector2d& from, double distance) {
+  Eigen::Vector2d toward = from - target;
+  const double first = toward.squaredNorm() > 1e-12 ? std::atan2(toward.y(), toward.x()) : -kPi / 2;
+  std::vector<Eigen::Vector2d> points;
+  for (const int eighths : {0, 1, -1, 2, -2, 3, -3, 4}) {
+    const double angle = first + eighths * kPi / 4;
+    points.push_back(target + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  }
+  return points;
+}
+
+std::vector<Eigen::Vector2d> standing_places(const SceneModel& scene, int region, int agent) {
+  const Region& r = scene.regions[region];
+  const Eigen::Vector2d centre = centre_of(r);
+  const Eigen::Vector2d half = planar_half_extents(r);
+  if (half.minCoeff() < 0.6)
+    return points_round(centre, centre + Eigen::Vector2d(0, -1), kReach + half.minCoeff());
+  // One place per agent of the scene on a ring: far enough out for neighbours to stand
+  // kSpacing apart, but inside the walls.
+  const int places = std::max<int>(4, static_cast<int>(scene.agents.size()));
+  const double wanted = places * kSpacing / (2 * kPi);
+  const double radius = std::min(std::max(0.6 * half.minCoeff(), wanted), half.minCoeff() - 0.5);
+  const double angle = -kPi / 2 + 2 * kPi * agent / places;
+  std::vector<Eigen::Vector2d> out;
+  const Eigen::Vector2d own = centre + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  if (floor_region(scene, own) == region) out.push_back(own);
+  // Then the region's own floor, nearest that place first (a grid, so the same in every run).
+  std::vector<std::pair<double, Eigen::Vector2d>> grid;
+  const int nx = static_cast<int>(std::floor(half.x() / kGridStep));
+  const int ny = static_cast<int>(std::floor(half.y() / kGridStep));
+  for (int i = -nx; i <= nx; ++i) {
+    for (int j = -ny; j <= ny; ++j) {
+      const Vec3 local(i * kGridStep, j * kGridStep, 0);
+      const Eigen::Vector2d point = (r.pose * local).head<2>();
+      if (floor_region(scene, point) != region) continue;
+      grid.push_back({(point - own).squaredNorm(), point});
+    }
+  }
+  std::stable_sort(grid.begin(), grid.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t k = 0; k < grid.size() && out.size() < kMostPlaces; ++k)
+    out.push_back(grid[k].second);
+  return out;
+}
+
 Vec3 drop_point(const SceneModel& scene, int region, int object) {
   const Region& r = scene.regions[region];
   const int count = static_cast<int>(scene.objects.size());
@@ -39,26 +104,28 @@ Vec3 drop_point(const SceneModel& scene, int region, int object) {
   return point;
 }
 
-// The door of a region for an agent at `from`: just outside the middle part of the region's
-// side that faces `from`. Agents walk in and out through it, not across the corners of others.
-Eigen::Vector2d door_point(const SceneModel& scene, int region, const Eigen::Vector2d& from) {
+Eigen::Vector2d door_side(const Door& door, const Eigen::Vector2d& from) {
+  const double side = (from - door.at).dot(door.outward) >= 0 ? 1.0 : -1.0;
+  return door.at + side * 0.7 * door.outward;
+}
+
+Eigen::Vector2d outside_door(const SceneModel& scene, int region, const Eigen::Vector2d& from) {
+  const Door* nearest = nullptr;
+  for (const Door& door : scene.doors) {
+    if (door.region != region) continue;
+    if (nearest == nullptr || (door.at - from).squaredNorm() < (nearest->at - from).squaredNorm())
+      nearest = &door;
+  }
+  if (nearest != nullptr) return nearest->at + kPastDoor * nearest->outward;
   const Region& r = scene.regions[region];
   const Eigen::Vector2d centre = centre_of(r);
   const Eigen::Vector2d half = planar_half_extents(r);
   const Eigen::Vector2d relative = from - centre;
-  const auto clamp_side = [](double value, double middle, double half_extent) {
-    const double margin = std::max(0.0, half_extent - 1.0);
-    return std::clamp(value, middle - margin, middle + margin);
-  };
   const double side_x = half.x() > 0 ? relative.x() / half.x() : 0;
   const double side_y = half.y() > 0 ? relative.y() / half.y() : 0;
-  constexpr double kOutside = 0.6;
-  if (std::abs(side_x) >= std::abs(side_y)) {
-    return {centre.x() + std::copysign(half.x() + kOutside, side_x),
-            clamp_side(from.y(), centre.y(), half.y())};
-  }
-  return {clamp_side(from.x(), centre.x(), half.x()),
-          centre.y() + std::copysign(half.y() + kOutside, side_y)};
+  if (std::abs(side_x) >= std::abs(side_y))
+    return {centre.x() + std::copysign(half.x() + kPastDoor, side_x), centre.y()};
+  return {centre.x(), centre.y() + std::copysign(half.y() + kPastDoor, side_y)};
 }
 
 double heading(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {

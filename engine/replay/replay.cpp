@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dsl/names.hpp"
+#include "dsl/numbers.hpp"
 #include "engine/model/bodies.hpp"
 #include "engine/replay/places.hpp"
 #include "engine/sight/perception.hpp"
@@ -36,6 +37,7 @@ std::string kind_of_name(const SceneModel& scene, const std::string& name) {
   if (scene.find_object(name) >= 0) return "an object";
   if (scene.find_agent(name) >= 0) return "an agent";
   if (scene.find_region(name) >= 0) return "a region";
+  if (scene.find_door(name) >= 0) return "a door";
   return "";
 }
 
@@ -60,8 +62,8 @@ EntityRef resolve(const SceneModel& scene, const NameRef& ref, bool objects, boo
 
 }  // namespace
 
-Observer::Observer(std::shared_ptr<const SceneModel> scene, WorldState initial)
-    : scene_(std::move(scene)), world_(std::move(initial)) {
+Observer::Observer(std::shared_ptr<const SceneModel> scene, WorldState initial, WalkPlanner* walks)
+    : scene_(std::move(scene)), walks_(walks), world_(std::move(initial)) {
   for (std::size_t a = 0; a < world_.agents.size(); ++a) {
     const AgentModel& model = scene_->agents[a];
     const int hands = model.robot ? static_cast<int>(model.robot->hands().size()) : model.hands;
@@ -70,11 +72,15 @@ Observer::Observer(std::shared_ptr<const SceneModel> scene, WorldState initial)
     }
   }
   came_from_.resize(world_.agents.size());
-  entered_.assign(world_.agents.size(), -1);
-  for (std::size_t a = 0; a < world_.agents.size(); ++a) came_from_[a] = world_.agents[a].base;
+  for (const AgentState& agent : world_.agents) rest_gaze_.push_back(agent.gaze_yaw);
+  if (world_.doors_closed.size() != scene_->doors.size()) {
+    world_.doors_closed.clear();
+    for (const Door& door : scene_->doors) world_.doors_closed.push_back(door.closed ? 1 : 0);
+  }
   const int root = scene_->root_agent >= 0 ? scene_->root_agent : Mind::kAllSeeing;
   root_ = Mind(*scene_, root, world_, scene_->mind_depth, InitialBeliefs::kOnlySelf);
   perceive_all();
+  history_.push_back({world_.frame, 0, "", root_});
 }
 
 void Observer::perceive_all() {
@@ -91,8 +97,34 @@ void Observer::check_names(const Event& event) const {
       event.kind == Event::Kind::kPutsIn) {
     resolve(scene, event.object, true, false, false, "object");
   }
+  if (event.kind == Event::Kind::kOpens || event.kind == Event::Kind::kCloses) {
+    if (scene.find_door(event.door.name) < 0) {
+      std::vector<std::string> doors;
+      for (const Door& door : scene.doors) doors.push_back(door.name);
+      const std::string kind = kind_of_name(scene, event.door.name);
+      if (!kind.empty())
+        fail_at(event.door, quoted(event.door.name) + " is " + kind + ", not a door");
+      fail_at(event.door,
+              unknown_name("door", event.door.name) + did_you_mean(event.door.name, doors));
+    }
+    const Door& door = scene.doors[scene.find_door(event.door.name)];
+    if (door.body < 0) {
+      fail_at(event.door, "door " + quoted(door.name) +
+                              " is an opening without a door body: there is nothing to " +
+                              (event.kind == Event::Kind::kOpens ? "open" : "close"));
+    }
+    return;
+  }
   if (event.kind != Event::Kind::kPicksUp)
     resolve(scene, event.region, false, false, true, "region");
+  if (!event.to.name.empty()) {
+    const int to = resolve(scene, event.to, false, false, true, "region").index;
+    const int from = scene.find_region(event.region.name);
+    if (region_within(scene, to, from)) {
+      fail_at(event.to, quoted(event.to.name) + " is inside " + quoted(event.region.name) +
+                            ", which the event leaves");
+    }
+  }
 }
 
 void Observer::check_names(const Question& question) const {
@@ -135,7 +167,8 @@ std::string Observer::answer(const Question& question) const {
     path.push_back(resolve(scene, ref, false, true, false, "agent").index);
   }
   const EntityRef entity = resolve(scene, question.object, true, true, false, "object or agent");
-  const Mind* mind = follow_path(root_, path);
+  const Mind& root = question.when == Question::When::kNow ? root_ : moment_of(question).root;
+  const Mind* mind = follow_path(root, path);
   if (mind == nullptr) {
     fail_at(question.path.back(), "this question goes deeper than the scene's minds (mind_depth " +
                                       std::to_string(scene.mind_depth) + ")");
@@ -144,216 +177,61 @@ std::string Observer::answer(const Question& question) const {
   return region >= 0 ? scene.regions[region].name : "unknown";
 }
 
+const Observer::Moment& Observer::moment_of(const Question& question) const {
+  const NameRef where{"", question.when_place, question.source_line};
+  switch (question.when) {
+    case Question::When::kNow:
+    case Question::When::kBeginning:
+      break;
+    case Question::When::kEvent:
+      for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+        if (it->event == question.when_event) return *it;
+      }
+      fail_at(where, "no event " + quoted(question.when_event) + " has ended yet");
+    case Question::When::kLine:
+      for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+        if (it->line == question.when_line && !it->event.empty()) return *it;
+      }
+      fail_at(where, "no event of line " + std::to_string(question.when_line) + " has ended yet");
+    case Question::When::kTime: {
+      const auto frame =
+          static_cast<std::int64_t>(std::llround(question.when_seconds * scene_->frame_rate));
+      if (frame > world_.frame) {
+        fail_at(where, "the replay's clock has not reached " +
+                           format_number(question.when_seconds) + " s yet (it is at " +
+                           format_number(time_seconds()) + " s)");
+      }
+      const Moment* latest = &history_.front();
+      for (const Moment& moment : history_) {
+        if (moment.frame <= frame) latest = &moment;
+      }
+      return *latest;
+    }
+  }
+  return history_.front();
+}
+
+void Observer::check_moment(const EventScript& script, std::size_t before,
+                            const Question& question) const {
+  if (question.when != Question::When::kEvent && question.when != Question::When::kLine) return;
+  for (std::size_t i = 0; i < before; ++i) {
+    if (script.items[i].is_question) continue;
+    const Event& event = script.events[script.items[i].index];
+    if (question.when == Question::When::kEvent ? event.text == question.when_event
+                                                : event.place.line == question.when_line)
+      return;
+  }
+  const NameRef where{"", question.when_place, question.source_line};
+  if (question.when == Question::When::kEvent)
+    fail_at(where, "no event " + quoted(question.when_event) + " comes before this question");
+  fail_at(where,
+          "line " + std::to_string(question.when_line) + " holds no event before this question");
+}
+
 std::string Observer::ask(const std::string& text) const {
   const Question question = parse_question(text, SourcePlace{"<question>", 1, 1, ""});
   check_names(question);
   return answer(question);
-}
-
-bool Observer::agent_inside(int agent, int region) const {
-  const int now = region_of(*scene_, world_, {EntityRef::Kind::kAgent, agent});
-  for (int r = now, guard = 0; r >= 0 && guard < 1000; r = scene_->regions[r].parent, ++guard) {
-    if (r == region) return true;
-  }
-  return false;
-}
-
-bool Observer::busy(int agent) const {
-  for (const Task& task : tasks_) {
-    if (agent >= 0 && task.agent == agent) return true;
-  }
-  return false;
-}
-
-void Observer::start(const Event& event) {
-  const SceneModel& scene = *scene_;
-  Task task;
-  task.place = event.place;
-  task.source_line = event.actor.source_line;
-  using K = Step::Kind;
-  const int region =
-      event.kind == Event::Kind::kPicksUp ? -1 : scene.find_region(event.region.name);
-  const int object = event.object.name.empty() ? -1 : scene.find_object(event.object.name);
-  if (event.kind == Event::Kind::kIsIn) {
-    const int placed = scene.find_object(event.actor.name);
-    task.agent = placed >= 0 ? -1 : scene.find_agent(event.actor.name);
-    task.steps.push_back({K::kPlace, placed, region});
-  } else {
-    task.agent = scene.find_agent(event.actor.name);
-  }
-  if (task.agent >= 0) {
-    task.home = world_.agents[task.agent].base;
-    task.home_gaze = world_.agents[task.agent].gaze_yaw;
-  }
-  const int agent = task.agent;
-  switch (event.kind) {
-    case Event::Kind::kEnters: {
-      const AgentState& state = world_.agents[agent];
-      const Eigen::Vector2d here(state.base.x, state.base.y);
-      if (!agent_inside(agent, region)) {
-        came_from_[agent] = state.base;
-        entered_[agent] = region;
-        task.steps.push_back({K::kWalkToPoint, -1, -1, door_point(scene, region, here)});
-      }
-      task.steps.push_back({K::kWalkToSpot, -1, region});
-      break;
-    }
-    case Event::Kind::kExits: {
-      if (!agent_inside(agent, region)) {
-        const int now = region_of(scene, world_, {EntityRef::Kind::kAgent, agent});
-        fail_at(event.actor, event.actor.name + " is not in " + event.region.name + " (but in " +
-                                 (now >= 0 ? scene.regions[now].name : "no region") + ")");
-      }
-      if (entered_[agent] == region) {
-        task.home = came_from_[agent];
-      } else {
-        // It never walked in: it walks straight out, a metre past the region's edge.
-        const Region& r = scene.regions[region];
-        const Eigen::Vector2d here(world_.agents[agent].base.x, world_.agents[agent].base.y);
-        Eigen::Vector2d away = here - centre_of(r);
-        if (away.squaredNorm() < 1e-12) away = Eigen::Vector2d(0, -1);
-        away.normalize();
-        const Eigen::Vector2d half = planar_half_extents(r);
-        const double reach = std::abs(away.x()) * half.x() + std::abs(away.y()) * half.y();
-        const Eigen::Vector2d out = centre_of(r) + away * (reach + 1.0);
-        task.home = Pose2{out.x(), out.y(), std::atan2(away.y(), away.x())};
-      }
-      task.home_gaze = task.home.yaw;
-      entered_[agent] = -1;
-      task.steps.push_back(
-          {K::kWalkToPoint, -1, -1, door_point(scene, region, {task.home.x, task.home.y})});
-      task.steps.push_back({K::kWalkBack, -1, -1});
-      break;
-    }
-    case Event::Kind::kIsIn:
-      if (agent >= 0) {
-        came_from_[agent] = world_.agents[agent].base;
-        entered_[agent] = region;
-      }
-      break;
-    case Event::Kind::kMoves:
-      task.steps = {{K::kWalkToObject, object, -1},
-                    {K::kPick, object, -1},
-                    {K::kWalkToDrop, object, region},
-                    {K::kPut, object, region},
-                    {K::kWalkBack, -1, -1}};
-      break;
-    case Event::Kind::kPicksUp:
-      task.steps = {{K::kWalkToObject, object, -1}, {K::kPick, object, -1}, {K::kWalkBack, -1, -1}};
-      break;
-    case Event::Kind::kPutsIn:
-      task.steps = {
-          {K::kWalkToDrop, object, region}, {K::kPut, object, region}, {K::kWalkBack, -1, -1}};
-      break;
-  }
-  tasks_.push_back(std::move(task));
-}
-
-bool Observer::advance(Task& task) {
-  const SceneModel& scene = *scene_;
-  if (task.next >= task.steps.size()) return true;
-  const Step& step = task.steps[task.next];
-  const NameRef where{"", task.place, task.source_line};
-  // Walks toward moving things could in principle chase each other: no event runs for ever.
-  if (++task.frames > static_cast<std::int64_t>(kMaxEventSeconds * scene.frame_rate)) {
-    fail_at(where, "this event has not ended after " +
-                       std::to_string(static_cast<int>(kMaxEventSeconds)) +
-                       " s of simulated time (is an agent chasing a moving object?)");
-  }
-  using K = Step::Kind;
-  if (step.kind == K::kPlace) {
-    if (task.agent >= 0) {
-      AgentState& agent = world_.agents[task.agent];
-      const Eigen::Vector2d spot = standing_spot(scene, step.region, task.agent);
-      const double yaw = heading(spot, centre_of(scene.regions[step.region]));
-      agent.base = Pose2{spot.x(), spot.y(), yaw};
-      agent.gaze_yaw = yaw;
-    } else {
-      ObjectState& object = world_.objects[step.object];
-      if (object.holder >= 0) world_.agents[object.holder].held[object.hand] = -1;
-      object.holder = object.hand = -1;
-      object.present = true;
-      object.pose = Pose::Identity();
-      object.pose.translation() = drop_point(scene, step.region, step.object);
-    }
-    return ++task.next >= task.steps.size();
-  }
-  AgentState& agent = world_.agents[task.agent];
-  const std::string& name = scene.agents[task.agent].name;
-  if (step.kind == K::kPick) {
-    ObjectState& object = world_.objects[step.object];
-    const std::string& id = scene.objects[step.object].id;
-    if (object.holder != task.agent) {
-      if (object.holder >= 0) {
-        fail_at(where, id + " is held by " + scene.agents[object.holder].name + ", so " + name +
-                           " cannot pick it up");
-      }
-      const auto free = std::find(agent.held.begin(), agent.held.end(), -1);
-      if (free == agent.held.end()) fail_at(where, name + "'s hands are full");
-      *free = step.object;
-      object.holder = task.agent;
-      object.hand = static_cast<int>(free - agent.held.begin());
-      object.present = true;
-    }
-    return ++task.next >= task.steps.size();
-  }
-  if (step.kind == K::kPut) {
-    ObjectState& object = world_.objects[step.object];
-    if (object.holder != task.agent) {
-      fail_at(where, name + " does not hold " + scene.objects[step.object].id);
-    }
-    agent.held[object.hand] = -1;
-    object.holder = object.hand = -1;
-    object.pose = Pose::Identity();
-    object.pose.translation() = drop_point(scene, step.region, step.object);
-    return ++task.next >= task.steps.size();
-  }
-  // A walk: one frame's worth of walking toward the target.
-  const Eigen::Vector2d here(agent.base.x, agent.base.y);
-  Eigen::Vector2d target;
-  double stop = 0;
-  switch (step.kind) {
-    case K::kWalkToPoint:
-      target = step.point;
-      break;
-    case K::kWalkToSpot:
-      target = standing_spot(scene, step.region, task.agent);
-      break;
-    case K::kWalkToObject:
-      target = world_.objects[step.object].pose.translation().head<2>();
-      stop = kReachDistance;
-      break;
-    case K::kWalkToDrop:
-      if (world_.objects[step.object].holder != task.agent) {
-        fail_at(where, name + " does not hold " + scene.objects[step.object].id);
-      }
-      target = drop_point(scene, step.region, step.object).head<2>();
-      stop = kReachDistance;
-      break;
-    default:
-      target = Eigen::Vector2d(task.home.x, task.home.y);
-      break;
-  }
-  const double stride = kWalkingSpeed / scene.frame_rate;
-  const double distance = (target - here).norm();
-  if (distance > stop + 1e-9) {
-    const double yaw = heading(here, target);
-    const double advance_by = std::min(stride, distance - stop);
-    const Eigen::Vector2d next = here + (target - here) / distance * advance_by;
-    agent.base = Pose2{next.x(), next.y(), yaw};
-    agent.gaze_yaw = yaw;
-    if (distance - stop > stride + 1e-9) return false;
-  }
-  // Arrived: face the room's centre, or turn back as it stood before.
-  if (step.kind == K::kWalkToSpot) {
-    const double yaw = heading(target, centre_of(scene.regions[step.region]));
-    agent.base.yaw = yaw;
-    agent.gaze_yaw = yaw;
-  } else if (step.kind == K::kWalkBack) {
-    agent.base.yaw = task.home.yaw;
-    agent.gaze_yaw = task.home_gaze;
-  }
-  return ++task.next >= task.steps.size();
 }
 
 void Observer::limit_frames(std::int64_t frames) {
@@ -369,9 +247,11 @@ void Observer::frame() {
                       ""});
   }
   ++frames_simulated_;
+  std::vector<std::pair<int, std::string>> ended;
   try {
     for (std::size_t i = 0; i < tasks_.size();) {
       if (advance(tasks_[i])) {
+        ended.push_back({tasks_[i].place.line, tasks_[i].text});
         tasks_.erase(tasks_.begin() + static_cast<std::ptrdiff_t>(i));
       } else {
         ++i;
@@ -381,16 +261,13 @@ void Observer::frame() {
     tasks_.clear();  // an event that cannot go on ends every running one: the caller is told
     throw;
   }
-  // Agents whose gaze tracks another turn their heads toward it while they stand still.
-  for (std::size_t a = 0; a < world_.agents.size(); ++a) {
-    const Gaze& gaze = scene_->agents[a].gaze;
-    if (gaze.mode != Gaze::Mode::kTrack || gaze.target < 0 || busy(static_cast<int>(a))) continue;
-    const AgentState& target = world_.agents[gaze.target];
-    AgentState& agent = world_.agents[a];
-    agent.gaze_yaw = heading({agent.base.x, agent.base.y}, {target.base.x, target.base.y});
-  }
+  attend();
   ++world_.frame;
   perceive_all();
+  for (const auto& [line, text] : ended) history_.push_back({world_.frame, line, text, root_});
+  if (ended.empty() &&
+      std::binary_search(wanted_frames_.begin(), wanted_frames_.end(), world_.frame))
+    history_.push_back({world_.frame, 0, "", root_});
 }
 
 void Observer::run_event(const Event& event) {
@@ -423,6 +300,20 @@ std::vector<QuestionAnswer> Observer::replay(const EventScript& script,
   for (const Event& event : script.events) check_names(event);
   for (const Question& question : script.questions) check_names(question);
   for (const Question& question : extra) check_names(question);
+  for (std::size_t i = 0; i < script.items.size(); ++i) {
+    if (script.items[i].is_question)
+      check_moment(script, i, script.questions[script.items[i].index]);
+  }
+  for (const Question& question : extra) check_moment(script, script.items.size(), question);
+  // The times questions ask about: the root mind is kept as it is on each of those frames.
+  for (const std::vector<Question>* questions : {&script.questions, &extra}) {
+    for (const Question& question : *questions) {
+      if (question.when != Question::When::kTime) continue;
+      wanted_frames_.push_back(
+          static_cast<std::int64_t>(std::llround(question.when_seconds * scene_->frame_rate)));
+    }
+  }
+  std::sort(wanted_frames_.begin(), wanted_frames_.end());
   std::vector<QuestionAnswer> answers;
   for (const ScriptItem& item : script.items) {
     if (item.is_question) {

@@ -343,7 +343,8 @@ bool SightWorld::place_in_view(int observer, const Vec3& point) {
 
 bool SightWorld::looks_same(const WorldState& other) const {
   const WorldState& mine = *world_;
-  if (other.agents.size() != mine.agents.size() || other.objects.size() != mine.objects.size()) {
+  if (other.agents.size() != mine.agents.size() || other.objects.size() != mine.objects.size() ||
+      other.doors_closed != mine.doors_closed) {
     return false;
   }
   // Agents first: where worlds differ, it is most often in where somebody is believed to be.

@@ -48,7 +48,7 @@ expect_error() {  # expect_error NAME EXPECTED-FIRST-LINE EVENTS-FILE [SCENE]
 
 data=tests/data/events
 expect_error "misspelt event" \
-  "$data/bad_verb.events:1:7: error: unknown event \`entres\` (expected enters, exits, is in, moves, picks up or puts); did you mean \`enters\`?" \
+  "$data/bad_verb.events:1:7: error: unknown event \`entres\` (expected enters, exits, goes to, is in, moves, picks up, puts, opens or closes); did you mean \`enters\`?" \
   $data/bad_verb.events
 printf 'robot moves cup to box\n? where does humn think cup is\n' >"$tmp/question.events"
 expect_error "misspelt name in a question (questions are checked, not printed)" \
@@ -56,7 +56,7 @@ expect_error "misspelt name in a question (questions are checked, not printed)" 
   "$tmp/question.events"
 printf 'human exits room\nhuman exits room\n' >"$tmp/twice.events"
 expect_error "an event that cannot happen" \
-  "$tmp/twice.events:2:1: error: human is not in room (but in no region)" "$tmp/twice.events"
+  "$tmp/twice.events:2:1: error: \`human\` is not in \`room\` (but in no region)" "$tmp/twice.events"
 expect_error "no such file" \
   "$tmp/none.events: error: cannot read the event script: no such file" "$tmp/none.events"
 # A scene whose root is not the robot: the observer's root mind would not be the robot's.

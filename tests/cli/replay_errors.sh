@@ -34,13 +34,13 @@ expect_error "region where an object belongs" \
   "$data/wrong_kind.events:2:13: error: \`basket\` is a region, not an object" \
   "$scene" "$data/wrong_kind.events"
 expect_error "misspelt event" \
-  "$data/bad_verb.events:1:7: error: unknown event \`entres\` (expected enters, exits, is in, moves, picks up or puts); did you mean \`enters\`?" \
+  "$data/bad_verb.events:1:7: error: unknown event \`entres\` (expected enters, exits, goes to, is in, moves, picks up, puts, opens or closes); did you mean \`enters\`?" \
   "$scene" "$data/bad_verb.events"
 expect_error "question deeper than the minds" \
   "$data/too_deep.events:2:36: error: this question goes 3 minds deep, but the scene's minds go 2 deep (mind_depth)" \
   "$scene" "$data/too_deep.events"
 expect_error "exit from a room not entered" \
-  "$data/not_inside.events:1:1: error: sally is not in kitchen (but in outside)" \
+  "$data/not_inside.events:1:1: error: \`sally\` is not in \`kitchen\` (but in \`outside\`)" \
   "$scene" "$data/not_inside.events"
 expect_error "putting what is not held" \
   "$data/not_held.events:2:1: error: tom does not hold key" \

@@ -107,7 +107,9 @@ TEST_CASE("a question from the command line is placed in its own text") {
     parse_question("where dose sally think marble is", SourcePlace{"--ask", 1, 1, ""});
     FAIL("no error");
   } catch (const InputError& error) {
-    CHECK(std::string(error.what()).find("--ask:1:7: error: expected `is` or `does`") == 0);
+    CHECK(
+        std::string(error.what()).find("--ask:1:7: error: expected `is`, `was`, `does` or `did`") ==
+        0);
   }
 }
 
@@ -175,9 +177,11 @@ TEST_CASE("bad times are errors") {
 
 TEST_CASE("bad where questions are errors") {
   CHECK(error_of("?\n").find("1:2: error: expected a question after `?`") != std::string::npos);
-  CHECK(error_of("? where marble\n")
-            .find("1:9: error: expected `is` or `does` after `where`, found `marble`") !=
-        std::string::npos);
+  CHECK(
+      error_of("? where marble\n")
+          .find(
+              "1:9: error: expected `is`, `was`, `does` or `did` after `where`, found `marble`") !=
+      std::string::npos);
   CHECK(error_of("? where is\n").find("1:11: error: expected an object or agent name after `is`") !=
         std::string::npos);
   CHECK(error_of("? where does sally marble is\n")

@@ -145,7 +145,7 @@ TEST_CASE("names in questions and events are checked against the scene") {
   CHECK_THROWS_WITH(observer.run_events("tom puts key in drawer\n"),
                     Catch::Contains("tom does not hold key"));
   CHECK_THROWS_WITH(observer.run_events("mia exits garden\n"),
-                    Catch::Contains("mia is not in garden (but in outside)"));
+                    Catch::Contains("`mia` is not in `garden` (but in `outside`)"));
 }
 
 TEST_CASE("a robot named as the scene's root answers from its own eyes") {
