@@ -7,6 +7,7 @@
 #include <selfsim/engine/sim/action_log.hpp>
 #include <selfsim/engine/sim/problem.hpp>
 #include <selfsim/planners/motion.hpp>
+#include <selfsim/planners/walks.hpp>
 #include <selfsim/selfsim.hpp>
 #include <string>
 
@@ -57,7 +58,9 @@ int main(int argc, char** argv) {
   }
   try {
     const selfsim::Scene scene = selfsim::load_scene(argv[1]);
-    selfsim::Observer observer(scene.model, scene.initial);
+    // People walk on planned ways, through doorways, as the command line has them walk.
+    selfsim::PlannedWalks walks;
+    selfsim::Observer observer(scene.model, scene.initial, &walks);
 
     // Events, as a controller that recognises them would report them.
     observer.run_events(

@@ -27,6 +27,7 @@
 #include "engine/model/scene.hpp"
 #include "engine/model/world.hpp"
 #include "engine/replay/replay.hpp"
+#include "engine/replay/walks.hpp"
 #include "engine/sight/perception.hpp"
 #include "engine/sight/sight.hpp"
 #include "engine/sim/simulator.hpp"
@@ -35,6 +36,7 @@
 #include "planners/collision.hpp"
 #include "planners/motion.hpp"
 #include "planners/trajectory.hpp"
+#include "planners/walks.hpp"
 
 // actions: the built-in action types and their registration.
 #include "actions/builtins.hpp"
