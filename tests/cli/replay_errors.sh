@@ -43,7 +43,7 @@ expect_error "exit from a room not entered" \
   "$data/not_inside.events:1:1: error: \`sally\` is not in \`kitchen\` (but in \`outside\`)" \
   "$scene" "$data/not_inside.events"
 expect_error "putting what is not held" \
-  "$data/not_held.events:2:1: error: tom does not hold key" \
+  "$data/not_held.events:2:1: error: \`tom\` does not hold \`key\`" \
   "$scene" "$data/not_held.events"
 expect_error "bad clause question" \
   "$data/bad_clause.events:2:9: error: unknown word \`belives\`; did you mean \`believes\`?" \

@@ -143,7 +143,7 @@ TEST_CASE("names in questions and events are checked against the scene") {
             .find("`kitchen` is a region, not an agent") != std::string::npos);
   CHECK_THROWS_AS(observer.run_events("sally enters kichen\n"), InputError);
   CHECK_THROWS_WITH(observer.run_events("tom puts key in drawer\n"),
-                    Catch::Contains("tom does not hold key"));
+                    Catch::Contains("`tom` does not hold `key`"));
   CHECK_THROWS_WITH(observer.run_events("mia exits garden\n"),
                     Catch::Contains("`mia` is not in `garden` (but in `outside`)"));
 }
