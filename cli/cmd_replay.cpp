@@ -9,6 +9,7 @@
 #include "engine/model/scene.hpp"
 #include "engine/replay/replay.hpp"
 #include "engine/trace/trace.hpp"
+#include "planners/walks.hpp"
 
 namespace selfsim::cli {
 
@@ -41,7 +42,8 @@ int run_replay(const ReplayOptions& options) {
         text.substr(column - 1), SourcePlace{"--ask", static_cast<int>(i) + 1, column, ""}, text));
   }
   if (!options.trace.empty()) check_output_target(options.trace);
-  Observer observer(scene.model, scene.initial);
+  PlannedWalks walks;
+  Observer observer(scene.model, scene.initial, &walks);
   // The observer's frames go to the trace as they are perceived, frame 0 first.
   std::unique_ptr<OutputFile> trace_file;
   std::unique_ptr<TraceWriter> trace;
