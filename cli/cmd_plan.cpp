@@ -16,6 +16,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
+#include "engine/bt/tree_io.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/bt/tree_xml.hpp"
 #include "engine/sim/action_log.hpp"
@@ -190,10 +191,20 @@ int run_plan(const PlanOptions& options) {
   nlohmann::ordered_json plan = plan_json(problem, result, replay, log, tree, found);
   plan["final_time_s"] = replay.time();
 
-  if (!options.tree.empty()) write_file_atomically(options.tree, bt::save_tree_json(tree) + "\n");
-  if (!options.bt_xml.empty()) {
-    write_file_atomically(options.bt_xml, bt::save_tree_xml(tree, &registry));
+  // Both texts before either file: a tree BehaviorTree.CPP would refuse leaves nothing written.
+  const auto ends_in_xml = [](const std::string& path) {
+    return path.size() >= 4 && path.compare(path.size() - 4, 4, ".xml") == 0;
+  };
+  std::string tree_text;
+  std::string xml_text;
+  if (!options.tree.empty()) {
+    tree_text = bt::save_tree(
+        tree, ends_in_xml(options.tree) ? bt::TreeFormat::kXml : bt::TreeFormat::kJson, &registry,
+        options.tree);
   }
+  if (!options.bt_xml.empty()) xml_text = bt::save_tree_xml(tree, &registry, options.bt_xml);
+  if (!options.tree.empty()) write_file_atomically(options.tree, tree_text);
+  if (!options.bt_xml.empty()) write_file_atomically(options.bt_xml, xml_text);
   if (trace) {
     trace->finish(replay, log.records());
     trace_file->commit();
@@ -255,7 +266,10 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
       ->check(decimal())
       ->check(CLI::Range(1, 64));
   command->add_flag("--json", options->json, "Print the plan object as JSON");
-  command->add_option("--tree", options->tree, "Write the plan's tree here (.json)")
+  command
+      ->add_option(
+          "--tree", options->tree,
+          "Write the plan's tree here: BehaviorTree.CPP 4 XML when FILE ends in .xml, else JSON")
       ->check(non_empty());
   command
       ->add_option("--bt-xml", options->bt_xml,

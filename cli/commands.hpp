@@ -20,6 +20,7 @@ void add_see_command(CLI::App& app, CommandBody& body);
 void add_replay_command(CLI::App& app, CommandBody& body);
 void add_simulate_command(CLI::App& app, CommandBody& body);
 void add_plan_command(CLI::App& app, CommandBody& body);
+void add_convert_command(CLI::App& app, CommandBody& body);
 
 /// The input a command is working on, named in the error when memory runs out (main.cpp):
 /// `FILE: error: out of memory while DOING`. Scopes nest; the innermost one that the exception

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   selfsim::cli::add_replay_command(app, body);
   selfsim::cli::add_simulate_command(app, body);
   selfsim::cli::add_plan_command(app, body);
+  selfsim::cli::add_convert_command(app, body);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -108,9 +108,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string again =
         bt::save_tree_json(bt::load_tree_json(json, "saved.json", setup.options));
     if (again != json) round_trip_broken("JSON", json, again);
-    const std::string from_xml = bt::save_tree_json(
-        bt::load_tree_xml(bt::save_tree_xml(tree, &setup.registry), "saved.xml", setup.options));
-    if (from_xml != json) round_trip_broken("XML", json, from_xml);
+    // The XML writer refuses, with an input error, a tree BehaviorTree.CPP would refuse (an
+    // empty one, an id that is not a node name); one it writes reads back to the same XML, and
+    // to the same JSON unless an empty control node was written as AlwaysSuccess/AlwaysFailure.
+    std::string xml_text;
+    try {
+      xml_text = bt::save_tree_xml(tree, &setup.registry);
+    } catch (const InputError&) {
+      xml_text.clear();
+    }
+    if (!xml_text.empty()) {
+      const bt::Tree reread = bt::load_tree_xml(xml_text, "saved.xml", setup.options);
+      const std::string xml_again = bt::save_tree_xml(reread, &setup.registry);
+      if (xml_again != xml_text) round_trip_broken("XML", xml_text, xml_again);
+      const std::string from_xml = bt::save_tree_json(reread);
+      const bool rewritten = json.find("\"children\": []") != std::string::npos;
+      if (!rewritten && from_xml != json) round_trip_broken("XML", json, from_xml);
+    }
   } catch (const InputError& error) {
     std::fprintf(stderr, "a saved tree does not load back: %s\n%s\n", error.what(), json.c_str());
     std::abort();

@@ -31,7 +31,8 @@ for target in "${targets[@]}"; do
       dict=fuzz/events.dict; max_len=1024; timeout=60 ;;
     scene) seeds=(examples/*/scene*.json tests/data/scenes/*.json tests/data/scenes/bad/*.json)
       dict=fuzz/scene.dict; max_len=8192; timeout=20 ;;
-    tree) seeds=(examples/*/trees/*.json examples/*/trees/*.xml tests/data/trees/*)
+    tree) seeds=(examples/*/trees/*.json examples/*/trees/*.xml tests/data/trees/*.json
+      tests/data/trees/*.xml tests/data/trees/*/*.xml)
       dict=fuzz/tree.dict; max_len=8192; timeout=20 ;;
     urdf) seeds=(robots/*/*.urdf tests/data/scenes/bad/*.urdf); dict=fuzz/urdf.dict
       max_len=8192; timeout=20 ;;

@@ -95,15 +95,15 @@ const char* port_type_name(PortType type) {
 }
 
 PortSpec port(std::string key, PortType type, std::string description) {
-  return PortSpec{std::move(key), type, std::move(description), true, ""};
+  return PortSpec{std::move(key), type, std::move(description), true, "", ""};
 }
 
 PortSpec optional_port(std::string key, PortType type, std::string description) {
-  return PortSpec{std::move(key), type, std::move(description), false, ""};
+  return PortSpec{std::move(key), type, std::move(description), false, "", ""};
 }
 
 PortSpec choice_port(std::string choice, std::string key, PortType type, std::string description) {
-  return PortSpec{std::move(key), type, std::move(description), false, std::move(choice)};
+  return PortSpec{std::move(key), type, std::move(description), false, std::move(choice), ""};
 }
 
 Expected<std::string> ActionParams::text(const std::string& key) const {

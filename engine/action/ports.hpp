@@ -41,6 +41,9 @@ struct PortSpec {
   bool required = true;
   /// Optional ports sharing a non-empty choice take exactly one of them ("region" or "pose").
   std::string choice;
+  /// The value an optional port takes when a tree leaves it out, if it has one ("" if not);
+  /// written as the port's `default` in BehaviorTree.CPP models.
+  std::string default_value;
 };
 
 /// The declared parameters of an action type, in declaration order.

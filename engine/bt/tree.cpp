@@ -27,6 +27,14 @@ const char* kind_name(NodeKind kind) {
       return "Condition";
     case NodeKind::kAction:
       return "Action";
+    case NodeKind::kAlwaysSuccess:
+      return "AlwaysSuccess";
+    case NodeKind::kAlwaysFailure:
+      return "AlwaysFailure";
+    case NodeKind::kForceSuccess:
+      return "ForceSuccess";
+    case NodeKind::kForceFailure:
+      return "ForceFailure";
   }
   return "?";
 }
@@ -331,7 +339,7 @@ namespace {
 // The JSON pointer of `target` below `node` (at `pointer`), or "" when it is not there.
 std::string pointer_to(const Node& node, const Node* target, const std::string& pointer) {
   if (&node == target) return pointer;
-  const bool one_child = node.kind() == NodeKind::kInverter || node.kind() == NodeKind::kRetry;
+  const bool one_child = has_one_child(node.kind());
   for (std::size_t i = 0; i < node.children().size(); ++i) {
     const std::string found =
         pointer_to(*node.children()[i], target,

@@ -29,11 +29,16 @@ enum class NodeKind {
   kInverter,
   kRetry,
   kCondition,
-  kAction
+  kAction,
+  kAlwaysSuccess,
+  kAlwaysFailure,
+  kForceSuccess,
+  kForceFailure
 };
 
 /// "Sequence", "Fallback", "ReactiveSequence", "Parallel", "Inverter", "Retry", "Condition",
-/// "Action": the type names of the JSON format.
+/// "Action", "AlwaysSuccess", "AlwaysFailure", "ForceSuccess", "ForceFailure": the type names
+/// of the JSON format.
 const char* kind_name(NodeKind kind);
 
 class Node;
@@ -216,6 +221,44 @@ class Inverter : public Node {
  protected:
   Status on_tick(TickContext& context) override;
 };
+
+/// A leaf that answers at once, always the same: BehaviorTree.CPP's AlwaysSuccess and
+/// AlwaysFailure (`success` true or false).
+class Constant : public Node {
+ public:
+  explicit Constant(bool success) : success_(success) {}
+  NodeKind kind() const override {
+    return success_ ? NodeKind::kAlwaysSuccess : NodeKind::kAlwaysFailure;
+  }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<Constant>(*this); }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+
+ private:
+  bool success_;
+};
+
+/// Runs its child and, once it finishes, answers success (ForceSuccess) or failure
+/// (ForceFailure) whatever the child answered; running passes through.
+class Force : public Node {
+ public:
+  Force(std::unique_ptr<Node> child, bool success);
+  NodeKind kind() const override {
+    return success_ ? NodeKind::kForceSuccess : NodeKind::kForceFailure;
+  }
+  std::unique_ptr<Node> clone() const override { return std::make_unique<Force>(*this); }
+
+ protected:
+  Status on_tick(TickContext& context) override;
+
+ private:
+  bool success_;
+};
+
+/// True for the node kinds that have exactly one child (Inverter, Retry, ForceSuccess,
+/// ForceFailure): their child is `child` in the JSON form.
+bool has_one_child(NodeKind kind);
 
 /// The deepest nesting of nodes a tree file may have (SubTrees inlined); deeper is an input error
 /// rather than a risk to the reader's stack.

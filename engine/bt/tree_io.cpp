@@ -16,18 +16,33 @@ std::string read_text_file(const std::string& path) {
   return read_input_file(path, "the behaviour tree file");
 }
 
-Tree load_tree(const std::string& path, const TreeReadOptions& options) {
-  const auto ends_with = [&](const std::string& suffix) {
-    return path.size() >= suffix.size() &&
-           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends_with(".json")) return load_tree_json(read_text_file(path), path, options);
-  if (ends_with(".xml")) return load_tree_xml(read_text_file(path), path, options);
+namespace {
+bool ends_with(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace
+
+TreeFormat tree_format_of(const std::string& path) {
+  if (ends_with(path, ".json")) return TreeFormat::kJson;
+  if (ends_with(path, ".xml")) return TreeFormat::kXml;
   SourcePlace place;
   place.file = path;
   throw InputError(Diagnostic{
       place, "a behaviour tree file must end in .json (selfsim) or .xml (BehaviorTree.CPP v4)",
       ""});
+}
+
+Tree load_tree(const std::string& path, const TreeReadOptions& options) {
+  const TreeFormat format = tree_format_of(path);
+  if (format == TreeFormat::kJson) return load_tree_json(read_text_file(path), path, options);
+  return load_tree_xml(read_text_file(path), path, options);
+}
+
+std::string save_tree(const Tree& tree, TreeFormat format, const ActionRegistry* registry,
+                      const std::string& file) {
+  if (format == TreeFormat::kJson) return save_tree_json(tree);
+  return save_tree_xml(tree, registry, file);
 }
 
 std::string check_tree_text(const std::string& text) {

@@ -23,6 +23,17 @@ struct TreeReadOptions {
   ClauseChecker check_clause;                ///< optional: check Condition clauses
 };
 
+/// The two forms a tree is stored in.
+enum class TreeFormat { kJson, kXml };
+
+/// The form a file's name says (`.json`, `.xml`); throws InputError at `path` otherwise.
+TreeFormat tree_format_of(const std::string& path);
+
+/// A tree's text in `format`: the JSON form (save_tree_json), or BehaviorTree.CPP XML
+/// (save_tree_xml: throws InputError at `file` when BehaviorTree.CPP would refuse the tree).
+std::string save_tree(const Tree& tree, TreeFormat format, const ActionRegistry* registry,
+                      const std::string& file);
+
 /// Reads a tree from a file, by extension: `.json` (docs/behaviour-trees.md) or `.xml`
 /// (BehaviorTree.CPP v4). Throws InputError with the place on any problem.
 Tree load_tree(const std::string& path, const TreeReadOptions& options);

@@ -49,6 +49,8 @@ ordered_json node_to_json(const Node& node) {
   switch (node.kind()) {
     case NodeKind::kInverter:
     case NodeKind::kRetry:
+    case NodeKind::kForceSuccess:
+    case NodeKind::kForceFailure:
       out["child"] = node_to_json(*node.children()[0]);
       break;
     case NodeKind::kSequence:
@@ -207,6 +209,16 @@ class Reader {
       }
       return std::make_unique<Retry>(std::move(child), attempts);
     }
+    if (type == "AlwaysSuccess" || type == "AlwaysFailure") {
+      only_keys(value, pointer, {"type", "name"}, "an " + type);
+      return std::make_unique<Constant>(type == "AlwaysSuccess");
+    }
+    if (type == "ForceSuccess" || type == "ForceFailure") {
+      only_keys(value, pointer, {"type", "name", "child"}, "a " + type);
+      std::unique_ptr<Node> child =
+          node(require(value, "child", pointer, "a " + type), pointer + "/child");
+      return std::make_unique<Force>(std::move(child), type == "ForceSuccess");
+    }
     if (type == "Condition") {
       only_keys(value, pointer, {"type", "name", "clause"}, "a Condition");
       const std::string clause =
@@ -246,11 +258,14 @@ class Reader {
       }
       return std::make_unique<ActionNode>(*options_.registry, name, params);
     }
-    const std::vector<std::string> types = {"Sequence", "Fallback", "ReactiveSequence", "Parallel",
-                                            "Inverter", "Retry",    "Condition",        "Action"};
+    const std::vector<std::string> types = {"Sequence",      "Fallback",     "ReactiveSequence",
+                                            "Parallel",      "Inverter",     "Retry",
+                                            "Condition",     "Action",       "AlwaysSuccess",
+                                            "AlwaysFailure", "ForceSuccess", "ForceFailure"};
     fail(pointer + "/type", unknown_name("node type", type) +
                                 " (node types: Sequence, Fallback, ReactiveSequence, Parallel, "
-                                "Inverter, Retry, Condition, Action)" +
+                                "Inverter, Retry, Condition, Action, AlwaysSuccess, "
+                                "AlwaysFailure, ForceSuccess, ForceFailure)" +
                                 did_you_mean(type, types));
   }
 

@@ -23,98 +23,6 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-const char* element_name(NodeKind kind) {
-  switch (kind) {
-    case NodeKind::kRetry:
-      return "RetryUntilSuccessful";
-    default:
-      return kind_name(kind);
-  }
-}
-
-void collect_used(const Node& node, std::set<std::string>& actions, bool& conditions) {
-  if (node.kind() == NodeKind::kAction) {
-    actions.insert(static_cast<const ActionNode&>(node).action());
-  }
-  if (node.kind() == NodeKind::kCondition) conditions = true;
-  for (const std::unique_ptr<Node>& child : node.children()) {
-    collect_used(*child, actions, conditions);
-  }
-}
-
-// An attribute value as XML text. Besides the five entities, tab, newline and carriage return
-// become character references: written raw, a reader normalises them (tinyxml2 turns CR and
-// CR LF into LF, a conforming XML parser turns all three into spaces) and the tree read back
-// differs. tinyxml2's own printer escapes only the entities.
-std::string attribute_text(const char* value) {
-  static const std::pair<char, const char*> kReferences[] = {
-      {'&', "&amp;"},   {'<', "&lt;"},  {'>', "&gt;"},   {'"', "&quot;"},
-      {'\'', "&apos;"}, {'\t', "&#9;"}, {'\n', "&#10;"}, {'\r', "&#13;"}};
-  std::string out;
-  for (const char* p = value; *p != '\0'; ++p) {
-    const auto* found = std::find_if(std::begin(kReferences), std::end(kReferences),
-                                     [&](const auto& entry) { return entry.first == *p; });
-    if (found != std::end(kReferences)) {
-      out += found->second;
-    } else {
-      out += *p;
-    }
-  }
-  return out;
-}
-
-// tinyxml2's printer with attribute values written by attribute_text.
-class Printer : public tinyxml2::XMLPrinter {
- public:
-  bool VisitEnter(const XMLElement& element, const tinyxml2::XMLAttribute* attribute) override {
-    const tinyxml2::XMLNode* parent = element.Parent();
-    const XMLElement* parent_element = parent != nullptr ? parent->ToElement() : nullptr;
-    OpenElement(element.Name(),
-                parent_element != nullptr ? CompactMode(*parent_element) : CompactMode(element));
-    for (; attribute != nullptr; attribute = attribute->Next()) {
-      const std::string text =
-          std::string(" ") + attribute->Name() + "=\"" + attribute_text(attribute->Value()) + "\"";
-      Write(text.c_str(), text.size());
-    }
-    return true;
-  }
-};
-
-XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
-  XMLElement* element = document.NewElement(element_name(node.kind()));
-  switch (node.kind()) {
-    case NodeKind::kAction: {
-      const auto& action = static_cast<const ActionNode&>(node);
-      element->SetAttribute("ID", action.action().c_str());
-      if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
-      for (const auto& [key, value] : action.params().values()) {
-        element->SetAttribute(key.c_str(), value.c_str());
-      }
-      return element;
-    }
-    case NodeKind::kCondition:
-      element->SetAttribute("ID", kClauseConditionId);
-      if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
-      element->SetAttribute("clause", static_cast<const ConditionNode&>(node).clause().c_str());
-      return element;
-    default:
-      break;
-  }
-  if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
-  if (node.kind() == NodeKind::kParallel) {
-    const auto& parallel = static_cast<const Parallel&>(node);
-    element->SetAttribute("success_count", parallel.success_threshold());
-    element->SetAttribute("failure_count", parallel.failure_threshold());
-  }
-  if (node.kind() == NodeKind::kRetry) {
-    element->SetAttribute("num_attempts", static_cast<const Retry&>(node).attempts());
-  }
-  for (const std::unique_ptr<Node>& child : node.children()) {
-    element->InsertEndChild(node_to_xml(document, *child));
-  }
-  return element;
-}
-
 // Reads elements into nodes, throwing InputError at FILE:LINE of the element.
 class XmlReader {
  public:
@@ -278,6 +186,17 @@ class XmlReader {
       only_attributes(element, {"name"});
       return std::make_unique<Inverter>(only_child(element));
     }
+    if (tag == "AlwaysSuccess" || tag == "AlwaysFailure") {
+      only_attributes(element, {"name"});
+      if (element->FirstChildElement() != nullptr) {
+        fail(element->FirstChildElement(), "<" + tag + "> has no children");
+      }
+      return std::make_unique<Constant>(tag == "AlwaysSuccess");
+    }
+    if (tag == "ForceSuccess" || tag == "ForceFailure") {
+      only_attributes(element, {"name"});
+      return std::make_unique<Force>(only_child(element), tag == "ForceSuccess");
+    }
     if (tag == "RetryUntilSuccessful") {
       only_attributes(element, {"name", "num_attempts"});
       if (element->Attribute("num_attempts") == nullptr) {
@@ -323,15 +242,18 @@ class XmlReader {
     if (options_.registry != nullptr && options_.registry->find(tag) != nullptr) {
       return action_node(element, tag);  // the compact form <grab object="..."/>
     }
-    std::vector<std::string> known = {"Sequence",  "Fallback", "ReactiveSequence",
-                                      "Parallel",  "Inverter", "RetryUntilSuccessful",
-                                      "Condition", "Action",   "SubTree"};
+    std::vector<std::string> known = {"Sequence",      "Fallback",      "ReactiveSequence",
+                                      "Parallel",      "Inverter",      "RetryUntilSuccessful",
+                                      "Condition",     "Action",        "SubTree",
+                                      "AlwaysSuccess", "AlwaysFailure", "ForceSuccess",
+                                      "ForceFailure"};
     if (options_.registry != nullptr) {
       for (const std::string& name : options_.registry->names()) known.push_back(name);
     }
     fail(element, "unknown node <" + tag +
                       "> (selfsim reads Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
-                      "RetryUntilSuccessful, Condition, Action, SubTree and registered actions)" +
+                      "RetryUntilSuccessful, AlwaysSuccess, AlwaysFailure, ForceSuccess, "
+                      "ForceFailure, Condition, Action, SubTree and registered actions)" +
                       did_you_mean(tag, known));
   }
 
@@ -344,55 +266,6 @@ class XmlReader {
 };
 
 }  // namespace
-
-std::string save_tree_xml(const Tree& tree, const ActionRegistry* registry) {
-  XMLDocument document;
-  document.InsertEndChild(document.NewDeclaration());
-  XMLElement* root = document.NewElement("root");
-  root->SetAttribute("BTCPP_format", "4");
-  root->SetAttribute("main_tree_to_execute", tree.id().c_str());
-  document.InsertEndChild(root);
-  XMLElement* behaviour = document.NewElement("BehaviorTree");
-  behaviour->SetAttribute("ID", tree.id().c_str());
-  root->InsertEndChild(behaviour);
-  if (!tree.empty()) behaviour->InsertEndChild(node_to_xml(document, tree.root()));
-  if (registry != nullptr && !tree.empty()) {
-    std::set<std::string> actions;
-    bool conditions = false;
-    collect_used(tree.root(), actions, conditions);
-    XMLElement* models = document.NewElement("TreeNodesModel");
-    for (const std::string& name : actions) {
-      const ActionType* type = registry->find(name);
-      if (type == nullptr) continue;
-      XMLElement* model = document.NewElement("Action");
-      model->SetAttribute("ID", name.c_str());
-      for (const PortSpec& spec : type->ports) {
-        XMLElement* port = document.NewElement("input_port");
-        port->SetAttribute("name", spec.key.c_str());
-        port->SetAttribute("type", "std::string");
-        std::string text = std::string(port_type_name(spec.type)) +
-                           (spec.required ? "" : ", optional") + ": " + spec.description;
-        port->SetText(text.c_str());
-        model->InsertEndChild(port);
-      }
-      models->InsertEndChild(model);
-    }
-    if (conditions) {
-      XMLElement* model = document.NewElement("Condition");
-      model->SetAttribute("ID", kClauseConditionId);
-      XMLElement* port = document.NewElement("input_port");
-      port->SetAttribute("name", "clause");
-      port->SetAttribute("type", "std::string");
-      port->SetText("a clause of the selfsim goal language");
-      model->InsertEndChild(port);
-      models->InsertEndChild(model);
-    }
-    root->InsertEndChild(models);
-  }
-  Printer printer;
-  document.Print(&printer);
-  return printer.CStr();
-}
 
 Tree load_tree_xml(const std::string& text, const std::string& file,
                    const TreeReadOptions& options) {

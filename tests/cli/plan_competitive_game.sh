@@ -23,9 +23,14 @@ for goals in open hide decoy; do
   strip_wall "$tmp/$goals.json" > "$tmp/$goals.golden"
   if [ "${SELFSIM_APPROVE:-0}" = 1 ]; then
     cp "$tmp/$goals.golden" tests/golden/plan/$goals.json
+    cp "$tmp/$goals.xml" tests/golden/plan/$goals.xml
   else
     diff -u tests/golden/plan/$goals.json "$tmp/$goals.golden" || fail "$goals: --json differs from tests/golden/plan/$goals.json"
+    diff -u tests/golden/plan/$goals.xml "$tmp/$goals.xml" || fail "$goals: --bt-xml differs from tests/golden/plan/$goals.xml"
   fi
+  # The XML keeps BehaviorTree.CPP 4's rules (docs/behaviour-trees.md), and --tree FILE.xml
+  # writes the same text as --bt-xml.
+  python3 tests/check_btcpp_xml.py "$tmp/$goals.xml" || fail "$goals: the XML breaks a BehaviorTree.CPP rule"
   [ "$(field "$tmp/$goals.json" "d['status']")" = found ] || fail "$goals: not found"
   [ "$(field "$tmp/$goals.json" "[o['region'] for o in d['final']['objects'] if o['id']=='cylinder'][0]")" = robot_goal ] \
     || fail "$goals: the cylinder does not end in robot_goal"

@@ -41,7 +41,7 @@ TEST_CASE("a JSON tree with every node kind saves back to the same text", "[bt][
   const Tree tree = load_tree_json(text, "every_node.json", options());
   REQUIRE(tree.id() == "carry_hidden");
   REQUIRE(tree.root().kind() == NodeKind::kSequence);
-  REQUIRE(tree.root().children().size() == 4);
+  REQUIRE(tree.root().children().size() == 6);
   REQUIRE(tree.root().name() == "carry the cylinder hidden");
   REQUIRE(save_tree_json(tree) == text);
 }
@@ -111,10 +111,11 @@ TEST_CASE("a number too large for a double is invalid JSON with its place", "[bt
 }
 
 TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
-  REQUIRE(error_of(wrap(R"({"type": "Sequense", "children": []})")) ==
-          "tree.json: error: at /root/type: unknown node type `Sequense` (node types: Sequence, "
-          "Fallback, ReactiveSequence, Parallel, Inverter, Retry, Condition, Action); did you "
-          "mean `Sequence`?");
+  REQUIRE(
+      error_of(wrap(R"({"type": "Sequense", "children": []})")) ==
+      "tree.json: error: at /root/type: unknown node type `Sequense` (node types: Sequence, "
+      "Fallback, ReactiveSequence, Parallel, Inverter, Retry, Condition, Action, AlwaysSuccess, "
+      "AlwaysFailure, ForceSuccess, ForceFailure); did you mean `Sequence`?");
   REQUIRE(error_of(wrap(
               R"({"type": "Sequence", "children": [{"type": "Action", "action": "grap"}]})")) ==
           "tree.json: error: at /root/children/0/action: unknown action `grap` (known actions: "

@@ -57,15 +57,18 @@ TEST_CASE("tab, newline and carriage return in a tree's text survive the XML rou
   const Tree tree = load_tree_json(text, "xml_whitespace.json", options());
   REQUIRE(tree.id() == "carry\topen");
   REQUIRE(save_tree_json(tree) == text);
-  const std::string xml = save_tree_xml(tree, &registry());
-  REQUIRE_THAT(xml, Catch::Contains("<BehaviorTree ID=\"carry&#9;open\">"));
-  REQUIRE_THAT(
-      xml, Catch::Contains("<Action ID=\"scripted\" label=\"&#13;&#10;&#9;&#10;&#13;&#13;\"/>"));
+  // A tab in the id is refused by BehaviorTree.CPP 4 (it is no node name), so the XML writer
+  // refuses it; in names and parameters it is kept.
+  REQUIRE_THROWS_AS(save_tree_xml(tree, &registry()), InputError);
+  const Tree renamed("carry_open", tree.root().clone());
+  const std::string xml = save_tree_xml(renamed, &registry());
+  REQUIRE_THAT(xml, Catch::Contains("<BehaviorTree ID=\"carry_open\">"));
+  REQUIRE_THAT(xml, Catch::Contains("<scripted label=\"&#13;&#10;&#9;&#10;&#13;&#13;\"/>"));
   REQUIRE_THAT(xml, Catch::Contains("CR LF&#13;&#10;, LF CR&#10;&#13;, tab&#9;, newline&#10;, "
                                     "entities &amp; &lt; &gt; &quot; &apos;\">"));
   REQUIRE(xml.find('\r') == std::string::npos);
   REQUIRE(xml.find('\t') == std::string::npos);
-  REQUIRE(through_xml(tree) == text);
+  REQUIRE(through_xml(renamed) == save_tree_json(renamed));
 }
 
 TEST_CASE("a tree built in code with whitespace in its text survives the XML round trip",
@@ -74,7 +77,7 @@ TEST_CASE("a tree built in code with whitespace in its text survives the XML rou
       sequence(action(registry(), "scripted", {{"label", "\r"}, {"outcome", "\r\n"}}),
                condition("cylinder\tin robot_goal"));
   root->set_name("\n\r \t");
-  const Tree tree("a\rb", std::move(root));
+  const Tree tree("ab", std::move(root));
   REQUIRE(through_xml(tree) == save_tree_json(tree));
 }
 

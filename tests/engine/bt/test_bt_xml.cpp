@@ -57,7 +57,7 @@ TEST_CASE("exported XML declares the actions used with their ports", "[bt][xml]"
                   sequence(action(registry(), "grab", {{"object", "cylinder"}, {"hand", "left"}}),
                            condition("cylinder in robot_goal")));
   const std::string xml = save_tree_xml(tree, &registry());
-  REQUIRE_THAT(xml, Catch::Contains("<Action ID=\"grab\" hand=\"left\" object=\"cylinder\"/>"));
+  REQUIRE_THAT(xml, Catch::Contains("<grab hand=\"left\" object=\"cylinder\"/>"));
   REQUIRE_THAT(xml, Catch::Contains("<TreeNodesModel>"));
   REQUIRE_THAT(
       xml, Catch::Contains("<input_port name=\"object\" type=\"std::string\">object: the object to "
@@ -136,8 +136,9 @@ TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
       "BTCPP_format=\"3\"");
   REQUIRE(error_of(v4("<Sequense/>")) ==
           "tree.xml:3: error: unknown node <Sequense> (selfsim reads Sequence, Fallback, "
-          "ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, Condition, Action, SubTree "
-          "and registered actions); did you mean `Sequence`?");
+          "ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, AlwaysSuccess, "
+          "AlwaysFailure, ForceSuccess, ForceFailure, Condition, Action, SubTree and registered "
+          "actions); did you mean `Sequence`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"cylinder\" hnd=\"left\"/>")) ==
           "tree.xml:3: error: action `grab`: unknown parameter `hnd` (this action takes: object, "
           "hand); did you mean `hand`?");
