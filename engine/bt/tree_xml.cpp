@@ -30,6 +30,42 @@ class XmlReader {
             const std::map<std::string, const XMLElement*>& trees)
       : file_(file), options_(options), trees_(trees) {}
 
+  /// Reads the defaults a `<TreeNodesModel>` declares (`<input_port name="..." default="..."/>`),
+  /// applied to the nodes of that type that leave the port out; anything else in it is refused.
+  void read_models(const XMLElement* models) {
+    only_elements(models);
+    only_attributes(models, {});
+    for (const XMLElement* model = models->FirstChildElement(); model;
+         model = model->NextSiblingElement()) {
+      const std::string category = model->Name();
+      static const std::vector<std::string> kCategories = {"Action", "Condition", "Control",
+                                                           "Decorator", "SubTree"};
+      if (std::find(kCategories.begin(), kCategories.end(), category) == kCategories.end()) {
+        fail(model, "unknown <" + category +
+                        "> in <TreeNodesModel> (it holds Action, Condition, "
+                        "Control, Decorator and SubTree models)" +
+                        did_you_mean(category, kCategories));
+      }
+      only_attributes(model, {"ID"});
+      const std::string id = id_of(model);
+      if (id.empty()) fail(model, "a node model needs an ID");
+      for (const XMLElement* port = model->FirstChildElement(); port;
+           port = port->NextSiblingElement()) {
+        const std::string kind = port->Name();
+        if (kind == "MetadataFields") continue;  // Groot2's notes, for people only
+        if (kind != "input_port" && kind != "output_port" && kind != "inout_port") {
+          fail(port, "unknown <" + kind +
+                         "> in a node model (ports are input_port, "
+                         "output_port and inout_port)");
+        }
+        only_attributes(port, {"name", "type", "default", "description"});
+        const char* name = port->Attribute("name");
+        if (name == nullptr) fail(port, "a port model needs a name");
+        if (const char* value = port->Attribute("default")) defaults_[id].set(name, value);
+      }
+    }
+  }
+
   [[noreturn]] void fail(const XMLElement* element, const std::string& message) const {
     SourcePlace place;
     place.file = file_;
@@ -150,6 +186,11 @@ class XmlReader {
       }
       params.set(key, value);
     }
+    if (const auto model = defaults_.find(action); model != defaults_.end()) {
+      for (const auto& [key, value] : model->second.values()) {
+        if (!params.has(key)) params.set(key, value);
+      }
+    }
     const std::string problem = check_action_node(options_, action, params, nullptr);
     if (!problem.empty()) fail(element, problem);
     if (element->FirstChildElement() != nullptr) {
@@ -228,6 +269,16 @@ class XmlReader {
       return action_node(element, id);
     }
     if (tag == "SubTree") {
+      for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
+        const std::string key = a->Name();
+        if (key == "ID" || key == "name") continue;
+        fail(element, "SubTree attribute " + quoted(key) +
+                          ": remapping ports and _autoremap need a blackboard, which selfsim's "
+                          "trees do not have yet");
+      }
+      if (element->FirstChildElement() != nullptr) {
+        fail(element->FirstChildElement(), "a <SubTree> has no children");
+      }
       const std::string id = id_of(element);
       const auto found = trees_.find(id);
       if (found == trees_.end()) fail(element, "no BehaviorTree with ID " + quoted(id));
@@ -260,6 +311,7 @@ class XmlReader {
   const std::string& file_;
   const TreeReadOptions& options_;
   const std::map<std::string, const XMLElement*>& trees_;
+  std::map<std::string, ActionParams> defaults_;  // node type: port defaults of its model
   std::vector<std::string> stack_;
   long nodes_ = 0;
   int depth_ = 0;
@@ -285,19 +337,44 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
   if (root == nullptr || std::string(root->Name()) != "root") {
     fail(root ? root->GetLineNum() : 1, "expected a BehaviorTree.CPP <root> element");
   }
+  // BehaviorTree.CPP 4 reads a file without BTCPP_format (with a warning): so does selfsim.
   const char* format = root->Attribute("BTCPP_format");
-  if (format == nullptr || std::string(format) != "4") {
+  if (format != nullptr && std::string(format) != "4") {
     fail(root->GetLineNum(),
-         "only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got " +
-             std::string(format ? "BTCPP_format=\"" + std::string(format) + "\"" : "none"));
+         "only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
+         "BTCPP_format=\"" +
+             std::string(format) + "\"");
+  }
+  for (const tinyxml2::XMLAttribute* a = root->FirstAttribute(); a; a = a->Next()) {
+    const std::string key = a->Name();
+    if (key != "BTCPP_format" && key != "main_tree_to_execute") {
+      fail(root->GetLineNum(), "unknown attribute " + quoted(key) +
+                                   " on <root> (it takes BTCPP_format and main_tree_to_execute)");
+    }
   }
   std::map<std::string, const XMLElement*> trees;
   std::vector<std::string> order;
+  const XMLElement* models = nullptr;
   for (const XMLElement* child = root->FirstChildElement(); child;
        child = child->NextSiblingElement()) {
     const std::string tag = child->Name();
-    if (tag == "TreeNodesModel" || tag == "include") continue;
+    if (tag == "TreeNodesModel") {
+      if (models != nullptr) fail(child->GetLineNum(), "a second <TreeNodesModel>");
+      models = child;
+      continue;
+    }
+    if (tag == "include") {
+      fail(child->GetLineNum(),
+           "<include> is not read by selfsim yet: put the included "
+           "BehaviorTrees in this file");
+    }
     if (tag != "BehaviorTree") fail(child->GetLineNum(), "unexpected <" + tag + "> in <root>");
+    for (const tinyxml2::XMLAttribute* a = child->FirstAttribute(); a; a = a->Next()) {
+      if (std::string(a->Name()) != "ID") {
+        fail(child->GetLineNum(),
+             "unknown attribute " + quoted(a->Name()) + " on <BehaviorTree> (it takes ID)");
+      }
+    }
     const std::string id = XmlReader::id_of(child);
     if (id.empty()) fail(child->GetLineNum(), "a BehaviorTree needs an ID");
     if (!trees.emplace(id, child).second) {
@@ -324,6 +401,7 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
   }
   XmlReader reader(file, options, trees);
   reader.only_elements(root);
+  if (models != nullptr) reader.read_models(models);
   return Tree(main, reader.tree_body(trees.at(main)));
 }
 

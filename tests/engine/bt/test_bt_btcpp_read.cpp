@@ -1,0 +1,122 @@
+// Reading ordinary BehaviorTree.CPP 4 files: no BTCPP_format, port defaults from the model, and
+// every element and attribute either used or refused at its line.
+#include <catch2/catch.hpp>
+
+#include "dsl/diagnostics.hpp"
+#include "engine/bt/tree_io.hpp"
+#include "engine/bt/tree_xml.hpp"
+#include "tests/engine/bt/test_bt_fixtures.hpp"
+
+using namespace selfsim;
+using namespace selfsim::bt;
+using selfsim::testing::TreeBench;
+using Log = std::vector<std::string>;
+
+namespace {
+const ActionRegistry& registry() {
+  static const ActionRegistry instance = selfsim::testing::toy_registry();
+  return instance;
+}
+
+TreeReadOptions options() {
+  TreeReadOptions read;
+  read.registry = &registry();
+  return read;
+}
+
+const std::string kTrees = std::string(SELFSIM_SOURCE_DIR) + "/tests/data/trees/btcpp/";
+
+std::string error_of(const std::string& text) {
+  try {
+    load_tree_xml(text, "tree.xml", options());
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+std::string file(const std::string& body, const std::string& rest = "") {
+  return "<root BTCPP_format=\"4\" main_tree_to_execute=\"t\">\n<BehaviorTree ID=\"t\">\n" + body +
+         "\n</BehaviorTree>\n" + rest + "</root>";
+}
+}  // namespace
+
+TEST_CASE("a BehaviorTree.CPP file without BTCPP_format, with model defaults, loads and runs",
+          "[bt][xml][btcpp]") {
+  Tree tree = load_tree(kTrees + "defaults_no_format.xml", options());
+  TreeBench bench;
+  std::vector<Status> statuses;
+  for (int i = 0; i < 6 && (statuses.empty() || statuses.back() == Status::kRunning); ++i) {
+    statuses.push_back(bench.tick(tree));
+  }
+  // The model's frames="2" applies to both scripted actions; outcome defaults to success but the
+  // first one says failure (forced to success); the SubTree's is inverted twice to success.
+  REQUIRE(statuses == std::vector<Status>{Status::kRunning, Status::kRunning, Status::kRunning,
+                                          Status::kRunning, Status::kSuccess});
+  const auto& first = static_cast<const ActionNode&>(*tree.root().children()[0]->children()[0]);
+  REQUIRE(first.params() == ActionParams{{"frames", "2"}, {"outcome", "failure"}});
+  const Node& walk = *tree.root().children()[1];
+  REQUIRE(walk.name() == "walk a little");
+}
+
+TEST_CASE("a port given in the file wins over the model's default", "[bt][xml][btcpp]") {
+  const std::string models =
+      "<TreeNodesModel><Action ID=\"scripted\"><input_port name=\"label\" default=\"d\"/>"
+      "</Action></TreeNodesModel>\n";
+  const Tree given = load_tree_xml(file("<scripted label=\"mine\"/>", models), "t.xml", options());
+  REQUIRE(static_cast<const ActionNode&>(given.root()).params() == ActionParams{{"label", "mine"}});
+  const Tree left_out = load_tree_xml(file("<scripted/>", models), "t.xml", options());
+  REQUIRE(static_cast<const ActionNode&>(left_out.root()).params() == ActionParams{{"label", "d"}});
+  // A default for a port the action does not have is the same error as the port written out.
+  REQUIRE(error_of(file("<scripted/>",
+                        "<TreeNodesModel><Action ID=\"scripted\"><input_port "
+                        "name=\"speed\" default=\"2\"/></Action></TreeNodesModel>\n")) ==
+          "tree.xml:3: error: action `scripted`: unknown parameter `speed` (this action takes: "
+          "frames, outcome, label)");
+}
+
+TEST_CASE("what selfsim does not read is refused at its line, never dropped", "[bt][xml][btcpp]") {
+  REQUIRE(error_of("<root BTCPP_format=\"4\">\n<include path=\"other.xml\"/>\n<BehaviorTree "
+                   "ID=\"t\"><scripted/></BehaviorTree></root>") ==
+          "tree.xml:2: error: <include> is not read by selfsim yet: put the included "
+          "BehaviorTrees in this file");
+  REQUIRE(error_of(file("<SubTree ID=\"u\" target=\"{goal}\"/>",
+                        "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
+          "tree.xml:3: error: SubTree attribute `target`: remapping ports and _autoremap need a "
+          "blackboard, which selfsim's trees do not have yet");
+  REQUIRE(error_of(file("<SubTree ID=\"u\" _autoremap=\"true\"/>",
+                        "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
+          "tree.xml:3: error: SubTree attribute `_autoremap`: remapping ports and _autoremap "
+          "need a blackboard, which selfsim's trees do not have yet");
+  REQUIRE(error_of("<root BTCPP_format=\"4\" version=\"2\">\n<BehaviorTree ID=\"t\"><scripted/>"
+                   "</BehaviorTree></root>") ==
+          "tree.xml:1: error: unknown attribute `version` on <root> (it takes BTCPP_format and "
+          "main_tree_to_execute)");
+  REQUIRE(error_of("<root>\n<BehaviorTree ID=\"t\" _fullpath=\"x\"><scripted/></BehaviorTree>"
+                   "</root>") ==
+          "tree.xml:2: error: unknown attribute `_fullpath` on <BehaviorTree> (it takes ID)");
+  REQUIRE(error_of(file("<scripted/>", "<TreeNodesModel/>\n<TreeNodesModel/>\n")) ==
+          "tree.xml:6: error: a second <TreeNodesModel>");
+  REQUIRE(error_of(file("<scripted/>",
+                        "<TreeNodesModel>\n<Actoin ID=\"x\"/>\n"
+                        "</TreeNodesModel>\n")) ==
+          "tree.xml:6: error: unknown <Actoin> in <TreeNodesModel> (it holds Action, Condition, "
+          "Control, Decorator and SubTree models); did you mean `Action`?");
+  REQUIRE(error_of(file("<scripted/>",
+                        "<TreeNodesModel>\n<Action ID=\"x\">\n<port "
+                        "name=\"a\"/>\n</Action>\n</TreeNodesModel>\n")) ==
+          "tree.xml:7: error: unknown <port> in a node model (ports are input_port, output_port "
+          "and inout_port)");
+  REQUIRE(
+      error_of(file("<scripted/>",
+                    "<TreeNodesModel>\n<Action ID=\"x\">\n<input_port "
+                    "name=\"a\" deafult=\"1\"/>\n</Action>\n</TreeNodesModel>\n")) ==
+      "tree.xml:7: error: unknown attribute `deafult` on <input_port>; did you mean `default`?");
+  REQUIRE(error_of(file("<SubTree ID=\"u\"><scripted/></SubTree>",
+                        "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
+          "tree.xml:3: error: a <SubTree> has no children");
+  REQUIRE(error_of("<root BTCPP_format=\"3\"><BehaviorTree ID=\"t\"><scripted/></BehaviorTree>"
+                   "</root>") ==
+          "tree.xml:1: error: only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
+          "BTCPP_format=\"3\"");
+}
