@@ -12,6 +12,7 @@
 
 #include "dsl/parser.hpp"
 #include "engine/action/action.hpp"
+#include "engine/bt/tree_flow.hpp"
 #include "engine/bt/tree_io.hpp"
 #include "engine/bt/tree_json.hpp"
 #include "engine/bt/tree_xml.hpp"
@@ -74,11 +75,16 @@ constexpr std::int64_t kFrames = 4;
 // Retries does every attempt inside that tick (issue 10, "work inside one tick is unbounded"):
 // three levels of 1000 attempts would hang the fuzzer on a known bug. Lower the bound once a
 // tick's work is bounded by the engine.
+constexpr double kMaxTickWorkForever = 1e9;  // a Repeat for ever: more than any bound
 double worst_tick_work(const bt::Node& node) {
   double children = 0;
   for (const auto& child : node.children()) children += worst_tick_work(*child);
   if (node.kind() == bt::NodeKind::kRetry) {
     return 1 + static_cast<const bt::Retry&>(node).attempts() * children;
+  }
+  if (node.kind() == bt::NodeKind::kRepeat) {
+    const int cycles = static_cast<const bt::Repeat&>(node).cycles();
+    return 1 + (cycles < 0 ? kMaxTickWorkForever : cycles) * children;
   }
   return 1 + children;
 }

@@ -35,6 +35,18 @@ const char* kind_name(NodeKind kind) {
       return "ForceSuccess";
     case NodeKind::kForceFailure:
       return "ForceFailure";
+    case NodeKind::kSequenceWithMemory:
+      return "SequenceWithMemory";
+    case NodeKind::kReactiveFallback:
+      return "ReactiveFallback";
+    case NodeKind::kIfThenElse:
+      return "IfThenElse";
+    case NodeKind::kWhileDoElse:
+      return "WhileDoElse";
+    case NodeKind::kRepeat:
+      return "Repeat";
+    case NodeKind::kKeepRunningUntilFailure:
+      return "KeepRunningUntilFailure";
   }
   return "?";
 }

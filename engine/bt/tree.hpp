@@ -33,7 +33,13 @@ enum class NodeKind {
   kAlwaysSuccess,
   kAlwaysFailure,
   kForceSuccess,
-  kForceFailure
+  kForceFailure,
+  kSequenceWithMemory,
+  kReactiveFallback,
+  kIfThenElse,
+  kWhileDoElse,
+  kRepeat,
+  kKeepRunningUntilFailure
 };
 
 /// "Sequence", "Fallback", "ReactiveSequence", "Parallel", "Inverter", "Retry", "Condition",
@@ -257,8 +263,10 @@ class Force : public Node {
 };
 
 /// True for the node kinds that have exactly one child (Inverter, Retry, ForceSuccess,
-/// ForceFailure): their child is `child` in the JSON form.
+/// ForceFailure, Repeat, KeepRunningUntilFailure): their child is `child` in the JSON form.
 bool has_one_child(NodeKind kind);
+/// True for the control nodes, whose children are a list (`children` in the JSON form).
+bool has_children_list(NodeKind kind);
 
 /// The deepest nesting of nodes a tree file may have (SubTrees inlined); deeper is an input error
 /// rather than a risk to the reader's stack.

@@ -5,7 +5,24 @@ namespace selfsim::bt {
 
 bool has_one_child(NodeKind kind) {
   return kind == NodeKind::kInverter || kind == NodeKind::kRetry ||
-         kind == NodeKind::kForceSuccess || kind == NodeKind::kForceFailure;
+         kind == NodeKind::kForceSuccess || kind == NodeKind::kForceFailure ||
+         kind == NodeKind::kRepeat || kind == NodeKind::kKeepRunningUntilFailure;
+}
+
+bool has_children_list(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::kSequence:
+    case NodeKind::kFallback:
+    case NodeKind::kReactiveSequence:
+    case NodeKind::kParallel:
+    case NodeKind::kSequenceWithMemory:
+    case NodeKind::kReactiveFallback:
+    case NodeKind::kIfThenElse:
+    case NodeKind::kWhileDoElse:
+      return true;
+    default:
+      return false;
+  }
 }
 
 Status Constant::on_tick(TickContext& context) {

@@ -9,6 +9,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
+#include "engine/bt/tree_flow.hpp"
 #include "engine/model/json_input.hpp"
 
 namespace selfsim::bt {
@@ -32,6 +33,9 @@ ordered_json node_to_json(const Node& node) {
     case NodeKind::kRetry:
       out["attempts"] = static_cast<const Retry&>(node).attempts();
       break;
+    case NodeKind::kRepeat:
+      out["cycles"] = static_cast<const Repeat&>(node).cycles();
+      break;
     case NodeKind::kCondition:
       out["clause"] = static_cast<const ConditionNode&>(node).clause();
       break;
@@ -46,26 +50,14 @@ ordered_json node_to_json(const Node& node) {
     default:
       break;
   }
-  switch (node.kind()) {
-    case NodeKind::kInverter:
-    case NodeKind::kRetry:
-    case NodeKind::kForceSuccess:
-    case NodeKind::kForceFailure:
-      out["child"] = node_to_json(*node.children()[0]);
-      break;
-    case NodeKind::kSequence:
-    case NodeKind::kFallback:
-    case NodeKind::kReactiveSequence:
-    case NodeKind::kParallel: {
-      ordered_json children = ordered_json::array();
-      for (const std::unique_ptr<Node>& child : node.children()) {
-        children.push_back(node_to_json(*child));
-      }
-      out["children"] = children;
-      break;
+  if (has_one_child(node.kind())) {
+    out["child"] = node_to_json(*node.children()[0]);
+  } else if (has_children_list(node.kind())) {
+    ordered_json children = ordered_json::array();
+    for (const std::unique_ptr<Node>& child : node.children()) {
+      children.push_back(node_to_json(*child));
     }
-    default:
-      break;
+    out["children"] = children;
   }
   return out;
 }
@@ -209,6 +201,39 @@ class Reader {
       }
       return std::make_unique<Retry>(std::move(child), attempts);
     }
+    if (type == "SequenceWithMemory" || type == "ReactiveFallback" || type == "IfThenElse" ||
+        type == "WhileDoElse") {
+      only_keys(value, pointer, {"type", "name", "children"}, "a " + type);
+      auto list = children(value, pointer, type);
+      if (type == "SequenceWithMemory")
+        return std::make_unique<SequenceWithMemory>(std::move(list));
+      if (type == "ReactiveFallback") return std::make_unique<ReactiveFallback>(std::move(list));
+      if (list.size() != 2 && list.size() != 3) {
+        fail(pointer + "/children", "a " + type +
+                                        " needs 2 or 3 children (condition, then, else), has " +
+                                        std::to_string(list.size()));
+      }
+      return std::make_unique<IfThenElse>(std::move(list), type == "WhileDoElse");
+    }
+    if (type == "Repeat" || type == "KeepRunningUntilFailure") {
+      if (type == "Repeat") {
+        only_keys(value, pointer, {"type", "name", "child", "cycles"}, "a Repeat");
+      } else {
+        only_keys(value, pointer, {"type", "name", "child"}, "a KeepRunningUntilFailure");
+      }
+      std::unique_ptr<Node> child =
+          node(require(value, "child", pointer, "a " + type), pointer + "/child");
+      if (type == "KeepRunningUntilFailure") {
+        return std::make_unique<KeepRunningUntilFailure>(std::move(child));
+      }
+      const int cycles = int_at(require(value, "cycles", pointer, "a Repeat"), pointer + "/cycles");
+      if (cycles < -1 || cycles > kMaxRepeatCycles) {
+        fail(pointer + "/cycles", "cycles must be -1 (for ever) or from 0 to " +
+                                      std::to_string(kMaxRepeatCycles) + ", got " +
+                                      std::to_string(cycles));
+      }
+      return std::make_unique<Repeat>(std::move(child), cycles);
+    }
     if (type == "AlwaysSuccess" || type == "AlwaysFailure") {
       only_keys(value, pointer, {"type", "name"}, "an " + type);
       return std::make_unique<Constant>(type == "AlwaysSuccess");
@@ -258,14 +283,19 @@ class Reader {
       }
       return std::make_unique<ActionNode>(*options_.registry, name, params);
     }
-    const std::vector<std::string> types = {"Sequence",      "Fallback",     "ReactiveSequence",
-                                            "Parallel",      "Inverter",     "Retry",
-                                            "Condition",     "Action",       "AlwaysSuccess",
-                                            "AlwaysFailure", "ForceSuccess", "ForceFailure"};
+    const std::vector<std::string> types = {
+        "Sequence",           "Fallback",         "ReactiveSequence",
+        "Parallel",           "Inverter",         "Retry",
+        "Condition",          "Action",           "AlwaysSuccess",
+        "AlwaysFailure",      "ForceSuccess",     "ForceFailure",
+        "SequenceWithMemory", "ReactiveFallback", "IfThenElse",
+        "WhileDoElse",        "Repeat",           "KeepRunningUntilFailure"};
     fail(pointer + "/type", unknown_name("node type", type) +
                                 " (node types: Sequence, Fallback, ReactiveSequence, Parallel, "
                                 "Inverter, Retry, Condition, Action, AlwaysSuccess, "
-                                "AlwaysFailure, ForceSuccess, ForceFailure)" +
+                                "AlwaysFailure, ForceSuccess, ForceFailure, SequenceWithMemory, "
+                                "ReactiveFallback, IfThenElse, WhileDoElse, Repeat, "
+                                "KeepRunningUntilFailure)" +
                                 did_you_mean(type, types));
   }
 

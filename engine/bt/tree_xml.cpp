@@ -15,6 +15,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
+#include "engine/bt/tree_flow.hpp"
 
 namespace selfsim::bt {
 
@@ -227,6 +228,32 @@ class XmlReader {
       only_attributes(element, {"name"});
       return std::make_unique<Inverter>(only_child(element));
     }
+    if (tag == "SequenceWithMemory" || tag == "ReactiveFallback" || tag == "IfThenElse" ||
+        tag == "WhileDoElse") {
+      only_attributes(element, {"name"});
+      auto list = children(element);
+      if (tag == "SequenceWithMemory") return std::make_unique<SequenceWithMemory>(std::move(list));
+      if (tag == "ReactiveFallback") return std::make_unique<ReactiveFallback>(std::move(list));
+      if (list.size() != 2 && list.size() != 3) {
+        fail(element, "<" + tag + "> needs 2 or 3 children (condition, then, else), has " +
+                          std::to_string(list.size()));
+      }
+      return std::make_unique<IfThenElse>(std::move(list), tag == "WhileDoElse");
+    }
+    if (tag == "Repeat") {
+      only_attributes(element, {"name", "num_cycles"});
+      if (element->Attribute("num_cycles") == nullptr) fail(element, "<Repeat> needs num_cycles");
+      const int cycles = int_attribute(element, "num_cycles", 1);
+      if (cycles < -1 || cycles > kMaxRepeatCycles) {
+        fail(element, "num_cycles must be -1 (for ever) or from 0 to " +
+                          std::to_string(kMaxRepeatCycles) + ", got " + std::to_string(cycles));
+      }
+      return std::make_unique<Repeat>(only_child(element), cycles);
+    }
+    if (tag == "KeepRunningUntilFailure") {
+      only_attributes(element, {"name"});
+      return std::make_unique<KeepRunningUntilFailure>(only_child(element));
+    }
     if (tag == "AlwaysSuccess" || tag == "AlwaysFailure") {
       only_attributes(element, {"name"});
       if (element->FirstChildElement() != nullptr) {
@@ -293,18 +320,34 @@ class XmlReader {
     if (options_.registry != nullptr && options_.registry->find(tag) != nullptr) {
       return action_node(element, tag);  // the compact form <grab object="..."/>
     }
-    std::vector<std::string> known = {"Sequence",      "Fallback",      "ReactiveSequence",
-                                      "Parallel",      "Inverter",      "RetryUntilSuccessful",
-                                      "Condition",     "Action",        "SubTree",
-                                      "AlwaysSuccess", "AlwaysFailure", "ForceSuccess",
-                                      "ForceFailure"};
+    std::vector<std::string> known = {"Sequence",
+                                      "Fallback",
+                                      "ReactiveSequence",
+                                      "Parallel",
+                                      "Inverter",
+                                      "RetryUntilSuccessful",
+                                      "Condition",
+                                      "Action",
+                                      "SubTree",
+                                      "AlwaysSuccess",
+                                      "AlwaysFailure",
+                                      "ForceSuccess",
+                                      "ForceFailure",
+                                      "SequenceWithMemory",
+                                      "ReactiveFallback",
+                                      "IfThenElse",
+                                      "WhileDoElse",
+                                      "Repeat",
+                                      "KeepRunningUntilFailure"};
     if (options_.registry != nullptr) {
       for (const std::string& name : options_.registry->names()) known.push_back(name);
     }
     fail(element, "unknown node <" + tag +
                       "> (selfsim reads Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
                       "RetryUntilSuccessful, AlwaysSuccess, AlwaysFailure, ForceSuccess, "
-                      "ForceFailure, Condition, Action, SubTree and registered actions)" +
+                      "ForceFailure, SequenceWithMemory, ReactiveFallback, IfThenElse, "
+                      "WhileDoElse, Repeat, KeepRunningUntilFailure, Condition, Action, SubTree "
+                      "and registered actions)" +
                       did_you_mean(tag, known));
   }
 

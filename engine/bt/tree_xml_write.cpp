@@ -11,6 +11,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "engine/bt/btcpp_rules.hpp"
+#include "engine/bt/tree_flow.hpp"
 #include "engine/bt/tree_xml.hpp"
 
 namespace selfsim::bt {
@@ -165,9 +166,10 @@ class ExportCheck {
 };
 
 XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
-  const bool control = node.kind() == NodeKind::kSequence || node.kind() == NodeKind::kFallback ||
-                       node.kind() == NodeKind::kReactiveSequence ||
-                       node.kind() == NodeKind::kParallel;
+  // IfThenElse and WhileDoElse always have 2 or 3 children.
+  const bool control = has_children_list(node.kind());
+  const bool fails_empty =
+      node.kind() == NodeKind::kFallback || node.kind() == NodeKind::kReactiveFallback;
   XMLElement* element = nullptr;
   if (node.kind() == NodeKind::kAction) {
     element = document.NewElement(static_cast<const ActionNode&>(node).action().c_str());
@@ -175,8 +177,7 @@ XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
     element = document.NewElement(kClauseConditionId);
   } else if (control && node.children().empty()) {
     // BehaviorTree.CPP refuses a control node without children: the node that answers the same.
-    element =
-        document.NewElement(node.kind() == NodeKind::kFallback ? "AlwaysFailure" : "AlwaysSuccess");
+    element = document.NewElement(fails_empty ? "AlwaysFailure" : "AlwaysSuccess");
     if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
     return element;
   } else {
@@ -200,6 +201,9 @@ XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
     }
     case NodeKind::kRetry:
       element->SetAttribute("num_attempts", static_cast<const Retry&>(node).attempts());
+      break;
+    case NodeKind::kRepeat:
+      element->SetAttribute("num_cycles", static_cast<const Repeat&>(node).cycles());
       break;
     default:
       break;

@@ -137,8 +137,9 @@ TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
   REQUIRE(error_of(v4("<Sequense/>")) ==
           "tree.xml:3: error: unknown node <Sequense> (selfsim reads Sequence, Fallback, "
           "ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, AlwaysSuccess, "
-          "AlwaysFailure, ForceSuccess, ForceFailure, Condition, Action, SubTree and registered "
-          "actions); did you mean `Sequence`?");
+          "AlwaysFailure, ForceSuccess, ForceFailure, SequenceWithMemory, ReactiveFallback, "
+          "IfThenElse, WhileDoElse, Repeat, KeepRunningUntilFailure, Condition, Action, SubTree "
+          "and registered actions); did you mean `Sequence`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"cylinder\" hnd=\"left\"/>")) ==
           "tree.xml:3: error: action `grab`: unknown parameter `hnd` (this action takes: object, "
           "hand); did you mean `hand`?");
