@@ -15,6 +15,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
+#include "engine/bt/tree_flow.hpp"
 
 namespace selfsim::bt {
 
@@ -23,104 +24,48 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-const char* element_name(NodeKind kind) {
-  switch (kind) {
-    case NodeKind::kRetry:
-      return "RetryUntilSuccessful";
-    default:
-      return kind_name(kind);
-  }
-}
-
-void collect_used(const Node& node, std::set<std::string>& actions, bool& conditions) {
-  if (node.kind() == NodeKind::kAction) {
-    actions.insert(static_cast<const ActionNode&>(node).action());
-  }
-  if (node.kind() == NodeKind::kCondition) conditions = true;
-  for (const std::unique_ptr<Node>& child : node.children()) {
-    collect_used(*child, actions, conditions);
-  }
-}
-
-// An attribute value as XML text. Besides the five entities, tab, newline and carriage return
-// become character references: written raw, a reader normalises them (tinyxml2 turns CR and
-// CR LF into LF, a conforming XML parser turns all three into spaces) and the tree read back
-// differs. tinyxml2's own printer escapes only the entities.
-std::string attribute_text(const char* value) {
-  static const std::pair<char, const char*> kReferences[] = {
-      {'&', "&amp;"},   {'<', "&lt;"},  {'>', "&gt;"},   {'"', "&quot;"},
-      {'\'', "&apos;"}, {'\t', "&#9;"}, {'\n', "&#10;"}, {'\r', "&#13;"}};
-  std::string out;
-  for (const char* p = value; *p != '\0'; ++p) {
-    const auto* found = std::find_if(std::begin(kReferences), std::end(kReferences),
-                                     [&](const auto& entry) { return entry.first == *p; });
-    if (found != std::end(kReferences)) {
-      out += found->second;
-    } else {
-      out += *p;
-    }
-  }
-  return out;
-}
-
-// tinyxml2's printer with attribute values written by attribute_text.
-class Printer : public tinyxml2::XMLPrinter {
- public:
-  bool VisitEnter(const XMLElement& element, const tinyxml2::XMLAttribute* attribute) override {
-    const tinyxml2::XMLNode* parent = element.Parent();
-    const XMLElement* parent_element = parent != nullptr ? parent->ToElement() : nullptr;
-    OpenElement(element.Name(),
-                parent_element != nullptr ? CompactMode(*parent_element) : CompactMode(element));
-    for (; attribute != nullptr; attribute = attribute->Next()) {
-      const std::string text =
-          std::string(" ") + attribute->Name() + "=\"" + attribute_text(attribute->Value()) + "\"";
-      Write(text.c_str(), text.size());
-    }
-    return true;
-  }
-};
-
-XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
-  XMLElement* element = document.NewElement(element_name(node.kind()));
-  switch (node.kind()) {
-    case NodeKind::kAction: {
-      const auto& action = static_cast<const ActionNode&>(node);
-      element->SetAttribute("ID", action.action().c_str());
-      if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
-      for (const auto& [key, value] : action.params().values()) {
-        element->SetAttribute(key.c_str(), value.c_str());
-      }
-      return element;
-    }
-    case NodeKind::kCondition:
-      element->SetAttribute("ID", kClauseConditionId);
-      if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
-      element->SetAttribute("clause", static_cast<const ConditionNode&>(node).clause().c_str());
-      return element;
-    default:
-      break;
-  }
-  if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
-  if (node.kind() == NodeKind::kParallel) {
-    const auto& parallel = static_cast<const Parallel&>(node);
-    element->SetAttribute("success_count", parallel.success_threshold());
-    element->SetAttribute("failure_count", parallel.failure_threshold());
-  }
-  if (node.kind() == NodeKind::kRetry) {
-    element->SetAttribute("num_attempts", static_cast<const Retry&>(node).attempts());
-  }
-  for (const std::unique_ptr<Node>& child : node.children()) {
-    element->InsertEndChild(node_to_xml(document, *child));
-  }
-  return element;
-}
-
 // Reads elements into nodes, throwing InputError at FILE:LINE of the element.
 class XmlReader {
  public:
   XmlReader(const std::string& file, const TreeReadOptions& options,
             const std::map<std::string, const XMLElement*>& trees)
       : file_(file), options_(options), trees_(trees) {}
+
+  /// Reads the defaults a `<TreeNodesModel>` declares (`<input_port name="..." default="..."/>`),
+  /// applied to the nodes of that type that leave the port out; anything else in it is refused.
+  void read_models(const XMLElement* models) {
+    only_elements(models);
+    only_attributes(models, {});
+    for (const XMLElement* model = models->FirstChildElement(); model;
+         model = model->NextSiblingElement()) {
+      const std::string category = model->Name();
+      static const std::vector<std::string> kCategories = {"Action", "Condition", "Control",
+                                                           "Decorator", "SubTree"};
+      if (std::find(kCategories.begin(), kCategories.end(), category) == kCategories.end()) {
+        fail(model, "unknown <" + category +
+                        "> in <TreeNodesModel> (it holds Action, Condition, "
+                        "Control, Decorator and SubTree models)" +
+                        did_you_mean(category, kCategories));
+      }
+      only_attributes(model, {"ID"});
+      const std::string id = id_of(model);
+      if (id.empty()) fail(model, "a node model needs an ID");
+      for (const XMLElement* port = model->FirstChildElement(); port;
+           port = port->NextSiblingElement()) {
+        const std::string kind = port->Name();
+        if (kind == "MetadataFields") continue;  // Groot2's notes, for people only
+        if (kind != "input_port" && kind != "output_port" && kind != "inout_port") {
+          fail(port, "unknown <" + kind +
+                         "> in a node model (ports are input_port, "
+                         "output_port and inout_port)");
+        }
+        only_attributes(port, {"name", "type", "default", "description"});
+        const char* name = port->Attribute("name");
+        if (name == nullptr) fail(port, "a port model needs a name");
+        if (const char* value = port->Attribute("default")) defaults_[id].set(name, value);
+      }
+    }
+  }
 
   [[noreturn]] void fail(const XMLElement* element, const std::string& message) const {
     SourcePlace place;
@@ -242,6 +187,11 @@ class XmlReader {
       }
       params.set(key, value);
     }
+    if (const auto model = defaults_.find(action); model != defaults_.end()) {
+      for (const auto& [key, value] : model->second.values()) {
+        if (!params.has(key)) params.set(key, value);
+      }
+    }
     const std::string problem = check_action_node(options_, action, params, nullptr);
     if (!problem.empty()) fail(element, problem);
     if (element->FirstChildElement() != nullptr) {
@@ -278,6 +228,43 @@ class XmlReader {
       only_attributes(element, {"name"});
       return std::make_unique<Inverter>(only_child(element));
     }
+    if (tag == "SequenceWithMemory" || tag == "ReactiveFallback" || tag == "IfThenElse" ||
+        tag == "WhileDoElse") {
+      only_attributes(element, {"name"});
+      auto list = children(element);
+      if (tag == "SequenceWithMemory") return std::make_unique<SequenceWithMemory>(std::move(list));
+      if (tag == "ReactiveFallback") return std::make_unique<ReactiveFallback>(std::move(list));
+      if (list.size() != 2 && list.size() != 3) {
+        fail(element, "<" + tag + "> needs 2 or 3 children (condition, then, else), has " +
+                          std::to_string(list.size()));
+      }
+      return std::make_unique<IfThenElse>(std::move(list), tag == "WhileDoElse");
+    }
+    if (tag == "Repeat") {
+      only_attributes(element, {"name", "num_cycles"});
+      if (element->Attribute("num_cycles") == nullptr) fail(element, "<Repeat> needs num_cycles");
+      const int cycles = int_attribute(element, "num_cycles", 1);
+      if (cycles < -1 || cycles > kMaxRepeatCycles) {
+        fail(element, "num_cycles must be -1 (for ever) or from 0 to " +
+                          std::to_string(kMaxRepeatCycles) + ", got " + std::to_string(cycles));
+      }
+      return std::make_unique<Repeat>(only_child(element), cycles);
+    }
+    if (tag == "KeepRunningUntilFailure") {
+      only_attributes(element, {"name"});
+      return std::make_unique<KeepRunningUntilFailure>(only_child(element));
+    }
+    if (tag == "AlwaysSuccess" || tag == "AlwaysFailure") {
+      only_attributes(element, {"name"});
+      if (element->FirstChildElement() != nullptr) {
+        fail(element->FirstChildElement(), "<" + tag + "> has no children");
+      }
+      return std::make_unique<Constant>(tag == "AlwaysSuccess");
+    }
+    if (tag == "ForceSuccess" || tag == "ForceFailure") {
+      only_attributes(element, {"name"});
+      return std::make_unique<Force>(only_child(element), tag == "ForceSuccess");
+    }
     if (tag == "RetryUntilSuccessful") {
       only_attributes(element, {"name", "num_attempts"});
       if (element->Attribute("num_attempts") == nullptr) {
@@ -309,6 +296,16 @@ class XmlReader {
       return action_node(element, id);
     }
     if (tag == "SubTree") {
+      for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
+        const std::string key = a->Name();
+        if (key == "ID" || key == "name") continue;
+        fail(element, "SubTree attribute " + quoted(key) +
+                          ": remapping ports and _autoremap need a blackboard, which selfsim's "
+                          "trees do not have yet");
+      }
+      if (element->FirstChildElement() != nullptr) {
+        fail(element->FirstChildElement(), "a <SubTree> has no children");
+      }
       const std::string id = id_of(element);
       const auto found = trees_.find(id);
       if (found == trees_.end()) fail(element, "no BehaviorTree with ID " + quoted(id));
@@ -323,76 +320,47 @@ class XmlReader {
     if (options_.registry != nullptr && options_.registry->find(tag) != nullptr) {
       return action_node(element, tag);  // the compact form <grab object="..."/>
     }
-    std::vector<std::string> known = {"Sequence",  "Fallback", "ReactiveSequence",
-                                      "Parallel",  "Inverter", "RetryUntilSuccessful",
-                                      "Condition", "Action",   "SubTree"};
+    std::vector<std::string> known = {"Sequence",
+                                      "Fallback",
+                                      "ReactiveSequence",
+                                      "Parallel",
+                                      "Inverter",
+                                      "RetryUntilSuccessful",
+                                      "Condition",
+                                      "Action",
+                                      "SubTree",
+                                      "AlwaysSuccess",
+                                      "AlwaysFailure",
+                                      "ForceSuccess",
+                                      "ForceFailure",
+                                      "SequenceWithMemory",
+                                      "ReactiveFallback",
+                                      "IfThenElse",
+                                      "WhileDoElse",
+                                      "Repeat",
+                                      "KeepRunningUntilFailure"};
     if (options_.registry != nullptr) {
       for (const std::string& name : options_.registry->names()) known.push_back(name);
     }
     fail(element, "unknown node <" + tag +
                       "> (selfsim reads Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
-                      "RetryUntilSuccessful, Condition, Action, SubTree and registered actions)" +
+                      "RetryUntilSuccessful, AlwaysSuccess, AlwaysFailure, ForceSuccess, "
+                      "ForceFailure, SequenceWithMemory, ReactiveFallback, IfThenElse, "
+                      "WhileDoElse, Repeat, KeepRunningUntilFailure, Condition, Action, SubTree "
+                      "and registered actions)" +
                       did_you_mean(tag, known));
   }
 
   const std::string& file_;
   const TreeReadOptions& options_;
   const std::map<std::string, const XMLElement*>& trees_;
+  std::map<std::string, ActionParams> defaults_;  // node type: port defaults of its model
   std::vector<std::string> stack_;
   long nodes_ = 0;
   int depth_ = 0;
 };
 
 }  // namespace
-
-std::string save_tree_xml(const Tree& tree, const ActionRegistry* registry) {
-  XMLDocument document;
-  document.InsertEndChild(document.NewDeclaration());
-  XMLElement* root = document.NewElement("root");
-  root->SetAttribute("BTCPP_format", "4");
-  root->SetAttribute("main_tree_to_execute", tree.id().c_str());
-  document.InsertEndChild(root);
-  XMLElement* behaviour = document.NewElement("BehaviorTree");
-  behaviour->SetAttribute("ID", tree.id().c_str());
-  root->InsertEndChild(behaviour);
-  if (!tree.empty()) behaviour->InsertEndChild(node_to_xml(document, tree.root()));
-  if (registry != nullptr && !tree.empty()) {
-    std::set<std::string> actions;
-    bool conditions = false;
-    collect_used(tree.root(), actions, conditions);
-    XMLElement* models = document.NewElement("TreeNodesModel");
-    for (const std::string& name : actions) {
-      const ActionType* type = registry->find(name);
-      if (type == nullptr) continue;
-      XMLElement* model = document.NewElement("Action");
-      model->SetAttribute("ID", name.c_str());
-      for (const PortSpec& spec : type->ports) {
-        XMLElement* port = document.NewElement("input_port");
-        port->SetAttribute("name", spec.key.c_str());
-        port->SetAttribute("type", "std::string");
-        std::string text = std::string(port_type_name(spec.type)) +
-                           (spec.required ? "" : ", optional") + ": " + spec.description;
-        port->SetText(text.c_str());
-        model->InsertEndChild(port);
-      }
-      models->InsertEndChild(model);
-    }
-    if (conditions) {
-      XMLElement* model = document.NewElement("Condition");
-      model->SetAttribute("ID", kClauseConditionId);
-      XMLElement* port = document.NewElement("input_port");
-      port->SetAttribute("name", "clause");
-      port->SetAttribute("type", "std::string");
-      port->SetText("a clause of the selfsim goal language");
-      model->InsertEndChild(port);
-      models->InsertEndChild(model);
-    }
-    root->InsertEndChild(models);
-  }
-  Printer printer;
-  document.Print(&printer);
-  return printer.CStr();
-}
 
 Tree load_tree_xml(const std::string& text, const std::string& file,
                    const TreeReadOptions& options) {
@@ -412,19 +380,44 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
   if (root == nullptr || std::string(root->Name()) != "root") {
     fail(root ? root->GetLineNum() : 1, "expected a BehaviorTree.CPP <root> element");
   }
+  // BehaviorTree.CPP 4 reads a file without BTCPP_format (with a warning): so does selfsim.
   const char* format = root->Attribute("BTCPP_format");
-  if (format == nullptr || std::string(format) != "4") {
+  if (format != nullptr && std::string(format) != "4") {
     fail(root->GetLineNum(),
-         "only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got " +
-             std::string(format ? "BTCPP_format=\"" + std::string(format) + "\"" : "none"));
+         "only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
+         "BTCPP_format=\"" +
+             std::string(format) + "\"");
+  }
+  for (const tinyxml2::XMLAttribute* a = root->FirstAttribute(); a; a = a->Next()) {
+    const std::string key = a->Name();
+    if (key != "BTCPP_format" && key != "main_tree_to_execute") {
+      fail(root->GetLineNum(), "unknown attribute " + quoted(key) +
+                                   " on <root> (it takes BTCPP_format and main_tree_to_execute)");
+    }
   }
   std::map<std::string, const XMLElement*> trees;
   std::vector<std::string> order;
+  const XMLElement* models = nullptr;
   for (const XMLElement* child = root->FirstChildElement(); child;
        child = child->NextSiblingElement()) {
     const std::string tag = child->Name();
-    if (tag == "TreeNodesModel" || tag == "include") continue;
+    if (tag == "TreeNodesModel") {
+      if (models != nullptr) fail(child->GetLineNum(), "a second <TreeNodesModel>");
+      models = child;
+      continue;
+    }
+    if (tag == "include") {
+      fail(child->GetLineNum(),
+           "<include> is not read by selfsim yet: put the included "
+           "BehaviorTrees in this file");
+    }
     if (tag != "BehaviorTree") fail(child->GetLineNum(), "unexpected <" + tag + "> in <root>");
+    for (const tinyxml2::XMLAttribute* a = child->FirstAttribute(); a; a = a->Next()) {
+      if (std::string(a->Name()) != "ID") {
+        fail(child->GetLineNum(),
+             "unknown attribute " + quoted(a->Name()) + " on <BehaviorTree> (it takes ID)");
+      }
+    }
     const std::string id = XmlReader::id_of(child);
     if (id.empty()) fail(child->GetLineNum(), "a BehaviorTree needs an ID");
     if (!trees.emplace(id, child).second) {
@@ -451,6 +444,7 @@ Tree load_tree_xml(const std::string& text, const std::string& file,
   }
   XmlReader reader(file, options, trees);
   reader.only_elements(root);
+  if (models != nullptr) reader.read_models(models);
   return Tree(main, reader.tree_body(trees.at(main)));
 }
 
