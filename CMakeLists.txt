@@ -33,6 +33,7 @@ find_package(ompl REQUIRED)  # OMPL 1.5 exports variables, not targets
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(assimp REQUIRED)  # robot meshes (STL, COLLADA, OBJ); private to the engine
 
 set(SELFSIM_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -70,7 +71,7 @@ endfunction()
 selfsim_module(dsl PUBLIC_DEPS nlohmann_json::nlohmann_json)
 selfsim_module(engine
   PUBLIC_DEPS selfsim::dsl Eigen3::Eigen
-  PRIVATE_DEPS fcl urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  PRIVATE_DEPS fcl urdfdom::urdfdom_model tinyxml2::tinyxml2 assimp::assimp)
 selfsim_module(planners
   PUBLIC_DEPS selfsim::engine
   PRIVATE_DEPS fcl ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system

@@ -16,6 +16,7 @@ namespace {
 double half_extent(const Shape& shape, int axis) {
   switch (shape.kind) {
     case ShapeKind::kBox:
+    case ShapeKind::kMesh:  // as its bounding box
       return shape.size[axis] / 2;
     case ShapeKind::kCylinder:
       return axis == 2 ? shape.length / 2 : shape.radius;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/package_path.hpp"
 #include "dsl/names.hpp"
 #include "dsl/parser.hpp"
 #include "engine/goals/compile.hpp"
@@ -21,7 +22,8 @@ namespace {
 
 struct CheckOptions {
   std::string scene;
-  std::string goals;  // empty: the scene only
+  std::vector<std::string> package_path;  // --package-path, in order
+  std::string goals;                      // empty: the scene only
 };
 
 template <typename T, typename Name>
@@ -141,7 +143,7 @@ int planning_robot(const SceneModel& scene) {
 
 int run_check(const CheckOptions& options) {
   const InputScope scope(options.scene, "checking the scene");
-  const Scene scene = load_scene(options.scene);
+  const Scene scene = load_scene(options.scene, scene_load_options(options.package_path));
   std::string text = summary(*scene.model, scene.initial);
   text += start_collisions(scene, options.scene);
   if (!options.goals.empty()) {
@@ -170,6 +172,7 @@ void add_check_command(CLI::App& app, CommandBody& body) {
   CLI::App* command = app.add_subcommand(
       "check", "Validate a scene file and, if given, resolve a goal file's names against it");
   command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
+  add_package_path_option(command, options->package_path);
   command->add_option("GOALS", options->goals, "A goal file (see docs/dsl.md)");
   command->callback([&body, options] { body = [options] { return run_check(*options); }; });
 }

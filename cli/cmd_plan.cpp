@@ -12,6 +12,7 @@
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_file.hpp"
+#include "cli/package_path.hpp"
 #include "cli/plan_events.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
@@ -35,6 +36,7 @@ extern "C" void on_interrupt(int) { interrupted.store(true); }
 
 struct PlanOptions {
   std::string scene;
+  std::vector<std::string> package_path;  // --package-path, in order
   std::string goals;
   std::string goals_name;
   std::string events;
@@ -150,7 +152,8 @@ int run_plan(const PlanOptions& options) {
   simulator_options.seed = options.seed;
   ActionRegistry registry;
   register_builtin_actions(registry);
-  Problem problem = Problem::load(options.scene, registry, simulator_options);
+  Problem problem = Problem::load(options.scene, registry, simulator_options,
+                                  scene_load_options(options.package_path));
   problem.load_goals(options.goals, options.goals_name);
   if (!options.events.empty()) {
     problem.start_from(story_mind(problem, options.scene, options.events));
@@ -213,6 +216,7 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
   CLI::App* command = app.add_subcommand(
       "plan", "Search for actions that meet a goal set, and report the plan (docs/planning.md)");
   command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
+  add_package_path_option(command, options->package_path);
   command->add_option("GOALS", options->goals, "The goal file (see docs/dsl.md)")->required();
   command->add_option("--goals", options->goals_name, "Which goal set of the file")
       ->check(non_empty());

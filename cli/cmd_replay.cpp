@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/package_path.hpp"
 #include "dsl/events.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/replay/replay.hpp"
@@ -14,6 +15,7 @@ namespace {
 
 struct ReplayOptions {
   std::string scene;
+  std::vector<std::string> package_path;  // --package-path, in order
   std::string events;
   std::vector<std::string> asks;
   bool json = false;
@@ -21,7 +23,7 @@ struct ReplayOptions {
 
 int run_replay(const ReplayOptions& options) {
   const InputScope scope(options.events, "replaying the event script");
-  const Scene scene = load_scene(options.scene);
+  const Scene scene = load_scene(options.scene, scene_load_options(options.package_path));
   const EventScript script = load_event_script(options.events);
   std::vector<Question> extra;
   for (std::size_t i = 0; i < options.asks.size(); ++i) {
@@ -59,6 +61,7 @@ void add_replay_command(CLI::App& app, CommandBody& body) {
   CLI::App* command = app.add_subcommand(
       "replay", "Run an event script in a scene and answer its questions (see docs/events.md)");
   command->add_option("SCENE", options->scene, "The scene (see docs/scene.md)")->required();
+  add_package_path_option(command, options->package_path);
   command->add_option("EVENTS", options->events, "The event script (see docs/events.md)")
       ->required();
   command->add_option("--ask", options->asks, "A question asked after the script's events")

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/package_path.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
@@ -20,7 +21,8 @@ namespace {
 
 struct SeeOptions {
   std::string scene;
-  std::string agent;  // empty: every agent
+  std::vector<std::string> package_path;  // --package-path, in order
+  std::string agent;                      // empty: every agent
   bool json = false;
 };
 
@@ -100,7 +102,7 @@ std::string as_text(const nlohmann::json& report) {
 
 int run_see(const SeeOptions& options) {
   const InputScope scope(options.scene, "perceiving the scene");
-  const Scene scene = load_scene(options.scene);
+  const Scene scene = load_scene(options.scene, scene_load_options(options.package_path));
   const SceneModel& model = *scene.model;
   std::vector<int> observers;
   if (options.agent.empty()) {
@@ -138,6 +140,7 @@ void add_see_command(CLI::App& app, CommandBody& body) {
   CLI::App* command =
       app.add_subcommand("see", "Print what each agent (or one) sees in a scene's initial state");
   command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
+  add_package_path_option(command, options->package_path);
   command->add_option("--agent", options->agent, "Only this agent's view")->check(non_empty());
   command->add_flag("--json", options->json, "JSON output (see docs/perception.md)");
   command->callback([&body, options] { body = [options] { return run_see(*options); }; });

@@ -13,6 +13,7 @@
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_file.hpp"
+#include "cli/package_path.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
@@ -28,6 +29,7 @@ namespace {
 
 struct SimulateOptions {
   std::string scene;
+  std::vector<std::string> package_path;  // --package-path, in order
   std::string tree;
   std::string goals;
   std::string goals_name;
@@ -119,7 +121,8 @@ int run_simulate(SimulateOptions options) {
   simulator_options.seed = options.seed;
   ActionRegistry registry;
   register_builtin_actions(registry);
-  Problem problem = Problem::load(options.scene, registry, simulator_options);
+  Problem problem = Problem::load(options.scene, registry, simulator_options,
+                                  scene_load_options(options.package_path));
   MotionPlanner planner(problem.scene().model, options.seed);
   problem.services().provide(&planner);
 
@@ -189,6 +192,7 @@ void add_simulate_command(CLI::App& app, CommandBody& body) {
   CLI::App* command = app.add_subcommand(
       "simulate", "Run a behaviour tree in the hypothetical robot and report how it went");
   command->add_option("SCENE", options->scene, "The scene file (see docs/scene.md)")->required();
+  add_package_path_option(command, options->package_path);
   command->add_option("TREE", options->tree, "The tree: .json or BehaviorTree.CPP v4 .xml")
       ->required();
   CLI::Option* goals =

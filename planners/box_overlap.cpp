@@ -8,6 +8,7 @@ namespace selfsim {
 Vec3 bounding_half_extents(const Shape& shape, double padding) {
   switch (shape.kind) {
     case ShapeKind::kBox:
+    case ShapeKind::kMesh:  // as its bounding box
       return shape.size / 2 + Vec3::Constant(padding);
     case ShapeKind::kCylinder: {
       const double r = shape.radius + padding;

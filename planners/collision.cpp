@@ -12,27 +12,11 @@
 #include "engine/model/bodies.hpp"
 #include "engine/model/robot_model.hpp"
 #include "planners/box_overlap.hpp"
+#include "planners/collision_geometry.hpp"
 #include "planners/collision_pairs.hpp"
 
 namespace selfsim {
 namespace {
-
-using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
-
-Geometry make_geometry(const Shape& shape, double padding) {
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-      return std::make_shared<fcl::Boxd>(shape.size.x() + 2 * padding, shape.size.y() + 2 * padding,
-                                         shape.size.z() + 2 * padding);
-    case ShapeKind::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(shape.radius + padding, shape.length + 2 * padding);
-    case ShapeKind::kSphere:
-      return std::make_shared<fcl::Sphered>(shape.radius + padding);
-    case ShapeKind::kCapsule:
-      return std::make_shared<fcl::Capsuled>(shape.radius + padding, shape.length);
-  }
-  return nullptr;
-}
 
 bool owner_ignored(const std::vector<ShapeOwner>& ignored, const ShapeOwner& owner) {
   for (const ShapeOwner& o : ignored) {
@@ -60,6 +44,8 @@ struct CollisionWorld::Impl {
     Vec3 half = Vec3::Zero();       // of the bounding box, world padding
     Vec3 self_half = Vec3::Zero();  // the same with the self padding
     int link = 0;
+    // Meshes are not grown (collision_geometry.hpp): how near they may not come instead.
+    double margin = 0, self_margin = 0;
     Pose origin = Pose::Identity();  // link from shape
     ShapeOwner owner;
     double radius = 0;                // bounding sphere radius (padded)
@@ -120,13 +106,6 @@ struct CollisionWorld::Impl {
     for (const RobotShape& s : shapes) s.set_pose(link_world[s.link] * s.origin);
   }
 
-  bool exact_hit(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) const {
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(a, b, request, result);
-    return result.isCollision();
-  }
-
   // The arm's fast path: are the moving shapes free of the world and of the robot? Boxes first
   // (axis-aligned, then oriented), FCL's exact test only for the pairs they cannot tell apart.
   bool moving_shapes_free() const {
@@ -135,7 +114,7 @@ struct CollisionWorld::Impl {
       for (const WorldEntry& w : world) {
         if (!overlaps(s.box, w.box) || boxes_apart(s.placed, s.half, w.pose, w.half)) continue;
         s.sync();
-        if (exact_hit(s.object.get(), w.object.get())) return false;
+        if (objects_touch(s.object.get(), w.object.get(), s.margin)) return false;
       }
     }
     for (const auto& [i, k] : moving_pairs) {
@@ -146,7 +125,7 @@ struct CollisionWorld::Impl {
         continue;
       a.sync();
       b.sync();
-      if (exact_hit(a.self(), b.self())) return false;
+      if (objects_touch(a.self(), b.self(), a.self_margin + b.self_margin)) return false;
     }
     return true;
   }
@@ -154,13 +133,10 @@ struct CollisionWorld::Impl {
   // An exact test of two placed shapes, after the cheap rejections: their axis-aligned boxes,
   // then their oriented bounding boxes (half extents `ha`, `hb`).
   bool pair_hits(const fcl::CollisionObjectd* a, const Vec3& ha, const fcl::CollisionObjectd* b,
-                 const Vec3& hb) const {
+                 const Vec3& hb, double margin) const {
     if (!a->getAABB().overlap(b->getAABB())) return false;
     if (boxes_apart(a->getTransform(), ha, b->getTransform(), hb)) return false;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(a, b, request, result);
-    return result.isCollision();
+    return objects_touch(a, b, margin);
   }
 
   std::unique_ptr<fcl::CollisionObjectd> bound;  // around the robot with fixed joints
@@ -180,6 +156,7 @@ struct CollisionWorld::Impl {
     const Impl* impl;
     const fcl::CollisionObjectd* robot_object;
     Vec3 robot_half;
+    double margin;
     const fcl::CollisionObjectd* hit = nullptr;
   };
 
@@ -191,10 +168,7 @@ struct CollisionWorld::Impl {
                     entry.half)) {
       return false;
     }
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(o1, o2, request, result);
-    if (result.isCollision()) hit->hit = other;
+    if (objects_touch(o1, o2, hit->margin)) hit->hit = other;
     return hit->hit != nullptr;  // true stops the traversal
   }
 
@@ -204,7 +178,7 @@ struct CollisionWorld::Impl {
 
   // The world entry the shape touches, or -1.
   int world_hit(const RobotShape& s) const {
-    HitData data{this, s.object.get(), s.half};
+    HitData data{this, s.object.get(), s.half, s.margin};
     manager.collide(s.object.get(), &data, &hit_callback);
     if (!data.hit) return -1;
     return world_index(data.hit);
@@ -220,7 +194,8 @@ struct CollisionWorld::Impl {
     }
     if (!include_self) return std::nullopt;
     for (const auto& [i, j] : only_moving ? moving_pairs : self_pairs) {
-      if (pair_hits(shapes[i].self(), shapes[i].self_half, shapes[j].self(), shapes[j].self_half))
+      if (pair_hits(shapes[i].self(), shapes[i].self_half, shapes[j].self(), shapes[j].self_half,
+                    shapes[i].self_margin + shapes[j].self_margin))
         return Contact{shapes[i].owner, shapes[j].owner,
                        describe(shapes[i].owner) + " touches " + describe(shapes[j].owner)};
     }
@@ -281,6 +256,10 @@ void CollisionWorld::Impl::build(const WorldState& state) {
         r.self_object =
             std::make_unique<fcl::CollisionObjectd>(make_geometry(ls.shape, options.self_padding));
       r.link = static_cast<int>(l);
+      if (ls.shape.kind == ShapeKind::kMesh) {
+        r.margin = options.padding;
+        r.self_margin = options.self_padding;
+      }
       r.origin = ls.origin;
       r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};
       r.radius = bounding_radius(ls.shape) + options.padding;
@@ -356,14 +335,18 @@ double CollisionWorld::min_distance(const Pose2& base, const Eigen::VectorXd& q)
   impl_->place_shapes(base, q);
   double best = std::numeric_limits<double>::infinity();
   fcl::DistanceRequestd request;
-  auto measure = [&](const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b) {
+  auto measure = [&](const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b,
+                     double margin) {
     fcl::DistanceResultd result;
-    best = std::min(best, fcl::distance(a, b, request, result));
+    best = std::min(best, fcl::distance(a, b, request, result) - margin);
   };
   for (const auto& s : impl_->shapes)
-    for (const auto& w : impl_->world) measure(s.object.get(), w.object.get());
-  for (const auto& [i, j] : impl_->self_pairs)
-    measure(impl_->shapes[i].self(), impl_->shapes[j].self());
+    for (const auto& w : impl_->world) measure(s.object.get(), w.object.get(), s.margin);
+  for (const auto& [i, j] : impl_->self_pairs) {
+    const auto& a = impl_->shapes[i];
+    const auto& b = impl_->shapes[j];
+    measure(a.self(), b.self(), a.self_margin + b.self_margin);
+  }
   return best;
 }
 
@@ -405,7 +388,7 @@ bool CollisionWorld::is_valid_base(const Pose2& base) const {
     s.object->setTransform(lift * s.in_base);
     s.object->computeAABB();
     for (int c : m.candidates)
-      if (m.pair_hits(s.object.get(), s.half, m.world[c].object.get(), m.world[c].half))
+      if (m.pair_hits(s.object.get(), s.half, m.world[c].object.get(), m.world[c].half, s.margin))
         return false;
   }
   return true;
@@ -483,10 +466,7 @@ double CollisionWorld::arm_lever() const { return impl_->lever; }
 bool shapes_overlap(const PlacedShape& a, const PlacedShape& b) {
   const fcl::CollisionObjectd oa(make_geometry(a.shape, 0), a.pose);
   const fcl::CollisionObjectd ob(make_geometry(b.shape, 0), b.pose);
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(&oa, &ob, request, result);
-  return result.isCollision();
+  return objects_touch(&oa, &ob, 0);
 }
 
 }  // namespace selfsim

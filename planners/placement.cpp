@@ -8,26 +8,9 @@
 
 #include "dsl/names.hpp"
 #include "engine/model/bodies.hpp"
+#include "planners/collision_geometry.hpp"
 
 namespace selfsim {
-
-namespace {
-
-std::shared_ptr<fcl::CollisionGeometryd> geometry_of(const Shape& shape) {
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-      return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
-    case ShapeKind::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
-    case ShapeKind::kSphere:
-      return std::make_shared<fcl::Sphered>(shape.radius);
-    case ShapeKind::kCapsule:
-      return std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
-  }
-  return nullptr;
-}
-
-}  // namespace
 
 std::optional<std::string> human_body_contact(const SceneModel& scene, const WorldState& world,
                                               int agent) {
@@ -37,9 +20,9 @@ std::optional<std::string> human_body_contact(const SceneModel& scene, const Wor
   std::vector<PlacedShape> body;
   append_agent_shapes(scene, world, agent, body);
   for (const PlacedShape& part : body) {
-    const fcl::CollisionObjectd part_object(geometry_of(part.shape), part.pose);
+    const fcl::CollisionObjectd part_object(make_geometry(part.shape, 0), part.pose);
     for (const StaticBody& wall : scene.bodies) {
-      const fcl::CollisionObjectd wall_object(geometry_of(wall.shape), wall.pose);
+      const fcl::CollisionObjectd wall_object(make_geometry(wall.shape, 0), wall.pose);
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
       fcl::collide(&part_object, &wall_object, request, result);

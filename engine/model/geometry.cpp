@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/model/mesh.hpp"
+
 namespace selfsim {
 
 Pose to_pose(const Pose2& planar, double z) {
@@ -23,6 +25,8 @@ const char* shape_kind_name(ShapeKind kind) {
       return "sphere";
     case ShapeKind::kCapsule:
       return "capsule";
+    case ShapeKind::kMesh:
+      return "mesh";
   }
   return "?";
 }
@@ -54,6 +58,14 @@ Shape Shape::capsule(double radius, double length) {
   return s;
 }
 
+Shape Shape::triangles(std::shared_ptr<const TriangleMesh> mesh) {
+  Shape s;
+  s.kind = ShapeKind::kMesh;
+  s.size = 2 * mesh->half_extents;
+  s.mesh = std::move(mesh);
+  return s;
+}
+
 void Aabb::extend(const Aabb& other) {
   min = min.cwiseMin(other.min);
   max = max.cwiseMax(other.max);
@@ -69,6 +81,7 @@ Aabb bounding_box(const PlacedShape& placed) {
   Vec3 half = Vec3::Zero();
   switch (s.kind) {
     case ShapeKind::kBox:
+    case ShapeKind::kMesh:  // the box around its bounding box
       half = r.cwiseAbs() * (s.size / 2);
       break;
     case ShapeKind::kSphere:
@@ -96,6 +109,7 @@ bool contains(const PlacedShape& placed, const Vec3& point) {
   const Shape& s = placed.shape;
   switch (s.kind) {
     case ShapeKind::kBox:
+    case ShapeKind::kMesh:  // meshes are robot links, never regions or objects: their box
       return (local.cwiseAbs().array() <= (s.size / 2).array()).all();
     case ShapeKind::kSphere:
       return local.norm() <= s.radius;
@@ -118,6 +132,7 @@ double wrap_angle(double radians) {
 double bounding_radius(const Shape& shape) {
   switch (shape.kind) {
     case ShapeKind::kBox:
+    case ShapeKind::kMesh:  // the ball around its bounding box (centred on the origin)
       return shape.size.norm() / 2;
     case ShapeKind::kCylinder:
       // sqrt, not hypot: the sight index computes this for every shape of every frame.
@@ -133,6 +148,7 @@ double bounding_radius(const Shape& shape) {
 double half_height(const Shape& shape) {
   switch (shape.kind) {
     case ShapeKind::kBox:
+    case ShapeKind::kMesh:
       return shape.size.z() / 2;
     case ShapeKind::kCylinder:
       return shape.length / 2;

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace selfsim {
@@ -23,23 +24,31 @@ struct Pose2 {
 /// The 3-D pose of a planar pose lifted to height z.
 Pose to_pose(const Pose2& planar, double z = 0);
 
-/// The kinds of primitive; cylinders and capsules have their axis along local z.
-enum class ShapeKind { kBox, kCylinder, kSphere, kCapsule };
+/// The kinds of shape; cylinders and capsules have their axis along local z. A mesh is a robot
+/// link's triangles (engine/model/mesh.hpp), centred on its bounding box.
+enum class ShapeKind { kBox, kCylinder, kSphere, kCapsule, kMesh };
 
-/// Name of a shape kind as written in scene files ("box", "cylinder", "sphere", "capsule").
+struct TriangleMesh;
+
+/// Name of a shape kind as written in scene files ("box", "cylinder", "sphere", "capsule") and
+/// traces ("mesh").
 const char* shape_kind_name(ShapeKind kind);
 
-/// A primitive in its own frame, centred at the origin.
+/// A primitive (or a mesh) in its own frame, centred at the origin.
 struct Shape {
   ShapeKind kind = ShapeKind::kBox;
-  Vec3 size = Vec3::Zero();  ///< box: full extents along x, y, z
+  Vec3 size = Vec3::Zero();  ///< box: full extents along x, y, z; mesh: its bounding box's
   double radius = 0;         ///< cylinder, sphere, capsule
   double length = 0;         ///< cylinder, capsule: length of the axis (capsule: without caps)
+  /// Mesh: the triangles, shared by every copy of the shape (never copied per frame).
+  std::shared_ptr<const TriangleMesh> mesh;
 
   static Shape box(double sx, double sy, double sz);
   static Shape cylinder(double radius, double length);
   static Shape sphere(double radius);
   static Shape capsule(double radius, double length);
+  /// A mesh shape: `mesh`'s triangles, whose bounding box is centred on the origin.
+  static Shape triangles(std::shared_ptr<const TriangleMesh> mesh);
 };
 
 /// Radius of the smallest ball about a shape's origin that contains the shape.

@@ -8,10 +8,11 @@
 namespace selfsim {
 
 std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdf_path,
-                                                   const std::string& sidecar_path) {
+                                                   const std::string& sidecar_path,
+                                                   const RobotLoadOptions& options) {
   auto model = std::make_shared<RobotModel>();
-  read_urdf(*model, urdf_path);
-  read_sidecar(*model, sidecar_path);
+  read_urdf(*model, urdf_path, options.packages);
+  read_sidecar(*model, sidecar_path, urdf_path, options);
   return model;
 }
 

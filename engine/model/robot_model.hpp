@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/model/geometry.hpp"
+#include "engine/model/packages.hpp"
 
 namespace selfsim {
 
@@ -16,7 +17,14 @@ namespace selfsim {
 /// first element past the cap).
 inline constexpr int kMaxRobotLinks = 10000;
 
-/// A collision primitive attached to a link.
+/// How a robot's files are found: the packages its URDF's `package://` URIs name, and its SRDF.
+struct RobotLoadOptions {
+  PackagePath packages;
+  /// The SRDF to read; "" for the sidecar's `srdf`, else ROBOT.srdf beside ROBOT.urdf if there.
+  std::string srdf;
+};
+
+/// A collision shape attached to a link: a primitive, or a mesh (Shape::mesh).
 struct LinkShape {
   Shape shape;
   Pose origin = Pose::Identity();  ///< link from shape
@@ -71,9 +79,11 @@ struct RobotEyes {
 /// The robot's kinematic and collision model. Constant once loaded; shared as shared_ptr<const>.
 class RobotModel {
  public:
-  /// Reads a URDF (through urdfdom) and its sidecar JSON; throws InputError with the place.
+  /// Reads a URDF (through urdfdom, meshes through Assimp), its SRDF when it has one (tinyxml2)
+  /// and its sidecar JSON; throws InputError with the place.
   static std::shared_ptr<const RobotModel> load(const std::string& urdf_path,
-                                                const std::string& sidecar_path);
+                                                const std::string& sidecar_path,
+                                                const RobotLoadOptions& options = {});
 
   const std::string& name() const { return name_; }
   const std::vector<RobotLink>& links() const { return links_; }
@@ -94,7 +104,10 @@ class RobotModel {
   std::vector<std::string> hand_names() const;
   /// The moving joints' names in joint-vector order.
   std::vector<std::string> moving_joint_names() const;
-  /// Link pairs that never collide with each other (adjacent links and the sidecar's list).
+  /// The SRDF read with the robot ("" when none was).
+  const std::string& srdf_path() const { return srdf_path_; }
+  /// Link pairs that never collide with each other (adjacent links, the SRDF's disabled
+  /// collisions and the sidecar's list).
   const std::vector<std::pair<int, int>>& allowed_collisions() const { return allowed_; }
 
   // Filled by the loader (and by tests that build a model by hand).
@@ -105,6 +118,7 @@ class RobotModel {
   std::vector<RobotHand> hands_;
   std::vector<RobotPosture> postures_;
   std::vector<std::pair<int, int>> allowed_;
+  std::string srdf_path_;
   RobotEyes eyes_;
   int dof_ = 0;
   Eigen::VectorXd home_;

@@ -6,6 +6,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -16,7 +17,9 @@
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
+#include "dsl/names.hpp"
 #include "engine/model/json_input.hpp"
+#include "engine/model/mesh_file.hpp"
 
 namespace selfsim {
 
@@ -271,8 +274,67 @@ double checked_length(double value, const std::string& path, const std::string& 
   return value;
 }
 
+// The meshes of one URDF: each file (at one scale) read once and shared by the links naming it,
+// and the triangles read so far against the robot's budget.
+struct MeshReading {
+  const PackagePath& packages;
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>> read;
+  int triangles = 0;
+};
+
+// The line of a mesh element that names `filename`, else the line of its link.
+int mesh_line(const std::string& text, const std::string& filename, const std::string& link) {
+  for (const char* quote : {"\"", "'"}) {
+    const int line = line_of(text, std::string("filename=") + quote + filename + quote);
+    if (line > 0) return line;
+  }
+  return line_of(text, "<link name=\"" + link + "\"");
+}
+
+Shape read_mesh(const urdf::Mesh& mesh, const std::string& link, const std::string& path,
+                const std::string& text, MeshReading& meshes) {
+  const auto fail = [&](const std::string& message) {
+    Diagnostic diagnostic;
+    diagnostic.place.file = path;
+    diagnostic.place.line = mesh_line(text, mesh.filename, link);
+    diagnostic.message = "link " + selfsim::quoted(link) + ": mesh " +
+                         selfsim::quoted(mesh.filename) + ": " + message;
+    throw InputError(diagnostic);
+  };
+  const Vec3 scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+  if (!(scale.minCoeff() > 0 && scale.maxCoeff() <= 1000)) {
+    fail("the scale must be above 0 and at most 1000 on every axis, got " +
+         format_number(scale.x()) + " " + format_number(scale.y()) + " " +
+         format_number(scale.z()));
+  }
+  std::string file;
+  try {
+    file = resolve_resource(mesh.filename, path, meshes.packages);
+  } catch (const std::runtime_error& error) {
+    fail(error.what());
+  }
+  const auto key = std::make_pair(file, std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+  auto found = meshes.read.find(key);
+  if (found == meshes.read.end()) {
+    const int left = kMaxRobotTriangles - meshes.triangles;
+    if (left <= 0) {
+      fail("the robot's meshes have more than " + std::to_string(kMaxRobotTriangles) +
+           " triangles together (docs/scene.md)");
+    }
+    std::shared_ptr<const TriangleMesh> read;
+    try {
+      read = read_mesh_file(file, mesh.filename, scale, std::min(kMaxMeshTriangles, left));
+    } catch (const std::runtime_error& error) {
+      fail(std::string("cannot read ") + selfsim::quoted(file) + ": " + error.what());
+    }
+    meshes.triangles += int(read->triangles.size());
+    found = meshes.read.emplace(key, std::move(read)).first;
+  }
+  return Shape::triangles(found->second);
+}
+
 LinkShape to_link_shape(const urdf::Collision& collision, const std::string& link,
-                        const std::string& path, const std::string& text) {
+                        const std::string& path, const std::string& text, MeshReading& meshes) {
   LinkShape out;
   const urdf::Geometry* geometry = collision.geometry.get();
   const std::string needle = "<link name=\"" + link + "\"";
@@ -300,10 +362,12 @@ LinkShape to_link_shape(const urdf::Collision& collision, const std::string& lin
       out.shape = Shape::sphere(
           length(static_cast<const urdf::Sphere&>(*geometry).radius, "sphere radius"));
       break;
-    case urdf::Geometry::MESH:
-      fail_urdf(path, text, needle,
-                "link \"" + link +
-                    "\": mesh collision geometry is not supported (use box, cylinder or sphere)");
+    case urdf::Geometry::MESH: {
+      out.shape = read_mesh(static_cast<const urdf::Mesh&>(*geometry), link, path, text, meshes);
+      // The shape's frame is the mesh's bounding box centre: the file's origin is at `offset`.
+      out.origin = out.origin * Eigen::Translation3d(-out.shape.mesh->offset);
+      break;
+    }
   }
   return out;
 }
@@ -353,23 +417,25 @@ void add_adjacent_pairs(RobotModel& model) {
 
 // Reads the URDF into the model's links and joints, parents first (depth first from the root,
 // children in urdfdom's order, which is by joint name).
-void read_urdf(RobotModel& model, const std::string& path) {
+void read_urdf(RobotModel& model, const std::string& path, const PackagePath& packages) {
   const std::string text = read_input_file(path, "the URDF file");
   require_utf8(text, path);
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf_text(path, text);
   model.name_ = urdf_model->getName();
   std::vector<urdf::LinkConstSharedPtr> stack = {urdf_model->getRoot()};
   std::map<std::string, int> link_index;
+  MeshReading meshes{packages, {}, 0};
   while (!stack.empty()) {
     const urdf::LinkConstSharedPtr link = stack.back();
     stack.pop_back();
     RobotLink out;
     out.name = link->name;
     for (const auto& collision : link->collision_array) {
-      if (collision) out.shapes.push_back(to_link_shape(*collision, link->name, path, text));
+      if (collision)
+        out.shapes.push_back(to_link_shape(*collision, link->name, path, text, meshes));
     }
     if (out.shapes.empty() && link->collision) {
-      out.shapes.push_back(to_link_shape(*link->collision, link->name, path, text));
+      out.shapes.push_back(to_link_shape(*link->collision, link->name, path, text, meshes));
     }
     const int index = static_cast<int>(model.links_.size());
     link_index[link->name] = index;

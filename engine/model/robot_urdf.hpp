@@ -8,7 +8,8 @@
 namespace selfsim {
 
 /// Fills `model`'s links, joints (parents first), shapes and adjacent-link collision pairs from
-/// the URDF at `path`; throws InputError with the line on any problem.
-void read_urdf(RobotModel& model, const std::string& path);
+/// the URDF at `path`, its collision meshes found through `packages`; throws InputError with the
+/// line on any problem.
+void read_urdf(RobotModel& model, const std::string& path, const PackagePath& packages = {});
 
 }  // namespace selfsim

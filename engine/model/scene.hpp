@@ -118,8 +118,13 @@ NameTable name_table(const SceneModel& scene);
 /// The most minds a scene's mind tree may hold (every agent modelled to `mind_depth`).
 inline constexpr int kMaxMinds = 10000;
 
-/// Reads a scene JSON file (and the robots' URDFs it names, relative to the file);
-/// throws InputError with line/column or JSON pointer on any problem.
-Scene load_scene(const std::string& path);
+/// How a scene's robots find their files: the packages their URDFs' `package://` URIs name.
+struct SceneLoadOptions {
+  PackagePath packages;
+};
+
+/// Reads a scene JSON file (and the robots' URDFs it names, relative to the file, with their
+/// meshes and SRDFs); throws InputError with line/column or JSON pointer on any problem.
+Scene load_scene(const std::string& path, const SceneLoadOptions& options = {});
 
 }  // namespace selfsim

@@ -46,7 +46,9 @@ void SceneLoader::load_robot(const JsonValue& item, AgentModel& agent, AgentStat
                  std::filesystem::path(paths[i]).lexically_normal().string() + "): " + problem);
     }
   }
-  agent.robot = RobotModel::load(paths[0], paths[1]);
+  RobotLoadOptions robot_options;
+  robot_options.packages = options.packages;
+  agent.robot = RobotModel::load(paths[0], paths[1], robot_options);
   const RobotModel& robot = *agent.robot;
   agent.hands = static_cast<int>(robot.hands().size());
   agent.fov_horizontal_deg = robot.eyes().fov_horizontal_deg;

@@ -185,14 +185,14 @@ void SceneLoader::load_objects(const JsonValue& list) {
   }
 }
 
-Scene load_scene(const std::string& path) {
+Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
   const JsonDocument document = read_json_file(path, "the scene file");
   const JsonValue root = json_root(document);
   root.allow_only(
       {"$schema", "name", "description", "settings", "bodies", "regions", "objects", "agents"});
   auto scene = std::make_shared<SceneModel>();
   Scene out;
-  SceneLoader loader{document, *scene, out.initial, {}, {}};
+  SceneLoader loader{document, *scene, out.initial, {}, {}, options};
   scene->path = path;
   scene->name = root.has("name") ? root.at("name").as_string() : stem_of(path);
   if (root.has("description")) root.at("description").as_string();

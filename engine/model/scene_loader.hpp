@@ -39,6 +39,8 @@ struct SceneLoader {
     JsonValue hand;
   };
   std::vector<PendingHold> holds;
+  /// How the robots' files are found (packages).
+  SceneLoadOptions options;
 
   /// The "settings" section; a root agent is only named here and resolved after the agents.
   void load_settings(const JsonValue& settings, std::string& root_agent_name,

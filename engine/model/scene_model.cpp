@@ -12,6 +12,7 @@ double region_volume(const Region& region) {
 
   switch (shape.kind) {
     case ShapeKind::kBox:
+    case ShapeKind::kMesh:  // as its bounding box
       return shape.size.prod();
     case ShapeKind::kSphere:
       return 4.0 / 3.0 * M_PI * std::pow(shape.radius, 3);

@@ -7,6 +7,8 @@
 #include <limits>
 #include <numeric>
 
+#include "engine/sight/mesh_sight.hpp"
+
 namespace selfsim {
 
 namespace {
@@ -118,7 +120,8 @@ SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shap
     prepared.kind = placed.shape.kind;
     prepared.owner = placed.owner;
     prepared.ball_radius = bounding_radius(placed.shape);
-    prepared.half = placed.shape.kind == ShapeKind::kBox
+    prepared.mesh = placed.shape.mesh.get();
+    prepared.half = placed.shape.kind == ShapeKind::kBox || placed.shape.kind == ShapeKind::kMesh
                         ? Vec3(placed.shape.size / 2)
                         : Vec3(placed.shape.radius, placed.shape.radius, placed.shape.length / 2);
     prepared_.push_back(prepared);
@@ -158,6 +161,8 @@ bool SightIndex::blocks(const Prepared& shape, const Vec3& from, const Vec3& ori
       return segment_enters_ball(origin, direction, cap, shape.half.x()) ||
              segment_enters_ball(origin, direction, -cap, shape.half.x());
     }
+    case ShapeKind::kMesh:
+      return segment_crosses_mesh(*shape.mesh, origin, direction);
     case ShapeKind::kSphere:
       break;
   }

@@ -76,7 +76,8 @@ class SightFan {
 
 /// The shapes of one world, prepared for fast segment queries (built once per world and frame).
 /// A shape blocks a line when the segment passes through its interior: touching its surface
-/// (a grazing line, or a point lying on it) does not block.
+/// (a grazing line, or a point lying on it) does not block. A mesh blocks a line that crosses
+/// one of its triangles (engine/sight/mesh_sight.hpp).
 class SightIndex {
  public:
   SightIndex() = default;
@@ -124,6 +125,7 @@ class SightIndex {
     Vec3 high;
     ShapeKind kind = ShapeKind::kBox;
     ShapeOwner owner;
+    const TriangleMesh* mesh = nullptr;  ///< meshes: the triangles (the shape keeps them alive)
   };
   bool blocks(const Prepared& shape, const Vec3& from, const Vec3& delta) const;
   /// `blocks` with `from` already in the shape's frame (`origin`; spheres use `from`).

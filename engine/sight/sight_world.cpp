@@ -29,7 +29,8 @@ double surface_distance(const Shape& shape, const Vec3& u) {
   const double across = std::sqrt(u.x() * u.x() + u.y() * u.y());
   const double half_length = shape.length / 2;
   switch (shape.kind) {
-    case ShapeKind::kBox: {
+    case ShapeKind::kBox:
+    case ShapeKind::kMesh: {  // as its bounding box
       double distance = kHuge;
       for (int axis = 0; axis < 3; ++axis) {
         if (u[axis] != 0) distance = std::min(distance, shape.size[axis] / 2 / std::abs(u[axis]));

@@ -45,8 +45,8 @@ Problem::Problem(Scene scene, const ActionRegistry& registry, SimulatorOptions o
 }
 
 Problem Problem::load(const std::string& scene_file, const ActionRegistry& registry,
-                      SimulatorOptions options) {
-  return Problem(load_scene(scene_file), registry, options, scene_file);
+                      SimulatorOptions options, const SceneLoadOptions& load) {
+  return Problem(load_scene(scene_file, load), registry, options, scene_file);
 }
 
 void Problem::load_goals(const std::string& path, const std::string& name) {

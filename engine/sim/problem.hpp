@@ -27,9 +27,10 @@ class Problem {
   /// has no robot. `registry` must outlive the problem.
   Problem(Scene scene, const ActionRegistry& registry, SimulatorOptions options = {},
           std::string scene_file = "");
-  /// Loads the scene file (InputError with the place on any problem) as the constructor does.
+  /// Loads the scene file (InputError with the place on any problem) as the constructor does;
+  /// `load` says where its robots' packages are.
   static Problem load(const std::string& scene_file, const ActionRegistry& registry,
-                      SimulatorOptions options = {});
+                      SimulatorOptions options = {}, const SceneLoadOptions& load = {});
 
   /// Follows goal set `name` of the goal file at `path` ("": the file's only set). Throws
   /// InputError with the place for a bad file, a name the scene lacks, or a set not there.

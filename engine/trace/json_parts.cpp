@@ -3,6 +3,8 @@
 
 #include <Eigen/Geometry>
 
+#include "engine/model/mesh.hpp"
+
 namespace selfsim {
 
 using nlohmann::ordered_json;
@@ -73,6 +75,17 @@ ordered_json shape_json(const SceneModel& scene, const PlacedShape& placed) {
       out["radius"] = placed.shape.radius;
       out["length"] = placed.shape.length;
       break;
+    case ShapeKind::kMesh: {
+      // The bounding box, and how to place the file's vertices in the shape's frame.
+      const TriangleMesh& mesh = *placed.shape.mesh;
+      out["size"] = ordered_json::array(
+          {placed.shape.size.x(), placed.shape.size.y(), placed.shape.size.z()});
+      out["mesh"] = mesh.source;
+      out["scale"] = ordered_json::array({mesh.scale.x(), mesh.scale.y(), mesh.scale.z()});
+      out["offset"] = ordered_json::array({mesh.offset.x(), mesh.offset.y(), mesh.offset.z()});
+      out["triangles"] = mesh.triangles.size();
+      break;
+    }
   }
   out["position"] = position_json(placed.pose);
   out["rotation"] = rotation_json(placed.pose);
