@@ -40,6 +40,9 @@ struct CollisionWorld::Impl {
   struct RobotShape {
     std::unique_ptr<fcl::CollisionObjectd> object;       // grown by the world padding
     std::unique_ptr<fcl::CollisionObjectd> self_object;  // grown by the self padding, if other
+    // A padded mesh's box (half extents `half`), which asks the broadphase for what may come
+    // within the margin: the mesh's own box is not grown.
+    std::unique_ptr<fcl::CollisionObjectd> proxy;
     fcl::CollisionObjectd* self() const { return self_object ? self_object.get() : object.get(); }
     Vec3 half = Vec3::Zero();       // of the bounding box, world padding
     Vec3 self_half = Vec3::Zero();  // the same with the self padding
@@ -67,6 +70,10 @@ struct CollisionWorld::Impl {
       synced = true;
       object->setTransform(placed);
       object->computeAABB();
+      if (proxy) {
+        proxy->setTransform(placed);
+        proxy->computeAABB();
+      }
       if (!self_object) return;
       self_object->setTransform(placed);
       self_object->computeAABB();
@@ -134,7 +141,8 @@ struct CollisionWorld::Impl {
   // then their oriented bounding boxes (half extents `ha`, `hb`).
   bool pair_hits(const fcl::CollisionObjectd* a, const Vec3& ha, const fcl::CollisionObjectd* b,
                  const Vec3& hb, double margin) const {
-    if (!a->getAABB().overlap(b->getAABB())) return false;
+    // FCL's boxes are not grown by a mesh's margin; the oriented boxes below are.
+    if (margin == 0 && !a->getAABB().overlap(b->getAABB())) return false;
     if (boxes_apart(a->getTransform(), ha, b->getTransform(), hb)) return false;
     return objects_touch(a, b, margin);
   }
@@ -178,6 +186,15 @@ struct CollisionWorld::Impl {
 
   // The world entry the shape touches, or -1.
   int world_hit(const RobotShape& s) const {
+    if (s.proxy) {
+      candidates.clear();
+      manager.collide(s.proxy.get(), &candidates, &candidate_callback);
+      for (int c : candidates) {
+        if (pair_hits(s.object.get(), s.half, world[c].object.get(), world[c].half, s.margin))
+          return c;
+      }
+      return -1;
+    }
     HitData data{this, s.object.get(), s.half, s.margin};
     manager.collide(s.object.get(), &data, &hit_callback);
     if (!data.hit) return -1;
@@ -259,6 +276,12 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       if (ls.shape.kind == ShapeKind::kMesh) {
         r.margin = options.padding;
         r.self_margin = options.self_padding;
+        const Vec3 side = 2 * bounding_half_extents(ls.shape, options.padding);
+        if (r.margin > 0) {
+          r.proxy = std::make_unique<fcl::CollisionObjectd>(
+              std::make_shared<fcl::Boxd>(side.x(), side.y(), side.z()));
+          r.proxy->setUserData(nullptr);
+        }
       }
       r.origin = ls.origin;
       r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};

@@ -315,9 +315,10 @@ const std::vector<BadRobot> kBadRobots = {
          "name\n"
          "    <inertial><origin xyz=\"0 0 0.05\"/><mass value=\"0.5\"/><inertia\n" +
          std::string(58, ' ') + "^"},
-    {"mesh collision geometry is rejected with its line", kBadDir + "robot_mesh.urdf", kSidecar,
-     kBadDir + "robot_mesh.urdf:11: error: link \"hand_link\": mesh collision geometry is not "
-               "supported (use box, cylinder or sphere)"},
+    {"a collision mesh that is not there is an error at the mesh's line naming the file",
+     kBadDir + "robot_mesh.urdf", kSidecar,
+     kBadDir + "robot_mesh.urdf:12: error: link `hand_link`: mesh `hand.stl`: cannot read `" +
+         kBadDir + "hand.stl`: no such file"},
     {"floating joints are rejected with their line", kBadDir + "robot_floating.urdf", kSidecar,
      kBadDir + "robot_floating.urdf:5: error: joint \"world_joint\": only revolute, continuous, "
                "prismatic and fixed joints are supported (the base's planar pose is the agent's "

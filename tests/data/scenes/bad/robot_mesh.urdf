@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- A robot whose hand collides by a mesh: not supported (primitives only). -->
+<!-- A robot whose hand collides by a mesh file that is not there. -->
 <robot name="mesh_robot">
   <link name="base_link">
     <collision><geometry><box size="0.5 0.5 0.2"/></geometry></collision>
