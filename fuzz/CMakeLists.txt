@@ -14,7 +14,7 @@ target_include_directories(fuzz_dsl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fuzz_dsl PUBLIC nlohmann_json::nlohmann_json)
 add_library(fuzz_engine OBJECT ${engine_sources})
 target_link_libraries(fuzz_engine PUBLIC fuzz_dsl Eigen3::Eigen fcl urdfdom::urdfdom_model
-  tinyxml2::tinyxml2)
+  tinyxml2::tinyxml2 assimp::assimp)
 foreach(library fuzz_dsl fuzz_engine)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${SELFSIM_WARNINGS})
 endforeach()

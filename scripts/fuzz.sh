@@ -33,7 +33,7 @@ for target in "${targets[@]}"; do
       dict=fuzz/scene.dict; max_len=8192; timeout=20 ;;
     tree) seeds=(examples/*/trees/*.json examples/*/trees/*.xml tests/data/trees/*)
       dict=fuzz/tree.dict; max_len=8192; timeout=20 ;;
-    urdf) seeds=(robots/*/*.urdf tests/data/scenes/bad/*.urdf); dict=fuzz/urdf.dict
+    urdf) seeds=(robots/*/*.urdf tests/data/robots/*/urdf/*.urdf tests/data/scenes/bad/*.urdf); dict=fuzz/urdf.dict
       max_len=8192; timeout=20 ;;
     *) echo "fuzz: unknown target '$target' (goal_parser, event_script, scene, tree, urdf)" >&2
       exit 2 ;;
