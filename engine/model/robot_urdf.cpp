@@ -282,13 +282,11 @@ struct MeshReading {
   int triangles = 0;
 };
 
-// The line of a mesh element that names `filename`, else the line of its link.
+// The line of the mesh element naming `filename` (either quote), else the line of its link.
 int mesh_line(const std::string& text, const std::string& filename, const std::string& link) {
-  for (const char* quote : {"\"", "'"}) {
-    const int line = line_of(text, std::string("filename=") + quote + filename + quote);
-    if (line > 0) return line;
-  }
-  return line_of(text, "<link name=\"" + link + "\"");
+  const int line = std::max(line_of(text, "filename=\"" + filename + "\""),
+                            line_of(text, "filename='" + filename + "'"));
+  return line > 0 ? line : line_of(text, "<link name=\"" + link + "\"");
 }
 
 Shape read_mesh(const urdf::Mesh& mesh, const std::string& link, const std::string& path,
