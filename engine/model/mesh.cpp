@@ -80,7 +80,7 @@ std::shared_ptr<TriangleMesh> TriangleMesh::build(std::vector<Vec3> vertices,
   if (!triangles.empty()) {
     const Vec3 centre = (low + high) / 2;
     for (Vec3& vertex : vertices) vertex -= centre;
-    mesh->offset = -centre;
+    mesh->offset = Vec3::Zero() - centre;  // not -centre: no -0 in traces
     mesh->half_extents = (high - low) / 2;
   }
   Builder builder{vertices, triangles, {}, {}, {}};
