@@ -34,7 +34,7 @@ for target in "${targets[@]}"; do
     tree) seeds=(examples/*/trees/*.json examples/*/trees/*.xml tests/data/trees/*.json
       tests/data/trees/*.xml tests/data/trees/*/*.xml)
       dict=fuzz/tree.dict; max_len=8192; timeout=20 ;;
-    urdf) seeds=(robots/*/*.urdf tests/data/scenes/bad/*.urdf); dict=fuzz/urdf.dict
+    urdf) seeds=(robots/*/*.urdf tests/data/robots/*/urdf/*.urdf tests/data/scenes/bad/*.urdf); dict=fuzz/urdf.dict
       max_len=8192; timeout=20 ;;
     *) echo "fuzz: unknown target '$target' (goal_parser, event_script, scene, tree, urdf)" >&2
       exit 2 ;;
