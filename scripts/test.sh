@@ -35,6 +35,6 @@ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j2 -L unit -E "scenario:"
 
 echo "== fuzzing: the goal parser, then event scripts, scenes, behaviour trees and URDF robots"
-scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-60}" goal_parser
-# 22 s each: the four together take the 90 s that three of 30 took.
-scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-22}" event_script scene tree urdf
+scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-40}" goal_parser
+# 15 s each (a minute for the four), so that CI keeps within its time with the browser test.
+scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-15}" event_script scene tree urdf

@@ -94,6 +94,19 @@ function versionTwo(original) {
   };
   return copy;
 }
+// A version 1 trace of the same run (as written before version 2): without the version 2 fields.
+function versionOne(original) {
+  const copy = structuredClone(original);
+  copy.version = 1;
+  for (const key of ['kind', 'goals_declared', 'search', 'regions', 'goals']) delete copy[key];
+  copy.frames.forEach((frame) => {
+    delete frame.sight_lines;
+    delete frame.eyes;
+  });
+  return copy;
+}
+const trace1Path = path.join(work, 'decoy.v1.trace.json');
+writeFileSync(trace1Path, JSON.stringify(versionOne(trace)));
 const trace2Path = path.join(work, 'decoy.v2.trace.json');
 const trace2 = versionTwo(trace);
 writeFileSync(trace2Path, JSON.stringify(trace2));
@@ -104,6 +117,7 @@ function view(input, out) {
 }
 const page1 = view(tracePath, path.join(work, 'decoy-view'));
 const page2 = view(trace2Path, path.join(work, 'decoy-v2-view'));
+const pageOne = view(trace1Path, path.join(work, 'decoy-v1-view'));
 
 // Pixels near the cylinder's colour (red, lit or in shade) inside a box of the screenshot.
 function countLike(image, box, colour) {
@@ -192,7 +206,13 @@ try {
   check(reveal.count >= 30, `the reveal camera shows the cylinder (${reveal.count} of its pixels)`);
   check(eyes.count <= 3, `the human's eyes do not (${eyes.count} of its pixels where it is)`);
 
-  check(await page.isHidden('#search'), 'version 1: no search in the trace, no search panel');
+  if (trace.version < 2) {
+    check(await page.isHidden('#search'), 'version 1: no search in the trace, no search panel');
+  } else {
+    await page.goto(pathToFileURL(pageOne).href);
+    await page.waitForSelector('body[data-ready=true]', { timeout: 20000 });
+    check(await page.isHidden('#search'), 'version 1: no search in the trace, no search panel');
+  }
 
   await page.goto(pathToFileURL(page2).href);
   await page.waitForSelector('body[data-ready=true]', { timeout: 20000 });
