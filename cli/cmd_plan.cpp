@@ -291,21 +291,9 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
       ->add_option("--bt-xml", options->bt_xml,
                    "Write the plan's tree here as BehaviorTree.CPP v4 XML")
       ->check(non_empty());
-  command
-      ->add_option("--plugin", options->plugins,
-                   "Load actions from this shared library (repeatable; docs/actions.md)")
-      ->check(non_empty())
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  command
-      ->add_option("--trace", options->trace,
-                   "Write the plan's frames and the search's sequences here (docs/trace.md)")
-      ->check(non_empty());
-  command
-      ->add_option("--trace-shapes-every", options->trace_shapes_every,
-                   "Shapes in the trace only every N frames (default 1: every frame)")
-      ->check(decimal())
-      ->check(CLI::Range(1LL, 1000000000LL));
+  add_plugin_option(command, options->plugins);
+  add_trace_options(command, options->trace, options->trace_shapes_every,
+                    "Write the plan's frames and the search's sequences here");
   command->callback([&body, options] { body = [options] { return run_plan(*options); }; });
 }
 

@@ -100,15 +100,8 @@ void add_replay_command(CLI::App& app, CommandBody& body) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command->add_flag("--json", options->json, "Print a JSON list of {question, answer}");
-  command
-      ->add_option("--trace", options->trace,
-                   "Write the observer's frames, with what every mind sees, here (docs/trace.md)")
-      ->check(non_empty());
-  command
-      ->add_option("--trace-shapes-every", options->trace_shapes_every,
-                   "Shapes in the trace only every N frames (default 1: every frame)")
-      ->check(decimal())
-      ->check(CLI::Range(1LL, 1000000000LL));
+  add_trace_options(command, options->trace, options->trace_shapes_every,
+                    "Write the observer's frames, with what every mind sees, here");
   command->callback([&body, options] { body = [options] { return run_replay(*options); }; });
 }
 

@@ -209,19 +209,9 @@ void add_simulate_command(CLI::App& app, CommandBody& body) {
       ->check(non_empty())
       ->needs(goals);
   command->add_flag("--json", options->json, "Print the report as JSON (docs/simulator.md)");
-  command
-      ->add_option("--plugin", options->plugins,
-                   "Load actions from this shared library (repeatable; docs/actions.md)")
-      ->check(non_empty())
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  command->add_option("--trace", options->trace, "Write every frame to this file (docs/trace.md)")
-      ->check(non_empty());
-  command
-      ->add_option("--trace-shapes-every", options->trace_shapes_every,
-                   "Shapes in the trace only every N frames (default 1: every frame)")
-      ->check(decimal())
-      ->check(CLI::Range(1LL, 1000000000LL));
+  add_plugin_option(command, options->plugins);
+  add_trace_options(command, options->trace, options->trace_shapes_every,
+                    "Write every frame to this file");
   command->add_option("--seed", options->seed, "Seed of the motion planner and actions")
       ->check(CLI::Validator(
           [](std::string& value) {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
@@ -59,6 +60,28 @@ inline CLI::Validator decimal() {
         return problem.empty() ? std::string() : problem + ", got " + selfsim::quoted(value);
       },
       "", "DECIMAL");
+}
+
+/// `--trace FILE` (`what` says what it holds) and `--trace-shapes-every N`, on every command that
+/// writes a trace (docs/trace.md).
+inline void add_trace_options(CLI::App* command, std::string& trace, long long& shapes_every,
+                              const std::string& what) {
+  command->add_option("--trace", trace, what + " (docs/trace.md)")->check(non_empty());
+  command
+      ->add_option("--trace-shapes-every", shapes_every,
+                   "Shapes in the trace only every N frames (default 1: every frame)")
+      ->check(decimal())
+      ->check(CLI::Range(1LL, 1000000000LL));
+}
+
+/// `--plugin LIB.so`, repeatable: actions from shared libraries (docs/actions.md, "Plugins").
+inline void add_plugin_option(CLI::App* command, std::vector<std::string>& plugins) {
+  command
+      ->add_option("--plugin", plugins,
+                   "Load actions from this shared library (repeatable; docs/actions.md)")
+      ->check(non_empty())
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 }  // namespace selfsim::cli

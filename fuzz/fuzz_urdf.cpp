@@ -39,8 +39,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     selfsim::forward_kinematics(model, selfsim::Pose2{}, q, links);
   }
   try {
-    selfsim::read_sidecar(model,
-                          SELFSIM_SOURCE_DIR "/robots/mobile_manipulator/robot.sidecar.json");
+    // The URDF read is `path` (no SRDF stands beside it), with the shipped robot's sidecar.
+    selfsim::read_sidecar(model, SELFSIM_SOURCE_DIR "/robots/mobile_manipulator/robot.sidecar.json",
+                          path);
   } catch (const selfsim::InputError&) {
     // a URDF unlike the shipped robot's does not fit its sidecar
   }

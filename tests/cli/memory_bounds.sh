@@ -42,6 +42,10 @@ peaks = {}
 for frames in (300, 1500):
     peaks[frames] = peak_rss(["simulate", f"{game}/scene.json", f"{tmp}/wait.json",
                               "--max-frames", str(frames), "--trace", f"{tmp}/trace.json"])
+    if frames == 300:  # the streamed trace is a valid one (docs/trace.schema.json)
+        valid = subprocess.run(["python3", "tests/tools/validate_trace.py", ".", f"{tmp}/trace.json"],
+                               stdout=subprocess.DEVNULL)
+        check(valid.returncode == 0, "trace: the streamed trace of 300 frames is valid")
 growth = peaks[1500] - peaks[300]
 size = os.path.getsize(f"{tmp}/trace.json")
 check(growth < 10e6, f"trace: 1,200 more frames ({size // 1500} bytes each in the file) took "

@@ -80,6 +80,9 @@ for writer in "${writers[@]}"; do
   [ "$(cat "$tmp/out")" != old ] || fail "$what: the old file was not replaced"
   [ "$(stat -c %a "$tmp/out")" = 640 ] || fail "$what: the permissions changed to $(stat -c %a "$tmp/out")"
   no_temporaries "$tmp" "$what"
+  if [ "${writer##*--}" = "trace OUT" ]; then  # what was written is a valid trace
+    python3 tests/tools/validate_trace.py . "$tmp/out" > /dev/null || fail "$what: not a valid trace"
+  fi
 done
 
 # Interrupted while the trace is written: no trace, no temporary; an old trace stays as it was.

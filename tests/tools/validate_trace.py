@@ -7,9 +7,9 @@ import sys
 
 try:
     import jsonschema
-except ImportError:  # python3-jsonschema comes from scripts/setup.sh
-    print("skipped: python3 jsonschema is not installed")
-    sys.exit(0)
+except ImportError:  # python3-jsonschema comes from scripts/setup.sh: without it, fail
+    print("validate_trace: python3 jsonschema is missing (scripts/setup.sh installs it)")
+    sys.exit(1)
 
 
 def consistency(trace):

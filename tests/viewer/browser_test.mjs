@@ -39,6 +39,13 @@ try {
   console.error(`FAIL: selfsim plan exited with ${error.status}`);
   process.exit(1);
 }
+try {  // the trace the page shows is a valid one (docs/trace.schema.json)
+  execFileSync('python3', [path.join(source, 'tests', 'tools', 'validate_trace.py'), source, tracePath],
+    { stdio: ['ignore', 'ignore', 'inherit'] });
+} catch (error) {
+  console.error(`FAIL: the plan's trace does not validate (exit ${error.status})`);
+  process.exit(1);
+}
 const trace = JSON.parse(readFileSync(tracePath, 'utf8'));
 
 // The frame (index) on which the human's percepts first hold the football, read from the trace.

@@ -11,10 +11,7 @@ using selfsim::testing::TreeBench;
 using Log = std::vector<std::string>;
 
 namespace {
-const ActionRegistry& registry() {
-  static const ActionRegistry instance = selfsim::testing::toy_registry();
-  return instance;
-}
+const ActionRegistry& registry() { return selfsim::testing::toy_actions(); }
 
 // A scripted action labelled `label` running `frames` ticks after its start, then `outcome`.
 std::unique_ptr<Node> step(const std::string& label, int frames,

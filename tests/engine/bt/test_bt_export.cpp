@@ -13,16 +13,9 @@ using namespace selfsim::bt;
 using selfsim::testing::TreeBench;
 
 namespace {
-const ActionRegistry& registry() {
-  static const ActionRegistry instance = selfsim::testing::toy_registry();
-  return instance;
-}
+const ActionRegistry& registry() { return selfsim::testing::toy_actions(); }
 
-TreeReadOptions options() {
-  TreeReadOptions read;
-  read.registry = &registry();
-  return read;
-}
+TreeReadOptions options() { return selfsim::testing::toy_read_options(); }
 
 std::unique_ptr<Node> grab() {
   return action(registry(), "grab", {{"object", "cylinder"}, {"hand", "left"}});

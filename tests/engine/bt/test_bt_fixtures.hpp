@@ -8,6 +8,7 @@
 
 #include "engine/action/action.hpp"
 #include "engine/bt/tree.hpp"
+#include "engine/bt/tree_io.hpp"
 #include "tests/engine/test_actions.hpp"
 
 namespace selfsim::testing {
@@ -47,6 +48,19 @@ inline ActionRegistry toy_registry() {
   registry.add<ScriptedAction>("scripted");
   registry.add<ToyGrab>("grab");
   return registry;
+}
+
+/// The toy registry, made once for a test program.
+inline const ActionRegistry& toy_actions() {
+  static const ActionRegistry instance = toy_registry();
+  return instance;
+}
+
+/// Tree read options that resolve actions in the toy registry.
+inline bt::TreeReadOptions toy_read_options() {
+  bt::TreeReadOptions read;
+  read.registry = &toy_actions();
+  return read;
 }
 
 /// Records what happened to action nodes, as "start a", "end a success", "halt a".

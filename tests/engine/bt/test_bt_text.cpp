@@ -12,16 +12,9 @@ using namespace selfsim;
 using namespace selfsim::bt;
 
 namespace {
-const ActionRegistry& registry() {
-  static const ActionRegistry instance = selfsim::testing::toy_registry();
-  return instance;
-}
+const ActionRegistry& registry() { return selfsim::testing::toy_actions(); }
 
-TreeReadOptions options() {
-  TreeReadOptions read;
-  read.registry = &registry();
-  return read;
-}
+TreeReadOptions options() { return selfsim::testing::toy_read_options(); }
 
 const std::string kTrees = std::string(SELFSIM_SOURCE_DIR) + "/tests/data/trees/";
 
