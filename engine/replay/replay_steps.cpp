@@ -112,12 +112,14 @@ void Observer::start(const Event& event) {
       const auto came = came_from_[agent].find(region);
       const bool back = came != came_from_[agent].end() &&
                         floor_region(scene, {came->second.x, came->second.y}) == to;
+      // Kept before the loop below erases it (with every region inside the one left).
+      const Pose2 came_pose = back ? came->second : Pose2{};
       for (auto it = came_from_[agent].begin(); it != came_from_[agent].end();) {
         it = region_within(scene, it->first, region) ? came_from_[agent].erase(it) : std::next(it);
       }
       if (back) {
         // It goes back to where it stood before it came in.
-        task.home = came->second;
+        task.home = came_pose;
         task.home_gaze = task.home.yaw;
         walk_to(G::kHome);
       } else if (to >= 0) {
