@@ -31,6 +31,8 @@ std::string shown_line(const std::string& line, int& column) {
     return i < out.size() && (static_cast<unsigned char>(out[i]) & 0xC0) == 0x80;
   };
   std::size_t start = static_cast<std::size_t>(std::max(0, column - 1 - kMaxShownLine / 2));
+  // A column past the line's end (a reader's place can be) still shows the line's last part.
+  start = std::min(start, out.size() - static_cast<std::size_t>(kMaxShownLine));
   while (continuation(start)) ++start;
   std::size_t end = std::min(out.size(), start + kMaxShownLine);
   while (continuation(end)) --end;
@@ -83,6 +85,7 @@ std::string format_diagnostic(const Diagnostic& diagnostic) {
   if (!diagnostic.source_line.empty()) {
     int caret = std::max(place.column, 1);
     const std::string line = shown_line(diagnostic.source_line, caret);
+    caret = std::min(caret, static_cast<int>(line.size()) + 1);  // at most just past the line
     text += "\n" + line + "\n";
     for (int i = 1; i < caret; ++i) {
       // Keep tabs so the caret lines up under the same character.
