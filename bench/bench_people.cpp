@@ -31,7 +31,6 @@ double cpu_seconds() {
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-
 /// The game with `humans` humans (the first is the game's own, the others at the places of
 /// tests/support/crowded_game.hpp, all tracking the robot) and minds `depth` deep; the robot
 /// carries the cylinder in its right hand.

@@ -14,7 +14,6 @@ using namespace selfsim;
 
 namespace {
 
-
 // The game with `humans` humans around the table (copies of its own human, each tracking the
 // robot) and minds `depth` deep; the robot holds the cylinder in its right hand.
 Scene crowded_game(int humans, int depth) { return testing::crowded_game({humans, depth}); }
