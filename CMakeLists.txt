@@ -91,14 +91,17 @@ target_link_libraries(selfsim_umbrella INTERFACE selfsim_dsl selfsim_engine self
 install(TARGETS selfsim_umbrella EXPORT selfsimTargets)
 install(FILES include/selfsim/selfsim.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/selfsim)
 
-# The command line.
-file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
-add_executable(selfsim ${cli_sources})
-target_link_libraries(selfsim PRIVATE selfsim::selfsim CLI11::CLI11)
-target_compile_options(selfsim PRIVATE ${SELFSIM_WARNINGS})
-target_compile_definitions(selfsim PRIVATE SELFSIM_VERSION="${PROJECT_VERSION}")
-install(TARGETS selfsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-include(cmake/viewer.cmake)  # the page of `selfsim view`, built from viewer/ with npm
+# The command line. The sanitizer build (SELFSIM_UNIT_TESTS_ONLY) runs no test of it, so it
+# does not build it: its sources, each with CLI11, are a fifth of that build.
+if(NOT SELFSIM_UNIT_TESTS_ONLY)
+  file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
+  add_executable(selfsim ${cli_sources})
+  target_link_libraries(selfsim PRIVATE selfsim::selfsim CLI11::CLI11)
+  target_compile_options(selfsim PRIVATE ${SELFSIM_WARNINGS})
+  target_compile_definitions(selfsim PRIVATE SELFSIM_VERSION="${PROJECT_VERSION}")
+  install(TARGETS selfsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  include(cmake/viewer.cmake)  # the page of `selfsim view`, built from viewer/ with npm
+endif()
 install(DIRECTORY robots examples DESTINATION ${CMAKE_INSTALL_DATADIR}/selfsim)
 
 # The package config, for find_package(selfsim).

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build clang libclang-rt-14-dev
   libeigen3-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libfcl-dev liburdfdom-dev nlohmann-json3-dev catch2 libcli11-dev libtinyxml2-dev
-  libassimp-dev python3-jsonschema chromium
+  libassimp-dev python3-jsonschema chromium ccache
 )
 missing=()
 # The viewer's page is built with node and npm (docs/viewer.md): Debian's, unless some are there.

@@ -24,9 +24,14 @@ cmake --build build/embed -j2
 build/embed/embed "$root/examples/false_belief/scene.json" "$root/examples/competitive_game"
 
 echo "== unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang)"
+launcher=()
+if [ -z "${SELFSIM_NO_CCACHE:-}" ] && command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++ -DSELFSIM_SANITIZE=ON -DSELFSIM_UNIT_TESTS_ONLY=ON \
-  -DSELFSIM_BUILD_FUZZ=ON >/dev/null
+  -DSELFSIM_BUILD_FUZZ=ON "${launcher[@]}" >/dev/null
 cmake --build build-asan -j2
 # The search's scenario tests (whole searches on scene variants, tests/actions/
 # test_search_scenarios.cpp) run in the Release suite above; under the sanitizers they would

@@ -30,19 +30,19 @@ add_test(NAME "example: custom_action" COMMAND custom_action_example $<TARGET_FI
   ${PROJECT_SOURCE_DIR}/examples/custom_action/wave.json)
 set_tests_properties("example: custom_action" PROPERTIES LABELS unit)
 
-# Plugins the loader must refuse (tests/plugins/bad_plugin.cpp, one per BAD_PLUGIN value).
-set(bad_plugins "")
-foreach(kind no_entry wrong_abi throws taken_name)
-  list(LENGTH bad_plugins index)
-  math(EXPR value "${index} + 1")
-  add_library(selfsim_bad_plugin_${kind} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/plugins/bad_plugin.cpp)
-  target_compile_definitions(selfsim_bad_plugin_${kind} PRIVATE BAD_PLUGIN=${value})
-  target_link_libraries(selfsim_bad_plugin_${kind} PRIVATE selfsim::actions)
-  list(APPEND bad_plugins $<TARGET_FILE:selfsim_bad_plugin_${kind}>)
-endforeach()
-
 # The command line, end to end: golden files and exit statuses (not run in the sanitizer build).
 if(NOT SELFSIM_UNIT_TESTS_ONLY)
+  # Plugins the loader must refuse (tests/plugins/bad_plugin.cpp, one per BAD_PLUGIN value).
+  set(bad_plugins "")
+  foreach(kind no_entry wrong_abi throws taken_name)
+    list(LENGTH bad_plugins index)
+    math(EXPR value "${index} + 1")
+    add_library(selfsim_bad_plugin_${kind} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/plugins/bad_plugin.cpp)
+    target_compile_definitions(selfsim_bad_plugin_${kind} PRIVATE BAD_PLUGIN=${value})
+    target_link_libraries(selfsim_bad_plugin_${kind} PRIVATE selfsim::actions)
+    list(APPEND bad_plugins $<TARGET_FILE:selfsim_bad_plugin_${kind}>)
+  endforeach()
+
   file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
   foreach(script ${cli_tests})
     get_filename_component(test_name ${script} NAME_WE)
