@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "actions/conceal.hpp"
 #include "dsl/names.hpp"
 #include "planners/collision.hpp"
 
@@ -17,6 +18,12 @@ constexpr int kDirections = 24;  // every 15 degrees
 
 bool near(const Pose2& a, const Pose2& b) {
   return std::hypot(a.x - b.x, a.y - b.y) < 1e-3 && std::abs(wrap_angle(a.yaw - b.yaw)) < 1e-3;
+}
+
+bool visit_pose(const Pose2& pose, const ParameterVisitor& visit) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.4f %.4f %.4f", pose.x, pose.y, pose.yaw * 180 / kPi);
+  return visit(ActionParams{{"pose", text}});
 }
 
 }  // namespace
@@ -75,10 +82,33 @@ void Navigate::valid_parameters(const ActionQuery& query, const ParameterVisitor
         near(*far_pose, query.world->agents[query.agent].base)) {
       continue;
     }
-    char text[96];
-    std::snprintf(text, sizeof text, "%.4f %.4f %.4f", far_pose->x, far_pose->y,
-                  far_pose->yaw * 180 / kPi);
-    if (!visit(ActionParams{{"pose", text}})) return;
+    if (!visit_pose(*far_pose, visit)) return;
+  }
+  // Last, while the robot holds what the goals forbid some watcher to see: each standing pose
+  // (near, then far) turned to each concealing heading (actions/conceal.hpp) at which the base
+  // is free there; the heading turns along the walk, so the hand stays beyond the body.
+  const Pose2& here = query.world->agents[query.agent].base;
+  if (concealing_headings(query, here.x, here.y).empty()) return;  // nothing secret held
+  std::optional<CollisionWorld> world;
+  for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
+    if (scene.regions[region].kind == "room") continue;
+    const std::optional<Pose2> near_pose = stand_pose(query, region, padding);
+    const std::optional<Pose2> far_pose = stand_pose(query, region, padding, true);
+    const bool same = near_pose && far_pose && near(*near_pose, *far_pose);
+    for (const std::optional<Pose2>& stand : {near_pose, same ? std::nullopt : far_pose}) {
+      if (!stand) continue;
+      for (double heading : concealing_headings(query, stand->x, stand->y)) {
+        const Pose2 pose{stand->x, stand->y, heading};
+        if (std::abs(wrap_angle(heading - stand->yaw)) < kPi / 180 || near(pose, here)) continue;
+        if (!world) {
+          CollisionOptions options;
+          options.padding = padding;
+          world.emplace(query.scene, *query.world, query.agent, options);
+          world->fix_joints(query.world->agents[query.agent].joints);
+        }
+        if (world->is_valid_base(pose) && !visit_pose(pose, visit)) return;
+      }
+    }
   }
 }
 

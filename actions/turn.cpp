@@ -2,7 +2,9 @@
 #include "actions/turn.hpp"
 
 #include <cmath>
+#include <cstdio>
 
+#include "actions/conceal.hpp"
 #include "dsl/names.hpp"
 
 namespace selfsim::actions {
@@ -35,6 +37,15 @@ void Turn::valid_parameters(const ActionQuery& query, const ParameterVisitor& vi
         wrap_angle(heading_to(world, query.agent, agent) - world.agents[query.agent].base.yaw);
     if (std::abs(change) < kAlreadyFacing) continue;
     if (!visit(ActionParams{{"agent", query.scene->agents[agent].name}})) return;
+  }
+  // Then each concealing heading where the robot stands (actions/conceal.hpp), while it holds
+  // what the goals forbid some watcher to see.
+  const Pose2& base = world.agents[query.agent].base;
+  for (double heading : concealing_headings(query, base.x, base.y)) {
+    if (std::abs(wrap_angle(heading - base.yaw)) < kPi / 180) continue;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4f", heading * 180 / kPi);
+    if (!visit(ActionParams{{"heading", text}})) return;
   }
 }
 

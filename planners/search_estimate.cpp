@@ -135,13 +135,6 @@ void sight_objects(const CompiledClause& clause, std::vector<int>& objects) {
   for (const CompiledClausePtr& operand : clause.operands) sight_objects(*operand, objects);
 }
 
-// The objects a goal that forbids being seen is about (search_samples.hpp), or none.
-std::vector<int> hidden_objects(const GoalProgress& goal) {
-  std::vector<int> objects;
-  if (goal.clause && forbids_being_seen(goal)) sight_objects(*goal.clause, objects);
-  return objects;
-}
-
 // The named posture (an index into the robot's postures) the arm of `hand` is at, or -1.
 int named_posture(const RobotModel& robot, const AgentState& me, int hand) {
   const std::vector<int>& indices = robot.hands()[hand].arm_q_indices;
@@ -208,6 +201,12 @@ int concealment_steps(const GoalProgress& goal, const GoalTracker& goals, const 
 }
 
 }  // namespace
+
+std::vector<int> hidden_objects(const GoalProgress& goal) {
+  std::vector<int> objects;
+  if (goal.clause && forbids_being_seen(goal)) sight_objects(*goal.clause, objects);
+  return objects;
+}
 
 Entities goal_entities(const SceneModel& scene, const GoalTracker& goals) {
   Entities entities;

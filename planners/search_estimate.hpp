@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "engine/action/ports.hpp"
 #include "engine/action/registry.hpp"
@@ -27,6 +28,10 @@ Entities goal_entities(const SceneModel& scene, const GoalTracker& goals);
 /// naming neither (a posture, a pose, seconds) never make an action irrelevant.
 bool relevant(const ActionType& type, const ActionParams& params, const SceneModel& scene,
               const Entities& entities, int agent, const WorldState& world);
+
+/// The objects a goal that forbids being seen (search_samples.hpp) is about: `A not-sees O`, or
+/// the objects of the facts in `A not-sees P`; none for any other goal.
+std::vector<int> hidden_objects(const GoalProgress& goal);
 
 /// Named postures the search saw fail to hide an object: (object, hand, index into the robot's
 /// postures). The search learns them as it goes (learn_failed_concealments).

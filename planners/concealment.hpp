@@ -1,0 +1,30 @@
+// What the goals forbid to be seen, and by whom: handed by the search to the actions it asks
+// for parameters (a service), so that they can offer the ones that hide (docs/planning.md).
+#pragma once
+
+#include <vector>
+
+#include "engine/goals/tracker.hpp"
+#include "engine/model/scene.hpp"
+
+namespace selfsim {
+
+/// The objects that goals forbidding being seen are about, each with the agents who must not
+/// see it. A constant of the search, given to actions through `ActionServices` (provided by
+/// `search()`; an action without it offers no concealing parameters).
+struct Concealment {
+  /// One object and its watchers (agent indices of the scene).
+  struct Secret {
+    int object = -1;
+    std::vector<int> watchers;
+  };
+  std::vector<Secret> secrets;
+};
+
+/// The secrets of the goals that forbid being seen (`A not-sees ...`, `never A sees ...`): the
+/// objects each is about (`A not-sees O`, or the objects of the facts in `A not-sees P`), and
+/// the agents its outermost specifier names (every agent of the kind for `every`/`some`),
+/// merged by object, in goal order.
+Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals);
+
+}  // namespace selfsim
