@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "planners/concealment.hpp"
+#include "planners/search_budget.hpp"
 #include "planners/search_estimate.hpp"
 #include "planners/search_runs.hpp"
 #include "planners/search_samples.hpp"
@@ -65,6 +67,7 @@ class Searcher {
       : problem_(problem),
         options_(options),
         progress_(progress),
+        concealment_(concealment_of(problem.model(), problem.simulator().goals())),
         sim_(problem.simulator()),
         sampler_(sim_),
         started_(Clock::now()) {
@@ -74,6 +77,7 @@ class Searcher {
       const ActionType& type = problem.registry().at(name);  // InputError for an unknown name
       instances_.emplace(name, type.factory());
     }
+    sim_.services().provide(&concealment_);
     initial_ = sim_.snapshot();
     result_.seed = problem.options().seed;
     result_.stats.strategy = strategy_name(options.strategy);
@@ -123,21 +127,7 @@ class Searcher {
   int estimate(const Node& node) const { return estimate(node, node.state.mind.believed()); }
 
   // Stops for a counted budget first (deterministic); the wall clock and Ctrl-C only as safety.
-  bool stopped() {
-    SearchStats& stats = result_.stats;
-    if (!stats.stopped_by.empty()) return true;
-    if (stats.simulations >= options_.max_sequences) {
-      stats.stopped_by = "max_sequences";
-    } else if (stats.frames >= options_.max_frames) {
-      stats.stopped_by = "max_frames";
-    } else if (options_.interrupt != nullptr && options_.interrupt->load()) {
-      stats.stopped_by = "interrupt";
-    } else if (std::chrono::duration<double>(Clock::now() - started_).count() >
-               options_.time_limit_s) {
-      stats.stopped_by = "time_limit";
-    }
-    return !stats.stopped_by.empty();
-  }
+  bool stopped() { return search_detail::budget_spent(options_, started_, result_.stats); }
 
   std::vector<Candidate> candidates(const Node& node) {
     ++result_.stats.expanded;
@@ -246,8 +236,12 @@ class Searcher {
     return finish_action(parent, candidate, start, status);
   }
 
-  // The paper's loop: the whole sequence simulated again from the start.
+  // The paper's loop (Algorithm 1): a simulation goes on into the next action while its
+  // sequence continues; once it has ended (a goal broken, an action failed, the depth reached,
+  // a repeated state) the next sequence is simulated again from the start. Going on is done by
+  // restoring the state the simulation ended its last action in (`live_`), which costs no frame.
   Outcome simulate_from_start(const Node& parent, const Candidate& candidate) {
+    if (live_.get() == &parent) return simulate_from_snapshot(parent, candidate);
     std::vector<PlanStep> steps = parent.steps;
     steps.push_back(PlanStep{candidate.type->name, candidate.params, 0, 0});
     sim_.restore(initial_);
@@ -265,11 +259,8 @@ class Searcher {
       status = sim_.advance();
     }
     sim_.remove_listener(&frames);
-    if (frames.starts.size() < steps.size()) {
-      Outcome out;  // an earlier action did not go as before (cannot happen: it is determined)
-      out.end = End::kActionFailed;
-      out.reason = "the sequence did not replay";
-      return out;
+    if (frames.starts.size() < steps.size()) {  // cannot happen: the prefix is determined
+      return Outcome{End::kActionFailed, nullptr, {}, false, 0, 0, "the sequence did not replay"};
     }
     return finish_action(start_node, candidate, frames.starts.back(), status);
   }
@@ -280,7 +271,10 @@ class Searcher {
     std::vector<BoundaryPtr> chain;
     for (NodePtr node = found_; node; node = node->parent) chain.push_back(node);
     std::reverse(chain.begin(), chain.end());
-    if (chain.size() != result_.steps.size() + 1 || !chain.front()->initial) chain.clear();
+    if (chain.size() != result_.steps.size() + 1 || !chain.front()->initial ||
+        options_.strategy == SearchStrategy::kLiteral) {
+      chain.clear();
+    }
     return chain;
   }
 
@@ -352,6 +346,7 @@ class Searcher {
       out.end = End::kRepeats;
       ++stats.repeated_states;
     }
+    live_ = out.end == End::kContinues && !out.met ? out.node : nullptr;
     if (out.met) {
       result_.found = true;
       found_ = out.node;
@@ -474,6 +469,7 @@ class Searcher {
   const Problem& problem_;
   SearchOptions options_;
   ProgressCallback progress_;
+  Concealment concealment_;  // what must not be seen, by whom: for the actions' parameters
   Simulator sim_;
   Simulator sampler_;             // where the actions' motion samples run, leaving sim_ as it was
   bool hides_something_ = false;  // some goal forbids being seen
@@ -485,6 +481,7 @@ class Searcher {
   std::unordered_set<std::uint64_t> seen_;                 // state keys of the boundaries reached
   search_detail::FailedConcealments failed_concealments_;  // learnt from broken goals
   NodePtr found_;                                          // the boundary at the found plan's end
+  NodePtr live_;           // literal: the boundary the simulation ended on and goes on from
   long long lessons_ = 0;  // how many times failed_concealments_ grew
   int best_goals_met_ = 0;
   Clock::time_point started_;
