@@ -90,7 +90,7 @@ TEST_CASE("the concealing headings move with the watcher") {
   for (const ActionParams& params : all_valid_parameters(*navigate, game.query())) {
     if (!params.has("pose")) continue;
     const Pose2 stand = params.pose("pose").value();
-    const std::vector<double> there = concealing_headings(game.query(), stand.x, stand.y);
+    const std::vector<double> there = actions::concealing_headings(game.query(), stand.x, stand.y);
     REQUIRE(there.size() == 1);
     if (degrees_between(stand.yaw, there[0]) > 0.01) continue;  // a region's far pose
     ++concealing;
@@ -142,7 +142,7 @@ TEST_CASE("no concealing heading without a held secret or without the search's s
   concealment.secrets.push_back({game.object("cylinder"), {game.human}});
   game.services.provide(&concealment);
   CHECK(turn_headings(game).empty());  // the cylinder is not held
-  REQUIRE(play(game, "grab", {{"object", "football"}, {"hand", "right"}}).status ==
+  REQUIRE(play(game, "grab", {{"object", "football"}, {"hand", "left"}}).status ==
           bt::Status::kSuccess);
   CHECK(turn_headings(game).empty());  // what is held is no secret
 }
