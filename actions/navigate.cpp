@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "actions/conceal.hpp"
 #include "dsl/names.hpp"
@@ -66,40 +67,44 @@ void Navigate::valid_parameters(const ActionQuery& query, const ParameterVisitor
   if (!applicable(query).applicable) return;
   const SceneModel& scene = *query.scene;
   const double padding = motion_planner(query)->settings().padding;
+  const Pose2& here = query.world->agents[query.agent].base;
+  // Each region's standing poses, nearest and farthest from the robot (none for rooms), found
+  // once: each search of the rings checks up to 168 base poses against the world.
+  struct Stands {
+    std::optional<Pose2> near_pose, far_pose;
+  };
+  std::vector<Stands> stands(scene.regions.size());
   for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
     if (scene.regions[region].kind == "room") continue;
-    const std::optional<Pose2> pose = stand_pose(query, region, padding);
-    if (!pose || near(*pose, query.world->agents[query.agent].base)) continue;
+    stands[region].near_pose = stand_pose(query, region, padding);
+    stands[region].far_pose = stand_pose(query, region, padding, true);
+    if (stands[region].far_pose && stands[region].near_pose &&
+        near(*stands[region].near_pose, *stands[region].far_pose)) {
+      stands[region].far_pose.reset();  // one pose: the near one
+    }
+  }
+  for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
+    const std::optional<Pose2>& pose = stands[region].near_pose;
+    if (!pose || near(*pose, here)) continue;
     if (!visit(ActionParams{{"region", scene.regions[region].name}})) return;
   }
   // Then the other end of each region's ring: the free standing pose farthest from the robot,
   // as a pose (which hand is nearer the region, and what stands between, depend on it).
-  for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
-    if (scene.regions[region].kind == "room") continue;
-    const std::optional<Pose2> near_pose = stand_pose(query, region, padding);
-    const std::optional<Pose2> far_pose = stand_pose(query, region, padding, true);
-    if (!far_pose || (near_pose && near(*near_pose, *far_pose)) ||
-        near(*far_pose, query.world->agents[query.agent].base)) {
-      continue;
-    }
-    if (!visit_pose(*far_pose, visit)) return;
+  for (const Stands& stand : stands) {
+    if (!stand.far_pose || near(*stand.far_pose, here)) continue;
+    if (!visit_pose(*stand.far_pose, visit)) return;
   }
   // Last, while the robot holds what the goals forbid some watcher to see: each standing pose
   // (near, then far) turned to each concealing heading (actions/conceal.hpp) at which the base
   // is free there; the heading turns along the walk, so the hand stays beyond the body.
-  const Pose2& here = query.world->agents[query.agent].base;
   if (concealing_headings(query, here.x, here.y).empty()) return;  // nothing secret held
   std::optional<CollisionWorld> world;
-  for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
-    if (scene.regions[region].kind == "room") continue;
-    const std::optional<Pose2> near_pose = stand_pose(query, region, padding);
-    const std::optional<Pose2> far_pose = stand_pose(query, region, padding, true);
-    const bool same = near_pose && far_pose && near(*near_pose, *far_pose);
-    for (const std::optional<Pose2>& stand : {near_pose, same ? std::nullopt : far_pose}) {
-      if (!stand) continue;
-      for (double heading : concealing_headings(query, stand->x, stand->y)) {
-        const Pose2 pose{stand->x, stand->y, heading};
-        if (std::abs(wrap_angle(heading - stand->yaw)) < kPi / 180 || near(pose, here)) continue;
+  for (const Stands& stand : stands) {
+    for (const std::optional<Pose2>& at : {stand.near_pose, stand.far_pose}) {
+      if (!at) continue;
+      for (double heading : concealing_headings(query, at->x, at->y)) {
+        const Pose2 pose{at->x, at->y, heading};
+        if (std::abs(wrap_angle(heading - at->yaw)) < kPi / 180 || near(pose, here)) continue;
         if (!world) {
           CollisionOptions options;
           options.padding = padding;
