@@ -113,6 +113,56 @@ TEST_CASE("the literal loop finds the snapshot search's plan and simulates more 
   CHECK(b.stats.frames > a.stats.frames);
 }
 
+// Keeps every tried sequence's parent and end (search.hpp, TriedSequence).
+struct Tried : SearchListener {
+  void sequence_tried(const TriedSequence& sequence) override { sequences.push_back(sequence); }
+  std::vector<TriedSequence> sequences;
+};
+
+TEST_CASE(
+    "the literal loop goes on into the next action as Algorithm 1 does and re-simulates only "
+    "for a new branch",
+    "[search]") {
+  // Sequence k+1 continues sequence k when it extends it and k ended well: the paper's loop
+  // then simulates only the new action, as the snapshots do; any other sequence starts again
+  // from the start and simulates its prefix again.
+  Planning snapshots("cylinder in robot_goal"), literal("cylinder in robot_goal");
+  Tried tried;
+  SearchOptions o;
+  o.strategy = SearchStrategy::kDepthFirst;
+  o.max_depth = 2;  // too shallow for a plan: siblings after the first grab start again
+  o.max_sequences = 8;
+  o.actions = {"grab", "navigate", "place", "posture"};
+  o.listener = &tried;
+  const SearchResult plan = search(snapshots.problem, o);
+  REQUIRE_FALSE(plan.found);
+  o.listener = nullptr;
+  const auto frames = [&](Planning& p, SearchStrategy strategy, long long n) {
+    o.strategy = strategy;
+    o.max_sequences = n;
+    return search(p.problem, o).stats.frames;
+  };
+  int continued = 0, restarted = 0;
+  for (long long n = 1; n < plan.stats.simulations; ++n) {
+    const TriedSequence& next = tried.sequences[n];
+    const bool goes_on = next.parent == n - 1 && tried.sequences[n - 1].end == "unmet";
+    const long long snapshot_step = frames(snapshots, SearchStrategy::kDepthFirst, n + 1) -
+                                    frames(snapshots, SearchStrategy::kDepthFirst, n);
+    const long long literal_step = frames(literal, SearchStrategy::kLiteral, n + 1) -
+                                   frames(literal, SearchStrategy::kLiteral, n);
+    INFO("sequence " << n << (goes_on ? " goes on" : " starts again"));
+    if (goes_on) {
+      ++continued;
+      CHECK(literal_step == snapshot_step);
+    } else if (next.parent >= 0) {
+      ++restarted;
+      CHECK(literal_step > snapshot_step);
+    }
+  }
+  CHECK(continued > 0);
+  CHECK(restarted > 0);
+}
+
 TEST_CASE("the same problem and seed give the same plan, byte for byte", "[search]") {
   Planning first("cylinder in robot_goal; human sees robot carries cylinder", 3);
   Planning second("cylinder in robot_goal; human sees robot carries cylinder", 3);
