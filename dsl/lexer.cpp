@@ -107,11 +107,11 @@ Token Lexer::next() {
   std::size_t& i = i_;
   int& line = line_;
   int& column = column_;
-  if (done_) return {TokenKind::kEnd, "", line, column};
+  if (done_) return {TokenKind::kEnd, "", line, column, i};
   while (i < text.size()) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
     if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') {
-      Token token{TokenKind::kNewline, "\n", line, column};  // `\r\n` ends where `\r` stands
+      Token token{TokenKind::kNewline, "\n", line, column, i};  // `\r\n` ends where `\r` stands
       i += 2;
       ++line;
       column = 1;
@@ -120,7 +120,7 @@ Token Lexer::next() {
       ++i;
       ++column;
     } else if (c == '\n') {
-      Token token{TokenKind::kNewline, "\n", line, column};
+      Token token{TokenKind::kNewline, "\n", line, column, i};
       ++i;
       ++line;
       column = 1;
@@ -133,7 +133,7 @@ Token Lexer::next() {
     } else if (word_start(c)) {
       std::size_t end = i;
       while (end < text.size() && word_part(static_cast<unsigned char>(text[end]))) ++end;
-      Token token{TokenKind::kWord, text.substr(i, end - i), line, column};
+      Token token{TokenKind::kWord, text.substr(i, end - i), line, column, i};
       column += static_cast<int>(end - i);
       i = end;
       return token;
@@ -160,16 +160,23 @@ Token Lexer::next() {
       }
       if (kind == TokenKind::kError) {
         done_ = true;
-        return {kind, unexpected_character(text, i), line, column};
+        return {kind, unexpected_character(text, i), line, column, i};
       }
-      Token token{kind, std::string(1, static_cast<char>(c)), line, column};
+      Token token{kind, std::string(1, static_cast<char>(c)), line, column, i};
       ++i;
       ++column;
       return token;
     }
   }
   done_ = true;
-  return {TokenKind::kEnd, "", line, column};
+  return {TokenKind::kEnd, "", line, column, i};
+}
+
+std::size_t word_length(const std::string& text, std::size_t offset) {
+  if (offset >= text.size() || !word_start(static_cast<unsigned char>(text[offset]))) return 0;
+  std::size_t end = offset;
+  while (end < text.size() && word_part(static_cast<unsigned char>(text[end]))) ++end;
+  return end - offset;
 }
 
 std::vector<Token> tokenize(const std::string& text) {

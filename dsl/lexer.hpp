@@ -27,6 +27,7 @@ struct Token {
   std::string text;
   int line = 1;
   int column = 1;
+  std::size_t offset = 0;  ///< the byte of the text where it begins
 };
 
 /// Cuts a text into tokens one at a time, as tokenize() does, without holding them all: a
@@ -45,6 +46,10 @@ class Lexer {
   int column_ = 1;
   bool done_ = false;
 };
+
+/// The length in bytes of the word that begins at byte `offset` of `text` (0 if none does): how
+/// a syntax tree that keeps only where a name begins reads the name back.
+std::size_t word_length(const std::string& text, std::size_t offset);
 
 /// Cuts `text` into tokens; comments (`#` to the end of the line) and blanks are dropped. The
 /// list always ends with kEnd, or with kError at the first character that cannot start a token.
