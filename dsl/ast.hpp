@@ -1,6 +1,10 @@
 // The goal language's syntax tree: goal files, goal sets, goals and their clause trees.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +31,7 @@ enum class Relation {
 enum class AgentKind { kHuman, kRobot, kAgent };
 
 /// An argument of a fact, or the object of `sees O`: a name or `me` (the planning robot).
+/// A value made on demand from the tree (the tree keeps only where the word stands).
 struct Term {
   enum class Kind { kName, kMe };
   Kind kind = Kind::kName;
@@ -37,6 +42,7 @@ struct Term {
 };
 
 /// One step of an agent path: an agent's name, `me`/`self`, `every KIND` or `some KIND`.
+/// A value made on demand from the tree, like Term.
 struct Specifier {
   enum class Kind { kName, kMe, kEvery, kSome };
   Kind kind = Kind::kName;
@@ -47,34 +53,113 @@ struct Specifier {
   std::string text() const;
 };
 
-struct Clause;
-/// Clauses are immutable once parsed and shared freely.
+class Clause;
+struct ClauseTree;
+
+/// Clauses are immutable once parsed and shared freely: the pointer keeps the whole tree (all
+/// the clauses of one parse) alive.
 using ClausePtr = std::shared_ptr<const Clause>;
 
-/// A node of a clause tree; `kind` says which of the fields below are used.
-struct Clause {
-  enum class Kind { kFact, kAttitude, kNot, kAnd, kOr };
-  Kind kind = Kind::kFact;
-  SourcePlace place;  ///< where the clause begins
+/// The operands of an `and` or `or` clause, in order (a view into the tree).
+class ClauseList {
+ public:
+  class Iterator {
+   public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = Clause;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const Clause*;
+    using reference = const Clause&;
+    Iterator(const ClauseTree* tree, std::uint32_t at) : tree_(tree), at_(at) {}
+    const Clause& operator*() const;
+    Iterator& operator++() { return ++at_, *this; }
+    bool operator==(const Iterator& other) const { return at_ == other.at_; }
+    bool operator!=(const Iterator& other) const { return at_ != other.at_; }
 
-  Relation relation = Relation::kIn;  ///< kFact
-  std::vector<Term> args;             ///< kFact: always two
+   private:
+    const ClauseTree* tree_;
+    std::uint32_t at_;
+  };
+  ClauseList(const ClauseTree* tree, std::uint32_t first, std::uint32_t count)
+      : tree_(tree), first_(first), count_(count) {}
+  std::size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  /// Operand `i` (0-based, below size()).
+  const Clause& operator[](std::size_t i) const;
+  Iterator begin() const { return {tree_, first_}; }
+  Iterator end() const { return {tree_, first_ + count_}; }
 
-  AttitudeKind attitude = AttitudeKind::kKnows;  ///< kAttitude
-  Specifier agent;                               ///< kAttitude: the specifier of this step
-  std::optional<Term> object;  ///< kAttitude with `sees O` / `not-sees O`; then `inner` is null
+ private:
+  const ClauseTree* tree_;
+  std::uint32_t first_;
+  std::uint32_t count_;
+};
 
-  ClausePtr inner;                  ///< kAttitude (unless `object`) and kNot
-  std::vector<ClausePtr> operands;  ///< kAnd and kOr: two or more
+/// A node of a clause tree; kind() says which accessors apply. Nodes live in their tree's
+/// storage and are 32 bytes each: names are read from the source text the tree keeps, places
+/// other than the node's own are found from it when asked (for messages).
+class Clause {
+ public:
+  enum class Kind : std::uint8_t { kFact, kAttitude, kNot, kAnd, kOr };
+  Kind kind() const { return kind_; }
+  /// Where the clause begins: its first name, its agent, `not`, or its first operand.
+  SourcePlace place() const;
+
+  /// kFact: the relation and its two arguments (`i` is 0 or 1).
+  Relation relation() const { return static_cast<Relation>(detail_); }
+  Term arg(int i) const;
+
+  /// kAttitude: the verb, the specifier of this step, and `O` of `sees O` / `not-sees O`
+  /// (then inner() is null).
+  AttitudeKind attitude() const { return static_cast<AttitudeKind>(detail_); }
+  Specifier agent() const;
+  std::optional<Term> object() const;
+
+  /// kAttitude (unless object()) and kNot: the clause inside; null otherwise.
+  const Clause* inner() const;
+  /// kAnd and kOr: two or more operands; empty otherwise.
+  ClauseList operands() const;
+
+ private:
+  friend struct ClauseBuilder;
+  Term term_at(std::uint32_t offset) const;
+
+  const ClauseTree* tree_ = nullptr;
+  std::uint32_t offset_ = 0;  ///< the byte of the tree's text where the clause begins
+  std::uint32_t line_ = 0;    ///< the place of that byte in its file
+  std::uint32_t column_ = 0;
+  Kind kind_ = Kind::kFact;
+  std::uint8_t detail_ = 0;      ///< the relation (kFact) or the attitude (kAttitude)
+  std::uint8_t specifier_ = 0;   ///< kAttitude: Specifier::Kind of the agent
+  std::uint8_t agent_kind_ = 0;  ///< kAttitude: AgentKind of `every` / `some`
+  std::uint32_t first_ = 0;      ///< see ClauseTree
+  std::uint32_t second_ = 0;
+};
+
+/// The storage of one parse: the text parsed (the goal file's source, or a single clause), its
+/// file name, every clause node and the operand lists of `and` / `or`. Kept alive by every
+/// ClausePtr into it. Fact nodes begin at their first name and keep the second's byte offset;
+/// attitude nodes begin at their specifier and keep their object's offset or their inner node;
+/// `not` keeps its inner node; `and` / `or` the first index and count of their operands.
+struct ClauseTree {
+  std::string file;
+  std::string text;
+  std::deque<Clause> nodes;  ///< a deque: adding a node never moves (or copies) the others
+  std::deque<std::uint32_t> operands;  ///< node indices, each chain's operands together
 };
 
 /// One statement of a goal set: `[modality] clause`.
 struct Goal {
+  ClausePtr clause;
+  int line = 0;  ///< where the statement begins (its modality, or its clause)
+  int column = 0;
   Modality modality = Modality::kFinally;
   bool explicit_modality = false;  ///< false when the default was taken
-  ClausePtr clause;
-  std::string text;  ///< canonical, with the modality: `finally cylinder in robot_goal`
-  SourcePlace place;
+  /// The canonical text, with the modality: `finally cylinder in robot_goal` (printed on
+  /// demand, not stored).
+  std::string text() const;
+  /// `line` and `column` with the file the clause was read from.
+  SourcePlace place() const;
 };
 
 /// `goals NAME { ... }`.
@@ -87,8 +172,10 @@ struct GoalSet {
 /// A parsed goal file: its goal sets in file order. Shared as std::shared_ptr<const GoalFile>.
 struct GoalFile {
   std::string file;
-  std::string source;  ///< the text it was parsed from, to show lines in later diagnostics
   std::vector<GoalSet> sets;
+  std::shared_ptr<const ClauseTree> tree;  ///< every goal's clauses, and the source text
+  /// The text it was parsed from, to show lines in later diagnostics ("" when none).
+  const std::string& source() const;
   /// The goal set called `name`, or null.
   const GoalSet* find(const std::string& name) const;
   /// The names of all goal sets, in file order.

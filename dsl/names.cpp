@@ -97,28 +97,32 @@ void collect(const Clause& clause, std::vector<NameUse>& uses) {
   const auto add = [&](const Term& term, NameRole role) {
     if (term.kind == Term::Kind::kName) uses.push_back({term.name, role, term.place});
   };
-  switch (clause.kind) {
+  switch (clause.kind()) {
     case Clause::Kind::kFact: {
       NameRole left = NameRole::kAny, right = NameRole::kAny;
-      if (clause.relation == Relation::kIn) left = NameRole::kThing, right = NameRole::kPlace;
-      if (clause.relation == Relation::kCarries) left = NameRole::kAgent, right = NameRole::kObject;
-      add(clause.args.at(0), left);
-      add(clause.args.at(1), right);
+      if (clause.relation() == Relation::kIn) left = NameRole::kThing, right = NameRole::kPlace;
+      if (clause.relation() == Relation::kCarries) {
+        left = NameRole::kAgent, right = NameRole::kObject;
+      }
+      add(clause.arg(0), left);
+      add(clause.arg(1), right);
       break;
     }
-    case Clause::Kind::kAttitude:
-      if (clause.agent.kind == Specifier::Kind::kName) {
-        uses.push_back({clause.agent.name, NameRole::kAgent, clause.agent.place});
+    case Clause::Kind::kAttitude: {
+      const Specifier agent = clause.agent();
+      if (agent.kind == Specifier::Kind::kName) {
+        uses.push_back({agent.name, NameRole::kAgent, agent.place});
       }
-      if (clause.object) add(*clause.object, NameRole::kThing);
-      if (clause.inner) collect(*clause.inner, uses);
+      if (const std::optional<Term> object = clause.object()) add(*object, NameRole::kThing);
+      if (clause.inner()) collect(*clause.inner(), uses);
       break;
+    }
     case Clause::Kind::kNot:
-      collect(*clause.inner, uses);
+      collect(*clause.inner(), uses);
       break;
     case Clause::Kind::kAnd:
     case Clause::Kind::kOr:
-      for (const ClausePtr& operand : clause.operands) collect(*operand, uses);
+      for (const Clause& operand : clause.operands()) collect(operand, uses);
       break;
   }
 }
@@ -226,7 +230,7 @@ std::vector<NameUse> collect_names(const GoalFile& file) {
 }
 
 void resolve_names(const GoalFile& file, const NameTable& names, const std::string& source) {
-  const Resolver resolver(names, source.empty() ? file.source : source);
+  const Resolver resolver(names, source.empty() ? file.source() : source);
   for (const NameUse& use : collect_names(file)) resolver.check(use);
 }
 

@@ -2,86 +2,51 @@
 #include "dsl/parser.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
+#include <limits>
 #include <map>
+#include <memory>
 
+#include "dsl/clause_builder.hpp"
+#include "dsl/goal_words.hpp"
 #include "dsl/input_file.hpp"
 #include "dsl/lexer.hpp"
 #include "dsl/names.hpp"
-#include "dsl/printer.hpp"
 
 namespace selfsim {
 
-namespace {
-
-const std::vector<std::string> kModalities = {"finally", "eventually", "always", "never"};
-const std::vector<std::string> kVerbs = {"knows", "believes", "sees", "not-sees"};
-const std::vector<std::string> kRelations = {"in", "carries", "near"};
-const std::vector<std::string> kKinds = {"human", "robot", "agent"};
-const std::vector<std::string> kOperators = {"not", "and", "or"};
-const std::vector<std::string> kSpecifierWords = {"me", "self", "every", "some"};
-
-bool among(const std::string& word, const std::vector<std::string>& words) {
-  return std::find(words.begin(), words.end(), word) != words.end();
-}
-
-bool reserved(const std::string& word) {
-  return word == "goals" || among(word, kModalities) || among(word, kVerbs) ||
-         among(word, kRelations) || among(word, kOperators) || among(word, kSpecifierWords);
-}
-
-}  // namespace
+using namespace goal_words;
 
 bool is_reserved_word(const std::string& word) { return reserved(word); }
 
 namespace {
 
-bool is_word(const Token& token, const std::string& word) {
-  return token.kind == TokenKind::kWord && token.text == word;
-}
-
-bool is_word_among(const Token& token, const std::vector<std::string>& words) {
-  return token.kind == TokenKind::kWord && among(token.text, words);
-}
-
-// A word that may stand as a fact argument or the object of `sees`: a name, `me` or `self`.
-bool is_term(const Token& token) {
-  return token.kind == TokenKind::kWord &&
-         (token.text == "me" || token.text == "self" || !reserved(token.text));
-}
-
-std::string quoted_list(const std::vector<std::string>& words) {
-  std::string text;
-  for (const std::string& word : words) text += (text.empty() ? "`" : ", `") + word + "`";
-  return text;
-}
-
-const std::string& verbs_and_relations() {
-  static const std::string text =
-      "a verb (" + quoted_list(kVerbs) + ") or a relation (" + quoted_list(kRelations) + ")";
-  return text;
-}
-
 class Parser {
  public:
-  Parser(const std::string& text, std::string file, SourcePlace start, std::string start_line,
+  Parser(std::shared_ptr<ClauseTree> tree, SourcePlace start, std::string start_line,
          std::string end_name)
-      : text_(text),
-        lexer_(text),
-        file_(std::move(file)),
+      : tree_(std::move(tree)),
+        text_(tree_->text),
+        lexer_(text_),
+        file_(tree_->file),
         start_(std::move(start)),
         start_line_(std::move(start_line)),
         end_name_(std::move(end_name)) {
     // The one check every line-based format shares (UTF-8, control characters, lone carriage
     // returns), placed in this text's own coordinates.
-    const TextProblem problem = find_text_problem(text);
+    const TextProblem problem = find_text_problem(text_);
     if (problem.found()) {
-      const SourcePlace place = place_at_byte(file_, text, problem.byte);
+      const SourcePlace place = place_at_byte(file_, text_, problem.byte);
       int column = place.column;
       // Columns count from after a byte order mark, as the lexer counts them.
-      if (place.line == 1) column -= static_cast<int>(bom_length(text));
+      if (place.line == 1) column -= static_cast<int>(bom_length(text_));
       fail_at(place.line, column, problem.message);
+    }
+    // Nodes keep byte offsets, lines and columns in 32 bits.
+    if (text_.size() >= std::numeric_limits<std::uint32_t>::max()) {
+      fail_at(1, 1, "the text is larger than 4 GiB");
     }
   }
 
@@ -110,6 +75,7 @@ class Parser {
       }
     }
     if (result.sets.empty()) fail_at(1, 1, "the file holds no goal sets");
+    result.tree = tree_;
     return result;
   }
 
@@ -118,10 +84,10 @@ class Parser {
     if (is_word_among(peek(), kModalities)) {
       fail(peek(), "a modality may only begin a goal statement, not a clause");
     }
-    ClausePtr clause = disjunction(0);
+    const std::size_t clause = disjunction(0);
     while (peek().kind == TokenKind::kNewline) take();
     if (peek().kind != TokenKind::kEnd) expect_clause_end(peek(), end_name_);
-    return clause;
+    return pointer_to(clause);
   }
 
  private:
@@ -166,6 +132,20 @@ class Parser {
   }
 
   SourcePlace place_of(const Token& token) const { return place_of(token.line, token.column); }
+
+  // A new node of `kind` where `token` stands (in file coordinates); returns its index.
+  std::size_t add_node(Clause::Kind kind, const Token& token) {
+    const int line = start_.line > 0 ? start_.line + token.line - 1 : token.line;
+    const int column =
+        token.line == 1 && start_.column > 0 ? start_.column + token.column - 1 : token.column;
+    tree_->nodes.push_back(ClauseBuilder::node(*tree_, kind, token.offset, line, column));
+    return tree_->nodes.size() - 1;
+  }
+
+  Clause& node(std::size_t index) { return tree_->nodes[index]; }
+
+  // The shared pointer to node `index`, which keeps the whole tree alive.
+  ClausePtr pointer_to(std::size_t index) const { return ClausePtr(tree_, &tree_->nodes[index]); }
 
   [[noreturn]] void fail_at(int line, int column, const std::string& message) const {
     std::string source = line_of_text(text_, line);
@@ -212,6 +192,9 @@ class Parser {
     take();
     const std::string unterminated =
         "unterminated goal set `" + name.text + "`: this `{` has no matching `}`";
+    // Gathered in a deque, then moved into a vector of the exact size chunk by chunk: a vector
+    // grown by doubling would hold up to three times the goals at its last growth.
+    std::deque<Goal> goals;
     for (;;) {
       skip_separators();
       const Token& token = peek();
@@ -221,9 +204,11 @@ class Parser {
         fail(brace, unterminated + " before the next `goals` (line " +
                         std::to_string(place_of(token).line) + ")");
       }
-      set.goals.push_back(statement());
+      goals.push_back(statement());
     }
     take();  // `}`
+    set.goals.reserve(goals.size());
+    for (; !goals.empty(); goals.pop_front()) set.goals.push_back(std::move(goals.front()));
     return set;
   }
 
@@ -231,7 +216,9 @@ class Parser {
     const Token first = peek();
     statement_start_ = position_;
     Goal goal;
-    goal.place = place_of(first);
+    const SourcePlace place = place_of(first);
+    goal.line = place.line;
+    goal.column = place.column;
     if (is_word_among(first, kModalities)) {
       take();
       goal.modality = static_cast<Modality>(
@@ -242,31 +229,28 @@ class Parser {
         fail(second, "modality given twice: `" + second.text + "` after `" + first.text + "`");
       }
     }
-    ClausePtr clause = disjunction(0);
+    const std::size_t clause = disjunction(0);
     const Token& end = peek();
     if (end.kind != TokenKind::kNewline && end.kind != TokenKind::kSemicolon &&
         end.kind != TokenKind::kRightBrace && end.kind != TokenKind::kEnd) {
       expect_clause_end(end, "a new line, `;` or `}`");
     }
-    if (!goal.explicit_modality) goal.modality = default_modality(*clause);
+    Clause& root = node(clause);
+    if (!goal.explicit_modality) goal.modality = default_modality(root);
     // `never S not-sees C` reads "S never sees C" (see docs/dsl.md, "never and not-sees").
-    if (goal.modality == Modality::kNever && clause->kind == Clause::Kind::kAttitude &&
-        clause->attitude == AttitudeKind::kNotSees) {
-      auto seeing = std::make_shared<Clause>(*clause);
-      seeing->attitude = AttitudeKind::kSees;
+    if (goal.modality == Modality::kNever && root.kind() == Clause::Kind::kAttitude &&
+        root.attitude() == AttitudeKind::kNotSees) {
+      ClauseBuilder::set_detail(root, static_cast<int>(AttitudeKind::kSees));
       // "every human never sees" is "never does some human see", and the other way round.
-      const auto flip = [](Specifier& specifier) {
-        if (specifier.kind == Specifier::Kind::kEvery) {
-          specifier.kind = Specifier::Kind::kSome;
-        } else if (specifier.kind == Specifier::Kind::kSome) {
-          specifier.kind = Specifier::Kind::kEvery;
-        }
-      };
-      flip(seeing->agent);
-      clause = seeing;
+      Specifier::Kind kind = ClauseBuilder::specifier(root);
+      if (kind == Specifier::Kind::kEvery) {
+        kind = Specifier::Kind::kSome;
+      } else if (kind == Specifier::Kind::kSome) {
+        kind = Specifier::Kind::kEvery;
+      }
+      ClauseBuilder::set_agent(root, kind, root.agent().agent_kind);
     }
-    goal.clause = clause;
-    goal.text = to_string(goal.modality) + " " + canonical(*clause);
+    goal.clause = pointer_to(clause);
     return goal;
   }
 
@@ -282,46 +266,51 @@ class Parser {
                     describe_token(token));
   }
 
-  ClausePtr disjunction(int depth) { return chain(depth, "or", Clause::Kind::kOr); }
+  // Clauses are built as node indices into the tree (`std::size_t` below).
+  std::size_t disjunction(int depth) { return chain(depth, "or", Clause::Kind::kOr); }
 
   // `first OP second OP ...`: a conjunction of unaries, or a disjunction of conjunctions.
-  ClausePtr chain(int depth, const std::string& op, Clause::Kind kind) {
+  std::size_t chain(int depth, const std::string& op, Clause::Kind kind) {
     const auto operand = [&] {
       return kind == Clause::Kind::kOr ? chain(depth, "and", Clause::Kind::kAnd) : unary(depth);
     };
-    ClausePtr first = operand();
+    const std::size_t first = operand();
     if (!is_word(peek(), op)) return first;
-    auto node = std::make_shared<Clause>();
-    node->kind = kind;
-    node->place = first->place;
-    node->operands.push_back(first);
+    // Nested chains add their own operands meanwhile: this chain's are stored together at
+    // the end.
+    std::vector<std::size_t> operands{first};
     while (is_word(peek(), op)) {
       take();
-      node->operands.push_back(operand());
+      operands.push_back(operand());
     }
-    return node;
+    Clause chained = ClauseBuilder::node_at(node(first), kind);
+    ClauseBuilder::set_links(chained, tree_->operands.size(), operands.size());
+    for (const std::size_t index : operands) {
+      tree_->operands.push_back(static_cast<std::uint32_t>(index));
+    }
+    tree_->nodes.push_back(chained);
+    return tree_->nodes.size() - 1;
   }
 
-  ClausePtr unary(int depth) {
+  std::size_t unary(int depth) {
     if (depth > kMaxClauseDepth) {
       fail(peek(), "the clause is nested too deeply (more than " + std::to_string(kMaxClauseDepth) +
                        " levels)");
     }
     if (!is_word(peek(), "not")) return primary(depth);
     const Token word = take();
-    auto node = std::make_shared<Clause>();
-    node->kind = Clause::Kind::kNot;
-    node->place = place_of(word);
-    node->inner = unary(depth + 1);
-    return node;
+    const std::size_t negation = add_node(Clause::Kind::kNot, word);
+    const std::size_t inner = unary(depth + 1);
+    ClauseBuilder::set_links(node(negation), inner, 0);
+    return negation;
   }
 
-  ClausePtr primary(int depth) {
+  std::size_t primary(int depth) {
     const Token token = peek();
     if (token.kind == TokenKind::kLeftParen) {
       take();
       ++paren_depth_;
-      ClausePtr inner = disjunction(depth + 1);
+      const std::size_t inner = disjunction(depth + 1);
       const Token& close = peek();
       if (close.kind != TokenKind::kRightParen) {
         const SourcePlace at = place_of(close);
@@ -350,11 +339,9 @@ class Parser {
     const Token& next = peek(1);
     if (is_word_among(next, kVerbs)) {
       take();
-      Specifier agent;
-      agent.kind = word == "me" || word == "self" ? Specifier::Kind::kMe : Specifier::Kind::kName;
-      if (agent.kind == Specifier::Kind::kName) agent.name = word;
-      agent.place = place_of(token);
-      return attitude(agent, depth);
+      const bool me = word == "me" || word == "self";
+      return attitude(token, me ? Specifier::Kind::kMe : Specifier::Kind::kName, AgentKind::kAgent,
+                      depth);
     }
     if (is_word_among(next, kRelations)) return fact();
     if (next.kind == TokenKind::kWord && position_ == statement_start_) {
@@ -375,7 +362,7 @@ class Parser {
                    describe_token(next));
   }
 
-  ClausePtr quantified(int depth) {
+  std::size_t quantified(int depth) {
     const Token quantifier = take();
     const Token kind = peek();
     if (kind.kind != TokenKind::kWord || !among(kind.text, kKinds)) {
@@ -388,11 +375,8 @@ class Parser {
                      quantifier.text + "`, found " + describe_token(kind));
     }
     take();
-    Specifier agent;
-    agent.kind = quantifier.text == "every" ? Specifier::Kind::kEvery : Specifier::Kind::kSome;
-    agent.agent_kind =
+    const auto agent_kind =
         static_cast<AgentKind>(std::find(kKinds.begin(), kKinds.end(), kind.text) - kKinds.begin());
-    agent.place = place_of(quantifier);
     const Token& verb = peek();
     if (!is_word_among(verb, kVerbs)) {
       const std::string suggestion =
@@ -400,32 +384,35 @@ class Parser {
       if (!suggestion.empty() && !reserved(verb.text)) {
         fail(verb, "unknown word " + quoted(verb.text) + suggestion);
       }
-      fail(verb, "expected a verb (" + quoted_list(kVerbs) + ") after `" + agent.text() +
-                     "`, found " + describe_token(verb));
+      fail(verb, "expected a verb (" + quoted_list(kVerbs) + ") after `" + quantifier.text + " " +
+                     to_string(agent_kind) + "`, found " + describe_token(verb));
     }
-    return attitude(agent, depth);
+    const bool every = quantifier.text == "every";
+    return attitude(quantifier, every ? Specifier::Kind::kEvery : Specifier::Kind::kSome,
+                    agent_kind, depth);
   }
 
-  ClausePtr attitude(const Specifier& agent, int depth) {
+  // An attitude whose agent is written at `agent` (its name, `me`, or `every` / `some`).
+  std::size_t attitude(const Token& agent, Specifier::Kind kind, AgentKind agent_kind, int depth) {
     const Token verb = take();
-    auto node = std::make_shared<Clause>();
-    node->kind = Clause::Kind::kAttitude;
-    node->place = agent.place;
-    node->attitude = static_cast<AttitudeKind>(std::find(kVerbs.begin(), kVerbs.end(), verb.text) -
-                                               kVerbs.begin());
-    node->agent = agent;
+    const std::size_t index = add_node(Clause::Kind::kAttitude, agent);
+    const auto verb_kind = static_cast<AttitudeKind>(
+        std::find(kVerbs.begin(), kVerbs.end(), verb.text) - kVerbs.begin());
+    ClauseBuilder::set_detail(node(index), static_cast<int>(verb_kind));
+    ClauseBuilder::set_agent(node(index), kind, agent_kind);
     const Token operand = peek();
     if (is_term(operand) && ends_clause(peek(1))) {
-      if (node->attitude == AttitudeKind::kKnows || node->attitude == AttitudeKind::kBelieves) {
+      if (verb_kind == AttitudeKind::kKnows || verb_kind == AttitudeKind::kBelieves) {
         fail(operand, "`" + verb.text + "` takes a clause, not a bare name: say what of `" +
                           operand.text + "` (such as `" + operand.text +
                           " in REGION`); only `sees` and `not-sees` take an object");
       }
-      node->object = term(take());
-      return node;
+      ClauseBuilder::set_links(node(index), take().offset, 1);  // the object
+      return index;
     }
-    node->inner = unary(depth + 1);
-    return node;
+    const std::size_t inner = unary(depth + 1);
+    ClauseBuilder::set_links(node(index), inner, 0);
+    return index;
   }
 
   bool ends_clause(const Token& token) const {
@@ -441,32 +428,24 @@ class Parser {
     }
   }
 
-  ClausePtr fact() {
-    auto node = std::make_shared<Clause>();
-    node->kind = Clause::Kind::kFact;
-    node->args.push_back(term(take()));
-    node->place = node->args.front().place;
+  std::size_t fact() {
+    const std::size_t index = add_node(Clause::Kind::kFact, take());
     const Token relation = take();
-    node->relation = static_cast<Relation>(
-        std::find(kRelations.begin(), kRelations.end(), relation.text) - kRelations.begin());
+    ClauseBuilder::set_detail(
+        node(index),
+        static_cast<int>(std::find(kRelations.begin(), kRelations.end(), relation.text) -
+                         kRelations.begin()));
     const Token right = peek();
     if (!is_term(right)) {
       fail(right, "missing operand: expected a name after `" + relation.text + "`, found " +
                       describe_token(right));
     }
-    node->args.push_back(term(take()));
-    return node;
+    ClauseBuilder::set_links(node(index), take().offset, 0);  // the second name
+    return index;
   }
 
-  Term term(const Token& token) const {
-    Term result;
-    result.kind = token.text == "me" || token.text == "self" ? Term::Kind::kMe : Term::Kind::kName;
-    if (result.kind == Term::Kind::kName) result.name = token.text;
-    result.place = place_of(token);
-    return result;
-  }
-
-  const std::string& text_;  // the caller's: it outlives the parser
+  std::shared_ptr<ClauseTree> tree_;  // where the nodes go; it holds the text
+  const std::string& text_;           // the tree's
   Lexer lexer_;
   std::deque<Token> ahead_;  // the tokens lexed and not yet taken
   std::string file_;
@@ -483,9 +462,10 @@ class Parser {
 
 GoalFile parse_goal_file(std::string&& text, const std::string& filename) {
   if (text.empty()) throw InputError({{filename, 1, 1, ""}, "the file is empty", ""});
-  GoalFile file = Parser(text, filename, SourcePlace{}, "", "the end of the file").goal_file();
-  file.source = std::move(text);
-  return file;
+  auto tree = std::make_shared<ClauseTree>();
+  tree->file = filename;
+  tree->text = std::move(text);
+  return Parser(std::move(tree), SourcePlace{}, "", "the end of the file").goal_file();
 }
 
 ClausePtr parse_clause(const std::string& text, const SourcePlace& start,
@@ -493,7 +473,10 @@ ClausePtr parse_clause(const std::string& text, const SourcePlace& start,
   SourcePlace origin = start;
   if (origin.line <= 0) origin.line = 1;
   if (origin.column <= 0) origin.column = 1;
-  return Parser(text, start.file, origin, start_line, "the end of the clause").single_clause();
+  auto tree = std::make_shared<ClauseTree>();
+  tree->file = start.file;
+  tree->text = text;
+  return Parser(std::move(tree), origin, start_line, "the end of the clause").single_clause();
 }
 
 }  // namespace selfsim

@@ -8,7 +8,7 @@ namespace selfsim {
 namespace {
 
 bool is_chain(const Clause& clause) {
-  return clause.kind == Clause::Kind::kAnd || clause.kind == Clause::Kind::kOr;
+  return clause.kind() == Clause::Kind::kAnd || clause.kind() == Clause::Kind::kOr;
 }
 
 // The operand of `not` or of an attitude is one unary clause: chains need parentheses.
@@ -19,30 +19,31 @@ std::string unary_operand(const Clause& clause) {
 // In `a and b` an `or` or a written `(x and y)` needs parentheses; in `a or b` only a written
 // `(x or y)` does, since `and` binds tighter than `or`.
 std::string chain_operand(const Clause& parent, const Clause& child) {
-  const bool parenthesise = child.kind == parent.kind ||
-                            (parent.kind == Clause::Kind::kAnd && child.kind == Clause::Kind::kOr);
+  const bool parenthesise = child.kind() == parent.kind() || (parent.kind() == Clause::Kind::kAnd &&
+                                                              child.kind() == Clause::Kind::kOr);
   return parenthesise ? "(" + canonical(child) + ")" : canonical(child);
 }
 
 }  // namespace
 
 std::string canonical(const Clause& clause) {
-  switch (clause.kind) {
+  switch (clause.kind()) {
     case Clause::Kind::kFact:
-      return clause.args.at(0).text() + " " + to_string(clause.relation) + " " +
-             clause.args.at(1).text();
-    case Clause::Kind::kAttitude:
-      return clause.agent.text() + " " + to_string(clause.attitude) + " " +
-             (clause.object ? clause.object->text() : unary_operand(*clause.inner));
+      return clause.arg(0).text() + " " + to_string(clause.relation()) + " " + clause.arg(1).text();
+    case Clause::Kind::kAttitude: {
+      const std::optional<Term> object = clause.object();
+      return clause.agent().text() + " " + to_string(clause.attitude()) + " " +
+             (object ? object->text() : unary_operand(*clause.inner()));
+    }
     case Clause::Kind::kNot:
-      return "not " + unary_operand(*clause.inner);
+      return "not " + unary_operand(*clause.inner());
     case Clause::Kind::kAnd:
     case Clause::Kind::kOr: {
-      const std::string op = clause.kind == Clause::Kind::kAnd ? " and " : " or ";
+      const std::string op = clause.kind() == Clause::Kind::kAnd ? " and " : " or ";
       std::string text;
-      for (const ClausePtr& operand : clause.operands) {
+      for (const Clause& operand : clause.operands()) {
         if (!text.empty()) text += op;
-        text += chain_operand(clause, *operand);
+        text += chain_operand(clause, operand);
       }
       return text;
     }
@@ -52,7 +53,7 @@ std::string canonical(const Clause& clause) {
 
 std::string canonical(const GoalSet& set) {
   std::string text = "goals " + set.name + " {\n";
-  for (const Goal& goal : set.goals) text += "  " + goal.text + "\n";
+  for (const Goal& goal : set.goals) text += "  " + goal.text() + "\n";
   return text + "}\n";
 }
 
@@ -70,36 +71,38 @@ namespace {
 // The JSON of `clause` under the attitudes whose specifiers `path` holds (outermost first).
 nlohmann::json clause_json(const Clause& clause, std::vector<std::string>& path) {
   nlohmann::json node;
-  switch (clause.kind) {
+  switch (clause.kind()) {
     case Clause::Kind::kFact:
       node["kind"] = "fact";
-      node["relation"] = to_string(clause.relation);
+      node["relation"] = to_string(clause.relation());
       node["args"] = nlohmann::json::array();
-      for (const Term& arg : clause.args) node["args"].push_back(arg.text());
+      for (int i = 0; i < 2; ++i) node["args"].push_back(clause.arg(i).text());
       break;
-    case Clause::Kind::kAttitude:
+    case Clause::Kind::kAttitude: {
       node["kind"] = "attitude";
-      node["attitude"] = to_string(clause.attitude);
-      node["agent"] = clause.agent.text();
-      path.push_back(clause.agent.text());
+      node["attitude"] = to_string(clause.attitude());
+      const std::string agent = clause.agent().text();
+      node["agent"] = agent;
+      path.push_back(agent);
       node["path"] = path;
-      if (clause.object) {
-        node["object"] = clause.object->text();
+      if (const std::optional<Term> object = clause.object()) {
+        node["object"] = object->text();
       } else {
-        node["clause"] = clause_json(*clause.inner, path);
+        node["clause"] = clause_json(*clause.inner(), path);
       }
       path.pop_back();
       break;
+    }
     case Clause::Kind::kNot:
       node["kind"] = "not";
-      node["clause"] = clause_json(*clause.inner, path);
+      node["clause"] = clause_json(*clause.inner(), path);
       break;
     case Clause::Kind::kAnd:
     case Clause::Kind::kOr:
-      node["kind"] = clause.kind == Clause::Kind::kAnd ? "and" : "or";
+      node["kind"] = clause.kind() == Clause::Kind::kAnd ? "and" : "or";
       node["operands"] = nlohmann::json::array();
-      for (const ClausePtr& operand : clause.operands) {
-        node["operands"].push_back(clause_json(*operand, path));
+      for (const Clause& operand : clause.operands()) {
+        node["operands"].push_back(clause_json(operand, path));
       }
       break;
   }
@@ -118,9 +121,9 @@ namespace {
 nlohmann::json goal_json(const Goal& goal) {
   return {{"modality", to_string(goal.modality)},
           {"explicit", goal.explicit_modality},
-          {"text", goal.text},
-          {"line", goal.place.line},
-          {"column", goal.place.column},
+          {"text", goal.text()},
+          {"line", goal.line},
+          {"column", goal.column},
           {"clause", to_json(*goal.clause)}};
 }
 

@@ -89,48 +89,49 @@ struct Compiler {
   CompiledClausePtr compile(const Clause& clause, int levels, int enclosing_agent,
                             bool inside_sees) {
     auto compiled = std::make_shared<CompiledClause>();
-    compiled->kind = clause.kind;
-    switch (clause.kind) {
+    compiled->kind = clause.kind();
+    switch (clause.kind()) {
       case Clause::Kind::kFact:
         compile_fact(clause, *compiled);
         break;
       case Clause::Kind::kNot:
-        compiled->operands.push_back(compile(*clause.inner, levels, enclosing_agent, inside_sees));
+        compiled->operands.push_back(
+            compile(*clause.inner(), levels, enclosing_agent, inside_sees));
         break;
       case Clause::Kind::kAnd:
       case Clause::Kind::kOr:
-        for (const ClausePtr& operand : clause.operands) {
-          compiled->operands.push_back(compile(*operand, levels, enclosing_agent, inside_sees));
+        for (const Clause& operand : clause.operands()) {
+          compiled->operands.push_back(compile(operand, levels, enclosing_agent, inside_sees));
         }
         break;
       case Clause::Kind::kAttitude: {
         if (inside_sees) {
-          fail(clause.place, "`sees` takes an object or a fact, not another attitude");
+          fail(clause.place(), "`sees` takes an object or a fact, not another attitude");
         }
-        compiled->attitude = clause.attitude;
-        compiled->agent = resolve_specifier(clause.agent, scene, root_agent);
+        compiled->attitude = clause.attitude();
+        const Specifier agent = clause.agent();
+        compiled->agent = resolve_specifier(agent, scene, root_agent);
         // Naming the mind's own owner stays in that mind (introspection): no level is used.
         const bool same_mind = compiled->agent.kind == ResolvedSpecifier::Kind::kAgent &&
                                compiled->agent.agent == enclosing_agent;
         const int needed = same_mind ? levels : levels + 1;
         if (needed > scene.mind_depth) {
-          fail(clause.agent.place, "this goes " + std::to_string(needed) +
-                                       " minds deep, but the scene's minds go " +
-                                       std::to_string(scene.mind_depth) + " deep (mind_depth)");
+          fail(agent.place, "this goes " + std::to_string(needed) +
+                                " minds deep, but the scene's minds go " +
+                                std::to_string(scene.mind_depth) + " deep (mind_depth)");
         }
         const int next_agent =
             compiled->agent.kind == ResolvedSpecifier::Kind::kAgent ? compiled->agent.agent : -2;
         const bool sees =
-            clause.attitude == AttitudeKind::kSees || clause.attitude == AttitudeKind::kNotSees;
-        if (clause.object) {
-          const std::vector<EntityRef> seen =
-              resolve_term(*clause.object, scene, root_agent,
-                           {EntityRef::Kind::kObject, EntityRef::Kind::kAgent},
-                           "only objects and agents can be seen");
+            clause.attitude() == AttitudeKind::kSees || clause.attitude() == AttitudeKind::kNotSees;
+        if (const std::optional<Term> object = clause.object()) {
+          const std::vector<EntityRef> seen = resolve_term(
+              *object, scene, root_agent, {EntityRef::Kind::kObject, EntityRef::Kind::kAgent},
+              "only objects and agents can be seen");
           compiled->object = seen.front();
-          if (seen.size() > 1) return some_of(*compiled, seen, clause.attitude);
+          if (seen.size() > 1) return some_of(*compiled, seen, clause.attitude());
         } else {
-          compiled->operands.push_back(compile(*clause.inner, needed, next_agent, sees));
+          compiled->operands.push_back(compile(*clause.inner(), needed, next_agent, sees));
         }
         break;
       }
@@ -158,26 +159,27 @@ struct Compiler {
 
   /// A fact; an object kind among its arguments makes it "for some object of that kind".
   void compile_fact(const Clause& clause, CompiledClause& compiled) {
-    compiled.relation = clause.relation;
+    compiled.relation = clause.relation();
+    const Term args[2] = {clause.arg(0), clause.arg(1)};
     using K = EntityRef::Kind;
     std::vector<EntityRef> choices[2];
-    switch (clause.relation) {
+    switch (clause.relation()) {
       case Relation::kIn:
-        choices[0] = resolve_term(clause.args[0], scene, root_agent, {K::kObject, K::kAgent},
+        choices[0] = resolve_term(args[0], scene, root_agent, {K::kObject, K::kAgent},
                                   "only objects and agents are in regions");
-        choices[1] = resolve_term(clause.args[1], scene, root_agent, {K::kRegion, K::kObject},
+        choices[1] = resolve_term(args[1], scene, root_agent, {K::kRegion, K::kObject},
                                   "`in` needs a region or a container after it");
         break;
       case Relation::kCarries:
-        choices[0] = resolve_term(clause.args[0], scene, root_agent, {K::kAgent},
-                                  "only agents carry things");
-        choices[1] = resolve_term(clause.args[1], scene, root_agent, {K::kObject},
-                                  "only objects are carried");
+        choices[0] =
+            resolve_term(args[0], scene, root_agent, {K::kAgent}, "only agents carry things");
+        choices[1] =
+            resolve_term(args[1], scene, root_agent, {K::kObject}, "only objects are carried");
         break;
       case Relation::kNear:
         for (int i = 0; i < 2; ++i) {
-          choices[i] = resolve_term(clause.args[i], scene, root_agent,
-                                    {K::kObject, K::kAgent, K::kRegion}, "");
+          choices[i] =
+              resolve_term(args[i], scene, root_agent, {K::kObject, K::kAgent, K::kRegion}, "");
         }
         break;
     }

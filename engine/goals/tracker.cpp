@@ -21,7 +21,7 @@ GoalTracker::GoalTracker(const SceneModel& scene, const std::vector<Goal>& goals
   for (const Goal& goal : goals) {
     GoalProgress progress;
     progress.modality = goal.modality;
-    progress.text = goal.text;
+    progress.text = goal.text();
     progress.clause = compile_clause(*goal.clause, scene, root_agent);
     goals_.push_back(std::move(progress));
   }

@@ -62,7 +62,7 @@ TEST_CASE("the canonical form of a golden file keeps every goal's modality and c
       for (std::size_t g = 0; g < goals.size(); ++g) {
         CHECK(goals_again[g].modality == goals[g].modality);
         CHECK(goals_again[g].explicit_modality);
-        CHECK(goals_again[g].text == goals[g].text);
+        CHECK(goals_again[g].text() == goals[g].text());
         CHECK(to_json(*goals_again[g].clause) == to_json(*goals[g].clause));
       }
     }

@@ -93,9 +93,9 @@ TEST_CASE("a clause question is parsed by the goal language") {
   const Question& question = script.questions[0];
   CHECK(question.kind == Question::Kind::kClause);
   REQUIRE(question.clause);
-  CHECK(question.clause->kind == Clause::Kind::kAttitude);
-  CHECK(question.clause->attitude == AttitudeKind::kBelieves);
-  CHECK(script.questions[1].clause->kind == Clause::Kind::kNot);
+  CHECK(question.clause->kind() == Clause::Kind::kAttitude);
+  CHECK(question.clause->attitude() == AttitudeKind::kBelieves);
+  CHECK(script.questions[1].clause->kind() == Clause::Kind::kNot);
 }
 
 TEST_CASE("a question from the command line is placed in its own text") {

@@ -153,7 +153,6 @@ Goal make_goal(Modality modality, const std::string& text) {
   Goal goal;
   goal.modality = modality;
   goal.clause = parse_clause(text, SourcePlace{"g", 1, 1, ""});
-  goal.text = to_string(modality) + " " + text;
   return goal;
 }
 
