@@ -98,8 +98,8 @@ using namespace selfsim;
 int main() {
   const std::string game = std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/";
   std::printf("goal parser, heap bytes at the peak per input byte (1 MB of each shape):\n");
-  std::printf("  %-26s %8s %8s %12s %12s\n", "shape", "parse", "tokens*", "json tree*",
-              "json stream");
+  std::printf("  %-26s %8s %8s %12s %12s %13s\n", "shape", "parse", "tokens*", "json tree*",
+              "json stream", "parse --json");
   const std::pair<const char*, std::string> shapes[] = {
       {"the shipped game goals", read_input_file(game + "game.goals", "the goal file")},
       {"short facts", "goals g {\n" + repeated("cylinder in robot_goal\n", 4000) + "}\n"},
@@ -129,12 +129,22 @@ int main() {
     std::vector<const GoalSet*> sets;
     for (const GoalSet& set : file.sets) sets.push_back(&set);
     const std::size_t stream = peak_of([&] { write_json(out, sets); });
-    std::printf("  %-26s %8.1f %8.1f %12.1f %12.1f\n", name, parse / bytes, tokens / bytes,
-                tree / bytes, stream / bytes);
+    file = GoalFile();
+    // What `selfsim parse --json` holds: the file read, its tree, and the JSON written out.
+    const std::size_t command = peak_of([&] {
+      std::string read = text;
+      const GoalFile parsed = parse_goal_file(std::move(read), "bench.goals");
+      std::vector<const GoalSet*> all;
+      for (const GoalSet& set : parsed.sets) all.push_back(&set);
+      write_json(out, all);
+    });
+    std::printf("  %-26s %8.1f %8.1f %12.1f %12.1f %13.1f\n", name, parse / bytes, tokens / bytes,
+                tree / bytes, stream / bytes, command / bytes);
   }
   std::printf(
       "  (* baselines: the token list the parser kept before, the JSON tree parse --json\n"
-      "   built before; parse counts the syntax tree it returns, 1 byte of it the text)\n");
+      "   built before; parse counts the syntax tree it returns, 1 byte of it the text; json\n"
+      "   stream is write_json alone, parse --json the whole command: text, tree and output)\n");
 
   // A trace of the competitive game while the robot waits: memory per frame, kept or streamed.
   const Scene scene = load_scene(game + "scene.json");
