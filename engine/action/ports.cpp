@@ -281,7 +281,10 @@ std::string check_params(const PortList& ports, const ActionParams& params, cons
                                           : " (this action takes: " + known + ")") +
                            did_you_mean(key, keys));
     }
-    const std::string problem = check_port_value(ports[index], value, scene, agent);
+    // A blackboard reference (`{target}`) is resolved, and its value checked, at tick.
+    const bool reference = value.size() >= 2 && value.front() == '{' && value.back() == '}';
+    const std::string problem =
+        reference ? std::string() : check_port_value(ports[index], value, scene, agent);
     if (!problem.empty()) return fail(key, "parameter " + quoted(key) + ": " + problem);
   }
   for (const PortSpec& spec : ports) {

@@ -6,6 +6,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/parser.hpp"
+#include "engine/bt/tree_blackboard.hpp"
 
 namespace selfsim::bt {
 
@@ -47,6 +48,20 @@ const char* kind_name(NodeKind kind) {
       return "Repeat";
     case NodeKind::kKeepRunningUntilFailure:
       return "KeepRunningUntilFailure";
+    case NodeKind::kScript:
+      return "Script";
+    case NodeKind::kScriptCondition:
+      return "ScriptCondition";
+    case NodeKind::kSetBlackboard:
+      return "SetBlackboard";
+    case NodeKind::kPrecondition:
+      return "Precondition";
+    case NodeKind::kDelay:
+      return "Delay";
+    case NodeKind::kTimeout:
+      return "Timeout";
+    case NodeKind::kSubTree:
+      return "SubTree";
   }
   return "?";
 }
@@ -57,7 +72,12 @@ Node::Node(std::vector<std::unique_ptr<Node>> children) : children_(std::move(ch
   }
 }
 
-Node::Node(const Node& other) : reason_(other.reason_), status_(other.status_), name_(other.name_) {
+Node::Node(const Node& other)
+    : reason_(other.reason_),
+      status_(other.status_),
+      name_(other.name_),
+      scripts_(other.scripts_),
+      place_(other.place_) {
   children_.reserve(other.children_.size());
   for (const std::unique_ptr<Node>& child : other.children_) children_.push_back(child->clone());
 }
@@ -65,14 +85,35 @@ Node::Node(const Node& other) : reason_(other.reason_), status_(other.status_), 
 Status Node::tick(TickContext& context) {
   if (context.work_limit > 0 && ++context.work > context.work_limit) throw TickWorkExceeded(this);
   reason_.clear();
+  skipped_ = false;
+  if (scripts_) {
+    Status answer = Status::kIdle;
+    bool skipped = false;
+    std::string reason;
+    if (check_preconditions(*this, context, &answer, &skipped, &reason)) {
+      // Skipped: the node stays idle and its parent goes on as after a success.
+      if (skipped) {
+        skipped_ = true;
+        return Status::kSuccess;
+      }
+      status_ = answer;
+      reason_ = reason;
+      run_postconditions(*this, status_, context);
+      return status_;
+    }
+  }
   status_ = on_tick(context);
   if (status_ == Status::kIdle) throw std::logic_error("a node's tick returned idle");
+  if (scripts_ && finished(status_)) run_postconditions(*this, status_, context);
   return status_;
 }
 
 void Node::halt(TickContext& context) {
   if (context.work_limit > 0 && ++context.work > context.work_limit) throw TickWorkExceeded(this);
-  if (status_ == Status::kRunning) on_halt(context);
+  if (status_ == Status::kRunning) {
+    on_halt(context);
+    if (scripts_) run_halted_script(*this, context);
+  }
   halt_children(context);
   on_reset();
   status_ = Status::kIdle;
@@ -108,12 +149,12 @@ Status Fallback::on_tick(TickContext& context) {
     Node& child = *children_[current_];
     const Status status = child.tick(context);
     if (status == Status::kRunning) return Status::kRunning;
-    if (status == Status::kSuccess) {
+    if (status == Status::kSuccess && !child.skipped()) {
       halt_children(context);
       current_ = 0;
       return Status::kSuccess;
     }
-    last_reason = child.failure_reason();
+    if (!child.skipped()) last_reason = child.failure_reason();
     ++current_;
   }
   reason_ = children_.empty() ? "a Fallback without children fails" : last_reason;
@@ -204,35 +245,6 @@ Status Inverter::on_tick(TickContext& context) {
   return Status::kSuccess;
 }
 
-Retry::Retry(std::unique_ptr<Node> child, int attempts)
-    : Node(nodes(std::move(child))), attempts_(attempts) {
-  if (attempts < 1) {
-    throw std::invalid_argument("Retry: attempts must be at least 1, got " +
-                                std::to_string(attempts));
-  }
-}
-
-Status Retry::on_tick(TickContext& context) {
-  Node& child = *children_[0];
-  while (true) {
-    const Status status = child.tick(context);
-    if (status == Status::kRunning) return Status::kRunning;
-    if (status == Status::kSuccess) {
-      halt_children(context);
-      failures_ = 0;
-      return Status::kSuccess;
-    }
-    ++failures_;
-    if (failures_ >= attempts_) {
-      reason_ = child.failure_reason() + " (after " + std::to_string(attempts_) + " attempts)";
-      halt_children(context);
-      failures_ = 0;
-      return Status::kFailure;
-    }
-    child.halt(context);
-  }
-}
-
 ConditionNode::ConditionNode(std::string clause)
     : clause_(std::move(clause)), parsed_(parse_clause(clause_, SourcePlace{})) {}
 
@@ -273,10 +285,15 @@ ActionNode::ActionNode(const ActionRegistry& registry, std::string action, Actio
     throw InputError(Diagnostic{SourcePlace{}, "action " + quoted(action_) + ": " + problem, ""});
   }
   instance_ = registry.create(action_);
+  ports_ = std::make_shared<const PortList>(type.ports);
+  resolved_ = params_;
 }
 
 ActionNode::ActionNode(std::string action, ActionParams params, std::unique_ptr<Action> instance)
-    : action_(std::move(action)), params_(std::move(params)), instance_(std::move(instance)) {
+    : action_(std::move(action)),
+      params_(std::move(params)),
+      resolved_(params_),
+      instance_(std::move(instance)) {
   if (!instance_) throw std::invalid_argument("ActionNode: no action instance for " + action_);
 }
 
@@ -284,19 +301,22 @@ ActionNode::ActionNode(const ActionNode& other)
     : Node(other),
       action_(other.action_),
       params_(other.params_),
+      resolved_(other.resolved_),
+      ports_(other.ports_),
       instance_(other.instance_->clone()),
       started_(other.started_) {}
 
 Status ActionNode::on_tick(TickContext& context) {
   ActionContext& action_context = context.action;
   if (!started_) {
+    resolved_ = resolve(context);
     started_ = true;
     if (context.observer != nullptr) context.observer->action_started(*this, action_context);
     const Applicability applicability = instance_->applicable(action_context.query());
     if (!applicability.applicable) {
       return finish(ActionResult::failure("cannot apply: " + applicability.reason), context);
     }
-    const ActionResult result = instance_->start(action_context, params_);
+    const ActionResult result = instance_->start(action_context, resolved_);
     if (result.status == Status::kRunning) return Status::kRunning;
     return finish(result, context);
   }
@@ -310,7 +330,7 @@ Status ActionNode::finish(const ActionResult& result, TickContext& context) {
   ActionContext& action_context = context.action;
   if (result.status == Status::kSuccess) {
     for (const Expectation& expectation :
-         instance_->expectations(action_context.query(), params_)) {
+         instance_->expectations(action_context.query(), resolved_)) {
       apply_expectation(expectation, *action_context.world);
     }
   } else {
@@ -333,6 +353,7 @@ Tree::Tree(std::string id, std::unique_ptr<Node> root)
 Tree::Tree(const Tree& other)
     : id_(other.id_),
       root_(other.root_ ? other.root_->clone() : nullptr),
+      blackboard_(other.blackboard_),
       work_limit_node_(other.work_limit_node_),
       work_limit_reason_(other.work_limit_reason_) {}
 
@@ -340,6 +361,7 @@ Tree& Tree::operator=(const Tree& other) {
   if (this != &other) {
     id_ = other.id_;
     root_ = other.root_ ? other.root_->clone() : nullptr;
+    blackboard_ = other.blackboard_;
     work_limit_node_ = other.work_limit_node_;
     work_limit_reason_ = other.work_limit_reason_;
   }
@@ -372,6 +394,14 @@ Status Tree::tick(TickContext& context) {
   if (!root_) return Status::kSuccess;
   if (over_work_limit()) return Status::kFailure;
   context.work = 0;
+  BlackboardScope scope(blackboard_, nullptr);
+  BlackboardScope* const saved = context.blackboard;
+  context.blackboard = &scope;
+  struct Restore {
+    TickContext& context;
+    BlackboardScope* saved;
+    ~Restore() { context.blackboard = saved; }
+  } restore{context, saved};
   try {
     return root_->tick(context);
   } catch (const TickWorkExceeded& exceeded) {
@@ -395,11 +425,15 @@ void Tree::halt(TickContext& context) {
   work_limit_node_.clear();
   work_limit_reason_.clear();
   if (!root_) return;
+  BlackboardScope scope(blackboard_, nullptr);
+  BlackboardScope* const saved = context.blackboard;
+  context.blackboard = &scope;
   // Halting visits each node once: bounded by the tree, so it needs no limit.
   const std::int64_t limit = context.work_limit;
   context.work_limit = 0;
   root_->halt(context);
   context.work_limit = limit;
+  context.blackboard = saved;
 }
 
 namespace {

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "dsl/ast.hpp"
+#include "dsl/diagnostics.hpp"
 #include "engine/action/action.hpp"
 #include "engine/action/registry.hpp"
+#include "engine/bt/blackboard.hpp"
 #include "engine/goals/compile.hpp"
 
 namespace selfsim::bt {
@@ -39,7 +41,14 @@ enum class NodeKind {
   kIfThenElse,
   kWhileDoElse,
   kRepeat,
-  kKeepRunningUntilFailure
+  kKeepRunningUntilFailure,
+  kScript,
+  kScriptCondition,
+  kSetBlackboard,
+  kPrecondition,
+  kDelay,
+  kTimeout,
+  kSubTree
 };
 
 /// "Sequence", "Fallback", "ReactiveSequence", "Parallel", "Inverter", "Retry", "Condition",
@@ -48,6 +57,7 @@ enum class NodeKind {
 const char* kind_name(NodeKind kind);
 
 class Node;
+struct NodeScripts;
 class ConditionNode;
 class ActionNode;
 struct TickContext;
@@ -98,6 +108,9 @@ struct TickContext {
   ActionObserver* observer = nullptr;
   std::int64_t work = 0;                   ///< nodes ticked and halted in this tick so far
   std::int64_t work_limit = kMaxTickWork;  ///< Tree::tick fails the tree beyond it; 0: none
+  /// The blackboard scope of the node being ticked (Tree::tick sets the tree's own; a SubTree
+  /// its own while its child runs).
+  BlackboardScope* blackboard = nullptr;
 };
 
 /// Thrown by a node's tick or halt when the tick's work passes TickContext::work_limit;
@@ -122,6 +135,9 @@ class Node {
   /// Halts whatever runs below (actions are told) and resets this subtree to idle.
   void halt(TickContext& context);
   Status status() const { return status_; }
+  /// True when the last tick skipped the node (`_skipIf`, `_while`): it answered success and
+  /// stayed idle, and a Fallback goes on past it.
+  bool skipped() const { return skipped_; }
   /// Why the last failure happened ("grab: both hands are full"); empty otherwise.
   const std::string& failure_reason() const { return reason_; }
 
@@ -129,6 +145,14 @@ class Node {
   const std::string& name() const { return name_; }
   void set_name(std::string name) { name_ = std::move(name); }
   const std::vector<std::unique_ptr<Node>>& children() const { return children_; }
+
+  /// The pre- and post-condition scripts (`_skipIf`, `_onSuccess`, ...; engine/bt/node_scripts),
+  /// or null; constant once set, shared by copies.
+  const std::shared_ptr<const NodeScripts>& scripts() const { return scripts_; }
+  void set_scripts(std::shared_ptr<const NodeScripts> scripts) { scripts_ = std::move(scripts); }
+  /// Where the node was read (file and line, or JSON pointer), for errors found at tick.
+  const SourcePlace& place() const { return place_; }
+  void set_place(SourcePlace place) { place_ = std::move(place); }
 
  protected:
   Node() = default;
@@ -150,6 +174,9 @@ class Node {
  private:
   Status status_ = Status::kIdle;
   std::string name_;
+  std::shared_ptr<const NodeScripts> scripts_;
+  SourcePlace place_;
+  bool skipped_ = false;
 };
 
 /// Ticks children in order; fails at the first failure, runs while one runs (resuming there on
@@ -288,12 +315,16 @@ class Retry : public Node {
   NodeKind kind() const override { return NodeKind::kRetry; }
   std::unique_ptr<Node> clone() const override { return std::make_unique<Retry>(*this); }
   int attempts() const { return attempts_; }
+  /// The blackboard key the count is read from when a run starts (`num_attempts="{n}"`), or "".
+  const std::string& count_key() const { return count_key_; }
+  void set_count_key(std::string key) { count_key_ = std::move(key); }
 
  protected:
   Status on_tick(TickContext& context) override;
   void on_reset() override { failures_ = 0; }
 
  private:
+  std::string count_key_;
   int attempts_;
   int failures_ = 0;
 };
@@ -348,6 +379,9 @@ class ActionNode : public Node {
   /// The registered type name ("grab").
   const std::string& action() const { return action_; }
   const ActionParams& params() const { return params_; }
+  /// The parameters of the last start, blackboard references (`{target}`) replaced by the
+  /// values they read (equal to params() when the node has none).
+  const ActionParams& resolved_params() const { return resolved_; }
   /// The running instance (its state is part of the tree's value).
   const Action& instance() const { return *instance_; }
 
@@ -357,8 +391,11 @@ class ActionNode : public Node {
 
  private:
   Status finish(const ActionResult& result, TickContext& context);
+  ActionParams resolve(TickContext& context) const;
   std::string action_;
   ActionParams params_;
+  ActionParams resolved_;
+  std::shared_ptr<const PortList> ports_;  // the type's ports, when made through the registry
   std::unique_ptr<Action> instance_;
   bool started_ = false;
 };
@@ -395,10 +432,14 @@ class Tree {
   std::vector<const ActionNode*> running_actions() const;
   /// The deepest failure reason under the root, after a failure.
   std::string failure_reason() const;
+  /// The tree's own blackboard (part of its running state: copied with the tree).
+  const Blackboard& blackboard() const { return blackboard_; }
+  Blackboard& blackboard() { return blackboard_; }
 
  private:
   std::string id_ = "main";
   std::unique_ptr<Node> root_;
+  Blackboard blackboard_;
   std::string work_limit_node_;
   std::string work_limit_reason_;
 };

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/bt/tree_blackboard.hpp"
+
 namespace selfsim::bt {
 
 Status SequenceWithMemory::on_tick(TickContext& context) {
@@ -34,11 +36,11 @@ Status ReactiveFallback::on_tick(TickContext& context) {
       halt_children(context, i + 1);
       return Status::kRunning;
     }
-    if (status == Status::kSuccess) {
+    if (status == Status::kSuccess && !child.skipped()) {
       halt_children(context);
       return Status::kSuccess;
     }
-    last_reason = child.failure_reason();
+    if (!child.skipped()) last_reason = child.failure_reason();
   }
   reason_ = children_.empty() ? "a ReactiveFallback without children fails" : last_reason;
   halt_children(context);
@@ -88,6 +90,9 @@ Repeat::Repeat(std::unique_ptr<Node> child, int cycles)
 
 Status Repeat::on_tick(TickContext& context) {
   Node& child = *children_[0];
+  if (!count_key_.empty() && done_ == 0 && child.status() != Status::kRunning) {
+    cycles_ = blackboard_integer(*this, context, "num_cycles", count_key_, -1, kMaxRepeatCycles);
+  }
   while (cycles_ < 0 || done_ < cycles_) {
     const Status status = child.tick(context);
     if (status == Status::kRunning) return Status::kRunning;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -71,12 +72,16 @@ class Repeat : public Node {
   NodeKind kind() const override { return NodeKind::kRepeat; }
   std::unique_ptr<Node> clone() const override { return std::make_unique<Repeat>(*this); }
   int cycles() const { return cycles_; }
+  /// The blackboard key the count is read from when a run starts (`num_cycles="{n}"`), or "".
+  const std::string& count_key() const { return count_key_; }
+  void set_count_key(std::string key) { count_key_ = std::move(key); }
 
  protected:
   Status on_tick(TickContext& context) override;
   void on_reset() override { done_ = 0; }
 
  private:
+  std::string count_key_;
   int cycles_;
   int done_ = 0;
 };

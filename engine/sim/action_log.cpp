@@ -12,7 +12,7 @@ void ActionLog::action_started(const Simulator& simulator, const bt::ActionNode&
   }
   ActionRecord record;
   record.action = node.action();
-  record.params = node.params();
+  record.params = node.resolved_params();
   record.start_frame = simulator.frame();
   record.start_s = simulator.time();
   open_.push_back(records_.size());
@@ -35,7 +35,7 @@ void ActionLog::close(const Simulator& simulator, const bt::ActionNode& node, St
   // the running ones are searched: as many as run at once, not every action ever started).
   for (std::size_t k = open_.size(); k-- > 0;) {
     ActionRecord& record = records_[open_[k]];
-    if (record.action != node.action() || record.params != node.params()) continue;
+    if (record.action != node.action() || record.params != node.resolved_params()) continue;
     record.end_frame = simulator.frame();
     record.end_s = simulator.time();
     record.outcome = outcome;
