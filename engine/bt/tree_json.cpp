@@ -9,6 +9,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
+#include "engine/bt/tree_blackboard.hpp"
 #include "engine/bt/tree_flow.hpp"
 #include "engine/model/json_input.hpp"
 
@@ -30,12 +31,43 @@ ordered_json node_to_json(const Node& node) {
       out["failure_threshold"] = parallel.failure_threshold();
       break;
     }
-    case NodeKind::kRetry:
-      out["attempts"] = static_cast<const Retry&>(node).attempts();
+    case NodeKind::kRetry: {
+      const auto& retry = static_cast<const Retry&>(node);
+      if (retry.count_key().empty()) {
+        out["attempts"] = retry.attempts();
+      } else {
+        out["attempts"] = "{" + retry.count_key() + "}";
+      }
       break;
-    case NodeKind::kRepeat:
-      out["cycles"] = static_cast<const Repeat&>(node).cycles();
+    }
+    case NodeKind::kRepeat: {
+      const auto& repeat = static_cast<const Repeat&>(node);
+      if (repeat.count_key().empty()) {
+        out["cycles"] = repeat.cycles();
+      } else {
+        out["cycles"] = "{" + repeat.count_key() + "}";
+      }
       break;
+    }
+    case NodeKind::kScript:
+    case NodeKind::kScriptCondition:
+    case NodeKind::kSetBlackboard:
+    case NodeKind::kPrecondition:
+    case NodeKind::kDelay:
+    case NodeKind::kTimeout:
+      for (const auto& [port, text] : static_cast<const PortNode&>(node).ports()) out[port] = text;
+      break;
+    case NodeKind::kSubTree: {
+      const auto& subtree = static_cast<const SubTreeNode&>(node);
+      out["id"] = subtree.id();
+      if (subtree.autoremap()) out["autoremap"] = true;
+      if (!subtree.remap().empty()) {
+        ordered_json remap = ordered_json::object();
+        for (const auto& [port, text] : subtree.remap()) remap[port] = text;
+        out["remap"] = remap;
+      }
+      break;
+    }
     case NodeKind::kCondition:
       out["clause"] = static_cast<const ConditionNode&>(node).clause();
       break;
@@ -49,6 +81,11 @@ ordered_json node_to_json(const Node& node) {
     }
     default:
       break;
+  }
+  if (node.scripts()) {
+    for (const std::string& attribute : node_script_attributes()) {
+      if (const Script* script = node.scripts()->find(attribute)) out[attribute] = script->text();
+    }
   }
   if (has_one_child(node.kind())) {
     out["child"] = node_to_json(*node.children()[0]);
@@ -75,10 +112,13 @@ class Reader {
     throw InputError(Diagnostic{place, message, ""});
   }
 
+  // `scripts`: a node, which may carry pre/post-condition scripts (`_skipIf`, ...).
   void only_keys(const json& object, const std::string& pointer,
-                 const std::vector<std::string>& allowed, const std::string& what) const {
+                 const std::vector<std::string>& allowed, const std::string& what,
+                 bool scripts = true) const {
     for (const auto& item : object.items()) {
       if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) continue;
+      if (scripts && is_node_script_attribute(item.key())) continue;
       std::string list;
       for (const std::string& key : allowed) list += (list.empty() ? "" : ", ") + key;
       fail(pointer + "/" + item.key(), "unknown key " + quoted(item.key()) + " in " + what +
@@ -137,7 +177,84 @@ class Reader {
         string_at(require(value, "type", pointer, "a node"), pointer + "/type");
     std::unique_ptr<Node> made = make(type, value, pointer);
     if (value.contains("name")) made->set_name(string_at(value["name"], pointer + "/name"));
+    std::map<std::string, std::string> scripts;
+    for (const std::string& attribute : node_script_attributes()) {
+      if (value.contains(attribute)) {
+        scripts[attribute] = string_at(value[attribute], pointer + "/" + attribute);
+      }
+    }
+    try {
+      made->set_scripts(read_node_scripts(scripts));
+    } catch (const NodeSpecError& error) {
+      fail(pointer + "/" + error.attribute, error.what());
+    }
+    SourcePlace place;
+    place.file = file_;
+    place.json_pointer = pointer;
+    made->set_place(place);
     return made;
+  }
+
+  // A count that is an integer, or a blackboard reference `"{key}"` (then `*key` is set).
+  int count_at(const json& value, const std::string& pointer, std::string* key) const {
+    if (value.is_string()) {
+      *key = blackboard_reference(string_at(value, pointer));
+      if (key->empty()) fail(pointer, "expected an integer or a \"{key}\", got " + describe(value));
+      return 1;
+    }
+    return int_at(value, pointer);
+  }
+
+  // Port nodes (Script, ..., Timeout) and SubTrees.
+  std::unique_ptr<Node> blackboard_node(const std::string& type, const json& value,
+                                        const std::string& pointer) const {
+    std::vector<std::unique_ptr<Node>> list;
+    if (value.contains("child")) list.push_back(node(value["child"], pointer + "/child"));
+    if (type == "SubTree") {
+      only_keys(value, pointer, {"type", "name", "id", "autoremap", "remap", "child"}, "a SubTree");
+      const std::string id = string_at(require(value, "id", pointer, "a SubTree"), pointer + "/id");
+      if (list.empty()) fail(pointer, "a SubTree needs the key `child` (its BehaviorTree's root)");
+      bool autoremap = false;
+      if (value.contains("autoremap")) {
+        if (!value["autoremap"].is_boolean()) {
+          fail(pointer + "/autoremap",
+               "expected true or false, got " + describe(value["autoremap"]));
+        }
+        autoremap = value["autoremap"].get<bool>();
+      }
+      std::map<std::string, std::string> remap;
+      if (value.contains("remap")) {
+        if (!value["remap"].is_object()) {
+          fail(pointer + "/remap",
+               "expected an object of port to value, got " + describe(value["remap"]));
+        }
+        for (const auto& item : value["remap"].items()) {
+          remap[item.key()] = string_at(item.value(), pointer + "/remap/" + item.key());
+        }
+      }
+      try {
+        return std::make_unique<SubTreeNode>(id, remap, autoremap, std::move(list[0]));
+      } catch (const NodeSpecError& error) {
+        fail(pointer + "/remap/" + error.attribute, error.what());
+      }
+    }
+    std::map<std::string, std::string> ports;
+    for (const auto& item : value.items()) {
+      const std::string& key = item.key();
+      if (key == "type" || key == "name" || key == "child" || is_node_script_attribute(key)) {
+        continue;
+      }
+      const json& port = item.value();
+      if (!port.is_string() && !port.is_number()) {
+        fail(pointer + "/" + key, "expected a string or a number, got " + describe(port));
+      }
+      ports[key] = port.is_string() ? string_at(port, pointer + "/" + key) : port.dump();
+    }
+    try {
+      return make_port_node(type, ports, std::move(list));
+    } catch (const NodeSpecError& error) {
+      fail(pointer + (error.attribute.empty() ? "" : "/" + error.attribute), error.what());
+    }
   }
 
   std::vector<std::unique_ptr<Node>> children(const json& value, const std::string& pointer,
@@ -192,14 +309,17 @@ class Reader {
       std::unique_ptr<Node> child =
           node(require(value, "child", pointer, "a " + type), pointer + "/child");
       if (type == "Inverter") return std::make_unique<Inverter>(std::move(child));
+      std::string key;
       const int attempts =
-          int_at(require(value, "attempts", pointer, "a Retry"), pointer + "/attempts");
+          count_at(require(value, "attempts", pointer, "a Retry"), pointer + "/attempts", &key);
       if (attempts < 1 || attempts > kMaxRetryAttempts) {
         fail(pointer + "/attempts", "attempts must be from 1 to " +
                                         std::to_string(kMaxRetryAttempts) + ", got " +
                                         std::to_string(attempts));
       }
-      return std::make_unique<Retry>(std::move(child), attempts);
+      auto made = std::make_unique<Retry>(std::move(child), attempts);
+      made->set_count_key(key);
+      return made;
     }
     if (type == "SequenceWithMemory" || type == "ReactiveFallback" || type == "IfThenElse" ||
         type == "WhileDoElse") {
@@ -226,13 +346,17 @@ class Reader {
       if (type == "KeepRunningUntilFailure") {
         return std::make_unique<KeepRunningUntilFailure>(std::move(child));
       }
-      const int cycles = int_at(require(value, "cycles", pointer, "a Repeat"), pointer + "/cycles");
+      std::string key;
+      const int cycles =
+          count_at(require(value, "cycles", pointer, "a Repeat"), pointer + "/cycles", &key);
       if (cycles < -1 || cycles > kMaxRepeatCycles) {
         fail(pointer + "/cycles", "cycles must be -1 (for ever) or from 0 to " +
                                       std::to_string(kMaxRepeatCycles) + ", got " +
                                       std::to_string(cycles));
       }
-      return std::make_unique<Repeat>(std::move(child), cycles);
+      auto made = std::make_unique<Repeat>(std::move(child), cycles);
+      made->set_count_key(key);
+      return made;
     }
     if (type == "AlwaysSuccess" || type == "AlwaysFailure") {
       only_keys(value, pointer, {"type", "name"}, "an " + type);
@@ -283,19 +407,26 @@ class Reader {
       }
       return std::make_unique<ActionNode>(*options_.registry, name, params);
     }
-    const std::vector<std::string> types = {
+    const auto& blackboard_nodes = blackboard_node_names();
+    if (std::find(blackboard_nodes.begin(), blackboard_nodes.end(), type) !=
+        blackboard_nodes.end()) {
+      return blackboard_node(type, value, pointer);
+    }
+    std::vector<std::string> types = {
         "Sequence",           "Fallback",         "ReactiveSequence",
         "Parallel",           "Inverter",         "Retry",
         "Condition",          "Action",           "AlwaysSuccess",
         "AlwaysFailure",      "ForceSuccess",     "ForceFailure",
         "SequenceWithMemory", "ReactiveFallback", "IfThenElse",
         "WhileDoElse",        "Repeat",           "KeepRunningUntilFailure"};
+    types.insert(types.end(), blackboard_nodes.begin(), blackboard_nodes.end());
     fail(pointer + "/type", unknown_name("node type", type) +
                                 " (node types: Sequence, Fallback, ReactiveSequence, Parallel, "
                                 "Inverter, Retry, Condition, Action, AlwaysSuccess, "
                                 "AlwaysFailure, ForceSuccess, ForceFailure, SequenceWithMemory, "
                                 "ReactiveFallback, IfThenElse, WhileDoElse, Repeat, "
-                                "KeepRunningUntilFailure)" +
+                                "KeepRunningUntilFailure, Script, ScriptCondition, SetBlackboard, "
+                                "Precondition, Delay, Timeout, SubTree)" +
                                 did_you_mean(type, types));
   }
 
@@ -328,7 +459,7 @@ Tree load_tree_json(const std::string& text, const std::string& file,
   const json document = parse_json_text(text, file);
   const Reader reader(file, options);
   if (!document.is_object()) reader.fail("", "expected a tree object {\"id\": ..., \"root\": ...}");
-  reader.only_keys(document, "", {"id", "root"}, "a tree");
+  reader.only_keys(document, "", {"id", "root"}, "a tree", false);
   std::string id = "main";
   if (document.contains("id")) id = reader.string_at(document["id"], "/id");
   // A BehaviorTree.CPP XML file names its trees by ID and needs one: the tree must save there.

@@ -15,6 +15,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
+#include "engine/bt/tree_blackboard.hpp"
 #include "engine/bt/tree_flow.hpp"
 
 namespace selfsim::bt {
@@ -35,7 +36,7 @@ class XmlReader {
   /// applied to the nodes of that type that leave the port out; anything else in it is refused.
   void read_models(const XMLElement* models) {
     only_elements(models);
-    only_attributes(models, {});
+    only_attributes(models, {}, false);
     for (const XMLElement* model = models->FirstChildElement(); model;
          model = model->NextSiblingElement()) {
       const std::string category = model->Name();
@@ -47,7 +48,7 @@ class XmlReader {
                         "Control, Decorator and SubTree models)" +
                         did_you_mean(category, kCategories));
       }
-      only_attributes(model, {"ID"});
+      only_attributes(model, {"ID"}, false);
       const std::string id = id_of(model);
       if (id.empty()) fail(model, "a node model needs an ID");
       for (const XMLElement* port = model->FirstChildElement(); port;
@@ -59,7 +60,7 @@ class XmlReader {
                          "> in a node model (ports are input_port, "
                          "output_port and inout_port)");
         }
-        only_attributes(port, {"name", "type", "default", "description"});
+        only_attributes(port, {"name", "type", "default", "description"}, false);
         const char* name = port->Attribute("name");
         if (name == nullptr) fail(port, "a port model needs a name");
         if (const char* value = port->Attribute("default")) defaults_[id].set(name, value);
@@ -110,10 +111,13 @@ class XmlReader {
   }
 
  private:
-  void only_attributes(const XMLElement* element, const std::vector<std::string>& allowed) const {
+  // `scripts`: a node's element, which may carry pre/post-condition scripts (`_skipIf`, ...).
+  void only_attributes(const XMLElement* element, const std::vector<std::string>& allowed,
+                       bool scripts = true) const {
     for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
       const std::string key = a->Name();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      if (scripts && is_node_script_attribute(key)) continue;
       fail(element, "unknown attribute " + quoted(key) + " on <" + element->Name() + ">" +
                         did_you_mean(key, allowed));
     }
@@ -121,7 +125,7 @@ class XmlReader {
 
   int int_attribute(const XMLElement* element, const char* key, int fallback) const {
     const char* text = element->Attribute(key);
-    if (text == nullptr) return fallback;
+    if (text == nullptr || !blackboard_reference(text).empty()) return fallback;
     // Strictly: the whole text an integer within int (tinyxml2's query reads "1.5" as 1 and
     // wraps large values).
     errno = 0;
@@ -172,20 +176,29 @@ class XmlReader {
     --depth_;
     const char* name = element->Attribute("name");
     if (name != nullptr && made->name().empty()) made->set_name(name);
+    try {
+      made->set_scripts(read_node_scripts(attributes(element)));
+    } catch (const NodeSpecError& error) {
+      fail(element, error.what());
+    }
+    made->set_place(SourcePlace{file_, element->GetLineNum(), 0, ""});
     return made;
+  }
+
+  static std::map<std::string, std::string> attributes(const XMLElement* element) {
+    std::map<std::string, std::string> out;
+    for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
+      out[a->Name()] = a->Value();
+    }
+    return out;
   }
 
   std::unique_ptr<Node> action_node(const XMLElement* element, const std::string& action) {
     ActionParams params;
     for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
       const std::string key = a->Name();
-      if (key == "ID" || key == "name") continue;
-      const std::string value = a->Value();
-      if (value.size() >= 2 && value.front() == '{' && value.back() == '}') {
-        fail(element, "port " + quoted(key) + " refers to the blackboard (" + value +
-                          "); selfsim trees take literal values only");
-      }
-      params.set(key, value);
+      if (key == "ID" || key == "name" || is_node_script_attribute(key)) continue;
+      params.set(key, a->Value());
     }
     if (const auto model = defaults_.find(action); model != defaults_.end()) {
       for (const auto& [key, value] : model->second.values()) {
@@ -248,7 +261,9 @@ class XmlReader {
         fail(element, "num_cycles must be -1 (for ever) or from 0 to " +
                           std::to_string(kMaxRepeatCycles) + ", got " + std::to_string(cycles));
       }
-      return std::make_unique<Repeat>(only_child(element), cycles);
+      auto made = std::make_unique<Repeat>(only_child(element), cycles);
+      made->set_count_key(blackboard_reference(element->Attribute("num_cycles")));
+      return made;
     }
     if (tag == "KeepRunningUntilFailure") {
       only_attributes(element, {"name"});
@@ -275,7 +290,9 @@ class XmlReader {
         fail(element, "num_attempts must be from 1 to " + std::to_string(kMaxRetryAttempts) +
                           " (no endless retries), got " + std::to_string(attempts));
       }
-      return std::make_unique<Retry>(only_child(element), attempts);
+      auto made = std::make_unique<Retry>(only_child(element), attempts);
+      made->set_count_key(blackboard_reference(element->Attribute("num_attempts")));
+      return made;
     }
     if (tag == "Condition" || tag == kClauseConditionId) {
       if (tag == "Condition" && id_of(element) != kClauseConditionId) {
@@ -296,12 +313,19 @@ class XmlReader {
       return action_node(element, id);
     }
     if (tag == "SubTree") {
+      std::map<std::string, std::string> remap;
+      bool autoremap = false;
       for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
         const std::string key = a->Name();
-        if (key == "ID" || key == "name") continue;
-        fail(element, "SubTree attribute " + quoted(key) +
-                          ": remapping ports and _autoremap need a blackboard, which selfsim's "
-                          "trees do not have yet");
+        if (key == "ID" || key == "name" || is_node_script_attribute(key)) continue;
+        if (key == "_autoremap") {
+          if (a->QueryBoolValue(&autoremap) != tinyxml2::XML_SUCCESS) {
+            fail(element,
+                 "attribute `_autoremap` must be true or false, got " + quoted(a->Value()));
+          }
+          continue;
+        }
+        remap[key] = a->Value();
       }
       if (element->FirstChildElement() != nullptr) {
         fail(element->FirstChildElement(), "a <SubTree> has no children");
@@ -315,7 +339,20 @@ class XmlReader {
       stack_.push_back(id);
       std::unique_ptr<Node> body = tree_body(found->second);
       stack_.pop_back();
-      return body;
+      try {
+        return std::make_unique<SubTreeNode>(id, remap, autoremap, std::move(body));
+      } catch (const NodeSpecError& error) {
+        fail(element, error.what());
+      }
+    }
+    const auto& blackboard_nodes = blackboard_node_names();
+    if (std::find(blackboard_nodes.begin(), blackboard_nodes.end(), tag) !=
+        blackboard_nodes.end()) {
+      try {
+        return make_port_node(tag, attributes(element), children(element));
+      } catch (const NodeSpecError& error) {
+        fail(element, error.what());
+      }
     }
     if (options_.registry != nullptr && options_.registry->find(tag) != nullptr) {
       return action_node(element, tag);  // the compact form <grab object="..."/>
@@ -339,6 +376,7 @@ class XmlReader {
                                       "WhileDoElse",
                                       "Repeat",
                                       "KeepRunningUntilFailure"};
+    known.insert(known.end(), blackboard_nodes.begin(), blackboard_nodes.end());
     if (options_.registry != nullptr) {
       for (const std::string& name : options_.registry->names()) known.push_back(name);
     }
@@ -346,7 +384,8 @@ class XmlReader {
                       "> (selfsim reads Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
                       "RetryUntilSuccessful, AlwaysSuccess, AlwaysFailure, ForceSuccess, "
                       "ForceFailure, SequenceWithMemory, ReactiveFallback, IfThenElse, "
-                      "WhileDoElse, Repeat, KeepRunningUntilFailure, Condition, Action, SubTree "
+                      "WhileDoElse, Repeat, KeepRunningUntilFailure, Script, ScriptCondition, "
+                      "SetBlackboard, Precondition, Delay, Timeout, Condition, Action, SubTree "
                       "and registered actions)" +
                       did_you_mean(tag, known));
   }

@@ -11,7 +11,9 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "engine/bt/btcpp_rules.hpp"
+#include "engine/bt/tree_blackboard.hpp"
 #include "engine/bt/tree_flow.hpp"
+#include "engine/bt/tree_json.hpp"
 #include "engine/bt/tree_xml.hpp"
 
 namespace selfsim::bt {
@@ -115,6 +117,7 @@ class ExportCheck {
 
   void visit(const Node& node, const std::string& pointer) {
     if (node.kind() == NodeKind::kCondition) conditions_ = true;
+    if (node.kind() == NodeKind::kSubTree) subtree(static_cast<const SubTreeNode&>(node), pointer);
     if (node.kind() == NodeKind::kAction) action(static_cast<const ActionNode&>(node), pointer);
     for (std::size_t i = 0; i < node.children().size(); ++i) {
       visit(*node.children()[i], child_pointer(node, pointer, i));
@@ -128,6 +131,37 @@ class ExportCheck {
     if (node_type(id)) {
       fail("/id", "the tree id " + quoted(id) +
                       " is the name of a node type (a BehaviorTree ID may not be one)");
+    }
+  }
+
+  // A SubTree's body is written once, as a BehaviorTree of its ID: every SubTree of that ID
+  // must have the same body, and the ID must be one BehaviorTree.CPP takes.
+  void subtree(const SubTreeNode& node, const std::string& pointer) {
+    const std::string& id = node.id();
+    if (const std::string problem = btcpp_model_name_problem(id); !problem.empty()) {
+      fail(pointer + "/id",
+           "the SubTree id " + quoted(id) + " is not a valid BehaviorTree ID: " + problem);
+    }
+    if (node_type(id)) {
+      fail(pointer + "/id", "the SubTree id " + quoted(id) + " is the name of a node type");
+    }
+    for (const auto& [port, value] : node.remap()) {
+      (void)value;
+      if (const std::string problem = btcpp_port_name_problem(port); !problem.empty()) {
+        fail(pointer + "/remap/" + port,
+             "the SubTree port " + quoted(port) + " is not a valid port name: " + problem);
+      }
+    }
+    const std::string body = tree_to_json(Tree(id, node.children()[0]->clone())).dump();
+    const auto [found, added] = subtree_bodies_.emplace(id, body);
+    if (!added && found->second != body) {
+      fail(pointer, "two SubTrees with the id " + quoted(id) +
+                        " have different bodies (XML writes one BehaviorTree per id)");
+    }
+  }
+  void main_id(const std::string& id) const {
+    if (subtree_bodies_.count(id) != 0) {
+      fail("/id", "the tree id " + quoted(id) + " is also the id of a SubTree in it");
     }
   }
 
@@ -162,10 +196,24 @@ class ExportCheck {
   const ActionRegistry* registry_;
   std::string file_;
   std::map<std::string, std::set<std::string>> actions_;  // action type: parameter keys used
+  std::map<std::string, std::string> subtree_bodies_;     // SubTree id: its body's JSON
   bool conditions_ = false;
 };
 
-XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
+// The BehaviorTrees of the SubTrees met while writing, in the order they are first met.
+using SubtreeElements = std::vector<std::pair<std::string, XMLElement*>>;
+
+// The pre/post-condition scripts of `node` as attributes of `element`.
+void write_scripts(XMLElement* element, const Node& node) {
+  if (!node.scripts()) return;
+  for (const std::string& attribute : node_script_attributes()) {
+    if (const Script* script = node.scripts()->find(attribute)) {
+      element->SetAttribute(attribute.c_str(), script->text().c_str());
+    }
+  }
+}
+
+XMLElement* node_to_xml(XMLDocument& document, const Node& node, SubtreeElements& subtrees) {
   // IfThenElse and WhileDoElse always have 2 or 3 children.
   const bool control = has_children_list(node.kind());
   const bool fails_empty =
@@ -179,6 +227,7 @@ XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
     // BehaviorTree.CPP refuses a control node without children: the node that answers the same.
     element = document.NewElement(fails_empty ? "AlwaysFailure" : "AlwaysSuccess");
     if (!node.name().empty()) element->SetAttribute("name", node.name().c_str());
+    write_scripts(element, node);
     return element;
   } else {
     element = document.NewElement(element_name(node.kind()));
@@ -199,17 +248,63 @@ XMLElement* node_to_xml(XMLDocument& document, const Node& node) {
       element->SetAttribute("failure_count", parallel.failure_threshold());
       break;
     }
-    case NodeKind::kRetry:
-      element->SetAttribute("num_attempts", static_cast<const Retry&>(node).attempts());
+    case NodeKind::kRetry: {
+      const auto& retry = static_cast<const Retry&>(node);
+      if (retry.count_key().empty()) {
+        element->SetAttribute("num_attempts", retry.attempts());
+      } else {
+        element->SetAttribute("num_attempts", ("{" + retry.count_key() + "}").c_str());
+      }
       break;
-    case NodeKind::kRepeat:
-      element->SetAttribute("num_cycles", static_cast<const Repeat&>(node).cycles());
+    }
+    case NodeKind::kRepeat: {
+      const auto& repeat = static_cast<const Repeat&>(node);
+      if (repeat.count_key().empty()) {
+        element->SetAttribute("num_cycles", repeat.cycles());
+      } else {
+        element->SetAttribute("num_cycles", ("{" + repeat.count_key() + "}").c_str());
+      }
       break;
+    }
+    case NodeKind::kScript:
+    case NodeKind::kScriptCondition:
+    case NodeKind::kSetBlackboard:
+    case NodeKind::kPrecondition:
+    case NodeKind::kDelay:
+    case NodeKind::kTimeout:
+      for (const auto& [port, text] : static_cast<const PortNode&>(node).ports()) {
+        element->SetAttribute(port.c_str(), text.c_str());
+      }
+      break;
+    case NodeKind::kSubTree: {
+      const auto& subtree = static_cast<const SubTreeNode&>(node);
+      element->SetAttribute("ID", subtree.id().c_str());
+      for (const auto& [port, text] : subtree.remap()) {
+        element->SetAttribute(port.c_str(), text.c_str());
+      }
+      if (subtree.autoremap()) element->SetAttribute("_autoremap", "true");
+      break;
+    }
     default:
       break;
   }
+  write_scripts(element, node);
+  if (node.kind() == NodeKind::kSubTree) {
+    const std::string& id = static_cast<const SubTreeNode&>(node).id();
+    const bool known = std::any_of(subtrees.begin(), subtrees.end(),
+                                   [&](const auto& entry) { return entry.first == id; });
+    if (!known) {
+      subtrees.emplace_back(id, nullptr);
+      const std::size_t index = subtrees.size() - 1;
+      XMLElement* body = document.NewElement("BehaviorTree");
+      body->SetAttribute("ID", id.c_str());
+      body->InsertEndChild(node_to_xml(document, *node.children()[0], subtrees));
+      subtrees[index].second = body;
+    }
+    return element;
+  }
   for (const std::unique_ptr<Node>& child : node.children()) {
-    element->InsertEndChild(node_to_xml(document, *child));
+    element->InsertEndChild(node_to_xml(document, *child, subtrees));
   }
   return element;
 }
@@ -266,6 +361,7 @@ std::string save_tree_xml(const Tree& tree, const ActionRegistry* registry,
   }
   check.visit(tree.root(), "/root");
   check.tree_id(tree.id());
+  check.main_id(tree.id());
 
   XMLDocument document;
   document.InsertEndChild(document.NewDeclaration());
@@ -276,7 +372,9 @@ std::string save_tree_xml(const Tree& tree, const ActionRegistry* registry,
   XMLElement* behaviour = document.NewElement("BehaviorTree");
   behaviour->SetAttribute("ID", tree.id().c_str());
   root->InsertEndChild(behaviour);
-  behaviour->InsertEndChild(node_to_xml(document, tree.root()));
+  SubtreeElements subtrees;
+  behaviour->InsertEndChild(node_to_xml(document, tree.root(), subtrees));
+  for (const auto& entry : subtrees) root->InsertEndChild(entry.second);
   if (!check.actions().empty() || check.conditions()) {
     root->InsertEndChild(nodes_model(document, check, registry));
   }
