@@ -73,14 +73,15 @@ TEST_CASE("what selfsim does not read is refused at its line, never dropped", "[
                    "ID=\"t\"><scripted/></BehaviorTree></root>") ==
           "tree.xml:2: error: <include> is not read by selfsim yet: put the included "
           "BehaviorTrees in this file");
-  REQUIRE(error_of(file("<SubTree ID=\"u\" target=\"{goal}\"/>",
+  // SubTree remapping and _autoremap are read (test_bt_blackboard.cpp); what they cannot be is
+  // refused.
+  REQUIRE(error_of(file("<SubTree ID=\"u\" _autoremap=\"maybe\"/>",
                         "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
-          "tree.xml:3: error: SubTree attribute `target`: remapping ports and _autoremap need a "
-          "blackboard, which selfsim's trees do not have yet");
-  REQUIRE(error_of(file("<SubTree ID=\"u\" _autoremap=\"true\"/>",
+          "tree.xml:3: error: attribute `_autoremap` must be true or false, got `maybe`");
+  REQUIRE(error_of(file("<SubTree ID=\"u\" _private=\"{goal}\"/>",
                         "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
-          "tree.xml:3: error: SubTree attribute `_autoremap`: remapping ports and _autoremap "
-          "need a blackboard, which selfsim's trees do not have yet");
+          "tree.xml:3: error: the SubTree port `_private` is not a port name (`_autoremap` is the "
+          "only attribute with `_`)");
   REQUIRE(error_of("<root BTCPP_format=\"4\" version=\"2\">\n<BehaviorTree ID=\"t\"><scripted/>"
                    "</BehaviorTree></root>") ==
           "tree.xml:1: error: unknown attribute `version` on <root> (it takes BTCPP_format and "

@@ -109,7 +109,8 @@ TEST_CASE("tree errors name the JSON pointer of the bad value", "[bt][json]") {
       "tree.json: error: at /root/type: unknown node type `Sequense` (node types: Sequence, "
       "Fallback, ReactiveSequence, Parallel, Inverter, Retry, Condition, Action, AlwaysSuccess, "
       "AlwaysFailure, ForceSuccess, ForceFailure, SequenceWithMemory, ReactiveFallback, "
-      "IfThenElse, WhileDoElse, Repeat, KeepRunningUntilFailure); did you mean `Sequence`?");
+      "IfThenElse, WhileDoElse, Repeat, KeepRunningUntilFailure, Script, ScriptCondition, "
+      "SetBlackboard, Precondition, Delay, Timeout, SubTree); did you mean `Sequence`?");
   REQUIRE(error_of(wrap(
               R"({"type": "Sequence", "children": [{"type": "Action", "action": "grap"}]})")) ==
           "tree.json: error: at /root/children/0/action: unknown action `grap` (known actions: "

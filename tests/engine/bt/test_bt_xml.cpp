@@ -75,9 +75,12 @@ TEST_CASE("the compact action form and SubTrees are read", "[bt][xml]") {
 </root>)";
   const Tree tree = load_tree_xml(text, "t.xml", options());
   REQUIRE(tree.id() == "main");
+  // A SubTree is a node over a copy of its BehaviorTree's body (it has a blackboard of its own).
   const Node& second = *tree.root().children()[1];
-  REQUIRE(second.kind() == NodeKind::kAction);
-  REQUIRE(static_cast<const ActionNode&>(second).action() == "scripted");
+  REQUIRE(second.kind() == NodeKind::kSubTree);
+  const Node& body = *second.children()[0];
+  REQUIRE(body.kind() == NodeKind::kAction);
+  REQUIRE(static_cast<const ActionNode&>(body).action() == "scripted");
   REQUIRE(static_cast<const ActionNode&>(*tree.root().children()[0]).params() ==
           ActionParams{{"hand", "right"}, {"object", "football"}});
 }
@@ -131,14 +134,15 @@ TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
           "tree.xml:3: error: unknown node <Sequense> (selfsim reads Sequence, Fallback, "
           "ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, AlwaysSuccess, "
           "AlwaysFailure, ForceSuccess, ForceFailure, SequenceWithMemory, ReactiveFallback, "
-          "IfThenElse, WhileDoElse, Repeat, KeepRunningUntilFailure, Condition, Action, SubTree "
-          "and registered actions); did you mean `Sequence`?");
+          "IfThenElse, WhileDoElse, Repeat, KeepRunningUntilFailure, Script, ScriptCondition, "
+          "SetBlackboard, Precondition, Delay, Timeout, Condition, Action, SubTree and registered "
+          "actions); did you mean `Sequence`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"cylinder\" hnd=\"left\"/>")) ==
           "tree.xml:3: error: action `grab`: unknown parameter `hnd` (this action takes: object, "
           "hand); did you mean `hand`?");
-  REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"{target}\" hand=\"left\"/>")) ==
-          "tree.xml:3: error: port `object` refers to the blackboard ({target}); selfsim trees "
-          "take literal values only");
+  // A blackboard reference is kept as written and read when the action starts
+  // (test_bt_blackboard.cpp); a literal is still checked when the tree is read.
+  REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"{target}\" hand=\"left\"/>")) == "(no error)");
   REQUIRE(error_of(v4("<Inverter>\n<Condition ID=\"Clause\" clause=\"a in b\"/>\n<Condition "
                       "ID=\"Clause\" clause=\"b in c\"/>\n</Inverter>")) ==
           "tree.xml:3: error: <Inverter> needs exactly one child, has 2");

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "dsl/parser.hpp"
+#include "engine/bt/tree_xml.hpp"
 #include "engine/model/bodies.hpp"
 #include "engine/sim/action_log.hpp"
 #include "engine/sim/simulator.hpp"
@@ -160,6 +161,28 @@ TEST_CASE("a restored snapshot gives a simulator equal to the saved one", "[simu
   REQUIRE(watched.trace.frames()[end_frame]["frame"] == 11);
   // The drive resumed (it does not start again); the drop is heard a second time.
   REQUIRE(watched.log.records().size() == 3 + 1);
+}
+
+TEST_CASE("a restored snapshot brings back the tree's blackboard", "[simulator][blackboard]") {
+  Simulator simulator = make_simulator();
+  bt::TreeReadOptions read;
+  read.registry = &registry();
+  // `n` counts the frames: each cycle adds 1 and runs a one-frame action.
+  simulator.set_tree(bt::load_tree_xml(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"count\"><Sequence><Script code=\"n := 0\"/>"
+      "<Repeat num_cycles=\"20\"><Sequence><Script code=\"n += 1\"/><scripted frames=\"1\"/>"
+      "</Sequence></Repeat></Sequence></BehaviorTree></root>",
+      "count.xml", read));
+  const auto n = [&] { return simulator.tree().blackboard().entries.at("n").to_text(); };
+  for (int i = 0; i < 3; ++i) simulator.step();
+  REQUIRE(n() == "3");
+  const Simulator::Snapshot saved = simulator.snapshot();
+  for (int i = 0; i < 5; ++i) simulator.step();
+  REQUIRE(n() == "8");
+  simulator.restore(saved);
+  REQUIRE(n() == "3");
+  for (int i = 0; i < 5; ++i) simulator.step();
+  REQUIRE(n() == "8");  // the run from the snapshot goes on as the first one did
 }
 
 TEST_CASE("a snapshot is a value: running on does not change it", "[simulator]") {
