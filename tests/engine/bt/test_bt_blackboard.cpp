@@ -276,8 +276,8 @@ TEST_CASE("a port reading a key nobody set, or a value of the wrong type, fails 
   REQUIRE(error_of(file("<Sequence>\n<Script code=\"n := 0\"/>\n<Repeat num_cycles=\"{n}\">"
                         "<scripted/></Repeat>\n<RetryUntilSuccessful num_attempts=\"{n}\">"
                         "<scripted/></RetryUntilSuccessful>\n</Sequence>")) ==
-          "tree.xml:6: error: RetryUntilSuccessful: the port `num_attempts` reads the blackboard "
-          "key `n`, which holds the number 0, not an integer from 1 to 1000");
+          "tree.xml:6: error: Retry: the port `num_attempts` reads the blackboard key `n`, which "
+          "holds the number 0, not an integer from 1 to 1000");
 }
 
 TEST_CASE("the script subset evaluates as BehaviorTree.CPP's language does", "[bt][blackboard]") {
