@@ -20,6 +20,7 @@ void Mind::learn(Update& update, const Eyes& eyes) {
   learn_agents(update, eyes);
   learn_objects(update, eyes);
   sync_held_lists();
+  if (expects_attention_) expect_attention(update);
 }
 
 void Mind::learn_agents(Update& update, const Eyes& eyes) {

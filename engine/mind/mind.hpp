@@ -16,7 +16,8 @@ namespace selfsim {
 enum class Knowledge : std::uint8_t {
   kUnknown,     ///< not believed present anywhere (never seen, or seen to be gone)
   kSeen,        ///< seen on this frame
-  kExpected,    ///< not seen, moved by an expectation (held: follows its holder's hand)
+  kExpected,    ///< not seen, moved by an expectation (held: follows its holder's hand;
+                ///< a person's gaze: turned to a mover by the attention rule, attention.cpp)
   kMaintained,  ///< not seen, kept as last seen (belief maintenance)
 };
 
@@ -76,6 +77,13 @@ class Mind {
   void imagine_own_sight(bool on) { imagines_own_sight_ = on; }
   bool imagines_own_sight() const { return imagines_own_sight_; }
 
+  /// Theory of mind for the observer mode's attention rule (attention.cpp, docs/minds.md):
+  /// when on, this mind and every model below it expect the people they model to turn their
+  /// eyes to whoever they see moving an object in that person's room, unless they see the
+  /// person look elsewhere. Off by default (the hypothetical robot's people follow no such rule).
+  void expect_attention_rule(bool on);
+  bool expects_attention_rule() const { return expects_attention_; }
+
   int owner() const { return owner_; }
   /// Levels of models below this mind (0: it models nobody).
   int levels() const { return levels_; }
@@ -102,6 +110,8 @@ class Mind {
   void learn_agents(Update& update, const Eyes& eyes);
   void learn_objects(Update& update, const Eyes& eyes);
   void follow_hands(Update& update);
+  /// The attention rule expected of the modelled people (attention.cpp).
+  void expect_attention(Update& update);
   /// The objects this mind believes its owner holds, into `out` (reusing its storage).
   void believed_held(std::vector<int>& out) const;
   void sync_held_lists();
@@ -114,6 +124,18 @@ class Mind {
   Percepts percepts_;
   std::vector<Mind> models_;
   bool imagines_own_sight_ = false;
+  bool expects_attention_ = false;
+  /// Where an agent stood and looked on the last frame this mind perceived it (attention.cpp).
+  struct Stance {
+    double x = 0, y = 0, gaze = 0;
+    bool known = false;
+  };
+  /// Per agent: a mover this mind saw it not watching during that mover's move (-1: none).
+  std::vector<int> not_watching_;
+  /// Per agent: whom this mind last saw it watch while that one walked or moved (-1: none).
+  std::vector<int> drawn_by_;
+  std::vector<Stance> stances_;  ///< per agent, as last perceived
+  std::vector<char> active_;     ///< per agent, this frame: perceived walking, turning, holding
 };
 
 }  // namespace selfsim

@@ -79,6 +79,7 @@ Observer::Observer(std::shared_ptr<const SceneModel> scene, WorldState initial, 
   }
   const int root = scene_->root_agent >= 0 ? scene_->root_agent : Mind::kAllSeeing;
   root_ = Mind(*scene_, root, world_, scene_->mind_depth, InitialBeliefs::kOnlySelf);
+  root_.expect_attention_rule(true);  // its people follow the attention rule, and know it
   perceive_all();
   history_.push_back({world_.frame, 0, "", root_});
 }

@@ -91,6 +91,8 @@ void Problem::start_from(Mind root) {
         std::to_string(world.agents.size()) + " agents, but the scene has " +
         std::to_string(scene.objects.size()) + " and " + std::to_string(scene.agents.size()));
   }
+  // The hypothetical robot's people follow no attention rule: its minds expect none.
+  root.expect_attention_rule(false);
   start_ = std::move(root);
 }
 
