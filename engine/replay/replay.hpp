@@ -102,6 +102,10 @@ class Observer {
     double arrive_face = 0;              ///< heading on arriving
     int looked = 0;                      ///< kLookRound: people looked at so far
     int replans = 0;                     ///< walks planned again toward something that moved
+    int leaves = -1;                     ///< `exits`: the room it leaves
+    /// Where every agent stood when the walk under way was planned (its plan avoids them there).
+    std::vector<Eigen::Vector2d> planned_around;
+    int waited = 0;  ///< frames the walk under way has waited for someone in its way
   };
   /// The root mind as it was once an event ended, at a wanted time, or at the beginning.
   struct Moment {
@@ -122,6 +126,11 @@ class Observer {
   void frame();
   bool advance(Task& task);
   bool walk(Task& task, const Step& step);
+  /// Whether a walker stepping to `to` would come too near someone who has moved since its
+  /// walk was planned (walks.cpp in engine/replay); `blocker` is who.
+  bool step_blocked(const Task& task, const Eigen::Vector2d& to, int& blocker) const;
+  /// Whether `agent` is walking in a task that started before `task`.
+  bool walking_before(const Task& task, int agent) const;
   bool look_round(Task& task, const Step& step);
   void plan_walk(Task& task, const Step& step);
   void attend();

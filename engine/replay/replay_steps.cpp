@@ -15,6 +15,7 @@ namespace {
 constexpr double kReachDistance = 0.45;    // how close an agent walks to what it takes or puts
 constexpr double kMaxEventSeconds = 3600;  // no event of a script takes an hour
 constexpr int kMostReplans = 100;          // walks toward something that keeps moving
+constexpr double kGiveWaySeconds = 1.0;    // how long a walker waits for another to pass
 
 [[noreturn]] void fail_at(const NameRef& ref, const std::string& message) {
   throw InputError({ref.place, message, ref.source_line});
@@ -106,6 +107,7 @@ void Observer::start(const Event& event) {
                                  " (but in " +
                                  (now >= 0 ? quoted(scene.regions[now].name) : "no region") + ")");
       }
+      task.leaves = region;
       // Out to the space outside the room: the named place, else the region enclosing it.
       const int to =
           event.to.name.empty() ? scene.regions[region].parent : scene.find_region(event.to.name);
@@ -240,6 +242,10 @@ void Observer::plan_walk(Task& task, const Step& step) {
   }
   task.route = std::move(plan.points);
   task.leg = 1;
+  task.waited = 0;
+  task.planned_around.clear();
+  for (const AgentState& other : world_.agents)
+    task.planned_around.emplace_back(other.base.x, other.base.y);
   const Eigen::Vector2d goal = task.route.back();
   switch (step.goal) {
     case G::kPlaceIn:
@@ -271,19 +277,33 @@ bool Observer::walk(Task& task, const Step& step) {
   double left = speed / scene.frame_rate;
   Eigen::Vector2d here(agent.base.x, agent.base.y);
   double yaw = agent.base.yaw;
-  while (left > 0 && task.leg < task.route.size()) {
-    const Eigen::Vector2d to = task.route[task.leg];
+  std::size_t leg = task.leg;
+  while (left > 0 && leg < task.route.size()) {
+    const Eigen::Vector2d to = task.route[leg];
     const double distance = (to - here).norm();
     if (distance > 1e-12) yaw = heading(here, to);
     if (distance <= left + 1e-9) {
       here = to;
       left -= distance;
-      ++task.leg;
+      ++leg;
     } else {
       here += (to - here) / distance * left;
       left = 0;
     }
   }
+  int blocker = -1;
+  if (walks_ != nullptr && step_blocked(task, here, blocker)) {
+    // Someone who moved since this walk was planned is in the way (docs/events.md, "Walkers
+    // who meet"): it stands still. The later of two walkers gives way: it waits for the earlier
+    // one to pass (and plans again if it has not after a while); anyone else in the way, or a
+    // later walker waiting for it, it walks round at once, planning again where it stands.
+    if (!walking_before(task, blocker) ||
+        ++task.waited >= static_cast<int>(kGiveWaySeconds * scene.frame_rate)) {
+      task.route.clear();
+    }
+    return false;
+  }
+  task.leg = leg;
   agent.base = Pose2{here.x(), here.y(), yaw};
   agent.gaze_yaw = yaw;
   if (task.leg < task.route.size()) return false;
@@ -421,8 +441,10 @@ void Observer::attend() {
     int best_rank = 2;
     double best_distance = 0;
     for (const Task& task : tasks_) {
-      if (task.agent < 0 || task.agent == a || room < 0 || !agent_inside(task.agent, room))
-        continue;
+      if (task.agent < 0 || task.agent == a || room < 0) continue;
+      // Someone leaving the room is watched out of it, to the end of its walk.
+      const bool leaving = task.leaves >= 0 && region_within(scene, room, task.leaves);
+      if (!leaving && !agent_inside(task.agent, room)) continue;
       // Walking, or arriving: looking round at its new place.
       const bool walking =
           task.next < task.steps.size() && (task.steps[task.next].kind == Step::Kind::kWalk ||

@@ -124,32 +124,30 @@ TEST_CASE("a closed door blocks sight and walking; an open one does neither") {
 
 // Eight people facing the middle of a room cannot all see each other with a 120 degree view (at
 // most six can, whatever way they face: docs/events.md), so second-order beliefs rest on the
-// attention rule and on what each saw of the others as they came in and looked round. Every
-// first-order belief must be right, and the false belief of the one who left at every level;
-// of the ordered pairs' second-order beliefs, at least 85% (the ring of the old observer got
-// most neighbours' wrong).
-TEST_CASE("eight people in one room: first-order beliefs all right, second-order nearly all") {
+// attention rule, and on each mind knowing it of the others: a person not seen turning to the
+// one who moves an object is expected to have turned (engine/mind/attention.cpp). Every ordered
+// pair's second-order belief is the story's, before the move and after it.
+TEST_CASE("eight people in one room: every first- and second-order belief is the story's") {
   Replay replay("tests/data/people/crowd8.json");
   Observer observer = replay.observer();
   std::string story;
   for (int p = 1; p <= 8; ++p) story += "p" + std::to_string(p) + " enters hall\n";
   story += "marble is in basket\n";
   observer.run_events(story);
-  const auto pairs_right = [&observer](int people, const std::string& where) {
-    int right = 0;
+  const auto check_pairs = [&observer](int people, const std::string& where) {
     for (int a = 1; a <= people; ++a) {
       for (int b = 1; b <= people; ++b) {
         if (a == b) continue;
         const std::string question = "where does p" + std::to_string(a) + " think p" +
                                      std::to_string(b) + " thinks marble is";
-        right += observer.ask(question) == where;
+        INFO(question);
+        CHECK(observer.ask(question) == where);
       }
     }
-    return right;
   };
   for (int a = 1; a <= 8; ++a)
     CHECK(observer.ask("where does p" + std::to_string(a) + " think marble is") == "basket");
-  CHECK(pairs_right(8, "basket") >= 48);  // 85% of the 56 ordered pairs
+  check_pairs(8, "basket");
   observer.run_events("p8 exits hall\np1 moves marble to box\n");
   CHECK(observer.ask("where does p8 think marble is") == "basket");
   for (int a = 1; a <= 7; ++a) {
@@ -158,7 +156,7 @@ TEST_CASE("eight people in one room: first-order beliefs all right, second-order
     CHECK(observer.ask("where does " + pa + " think p8 thinks marble is") == "basket");
     CHECK(observer.ask("where does p8 think " + pa + " thinks marble is") == "basket");
   }
-  CHECK(pairs_right(7, "box") >= 36);  // 85% of the 42 pairs of those who stayed
+  check_pairs(7, "box");  // the 42 pairs of those who stayed
 }
 
 TEST_CASE("questions about the past, for the truth and through the minds") {
