@@ -11,6 +11,9 @@ namespace selfsim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr char kActive = 1;   // perceived walking, turning or holding something this frame
+constexpr char kWalked = 2;   // perceived at another place than on the frame before
+constexpr int kWalking = -2;  // drawn_by_: last seen walking
 
 int region_depth(const SceneModel& scene, int region) {
   int depth = 0;
@@ -102,7 +105,10 @@ void Mind::expect_attention(Update& update) {
                        std::abs(stance.y - agent.base.y) > 1e-9 ||
                        std::abs(stance.gaze - agent.gaze_yaw) > 1e-9;
     const bool holds = now && holds_something(agent);
-    active_[a] = now && (moved || holds);
+    const bool walked = stance.known && (std::abs(stance.x - agent.base.x) > 1e-9 ||
+                                         std::abs(stance.y - agent.base.y) > 1e-9);
+    active_[a] =
+        static_cast<char>((now && (moved || holds) ? kActive : 0) | (now && walked ? kWalked : 0));
     any_mover = any_mover || holds;
     stance = now ? Stance{agent.base.x, agent.base.y, agent.gaze_yaw, true} : Stance{};
   }
@@ -131,8 +137,10 @@ void Mind::expect_attention(Update& update) {
       }
     }
     if (seen) {
-      drawn_by_[b] = -1;
-      for (int x = 0; x < agents; ++x) {
+      // Seen walking, its eyes are on its way (and where it stood is soon stale): no mover
+      // draws its eyes until it is seen standing.
+      drawn_by_[b] = (active_[b] & kWalked) ? kWalking : -1;
+      for (int x = 0; x < agents && drawn_by_[b] != kWalking; ++x) {
         const AgentState& other = believed_.agents[x];
         if (x == b || !other.present || !active_[x]) continue;
         if (angle_between(person.gaze_yaw, heading_between(person, other)) < 0.01) drawn_by_[b] = x;
@@ -148,6 +156,7 @@ void Mind::expect_attention(Update& update) {
       }
       continue;
     }
+    if (drawn_by_[b] == kWalking) continue;
     if (watched >= 0) {
       person.gaze_yaw = heading_between(person, believed_.agents[watched]);
       agent_meta_[b].how = Knowledge::kExpected;
