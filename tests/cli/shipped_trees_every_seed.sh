@@ -38,4 +38,5 @@ PY
 check_tree $game/trees/carry_hidden.json hidden
 check_tree $game/trees/carry_hidden.xml hidden
 check_tree $game/trees/carry_open.json seen
+check_tree $game/trees/carry_open.xml seen
 echo "the shipped trees meet their goals, with the same frames, for seeds 1 to $seeds"
