@@ -20,6 +20,7 @@
 #include "dsl/names.hpp"
 #include "engine/model/json_input.hpp"
 #include "engine/model/mesh_file.hpp"
+#include "engine/model/urdf_document.hpp"
 
 namespace selfsim {
 
@@ -144,26 +145,6 @@ void check_xml_depth(const std::string& path, const std::string& text) {
   }
 }
 
-// Refuses a robot of more than kMaxRobotLinks links or joints, at the first one past the cap.
-void check_counts(const std::string& path, const TiXmlDocument& document) {
-  const TiXmlElement* robot = document.RootElement();
-  if (robot == nullptr) return;
-  for (const char* kind : {"link", "joint"}) {
-    int count = 0;
-    for (const TiXmlElement* element = robot->FirstChildElement(kind); element;
-         element = element->NextSiblingElement(kind)) {
-      if (++count <= kMaxRobotLinks) continue;
-      Diagnostic diagnostic;
-      diagnostic.place.file = path;
-      diagnostic.place.line = element->Row();
-      diagnostic.place.column = element->Column();
-      diagnostic.message = std::string("invalid URDF: the robot has more than ") +
-                           std::to_string(kMaxRobotLinks) + " " + kind + "s";
-      throw InputError(diagnostic);
-    }
-  }
-}
-
 // urdfdom reports XML syntax errors without a place; TinyXML (which it uses) knows the line.
 void check_xml(const std::string& path, const std::string& text) {
   const std::size_t nul = text.find('\0');
@@ -179,7 +160,7 @@ void check_xml(const std::string& path, const std::string& text) {
   TiXmlDocument document;
   document.Parse(text.c_str());
   if (!document.Error()) {
-    check_counts(path, document);
+    check_urdf_document(path, text, document);
     return;
   }
   Diagnostic diagnostic;

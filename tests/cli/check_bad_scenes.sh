@@ -34,6 +34,7 @@ expect $bad/root_not_robot.json "$bad/root_not_robot.json: error: at /settings/r
 expect $bad/two_placements.json "$bad/two_placements.json: error: at /objects/1: object \"can\": give exactly one of \"pose\", \"in\" (a region) and \"held_by\""
 expect $bad/missing_urdf.json "$bad/missing_urdf.json: error: at /agents/0/urdf: cannot read \"../../../../robots/mobile_manipulator/no_such_robot.urdf\" (robots/mobile_manipulator/no_such_robot.urdf): no such file"
 expect $bad/bad_urdf.json "$bad/robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to read Element name"
+expect $bad/hex_urdf.json "$bad/robot_hex.urdf:37:13: error: invalid URDF: joint \`head_pan\`: <origin> attribute \`xyz\`: hex numbers are not read: write numbers in decimal, got \`0x10\`"
 expect $bad/no_such_scene.json "$bad/no_such_scene.json: error: cannot read the scene file: no such file"
 expect $bad/number_overflow.json "$bad/number_overflow.json:3:30: error: invalid JSON: the number 1e400 is too large"
 [ "$failures" -eq 0 ] || { echo "$failures failures"; exit 1; }

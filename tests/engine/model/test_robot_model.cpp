@@ -294,11 +294,19 @@ const std::vector<BadRobot> kBadRobots = {
      kBadDir + "robot_negative_radius.urdf", kSidecar,
      kBadDir + "robot_negative_radius.urdf:7: error: link \"base_link\": collision cylinder radius "
                "must be a length above 0 and at most 100 m, got -0.28"},
-    // urdfdom reads radius="nan" as an error, logs it and loads the link without its collision.
+    // urdfdom logs a cylinder without a radius as an error and loads the link without its
+    // collision.
     {"an error urdfdom logs while carrying on is an input error, not a dropped collision",
+     kBadDir + "robot_no_radius.urdf", kSidecar,
+     kBadDir + "robot_no_radius.urdf:7: error: invalid URDF: Cylinder shape must have both length "
+               "and radius attributes (link \"base_link\")"},
+    {"a URDF number that is not a decimal is refused at its attribute before urdfdom reads it",
      kBadDir + "robot_nan_radius.urdf", kSidecar,
-     kBadDir + "robot_nan_radius.urdf:7: error: invalid URDF: radius [nan] is not a valid float "
-               "(link \"base_link\")"},
+     kBadDir +
+         "robot_nan_radius.urdf:14:27: error: invalid URDF: link `base_link`: <cylinder> "
+         "attribute `radius`: not a decimal number, got `nan`\n"
+         "      <geometry><cylinder radius=\"nan\" length=\"0.25\"/></geometry>\n" +
+         std::string(26, ' ') + "^"},
     {"a URDF nested too deeply for TinyXML's recursion is refused before it is parsed",
      kBadDir + "robot_deep.urdf", kSidecar,
      kBadDir + "robot_deep.urdf:5: error: invalid URDF: elements nested more than 100 deep"},

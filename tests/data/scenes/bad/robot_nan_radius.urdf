@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- The shipped robot with radius "nan" on base_link: urdfdom logs an error and drops the collision. -->
+<!-- The shipped robot with radius "nan" on base_link: not a decimal number, refused at its attribute. -->
 <!-- A mobile manipulator about 1.5 m tall: a round base (its planar pose is the agent's base,
      not a joint), a torso 0.40 m wide and 0.25 m deep, a head on a pan/tilt neck with the eyes,
      and two 4-joint arms ending in hands. Collision geometry is boxes, cylinders and spheres. -->

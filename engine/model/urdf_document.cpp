@@ -1,0 +1,151 @@
+// Checks of a URDF's XML document before urdfdom reads it: counts of links and joints, numbers.
+#include "engine/model/urdf_document.hpp"
+
+#include <tinyxml.h>  // urdfdom parses with TinyXML; its elements and attributes know their place
+
+#include <cctype>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+#include "dsl/diagnostics.hpp"
+#include "dsl/names.hpp"
+#include "dsl/numbers.hpp"
+#include "engine/model/robot_model.hpp"
+
+namespace selfsim {
+
+namespace {
+
+[[noreturn]] void fail_at(const std::string& path, const std::string& text, int line, int column,
+                          const std::string& message) {
+  Diagnostic diagnostic;
+  diagnostic.place.file = path;
+  diagnostic.place.line = line;
+  diagnostic.place.column = column;
+  diagnostic.message = message;
+  std::size_t start = 0;
+  for (int at = 1; at < line && start != std::string::npos; ++at) {
+    start = text.find('\n', start);
+    if (start != std::string::npos) ++start;
+  }
+  if (line > 0 && start != std::string::npos && start < text.size()) {
+    diagnostic.source_line = line_at_byte(text, start);
+  }
+  throw InputError(diagnostic);
+}
+
+// Refuses a robot of more than kMaxRobotLinks links or joints, at the first one past the cap.
+void check_counts(const std::string& path, const std::string& text, const TiXmlElement& robot) {
+  for (const char* kind : {"link", "joint"}) {
+    int count = 0;
+    for (const TiXmlElement* element = robot.FirstChildElement(kind); element;
+         element = element->NextSiblingElement(kind)) {
+      if (++count <= kMaxRobotLinks) continue;
+      fail_at(path, text, element->Row(), element->Column(),
+              std::string("invalid URDF: the robot has more than ") +
+                  std::to_string(kMaxRobotLinks) + " " + kind + "s");
+    }
+  }
+}
+
+// The attributes urdfdom reads as numbers, by element: a list of them where several are written
+// in one attribute (`xyz="0 0 1"`).
+struct NumericAttributes {
+  const char* element;
+  std::vector<const char*> attributes;
+};
+
+const std::vector<NumericAttributes>& numeric_attributes() {
+  static const std::vector<NumericAttributes> table = {
+      {"origin", {"xyz", "rpy"}},
+      {"axis", {"xyz"}},
+      {"limit", {"lower", "upper", "effort", "velocity"}},
+      {"safety_controller", {"soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity"}},
+      {"dynamics", {"damping", "friction"}},
+      {"calibration", {"rising", "falling"}},
+      {"mimic", {"multiplier", "offset"}},
+      {"mass", {"value"}},
+      {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
+      {"box", {"size"}},
+      {"cylinder", {"radius", "length"}},
+      {"sphere", {"radius"}},
+      {"mesh", {"scale"}},
+      {"color", {"rgba"}},
+  };
+  return table;
+}
+
+const NumericAttributes* numeric_attributes_of(const char* element) {
+  for (const NumericAttributes& entry : numeric_attributes()) {
+    if (std::strcmp(entry.element, element) == 0) return &entry;
+  }
+  return nullptr;
+}
+
+// Each number of an attribute's value (separated by white space) must be a decimal.
+void check_value(const std::string& path, const std::string& text, const TiXmlAttribute& attribute,
+                 const std::string& where) {
+  const std::string value = attribute.ValueStr();
+  const std::string what = "invalid URDF: " + where + " attribute " + quoted(attribute.Name());
+  std::size_t i = 0;
+  bool any = false;
+  while (i < value.size()) {
+    while (i < value.size() && std::isspace(static_cast<unsigned char>(value[i]))) ++i;
+    const std::size_t start = i;
+    while (i < value.size() && !std::isspace(static_cast<unsigned char>(value[i]))) ++i;
+    if (start == i) break;
+    any = true;
+    const std::string number = value.substr(start, i - start);
+    const std::string problem = decimal_problem(number);
+    if (problem.empty()) continue;
+    fail_at(path, text, attribute.Row(), attribute.Column(),
+            what + ": " + problem + ", got " + quoted(number));
+  }
+  if (!any) {
+    fail_at(path, text, attribute.Row(), attribute.Column(),
+            what + ": empty, where a decimal number is meant");
+  }
+}
+
+// Checks the numbers of `top` (a link, joint or material of the robot) and of every element
+// inside it; the depth is bounded by the pre-pass that refuses deeply nested files.
+void check_numbers_in(const std::string& path, const std::string& text, const TiXmlElement& top) {
+  const char* name = top.Attribute("name");
+  const std::string owner = std::string(top.Value()) + " " + quoted(name == nullptr ? "" : name);
+  std::vector<const TiXmlElement*> stack = {&top};
+  while (!stack.empty()) {
+    const TiXmlElement* element = stack.back();
+    stack.pop_back();
+    if (const NumericAttributes* numeric = numeric_attributes_of(element->Value())) {
+      for (const TiXmlAttribute* attribute = element->FirstAttribute(); attribute;
+           attribute = attribute->Next()) {
+        for (const char* wanted : numeric->attributes) {
+          if (std::strcmp(attribute->Name(), wanted) != 0) continue;
+          check_value(path, text, *attribute, owner + ": <" + element->ValueStr() + ">");
+        }
+      }
+    }
+    for (const TiXmlElement* child = element->FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
+      stack.push_back(child);
+    }
+  }
+}
+
+}  // namespace
+
+void check_urdf_document(const std::string& path, const std::string& text,
+                         const TiXmlDocument& document) {
+  const TiXmlElement* robot = document.RootElement();
+  if (robot == nullptr) return;
+  check_counts(path, text, *robot);
+  // Only what urdfdom reads: the robot's links, joints and materials (not <gazebo> or
+  // <transmission>, whose contents are other tools' business).
+  for (const TiXmlElement* top = robot->FirstChildElement(); top; top = top->NextSiblingElement()) {
+    const std::string kind = top->ValueStr();
+    if (kind == "link" || kind == "joint" || kind == "material") check_numbers_in(path, text, *top);
+  }
+}
+
+}  // namespace selfsim
