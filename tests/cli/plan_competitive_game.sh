@@ -38,12 +38,21 @@ for goals in open hide decoy; do
     || fail "$goals: a goal is not met"
   # The tree, run again by simulate, meets the same goals (JSON and XML) with the same frames
   # whatever --seed simulate is given: every motion action carries the seed it was checked with.
+  # Seed 1 is compared with the plan; the other seeds must give the same bytes as seed 1: 2 to 100
+  # (SELFSIM_SEEDS) for the JSON tree, a few for the XML one (the same tree once read, its bound
+  # seeds included: tree_convert.sh checks the reading; 100 more runs would find nothing new).
   [ "$(field "$tmp/$goals.tree.json" "all(n['params'].get('seed') == '1' for n in d['root']['children'] if n['action'] in ('grab', 'navigate', 'place', 'posture'))")" = True ] \
     || fail "$goals: a motion action of the tree has no bound seed"
   for tree in "$tmp/$goals.tree.json" "$tmp/$goals.xml"; do
-    for seed in 1 2 17 123456789; do
+    seeds="$(seq 1 "${SELFSIM_SEEDS:-100}") 123456789"
+    [ "$tree" = "$tmp/$goals.tree.json" ] || seeds="1 2 17 123456789"
+    for seed in $seeds; do
       "$selfsim" simulate $game/scene.json "$tree" --goals $game/game.goals --goals-name $goals \
-        --seed "$seed" --json > "$tmp/sim.json" || fail "$goals: simulating $tree does not meet the goals"
+        --seed "$seed" --json > "$tmp/sim.json" || fail "$goals: simulating $tree with --seed $seed does not meet the goals"
+      if [ "$seed" != 1 ]; then
+        cmp -s "$tmp/sim1.json" "$tmp/sim.json" || fail "$goals: simulate --seed $seed of $tree differs from --seed 1"
+        continue
+      fi
       python3 - "$tmp/sim.json" "$tmp/$goals.json" <<'PY' || fail "$goals: simulate --seed $seed of $tree is not the plan"
 import json, sys
 sim, plan = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
@@ -51,9 +60,7 @@ frames = lambda d: [(a['action'], a['start_frame'], a['end_frame']) for a in d['
 decided = lambda d: [(g['goal'], g['status'], g['frame']) for g in d['goals']]
 sys.exit(0 if frames(sim) == frames(plan) and decided(sim) == decided(plan) else 1)
 PY
-      if [ "$seed" = 1 ]; then cp "$tmp/sim.json" "$tmp/sim1.json"; else
-        cmp -s "$tmp/sim1.json" "$tmp/sim.json" || fail "$goals: simulate --seed $seed differs from --seed 1"
-      fi
+      cp "$tmp/sim.json" "$tmp/sim1.json"
     done
   done
 done
