@@ -159,8 +159,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
   try {
     parsed = nlohmann::json::sax_parse(text, &builder);
   } catch (const DuplicateKey& duplicate) {
-    fail_at(file, duplicate.object_pointer.empty() ? "/" : duplicate.object_pointer,
-            "the key \"" + duplicate.key + "\" is given twice (JSON keeps only the last)");
+    fail_at(
+        file, duplicate.object_pointer.empty() ? "/" : duplicate.object_pointer,
+        "the key " + selfsim::quoted(duplicate.key) + " is given twice (JSON keeps only the last)");
   }
   if (parsed) return document;
   const std::size_t last = builder.error_position == 0 ? 0 : builder.error_position - 1;
@@ -287,7 +288,7 @@ bool JsonValue::has(const std::string& key) const {
 JsonValue JsonValue::at(const std::string& key) const {
   require_object();
   const auto found = value_->find(key);
-  if (found == value_->end()) fail("missing field \"" + key + "\"");
+  if (found == value_->end()) fail("missing field " + selfsim::quoted(key));
   return JsonValue(*document_, *found, pointer_ + "/" + escape_pointer_token(key));
 }
 
@@ -358,7 +359,9 @@ Pose read_pose(const JsonValue& value) {
   if (value.has("xyz")) pose.translation() = value.at("xyz").as_vec3();
   const int rotations =
       (value.has("rpy") ? 1 : 0) + (value.has("yaw") ? 1 : 0) + (value.has("yaw_deg") ? 1 : 0);
-  if (rotations > 1) value.fail("give only one of \"rpy\", \"yaw\" and \"yaw_deg\"");
+  if (rotations > 1)
+    value.fail("give only one of " + selfsim::quoted("rpy") + ", " + selfsim::quoted("yaw") +
+               " and " + selfsim::quoted("yaw_deg"));
   Vec3 rpy = Vec3::Zero();
   if (value.has("rpy")) rpy = value.at("rpy").as_vec3();
   if (value.has("yaw")) rpy.z() = value.at("yaw").as_number();

@@ -50,8 +50,9 @@ double read_joint_value(const RobotModel& model, int q_index, const JsonValue& v
   const double x = value.as_number();
   const RobotJoint& joint = model.joint_for_q(q_index);
   if (x < joint.lower - 1e-9 || x > joint.upper + 1e-9) {
-    value.fail("value " + value.raw().dump() + " is outside the limits of joint \"" + joint.name +
-               "\" [" + format_number(joint.lower) + ", " + format_number(joint.upper) + "]");
+    value.fail("value " + value.raw().dump() + " is outside the limits of joint " +
+               selfsim::quoted(joint.name) + " [" + format_number(joint.lower) + ", " +
+               format_number(joint.upper) + "]");
   }
   return x;
 }
@@ -122,8 +123,8 @@ void read_hand_body(const RobotModel& model, const SrdfDescription& srdf, const 
   const bool arm_in_srdf = from_srdf && from_srdf->arm_group >= 0;
   if (item.has("arm_joints") || !arm_in_srdf) {
     if (!item.has("arm_joints") && from_srdf) {
-      item.fail("hand " + selfsim::quoted(hand.name) + " needs \"arm_joints\": " + said_by +
-                " names no parent group, and no group's chain ends at its link");
+      item.fail("hand " + selfsim::quoted(hand.name) + " needs " + selfsim::quoted("arm_joints") +
+                ": " + said_by + " names no parent group, and no group's chain ends at its link");
     }
     for (const JsonValue& joint : item.at("arm_joints").as_array(1)) {
       hand.arm_q_indices.push_back(read_q_index(model, joint));
@@ -255,7 +256,7 @@ void read_sidecar(RobotModel& model, const std::string& path, const std::string&
       const JsonValue per_hand = postures.at(hand_name);
       const NameLookup found =
           look_up_name(hand_name, model.hand_names(), "hand",
-                       "no hand " + selfsim::quoted(hand_name) + " in \"hands\"");
+                       "no hand " + selfsim::quoted(hand_name) + " in " + selfsim::quoted("hands"));
       if (!found.found()) per_hand.fail(found.problem);
       const int hand = found.index;
       const std::vector<int>& arm = model.hands_[hand].arm_q_indices;
@@ -265,8 +266,8 @@ void read_sidecar(RobotModel& model, const std::string& path, const std::string&
         if (items.size() != arm.size()) {
           values.fail("expected " + std::to_string(arm.size()) +
                       " joint values (one per arm "
-                      "joint of hand \"" +
-                      hand_name + "\"), got " + std::to_string(items.size()));
+                      "joint of hand " +
+                      selfsim::quoted(hand_name) + "), got " + std::to_string(items.size()));
         }
         if (model.find_posture(hand, posture_name) >= 0) {
           values.fail("posture " + selfsim::quoted(posture_name) + " of hand " +

@@ -226,8 +226,9 @@ urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& path, const std
           if (line_of(text, candidate) == 0) continue;
           needle = candidate;
           const bool joint = needle.compare(0, 6, "<joint") == 0;
-          message += std::string(joint ? " (joint \"" : " (link \"") +
-                     needle.substr(needle.find('"') + 1) + ")";
+          const std::size_t open = needle.find('"') + 1;
+          message += std::string(joint ? " (joint " : " (link ") +
+                     selfsim::quoted(needle.substr(open, needle.size() - open - 1)) + ")";
           break;
         }
         if (!needle.empty()) break;
@@ -336,13 +337,15 @@ LinkShape to_link_shape(const urdf::Collision& collision, const std::string& lin
   LinkShape out;
   const urdf::Geometry* geometry = collision.geometry.get();
   const std::string needle = "<link name=\"" + link + "\"";
-  check_origin(collision.origin, path, text, needle, "link \"" + link + "\": collision");
+  check_origin(collision.origin, path, text, needle,
+               "link " + selfsim::quoted(link) + ": collision");
   out.origin = to_eigen(collision.origin);
   const auto length = [&](double value, const char* what) {
-    return checked_length(value, path, text, needle, "link \"" + link + "\": collision " + what);
+    return checked_length(value, path, text, needle,
+                          "link " + selfsim::quoted(link) + ": collision " + what);
   };
   if (geometry == nullptr)
-    fail_urdf(path, text, needle, "link \"" + link + "\": collision without geometry");
+    fail_urdf(path, text, needle, "link " + selfsim::quoted(link) + ": collision without geometry");
   switch (geometry->type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(*geometry);
@@ -383,8 +386,8 @@ RobotJoint::Type to_joint_type(const urdf::Joint& joint, const std::string& path
       return RobotJoint::Type::kFixed;
     default:
       fail_urdf(path, text, "<joint name=\"" + joint.name + "\"",
-                "joint \"" + joint.name +
-                    "\": only revolute, continuous, prismatic and fixed joints are supported "
+                "joint " + selfsim::quoted(joint.name) +
+                    ": only revolute, continuous, prismatic and fixed joints are supported "
                     "(the base's planar pose is the agent's base, not a joint)");
   }
 }
@@ -446,12 +449,13 @@ void read_urdf(RobotModel& model, const std::string& path, const PackagePath& pa
       j.child_link = index;
       const std::string joint_needle = "<joint name=\"" + joint.name + "\"";
       check_origin(joint.parent_to_joint_origin_transform, path, text, joint_needle,
-                   "joint \"" + joint.name + "\"");
+                   "joint " + selfsim::quoted(joint.name));
       j.origin = to_eigen(joint.parent_to_joint_origin_transform);
       const Vec3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
       if (j.type != RobotJoint::Type::kFixed) {
         if (axis.norm() < 1e-9) {
-          fail_urdf(path, text, joint_needle, "joint \"" + joint.name + "\": zero axis");
+          fail_urdf(path, text, joint_needle,
+                    "joint " + selfsim::quoted(joint.name) + ": zero axis");
         }
         j.axis = axis.normalized();
         if (joint.limits) {
@@ -460,7 +464,7 @@ void read_urdf(RobotModel& model, const std::string& path, const PackagePath& pa
           for (double limit : limits) {
             if (!(std::abs(limit) <= 1e6)) {
               fail_urdf(path, text, joint_needle,
-                        "joint \"" + joint.name + "\": limits must be finite numbers");
+                        "joint " + selfsim::quoted(joint.name) + ": limits must be finite numbers");
             }
           }
           j.lower = joint.limits->lower;
@@ -469,7 +473,8 @@ void read_urdf(RobotModel& model, const std::string& path, const PackagePath& pa
           // than plan with a made-up speed.
           if (!(joint.limits->velocity > 0)) {
             fail_urdf(path, text, joint_needle,
-                      "joint \"" + joint.name + "\": the velocity limit must be above 0, got " +
+                      "joint " + selfsim::quoted(joint.name) +
+                          ": the velocity limit must be above 0, got " +
                           format_number(joint.limits->velocity));
           }
           j.max_velocity = joint.limits->velocity;
@@ -479,7 +484,7 @@ void read_urdf(RobotModel& model, const std::string& path, const PackagePath& pa
           j.upper = INFINITY;
         } else if (!(j.lower <= j.upper)) {
           fail_urdf(path, text, joint_needle,
-                    "joint \"" + joint.name + "\": lower limit above upper limit");
+                    "joint " + selfsim::quoted(joint.name) + ": lower limit above upper limit");
         }
         j.q_index = model.dof_++;
         model.q_to_joint_.push_back(static_cast<int>(model.joints_.size()));

@@ -22,7 +22,7 @@ Pose2 read_base(const JsonValue& value) {
   base.x = value.number_or("x", 0);
   base.y = value.number_or("y", 0);
   if (value.has("yaw") && value.has("yaw_deg"))
-    value.fail("give only one of \"yaw\" and \"yaw_deg\"");
+    value.fail("give only one of " + selfsim::quoted("yaw") + " and " + selfsim::quoted("yaw_deg"));
   if (value.has("yaw")) base.yaw = value.at("yaw").as_number();
   if (value.has("yaw_deg")) base.yaw = value.at("yaw_deg").as_number() * M_PI / 180;
   base.yaw = wrap_angle(base.yaw);
@@ -42,7 +42,7 @@ void SceneLoader::load_robot(const JsonValue& item, AgentModel& agent, AgentStat
     paths[i] = written[0] == '/' ? written : dir + written;
     const std::string problem = input_file_problem(paths[i]);
     if (!problem.empty()) {
-      value.fail("cannot read \"" + written + "\" (" +
+      value.fail("cannot read " + selfsim::quoted(written) + " (" +
                  std::filesystem::path(paths[i]).lexically_normal().string() + "): " + problem);
     }
   }
@@ -60,7 +60,7 @@ void SceneLoader::load_robot(const JsonValue& item, AgentModel& agent, AgentStat
     for (const std::string& hand_name : postures.keys()) {
       const JsonValue value = postures.at(hand_name);
       const NameLookup hand = look_up_name(hand_name, robot.hand_names(), "hand",
-                                           "the robot has no hand " + quoted(hand_name));
+                                           "the robot has no hand " + selfsim::quoted(hand_name));
       if (!hand.found()) value.fail(hand.problem);
       const std::string name = value.as_string();
       const int posture = robot.find_posture(hand.index, name);
@@ -69,8 +69,8 @@ void SceneLoader::load_robot(const JsonValue& item, AgentModel& agent, AgentStat
         for (const RobotPosture& p : robot.postures()) {
           if (p.hand == hand.index) known.push_back(p.name);
         }
-        value.fail("hand " + quoted(hand_name) + " has no posture " + quoted(name) +
-                   did_you_mean(name, known));
+        value.fail("hand " + selfsim::quoted(hand_name) + " has no posture " +
+                   selfsim::quoted(name) + did_you_mean(name, known));
       }
       apply_posture(robot, posture, state.joints);
     }
@@ -80,8 +80,8 @@ void SceneLoader::load_robot(const JsonValue& item, AgentModel& agent, AgentStat
     const std::vector<std::string> known = robot.moving_joint_names();
     for (const std::string& name : joints.keys()) {
       const JsonValue value = joints.at(name);
-      const NameLookup found =
-          look_up_name(name, known, "joint", "the robot has no moving joint " + quoted(name));
+      const NameLookup found = look_up_name(
+          name, known, "joint", "the robot has no moving joint " + selfsim::quoted(name));
       if (!found.found()) value.fail(found.problem);
       const int q = found.index;
       const double x = value.as_number();
@@ -137,7 +137,9 @@ void SceneLoader::load_human(const JsonValue& item, AgentModel& agent, AgentStat
     gaze.allow_only({"yaw", "yaw_deg", "track"});
     const int given =
         (gaze.has("yaw") ? 1 : 0) + (gaze.has("yaw_deg") ? 1 : 0) + (gaze.has("track") ? 1 : 0);
-    if (given != 1) gaze.fail("give exactly one of \"yaw\", \"yaw_deg\" and \"track\"");
+    if (given != 1)
+      gaze.fail("give exactly one of " + selfsim::quoted("yaw") + ", " +
+                selfsim::quoted("yaw_deg") + " and " + selfsim::quoted("track"));
     if (gaze.has("yaw")) agent.gaze.yaw = wrap_angle(gaze.at("yaw").as_number());
     if (gaze.has("yaw_deg")) {
       agent.gaze.yaw = wrap_angle(gaze.at("yaw_deg").as_number() * M_PI / 180);
@@ -167,8 +169,8 @@ void SceneLoader::load_agents(const JsonValue& list) {
       agent.kind = AgentModel::Kind::kHuman;
       load_human(item, agent, state, tracks);
     } else {
-      kind.fail(unknown_name("agent kind", kind_name) + ": expected \"robot\" or \"human\"" +
-                did_you_mean(kind_name, {"robot", "human"}));
+      kind.fail(unknown_name("agent kind", kind_name) + ": expected " + selfsim::quoted("robot") +
+                " or " + selfsim::quoted("human") + did_you_mean(kind_name, {"robot", "human"}));
     }
     state.held.assign(agent.hands, -1);
     scene.agents.push_back(agent);
@@ -186,14 +188,15 @@ void SceneLoader::resolve_holds() {
     const int agent = find_agent_named(hold.agent);
     const AgentModel& model = scene.agents[agent];
     const std::string hand_name = hold.hand.as_string();
-    const NameLookup found =
-        look_up_name(hand_name, scene.hand_names(agent), "hand",
-                     "agent " + quoted(model.name) + " has no hand " + quoted(hand_name));
+    const NameLookup found = look_up_name(
+        hand_name, scene.hand_names(agent), "hand",
+        "agent " + selfsim::quoted(model.name) + " has no hand " + selfsim::quoted(hand_name));
     if (!found.found()) hold.hand.fail(found.problem);
     const int hand = found.index;
     if (world.agents[agent].held[hand] >= 0) {
-      hold.hand.fail("hand \"" + hand_name + "\" of \"" + model.name + "\" already holds \"" +
-                     scene.objects[world.agents[agent].held[hand]].id + "\"");
+      hold.hand.fail("hand " + selfsim::quoted(hand_name) + " of " + selfsim::quoted(model.name) +
+                     " already holds " +
+                     selfsim::quoted(scene.objects[world.agents[agent].held[hand]].id));
     }
     world.agents[agent].held[hand] = hold.object;
     world.objects[hold.object].holder = agent;

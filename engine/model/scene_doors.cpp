@@ -59,7 +59,8 @@ void SceneLoader::load_doors(const JsonValue& list, int region_index) {
     const bool has_body = item.bool_or("body", false);
     if (door.closed && !has_body) {
       item.at("closed").fail("door " + selfsim::quoted(door.name) +
-                             " has no body to close it: give it \"body\": true");
+                             " has no body to close it: give it " +
+                             selfsim::quoted("\"body\": true"));
     }
     if (has_body) {
       StaticBody body;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "dsl/names.hpp"
 #include "dsl/parser.hpp"
 #include "engine/model/bodies.hpp"
 
@@ -31,13 +32,13 @@ std::string read_scene_name(const JsonValue& value) {
   bool ok = !std::isdigit(static_cast<unsigned char>(name[0]));
   for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
   if (!ok) {
-    value.fail("\"" + name +
-               "\" is not a valid name (use letters, digits and _, not starting "
+    value.fail(selfsim::quoted(name) +
+               " is not a valid name (use letters, digits and _, not starting "
                "with a digit)");
   }
   if (is_reserved_word(name)) {
-    value.fail("\"" + name +
-               "\" is a word of the goal language and cannot name anything in a scene (goals "
+    value.fail(selfsim::quoted(name) +
+               " is a word of the goal language and cannot name anything in a scene (goals "
                "could not refer to it)");
   }
   return name;
@@ -46,7 +47,7 @@ std::string read_scene_name(const JsonValue& value) {
 void SceneNames::add(const JsonValue& value, const std::string& name, const std::string& what) {
   const auto found = seen_.find(name);
   if (found != seen_.end()) {
-    value.fail("the name \"" + name + "\" is already used by the " + found->second);
+    value.fail("the name " + selfsim::quoted(name) + " is already used by the " + found->second);
   }
   seen_[name] = what + " at " + value.pointer();
 }
@@ -169,8 +170,9 @@ void SceneLoader::load_objects(const JsonValue& list) {
     const int placements =
         (item.has("pose") ? 1 : 0) + (item.has("in") ? 1 : 0) + (item.has("held_by") ? 1 : 0);
     if (placements != 1) {
-      item.fail("object \"" + object.id +
-                "\": give exactly one of \"pose\", \"in\" (a region) and \"held_by\"");
+      item.fail("object " + selfsim::quoted(object.id) + ": give exactly one of " +
+                selfsim::quoted("pose") + ", " + selfsim::quoted("in") + " (a region) and " +
+                selfsim::quoted("held_by"));
     }
     if (item.has("pose")) state.pose = read_pose(item.at("pose"));
     if (item.has("in")) in_region[find_region_named(item.at("in"))].push_back(index);
@@ -220,7 +222,8 @@ Scene load_scene(const std::string& path, const SceneLoadOptions& options) {
   if (!root_agent_name.empty()) {
     scene->root_agent = loader.find_agent_named(root_agent_value);
     if (scene->agents[scene->root_agent].kind != AgentModel::Kind::kRobot) {
-      root_agent_value.fail("the root agent \"" + root_agent_name + "\" must be a robot");
+      root_agent_value.fail("the root agent " + selfsim::quoted(root_agent_name) +
+                            " must be a robot");
     }
   }
   // The mind tree grows as agents^depth and every frame updates all of it: refuse trees that

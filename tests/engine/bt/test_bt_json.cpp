@@ -65,7 +65,7 @@ TEST_CASE("a deeply nested value of the wrong type is described by its size, not
 TEST_CASE("a key given twice in a tree is an error at its object", "[bt][json]") {
   REQUIRE(error_of(wrap(
               R"({"type": "Sequence", "children": [{"type": "Inverter", "type": "Retry"}]})")) ==
-          "tree.json: error: at /root/children/0: the key \"type\" is given twice (JSON keeps only "
+          "tree.json: error: at /root/children/0: the key `type` is given twice (JSON keeps only "
           "the last)");
 }
 

@@ -292,13 +292,13 @@ const std::vector<BadRobot> kBadRobots = {
      kBadDir + "no_such_robot.urdf: error: cannot read the URDF file: no such file"},
     {"a URDF collision size that is not a positive length is an input error at its link",
      kBadDir + "robot_negative_radius.urdf", kSidecar,
-     kBadDir + "robot_negative_radius.urdf:7: error: link \"base_link\": collision cylinder radius "
+     kBadDir + "robot_negative_radius.urdf:7: error: link `base_link`: collision cylinder radius "
                "must be a length above 0 and at most 100 m, got -0.28"},
     // urdfdom reads radius="nan" as an error, logs it and loads the link without its collision.
     {"an error urdfdom logs while carrying on is an input error, not a dropped collision",
      kBadDir + "robot_nan_radius.urdf", kSidecar,
      kBadDir + "robot_nan_radius.urdf:7: error: invalid URDF: radius [nan] is not a valid float "
-               "(link \"base_link\")"},
+               "(link `base_link`)"},
     {"a URDF nested too deeply for TinyXML's recursion is refused before it is parsed",
      kBadDir + "robot_deep.urdf", kSidecar,
      kBadDir + "robot_deep.urdf:5: error: invalid URDF: elements nested more than 100 deep"},
@@ -320,7 +320,7 @@ const std::vector<BadRobot> kBadRobots = {
      kBadDir + "robot_mesh.urdf:12: error: link `hand_link`: mesh `hand.stl`: cannot read `" +
          kBadDir + "hand.stl`: no such file"},
     {"floating joints are rejected with their line", kBadDir + "robot_floating.urdf", kSidecar,
-     kBadDir + "robot_floating.urdf:5: error: joint \"world_joint\": only revolute, continuous, "
+     kBadDir + "robot_floating.urdf:5: error: joint `world_joint`: only revolute, continuous, "
                "prismatic and fixed joints are supported (the base's planar pose is the agent's "
                "base, not a joint)"},
     {"a sidecar naming a link the URDF lacks fails at its JSON pointer with a suggestion", kUrdf,
@@ -335,7 +335,7 @@ const std::vector<BadRobot> kBadRobots = {
      kBadDir + "sidecar_posture_count.json",
      kBadDir +
          "sidecar_posture_count.json: error: at /postures/left/front: expected 4 joint values "
-         "(one per arm joint of hand \"left\"), got 3"},
+         "(one per arm joint of hand `left`), got 3"},
 };
 
 }  // namespace
@@ -352,7 +352,7 @@ TEST_CASE("a URDF joint naming a missing link is an input error at the joint") {
       load_error(kBadDir + "robot_missing_link.urdf", kRobotDir + "robot.sidecar.json");
   INFO(message);
   CHECK(message.rfind(kBadDir + "robot_missing_link.urdf:111: error: invalid URDF: ", 0) == 0);
-  CHECK(message.find("(joint \"left_elbow\")") != std::string::npos);
+  CHECK(message.find("(joint `left_elbow`)") != std::string::npos);
   CHECK(message.find("parent link [left_upperarm_link] of joint [left_elbow] not found") !=
         std::string::npos);
 }
@@ -362,7 +362,7 @@ TEST_CASE("a posture value outside its joint's limits is rejected with the limit
       load_error(kRobotDir + "robot.urdf", kBadDir + "sidecar_posture_limits.json");
   CHECK(limits.rfind(kBadDir +
                          "sidecar_posture_limits.json: error: at /postures/right/side/3: value "
-                         "-1 is outside the limits of joint \"right_elbow\"",
+                         "-1 is outside the limits of joint `right_elbow`",
                      0) == 0);
 }
 
@@ -421,7 +421,7 @@ TEST_CASE("a joint velocity limit of 0 or below is refused at the joint") {
   for (const std::string velocity : {"0", "-1"}) {
     const Chain chain(3, velocity);
     CHECK(load_error(chain.urdf, chain.sidecar) ==
-          chain.urdf + ":5: error: joint \"j1\": the velocity limit must be above 0, got " +
+          chain.urdf + ":5: error: joint `j1`: the velocity limit must be above 0, got " +
               velocity);
   }
 }

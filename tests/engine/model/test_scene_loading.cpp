@@ -312,10 +312,10 @@ const std::vector<BadScene> kBadScenes = {
          " and whatever follows {{{\n^"},
     {"a key given twice in one object is an error at that object, not the last one winning",
      kBad + "duplicate_key.json",
-     kBad + "duplicate_key.json: error: at /agents/2: the key \"range\" is given twice (JSON keeps "
+     kBad + "duplicate_key.json: error: at /agents/2: the key `range` is given twice (JSON keeps "
             "only the last)"},
     {"a name that is a word of the goal language is refused", kBad + "reserved_name.json",
-     kBad + "reserved_name.json: error: at /agents/1/name: \"me\" is a word of the goal language "
+     kBad + "reserved_name.json: error: at /agents/1/name: `me` is a word of the goal language "
             "and cannot name anything in a scene (goals could not refer to it)"},
     {"a frame rate outside 1 to 1000 frames a second is refused", kBad + "frame_rate_too_high.json",
      kBad +
@@ -326,7 +326,7 @@ const std::vector<BadScene> kBadScenes = {
      kBad +
          "wrong_type.json: error: at /agents/2/fov_deg: expected a positive number, got a string"},
     {"a missing field is reported at the object that lacks it", kBad + "missing_field.json",
-     kBad + "missing_field.json: error: at /objects/1: missing field \"shape\""},
+     kBad + "missing_field.json: error: at /objects/1: missing field `shape`"},
     {"an unknown field is rejected with the closest known field", kBad + "unknown_field.json",
      kBad + "unknown_field.json: error: at /objects/0/color: unknown field `color`; did you mean "
             "`colour`?"},
@@ -347,12 +347,12 @@ const std::vector<BadScene> kBadScenes = {
     {"an unknown agent kind is rejected with the kinds and a suggestion",
      kBad + "unknown_agent_kind.json",
      kBad + "unknown_agent_kind.json: error: at /agents/1/kind: unknown agent kind `humam`: "
-            "expected \"robot\" or \"human\"; did you mean `human`?"},
+            "expected `robot` or `human`; did you mean `human`?"},
     {"a hand the holder lacks is rejected (no hand name is close)", kBad + "unknown_hand.json",
      kBad + "unknown_hand.json: error: at /objects/3/held_by/hand: agent `robot` has no hand "
             "`middle`"},
     {"a name used twice is rejected, pointing at the first use", kBad + "duplicate_name.json",
-     kBad + "duplicate_name.json: error: at /objects/1/id: the name \"shelf\" is already used by "
+     kBad + "duplicate_name.json: error: at /objects/1/id: the name `shelf` is already used by "
             "the region at /regions/1/name"},
     {"a visibility threshold out of (0, 1] is rejected with the range", kBad + "bad_threshold.json",
      kBad + "bad_threshold.json: error: at /settings/visibility_threshold: expected a fraction "
@@ -362,15 +362,15 @@ const std::vector<BadScene> kBadScenes = {
      kBad + "joint_out_of_limits.json: error: at /agents/0/joints/left_elbow: value 3.0 is "
             "outside the joint's limits [0, 2.4]"},
     {"a root agent that is not a robot is rejected", kBad + "root_not_robot.json",
-     kBad + "root_not_robot.json: error: at /settings/root_agent: the root agent \"sally\" must "
+     kBad + "root_not_robot.json: error: at /settings/root_agent: the root agent `sally` must "
             "be a robot"},
     {"an object with two placements is rejected", kBad + "two_placements.json",
-     kBad + "two_placements.json: error: at /objects/1: object \"can\": give exactly one of "
-            "\"pose\", \"in\" (a region) and \"held_by\""},
+     kBad + "two_placements.json: error: at /objects/1: object `can`: give exactly one of "
+            "`pose`, `in` (a region) and `held_by`"},
     {"a robot whose URDF is missing fails at the scene's urdf field", kBad + "missing_urdf.json",
      kBad +
          "missing_urdf.json: error: at /agents/0/urdf: cannot read "
-         "\"../../../../robots/mobile_manipulator/no_such_robot.urdf\" (" +
+         "`../../../../robots/mobile_manipulator/no_such_robot.urdf` (" +
          SELFSIM_SOURCE_DIR + "/robots/mobile_manipulator/no_such_robot.urdf): no such file"},
     {"a robot whose URDF does not parse fails with the URDF's place", kBad + "bad_urdf.json",
      kBad + "robot_unclosed.urdf:49:59: error: invalid URDF: malformed XML: Failed to read "
