@@ -138,9 +138,6 @@ void Mind::update_models_from(Update& update, SightWorld* source_seen) {
   // Most often this mind believes a world that looks just like its source: then that one's
   // sight index and sightings serve its models too.
   SightWorld& mine = update.worlds.prepare(believed_, source_seen);
-  // What every model's owner sees here first: a model's own believed world, prepared with this
-  // one as its base, then answers the sight lines it shares with this one from these sightings.
-  for (const Mind& model : models_) mine.sighting(model.owner_);
   for (Mind& model : models_) model.update_from(update, believed_, mine);
 }
 

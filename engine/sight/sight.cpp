@@ -361,24 +361,6 @@ void SightIndex::gather_within(const SightBundle& within, const Vec3& centre, do
 }
 
 bool SightIndex::line_clear(const SightBundle& bundle, const Vec3& to) const {
-  return line_blocker(bundle, to) == nullptr;
-}
-
-bool SightIndex::slot_blocks(int slot, const Vec3& from, const Vec3& to) const {
-  const Prepared& shape = prepared_[slot];
-  const Vec3 delta = to - from;
-  // As add_candidate prepares the shape for a bundle from `from`, then as line_blocker tests it.
-  if (shape.kind != ShapeKind::kSphere &&
-      !slab_interval_meets(inverse_of(delta), shape.low - from, shape.high - from)) {
-    return false;
-  }
-  const Vec3 origin = shape.kind == ShapeKind::kSphere
-                          ? from
-                          : Vec3(shape.shape_from_world_rotation * (from - shape.centre));
-  return blocks(shape, from, origin, delta);
-}
-
-const ShapeOwner* SightIndex::line_blocker(const SightBundle& bundle, const Vec3& to) const {
   assert((to - bundle.centre_).norm() <= bundle.radius_ * (1 + 1e-9) + 1e-9);
   const Vec3& from = bundle.from_;
   const Vec3 delta = to - from;
@@ -391,9 +373,9 @@ const ShapeOwner* SightIndex::line_blocker(const SightBundle& bundle, const Vec3
         !slab_interval_meets(inverse, candidate.low, candidate.high)) {
       continue;
     }
-    if (blocks(shape, from, candidate.origin, delta)) return &shape.owner;
+    if (blocks(shape, from, candidate.origin, delta)) return false;
   }
-  return nullptr;
+  return true;
 }
 
 namespace {

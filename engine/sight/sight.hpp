@@ -114,17 +114,6 @@ class SightIndex {
   /// The same answer as `line_clear(bundle.from(), to, ignore)` for `to` within the gathered
   /// ball, testing only the bundle's shapes.
   bool line_clear(const SightBundle& bundle, const Vec3& to) const;
-  /// The same test, telling what blocks: the owner of the first of the bundle's shapes that
-  /// blocks the segment, or null when it is clear.
-  const ShapeOwner* line_blocker(const SightBundle& bundle, const Vec3& to) const;
-
-  /// How many shapes the index holds; a slot numbers one of them in the index's own order.
-  int slots() const { return int(prepared_.size()); }
-  /// The owner of the shape in `slot`.
-  const ShapeOwner& slot_owner(int slot) const { return prepared_[slot].owner; }
-  /// Whether the shape in `slot` blocks the segment from `from` to `to`, by the very test that
-  /// line_clear(bundle, to) puts to it when the bundle holds it (so the answers agree bit for bit).
-  bool slot_blocks(int slot, const Vec3& from, const Vec3& to) const;
 
  private:
   /// One shape ready for the exact test: its frame inverted, its dimensions halved.

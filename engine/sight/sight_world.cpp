@@ -8,6 +8,53 @@ namespace selfsim {
 
 namespace {
 
+// Surface samples sit this fraction of the way out from the centre, just inside the surface,
+// so that an object resting on a table is not decided by a line ending exactly on the table.
+constexpr double kSurfaceInset = 0.95;
+
+// Directions from a shape's centre to its surface samples: the six local axes, then the eight
+// diagonals of a cube.
+const Vec3& sample_direction(int k) {
+  static const double d = 1 / std::sqrt(3.0);
+  static const Vec3 directions[14] = {
+      Vec3(1, 0, 0),  Vec3(-1, 0, 0),  Vec3(0, 1, 0),   Vec3(0, -1, 0),  Vec3(0, 0, 1),
+      Vec3(0, 0, -1), Vec3(d, d, d),   Vec3(-d, d, d),  Vec3(d, -d, d),  Vec3(-d, -d, d),
+      Vec3(d, d, -d), Vec3(-d, d, -d), Vec3(d, -d, -d), Vec3(-d, -d, -d)};
+  return directions[k];
+}
+
+// How far from the centre the surface is along the unit local direction `u`.
+double surface_distance(const Shape& shape, const Vec3& u) {
+  constexpr double kHuge = 1e300;
+  const double across = std::sqrt(u.x() * u.x() + u.y() * u.y());
+  const double half_length = shape.length / 2;
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+    case ShapeKind::kMesh: {  // as its bounding box
+      double distance = kHuge;
+      for (int axis = 0; axis < 3; ++axis) {
+        if (u[axis] != 0) distance = std::min(distance, shape.size[axis] / 2 / std::abs(u[axis]));
+      }
+      return distance;
+    }
+    case ShapeKind::kSphere:
+      return shape.radius;
+    case ShapeKind::kCylinder:
+      return std::min(across > 0 ? shape.radius / across : kHuge,
+                      u.z() != 0 ? half_length / std::abs(u.z()) : kHuge);
+    case ShapeKind::kCapsule: {
+      if (across > 0 && std::abs(u.z()) * shape.radius / across <= half_length) {
+        return shape.radius / across;
+      }
+      // On a cap: |s u - (0, 0, +-h)| = r, the far root.
+      const double along = half_length * std::abs(u.z());
+      return along +
+             std::sqrt(along * along - half_length * half_length + shape.radius * shape.radius);
+    }
+  }
+  return 0;
+}
+
 // The kind of owner a target is, as an index into the owner groups: objects, then agents.
 int owner_slot(const SceneModel& scene, const ShapeOwner& owner) {
   switch (owner.kind) {
@@ -41,6 +88,12 @@ ShapeOwner object_owner(int object) { return ShapeOwner{ShapeOwner::Kind::kObjec
 ShapeOwner agent_owner(int agent) { return ShapeOwner{ShapeOwner::Kind::kAgent, agent, 0}; }
 
 }  // namespace
+
+Vec3 sample_point(const PlacedShape& shape, int k) {
+  if (k < 0) return shape.pose.translation();
+  const Vec3& u = sample_direction(k);
+  return shape.pose * (u * (kSurfaceInset * surface_distance(shape.shape, u)));
+}
 
 Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye) {
   const AgentModel& model = scene.agents[observer];
@@ -112,48 +165,6 @@ void SightWorld::reset(const WorldState& world, const SightIndex* index, SightSc
   for (std::vector<PlaceSeen>& asked : places_seen_) asked.clear();
   sighting_ready_.assign(agents, 0);
   sightings_computed_ = 0;
-  lines_cast_ = 0;
-  lines_inherited_ = 0;
-  lines_.resize(agents);
-  for (std::vector<int>& lines : lines_) lines.clear();
-  base_ = nullptr;
-  changed_.clear();
-  changed_slots_.clear();
-}
-
-void SightWorld::set_base(SightWorld* base) {
-  base_ = nullptr;
-  changed_.clear();
-  changed_slots_.clear();
-  const WorldState& mine = *world_;
-  if (base == nullptr || base == this) return;
-  const WorldState& theirs = *base->world_;
-  if (mine.objects.size() != theirs.objects.size() || mine.agents.size() != theirs.agents.size() ||
-      mine.doors_closed != theirs.doors_closed || mine.objects.size() != scene_->objects.size() ||
-      mine.agents.size() != scene_->agents.size()) {
-    return;  // other static shapes (doors), or entities the scene does not know
-  }
-  // An owner's shapes are the same in both when it is absent from both, or present in both
-  // where the shapes are placed from: an object's pose, an agent's base and joints.
-  changed_.assign(mine.objects.size() + mine.agents.size(), 0);
-  for (std::size_t o = 0; o < mine.objects.size(); ++o) {
-    const ObjectState& left = mine.objects[o];
-    const ObjectState& right = theirs.objects[o];
-    changed_[o] =
-        left.present != right.present || (left.present && !same_bits(left.pose, right.pose));
-  }
-  for (std::size_t a = 0; a < mine.agents.size(); ++a) {
-    const AgentState& left = mine.agents[a];
-    const AgentState& right = theirs.agents[a];
-    changed_[mine.objects.size() + a] =
-        left.present != right.present || (left.present && (!same_bits(left.base, right.base) ||
-                                                           !same_bits(left.joints, right.joints)));
-  }
-  for (int slot = 0; slot < index_->slots(); ++slot) {
-    const int owner = owner_slot(*scene_, index_->slot_owner(slot));
-    if (owner >= 0 && changed_[owner]) changed_slots_.push_back(slot);
-  }
-  base_ = base;
 }
 
 bool SightWorld::places(int observer) const {
@@ -185,13 +196,6 @@ const Vec3* SightWorld::sample_points(int shape, int surface_points) {
   return points_.data() + point_first_[shape];
 }
 
-bool SightWorld::inherits(int observer, const ShapeOwner& target) const {
-  if (base_ == nullptr || !base_->places(observer)) return false;
-  const int slot = owner_slot(*scene_, target);
-  if (slot < 0 || changed_[slot] || base_->lines_[observer].empty()) return false;
-  return same_bits(kinematics_.agents[observer].eye, base_->kinematics_.agents[observer].eye);
-}
-
 double SightWorld::target_fraction(int observer, const ShapeOwner& target, int surface_points,
                                    double threshold) {
   const Viewpoint& view = viewpoint(observer);
@@ -202,13 +206,10 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
   const int total = (last - first) * per_shape;
   if (total == 0) return 0.0;
   const std::vector<PlacedShape>& shapes = index_->shapes();
-  const bool inherit = inherits(observer, target);
-  const int base_group = inherit ? base_->owner_first_[owner_slot(*scene_, target)] : 0;
   // First the points in view (cheap): a target with too few of them is not seen, whatever the
   // sight lines say, and needs no line at all.
   scratch.shapes.clear();
   scratch.points.clear();
-  scratch.point_ids.clear();
   for (int k = first; k < last; ++k) {
     const int shape = by_owner_[k];
     const PlacedShape& placed = shapes[shape];
@@ -219,34 +220,25 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
     if (where < 0) continue;
     const Vec3* points = sample_points(shape, surface_points);
     const int before = int(scratch.points.size());
-    for (int p = 0; p < per_shape; ++p) {
-      if (where > 0 || view.in_view(points[p])) {
-        scratch.points.push_back(points[p]);
-        scratch.point_ids.push_back(point_first_[shape] + p);
+    if (where > 0) {
+      scratch.points.insert(scratch.points.end(), points, points + per_shape);
+    } else {
+      for (int p = 0; p < per_shape; ++p) {
+        if (view.in_view(points[p])) scratch.points.push_back(points[p]);
       }
     }
     const int count = int(scratch.points.size()) - before;
-    // The same target in the base: its shapes in the same order, the k-th matching the k-th.
-    const int base_first =
-        inherit ? base_->point_first_[base_->by_owner_[base_group + (k - first)]] : -1;
-    if (count > 0) {
-      scratch.shapes.push_back(SightScratch::InView{shape, before, count, base_first});
-    }
+    if (count > 0) scratch.shapes.push_back(SightScratch::InView{shape, before, count});
   }
   int remaining = int(scratch.points.size());
   if (double(remaining) / total < threshold) return -1;
   SightIgnore ignore;
   ignore.add(target, true);
   ignore.add(view.head, false);
-  std::vector<int>& lines = lines_[observer];
-  if (lines.size() < points_.size()) lines.resize(points_.size(), kUnasked);
-  const std::vector<int>* base_lines = inherit ? &base_->lines_[observer] : nullptr;
   // One gather around all the target's shapes in view, then each shape's bundle from it: the
-  // same bundles as gathering each from every shape of the world, found among fewer. Both only
-  // when a line must be cast.
+  // same bundles as gathering each from every shape of the world, found among fewer.
   const bool nested = scratch.shapes.size() > 1;
-  bool coarse_ready = false;
-  const auto gather_coarse = [&] {
+  if (nested) {
     Vec3 low = Vec3::Constant(1e300), high = Vec3::Constant(-1e300);
     for (const SightScratch::InView& entry : scratch.shapes) {
       low = low.cwiseMin(shapes[entry.shape].pose.translation());
@@ -261,52 +253,24 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
     // Wider by far more than rounding, so that the outer gather never misses a shape an inner
     // one would take.
     index_->gather(fan, centre, radius * (1 + 1e-9) + 1e-6, ignore, scratch.coarse);
-    coarse_ready = true;
-  };
+  }
   int visible = 0;
   for (const SightScratch::InView& entry : scratch.shapes) {
     const PlacedShape& placed = shapes[entry.shape];
-    bool bundle_ready = false;
+    const Vec3& centre = placed.pose.translation();
+    const double radius = radii_[entry.shape];
+    if (nested) {
+      index_->gather_within(fan, scratch.coarse, centre, radius, scratch.bundle);
+    } else {
+      index_->gather(fan, centre, radius, ignore, scratch.bundle);
+    }
+    if (scratch.bundle.size() == 0) {  // nothing can block: every point in view is seen
+      visible += entry.count;
+      remaining -= entry.count;
+      continue;
+    }
     for (int p = 0; p < entry.count; ++p) {
-      const Vec3& point = scratch.points[entry.first + p];
-      const int id = scratch.point_ids[entry.first + p];
-      int known = kUnasked;
-      if (entry.base_first >= 0) {
-        const std::size_t there = std::size_t(entry.base_first + (id - point_first_[entry.shape]));
-        if (there < base_lines->size()) known = (*base_lines)[there];
-      }
-      int outcome;
-      if (known == kClear) {
-        // Clear of every shape of the base: of this world's, only a changed one may block it.
-        outcome = kClear;
-        for (int slot : changed_slots_) {
-          const ShapeOwner& owner = index_->slot_owner(slot);
-          if (ignore.ignores(owner) || !index_->slot_blocks(slot, view.eye, point)) continue;
-          outcome = owner_slot(*scene_, owner);
-          break;
-        }
-        ++lines_inherited_;
-      } else if (known == kStaticBlocker || (known >= 0 && !changed_[known])) {
-        outcome = known;  // blocked there by a shape that is here, where it was
-        ++lines_inherited_;
-      } else {
-        if (!bundle_ready) {
-          if (nested) {
-            if (!coarse_ready) gather_coarse();
-            index_->gather_within(fan, scratch.coarse, placed.pose.translation(),
-                                  radii_[entry.shape], scratch.bundle);
-          } else {
-            index_->gather(fan, placed.pose.translation(), radii_[entry.shape], ignore,
-                           scratch.bundle);
-          }
-          bundle_ready = true;
-        }
-        const ShapeOwner* blocker = index_->line_blocker(scratch.bundle, point);
-        outcome = blocker == nullptr ? kClear : owner_slot(*scene_, *blocker);
-        ++lines_cast_;
-      }
-      lines[id] = outcome;
-      if (outcome == kClear) ++visible;
+      if (index_->line_clear(scratch.bundle, scratch.points[entry.first + p])) ++visible;
       --remaining;
       if (double(visible + remaining) / total < threshold) return -1;
     }
@@ -457,7 +421,6 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
     }
     worlds_.push_back(std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index,
                                                    &thread_scratch()));
-    if (sharing_ == Sharing::kShared) worlds_.back()->set_base(likely);
     return *worlds_.back();
   }
   worlds_.push_back(std::move(spare.back()));
@@ -479,9 +442,6 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
   }
   prepared.scene_ = &scene_;
   prepared.reset(world, index, &thread_scratch());
-  // Most often it differs from the world it was imagined from in a few bodies: the lines that
-  // those do not touch are answered from there.
-  if (sharing_ == Sharing::kShared) prepared.set_base(likely);
   return prepared;
 }
 

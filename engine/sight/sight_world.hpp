@@ -9,7 +9,6 @@
 #include "engine/model/bodies.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/world.hpp"
-#include "engine/sight/sample_points.hpp"
 #include "engine/sight/sight.hpp"
 
 namespace selfsim {
@@ -17,6 +16,15 @@ namespace selfsim {
 /// Whether one update shares perception between the minds it updates (the default) or lets
 /// each compute its own. Both give the same answers, bit for bit: tests and a benchmark compare.
 enum class Sharing { kShared, kNone };
+
+/// Surface points sampled on each object, and on each shape of an agent's body.
+constexpr int kObjectSurfacePoints = 14;
+constexpr int kBodySurfacePoints = 6;
+
+/// Sample point `k` of a placed shape, in world coordinates: its centre for k = -1, else the
+/// point just inside its surface in direction k from the centre (the six local axes, then the
+/// eight diagonals of a cube).
+Vec3 sample_point(const PlacedShape& shape, int k);
 
 /// What one observer's eyes tell of one world: the objects and agents it sees (at least the
 /// scene's visibility threshold of their sample points in clear sight), and how much of each.
@@ -99,12 +107,10 @@ struct SightScratch {
     int shape;
     int first;  ///< into points
     int count;
-    int base_first;  ///< the base world's index of the shape's first sample point, or -1
   };
   SightFan fan;
   std::vector<InView> shapes;
   std::vector<Vec3> points;
-  std::vector<int> point_ids;  ///< per entry of points: its index in the world's sample points
   SightBundle coarse;
   SightBundle bundle;
 };
@@ -150,18 +156,6 @@ class SightWorld {
   bool looks_same(const WorldState& other) const;
   /// How many sightings were computed here (each observer's at most once).
   int sightings_computed() const { return sightings_computed_; }
-  /// How many sight lines were cast here, and how many answered from the base world instead.
-  int lines_cast() const { return lines_cast_; }
-  int lines_inherited() const { return lines_inherited_; }
-
-  /// Takes `base` (prepared earlier in the same pool, outliving this) as the world this one
-  /// differs from only in some objects or agents: a sight line from an eye that is the same in
-  /// both, to a point of a target that is the same in both, is then answered from what base
-  /// learnt of it (clear there: only the shapes changed here may block it; blocked there by a
-  /// shape unchanged here: blocked), and cast only when base does not know. Both the same
-  /// answers as casting every line. Without a base (or if the worlds differ in their doors or
-  /// sizes) every line is cast.
-  void set_base(SightWorld* base);
 
  private:
   /// The fraction of `target`'s sample points seen by `observer` (whose eye the scratch fan
@@ -197,18 +191,6 @@ class SightWorld {
   std::vector<std::vector<PlaceSeen>> places_seen_;  ///< per observer: the places asked about
   std::vector<char> sighting_ready_;
   int sightings_computed_ = 0;
-  int lines_cast_ = 0;
-  int lines_inherited_ = 0;
-  /// What each sight line cast (or answered) here found, per observer and sample point: not
-  /// asked yet, clear, or blocked by a shape of an owner slot (objects, then agents) or static.
-  enum Line : int { kUnasked = -3, kClear = -2, kStaticBlocker = -1 };
-  std::vector<std::vector<int>> lines_;
-  /// Whether the base world can answer `observer`'s lines to `target`: the same eye and the
-  /// same target in both.
-  bool inherits(int observer, const ShapeOwner& target) const;
-  SightWorld* base_ = nullptr;
-  std::vector<char> changed_;       ///< per owner slot: its shapes differ from the base's
-  std::vector<int> changed_slots_;  ///< index slots of this world's shapes of changed owners
   SightScratch* scratch_ = nullptr;
 };
 
