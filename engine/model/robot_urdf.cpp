@@ -225,9 +225,8 @@ urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& path, const std
         for (const std::string& candidate : needles_in_message(logged)) {
           if (line_of(text, candidate) == 0) continue;
           needle = candidate;
-          const bool joint = needle.compare(0, 6, "<joint") == 0;
-          const std::size_t open = needle.find('"') + 1;
-          message += std::string(joint ? " (joint " : " (link ") +
+          const std::size_t open = needle.find('"') + 1;  // `<joint name="X"` names X
+          message += std::string(needle.compare(0, 6, "<joint") == 0 ? " (joint " : " (link ") +
                      selfsim::quoted(needle.substr(open, needle.size() - open - 1)) + ")";
           break;
         }
@@ -337,15 +336,13 @@ LinkShape to_link_shape(const urdf::Collision& collision, const std::string& lin
   LinkShape out;
   const urdf::Geometry* geometry = collision.geometry.get();
   const std::string needle = "<link name=\"" + link + "\"";
-  check_origin(collision.origin, path, text, needle,
-               "link " + selfsim::quoted(link) + ": collision");
+  const std::string collision_of = "link " + selfsim::quoted(link) + ": collision";
+  check_origin(collision.origin, path, text, needle, collision_of);
   out.origin = to_eigen(collision.origin);
   const auto length = [&](double value, const char* what) {
-    return checked_length(value, path, text, needle,
-                          "link " + selfsim::quoted(link) + ": collision " + what);
+    return checked_length(value, path, text, needle, collision_of + " " + what);
   };
-  if (geometry == nullptr)
-    fail_urdf(path, text, needle, "link " + selfsim::quoted(link) + ": collision without geometry");
+  if (geometry == nullptr) fail_urdf(path, text, needle, collision_of + " without geometry");
   switch (geometry->type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(*geometry);
@@ -448,14 +445,13 @@ void read_urdf(RobotModel& model, const std::string& path, const PackagePath& pa
       j.parent_link = link_index.at(joint.parent_link_name);
       j.child_link = index;
       const std::string joint_needle = "<joint name=\"" + joint.name + "\"";
-      check_origin(joint.parent_to_joint_origin_transform, path, text, joint_needle,
-                   "joint " + selfsim::quoted(joint.name));
+      const std::string joint_named = "joint " + selfsim::quoted(joint.name);
+      check_origin(joint.parent_to_joint_origin_transform, path, text, joint_needle, joint_named);
       j.origin = to_eigen(joint.parent_to_joint_origin_transform);
       const Vec3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
       if (j.type != RobotJoint::Type::kFixed) {
         if (axis.norm() < 1e-9) {
-          fail_urdf(path, text, joint_needle,
-                    "joint " + selfsim::quoted(joint.name) + ": zero axis");
+          fail_urdf(path, text, joint_needle, joint_named + ": zero axis");
         }
         j.axis = axis.normalized();
         if (joint.limits) {
@@ -463,8 +459,7 @@ void read_urdf(RobotModel& model, const std::string& path, const PackagePath& pa
                                    joint.limits->velocity};
           for (double limit : limits) {
             if (!(std::abs(limit) <= 1e6)) {
-              fail_urdf(path, text, joint_needle,
-                        "joint " + selfsim::quoted(joint.name) + ": limits must be finite numbers");
+              fail_urdf(path, text, joint_needle, joint_named + ": limits must be finite numbers");
             }
           }
           j.lower = joint.limits->lower;
@@ -473,8 +468,7 @@ void read_urdf(RobotModel& model, const std::string& path, const PackagePath& pa
           // than plan with a made-up speed.
           if (!(joint.limits->velocity > 0)) {
             fail_urdf(path, text, joint_needle,
-                      "joint " + selfsim::quoted(joint.name) +
-                          ": the velocity limit must be above 0, got " +
+                      joint_named + ": the velocity limit must be above 0, got " +
                           format_number(joint.limits->velocity));
           }
           j.max_velocity = joint.limits->velocity;
@@ -483,8 +477,7 @@ void read_urdf(RobotModel& model, const std::string& path, const PackagePath& pa
           j.lower = -INFINITY;
           j.upper = INFINITY;
         } else if (!(j.lower <= j.upper)) {
-          fail_urdf(path, text, joint_needle,
-                    "joint " + selfsim::quoted(joint.name) + ": lower limit above upper limit");
+          fail_urdf(path, text, joint_needle, joint_named + ": lower limit above upper limit");
         }
         j.q_index = model.dof_++;
         model.q_to_joint_.push_back(static_cast<int>(model.joints_.size()));
