@@ -14,6 +14,7 @@
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
+#include "engine/model/xml_places.hpp"
 
 namespace selfsim {
 
@@ -38,7 +39,14 @@ struct Reader {
   // The groups' elements, read after every group is known (a group may name a later one).
   std::map<std::string, const XMLElement*> group_elements;
 
-  [[noreturn]] void fail(const XMLElement* element, const std::string& message) const {
+  // Where each element and attribute starts (FILE:LINE:COL); set once the text has parsed.
+  const XmlPlaces* places = nullptr;
+
+  [[noreturn]] void fail(const XMLElement* element, const std::string& message,
+                         const char* attribute = nullptr) const {
+    if (element != nullptr && places != nullptr) {
+      throw InputError(places->diagnostic(element, "invalid SRDF: " + message, attribute));
+    }
     Diagnostic diagnostic;
     diagnostic.place.file = path;
     diagnostic.place.line = element != nullptr ? element->GetLineNum() : 0;
@@ -53,8 +61,10 @@ struct Reader {
         return std::string(name) == a->Name();
       });
       if (!known) {
-        fail(element, "<" + std::string(element->Name()) + "> has no attribute " +
-                          selfsim::quoted(a->Name()) + " selfsim reads");
+        fail(element,
+             "<" + std::string(element->Name()) + "> has no attribute " +
+                 selfsim::quoted(a->Name()) + " selfsim reads",
+             a->Name());
       }
     }
   }
@@ -62,7 +72,8 @@ struct Reader {
   std::string required(const XMLElement* element, const char* attribute) const {
     const char* value = element->Attribute(attribute);
     if (value == nullptr || *value == '\0') {
-      fail(element, "<" + std::string(element->Name()) + "> needs a " + selfsim::quoted(attribute));
+      fail(element, "<" + std::string(element->Name()) + "> needs a " + selfsim::quoted(attribute),
+           value == nullptr ? nullptr : attribute);
     }
     return value;
   }
@@ -71,7 +82,7 @@ struct Reader {
     const std::string name = required(element, attribute);
     const NameLookup found = look_up_name(name, model.link_names(), "link",
                                           "the URDF has no link " + selfsim::quoted(name));
-    if (!found.found()) fail(element, found.problem);
+    if (!found.found()) fail(element, found.problem, attribute);
     return found.index;
   }
 
@@ -327,6 +338,8 @@ SrdfDescription read_srdf(const RobotModel& model, const std::string& path) {
         std::string("invalid SRDF: malformed XML: ") + (detail != nullptr ? detail : "?");
     throw InputError(diagnostic);
   }
+  const XmlPlaces places(path, text, document);
+  reader.places = &places;
   const XMLElement* robot = document.RootElement();
   if (robot == nullptr) reader.fail(nullptr, "no <robot> element");
   reader.read(robot);

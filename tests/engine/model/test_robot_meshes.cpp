@@ -244,27 +244,29 @@ TEST_CASE("bad meshes are errors at the mesh's URDF line naming the file", "[mes
   }
 }
 
-TEST_CASE("bad SRDFs are errors at their line", "[srdf]") {
+TEST_CASE("bad SRDFs are errors at their line and column", "[srdf]") {
   const auto srdf_error = [](const std::string& from, const std::string& to) {
     const Scratch scratch;
     scratch.edit("urdf/robot.srdf", from, to);
-    const std::string message = scratch.error();
+    const std::string all = scratch.error();
+    const std::string message = all.substr(0, all.find('\n'));  // FILE:LINE:COL: error: ...
     const std::string srdf = scratch.path("urdf/robot.srdf");
     return message.rfind(srdf, 0) == 0 ? message.substr(srdf.size()) : message;
   };
-  CHECK(srdf_error("link2=\"torso_link\"", "link2=\"torso_lnk\"") ==
-        ":65: error: invalid SRDF: the URDF has no link `torso_lnk`; did you mean `torso_link`?");
+  CHECK(
+      srdf_error("link2=\"torso_link\"", "link2=\"torso_lnk\"") ==
+      ":65:41: error: invalid SRDF: the URDF has no link `torso_lnk`; did you mean `torso_link`?");
   CHECK(srdf_error("<group name=\"arms\">", "<group name=\"arms\"")
             .rfind(":11: error: invalid SRDF: malformed XML: ", 0) == 0);
   CHECK(srdf_error("<disable_collisions", "<disable_colisions") ==
-        ":65: error: invalid SRDF: selfsim reads <group>, <group_state>, <end_effector>, "
+        ":65:3: error: invalid SRDF: selfsim reads <group>, <group_state>, <end_effector>, "
         "<disable_collisions>, <virtual_joint>, <passive_joint> and <link_sphere_approximation>, "
         "not <disable_colisions>");
   CHECK(srdf_error("<joint name=\"left_elbow\" value=\"1.3\"/>",
                    "<joint name=\"left_elbow\" value=\"9\"/>") ==
-        ":31: error: invalid SRDF: value 9 is outside the limits of joint `left_elbow` [0, 2.4]");
+        ":31:5: error: invalid SRDF: value 9 is outside the limits of joint `left_elbow` [0, 2.4]");
   CHECK(srdf_error("reason=\"Adjacent\"", "why=\"Adjacent\"") ==
-        ":65: error: invalid SRDF: <disable_collisions> has no attribute `why` selfsim reads");
+        ":65:60: error: invalid SRDF: <disable_collisions> has no attribute `why` selfsim reads");
 }
 
 TEST_CASE("a posture both the sidecar and the SRDF define is refused", "[srdf]") {
