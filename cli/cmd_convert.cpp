@@ -5,6 +5,7 @@
 #include "actions/builtins.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_file.hpp"
+#include "cli/package_path.hpp"
 #include "engine/bt/tree_io.hpp"
 
 namespace selfsim::cli {
@@ -14,7 +15,8 @@ namespace {
 struct ConvertOptions {
   std::string tree;
   std::string to;
-  std::string out;  // empty: standard output
+  std::string out;                        // empty: standard output
+  std::vector<std::string> package_path;  // --package-path: for <include ros_pkg="...">
 };
 
 int run_convert(const ConvertOptions& options) {
@@ -24,6 +26,7 @@ int run_convert(const ConvertOptions& options) {
   register_builtin_actions(registry);
   bt::TreeReadOptions read;
   read.registry = &registry;
+  read.packages.directories = options.package_path;
   const bt::Tree tree = bt::load_tree(options.tree, read);
   const bt::TreeFormat format = options.to == "xml" ? bt::TreeFormat::kXml : bt::TreeFormat::kJson;
   // The whole text first: a tree BehaviorTree.CPP would refuse is an error before any output.
@@ -50,6 +53,7 @@ void add_convert_command(CLI::App& app, CommandBody& body) {
   command->add_option("--out", options->out, "Write it here instead of standard output")
       ->check(non_empty())
       ->type_name("FILE");
+  add_package_path_option(command, options->package_path);
   command->callback([&body, options] { body = [options] { return run_convert(*options); }; });
 }
 

@@ -131,7 +131,9 @@ int run_simulate(SimulateOptions options) {
   MotionPlanner planner(problem.scene().model, options.seed);
   problem.services().provide(&planner);
 
-  const bt::Tree tree = problem.load_tree(options.tree);
+  bt::TreeReadOptions read = problem.tree_options();
+  read.packages.directories = options.package_path;  // <include ros_pkg="..."> as robots
+  const bt::Tree tree = bt::load_tree(options.tree, read);
   if (!options.goals.empty()) {
     problem.load_goals(options.goals, options.goals_name);
     options.goals_name = problem.goal_set_name();

@@ -7,6 +7,7 @@
 #include "dsl/names.hpp"
 #include "engine/action/registry.hpp"
 #include "engine/bt/tree.hpp"
+#include "engine/model/packages.hpp"
 #include "engine/model/scene.hpp"
 
 namespace selfsim::bt {
@@ -21,6 +22,7 @@ struct TreeReadOptions {
   const SceneModel* scene = nullptr;         ///< optional: check names in ports
   int agent = -1;                            ///< the acting agent, for hand and posture names
   ClauseChecker check_clause;                ///< optional: check Condition clauses
+  PackagePath packages;  ///< where `<include ros_pkg="NAME" .../>` finds package NAME
 };
 
 /// The two forms a tree is stored in.

@@ -16,6 +16,7 @@
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
 #include "engine/bt/tree_flow.hpp"
+#include "engine/bt/tree_xml_include.hpp"
 
 namespace selfsim::bt {
 
@@ -24,12 +25,12 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-// Reads elements into nodes, throwing InputError at FILE:LINE of the element.
+// Reads elements into nodes, throwing InputError at FILE:LINE:COL of the element or attribute.
 class XmlReader {
  public:
-  XmlReader(const std::string& file, const TreeReadOptions& options,
+  XmlReader(const XmlSources& sources, const TreeReadOptions& options,
             const std::map<std::string, const XMLElement*>& trees)
-      : file_(file), options_(options), trees_(trees) {}
+      : sources_(sources), options_(options), trees_(trees) {}
 
   /// Reads the defaults a `<TreeNodesModel>` declares (`<input_port name="..." default="..."/>`),
   /// applied to the nodes of that type that leave the port out; anything else in it is refused.
@@ -67,11 +68,9 @@ class XmlReader {
     }
   }
 
-  [[noreturn]] void fail(const XMLElement* element, const std::string& message) const {
-    SourcePlace place;
-    place.file = file_;
-    place.line = element != nullptr ? element->GetLineNum() : 0;
-    throw InputError(Diagnostic{place, message, ""});
+  [[noreturn]] void fail(const XMLElement* element, const std::string& message,
+                         const char* attribute = nullptr) const {
+    sources_.fail(element, message, attribute);
   }
 
   std::unique_ptr<Node> tree_body(const XMLElement* tree) {
@@ -93,14 +92,10 @@ class XmlReader {
       if (text == nullptr) continue;
       const std::string value = text->Value() != nullptr ? text->Value() : "";
       if (!text->CData() && value.find_first_not_of(" \t\r\n") == std::string::npos) continue;
-      SourcePlace place;
-      place.file = file_;
-      place.line = text->GetLineNum();
-      throw InputError(
-          Diagnostic{place,
-                     std::string(text->CData() ? "CDATA" : "text") + " inside <" + element->Name() +
-                         ">: a tree holds only elements and attributes (parameters are attributes)",
-                     ""});
+      sources_.fail(text, std::string(text->CData() ? "CDATA" : "text") + " inside <" +
+                              element->Name() +
+                              ">: a tree holds only elements and attributes (parameters are "
+                              "attributes)");
     }
   }
 
@@ -114,8 +109,10 @@ class XmlReader {
     for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
       const std::string key = a->Name();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      fail(element, "unknown attribute " + quoted(key) + " on <" + element->Name() + ">" +
-                        did_you_mean(key, allowed));
+      fail(element,
+           "unknown attribute " + quoted(key) + " on <" + element->Name() + ">" +
+               did_you_mean(key, allowed),
+           a->Name());
     }
   }
 
@@ -128,7 +125,7 @@ class XmlReader {
     char* end = nullptr;
     const long long value = std::strtoll(text, &end, 10);
     if (end == text || *end != '\0' || errno == ERANGE || value < INT_MIN || value > INT_MAX) {
-      fail(element, "attribute " + quoted(key) + " must be an integer, got " + quoted(text));
+      fail(element, "attribute " + quoted(key) + " must be an integer, got " + quoted(text), key);
     }
     return static_cast<int>(value);
   }
@@ -165,7 +162,9 @@ class XmlReader {
     }
     for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
       const std::string problem = check_tree_text(a->Value());
-      if (!problem.empty()) fail(element, "attribute " + quoted(a->Name()) + ": " + problem);
+      if (!problem.empty()) {
+        fail(element, "attribute " + quoted(a->Name()) + ": " + problem, a->Name());
+      }
     }
     ++depth_;  // an error ends the whole read: no need to unwind the count
     std::unique_ptr<Node> made = make(element);
@@ -182,8 +181,10 @@ class XmlReader {
       if (key == "ID" || key == "name") continue;
       const std::string value = a->Value();
       if (value.size() >= 2 && value.front() == '{' && value.back() == '}') {
-        fail(element, "port " + quoted(key) + " refers to the blackboard (" + value +
-                          "); selfsim trees take literal values only");
+        fail(element,
+             "port " + quoted(key) + " refers to the blackboard (" + value +
+                 "); selfsim trees take literal values only",
+             a->Name());
       }
       params.set(key, value);
     }
@@ -299,9 +300,11 @@ class XmlReader {
       for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
         const std::string key = a->Name();
         if (key == "ID" || key == "name") continue;
-        fail(element, "SubTree attribute " + quoted(key) +
-                          ": remapping ports and _autoremap need a blackboard, which selfsim's "
-                          "trees do not have yet");
+        fail(element,
+             "SubTree attribute " + quoted(key) +
+                 ": remapping ports and _autoremap need a blackboard, which selfsim's "
+                 "trees do not have yet",
+             a->Name());
       }
       if (element->FirstChildElement() != nullptr) {
         fail(element->FirstChildElement(), "a <SubTree> has no children");
@@ -351,7 +354,7 @@ class XmlReader {
                       did_you_mean(tag, known));
   }
 
-  const std::string& file_;
+  const XmlSources& sources_;
   const TreeReadOptions& options_;
   const std::map<std::string, const XMLElement*>& trees_;
   std::map<std::string, ActionParams> defaults_;  // node type: port defaults of its model
@@ -364,87 +367,65 @@ class XmlReader {
 
 Tree load_tree_xml(const std::string& text, const std::string& file,
                    const TreeReadOptions& options) {
-  require_utf8(text, file);
-  XMLDocument document;
-  const auto fail = [&](int line, const std::string& message) {
-    SourcePlace place;
-    place.file = file;
-    place.line = line;
-    throw InputError(Diagnostic{place, message, ""});
-  };
-  if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    const char* detail = document.ErrorStr();
-    fail(document.ErrorLineNum(), std::string("malformed XML: ") + (detail ? detail : "?"));
-  }
-  const XMLElement* root = document.RootElement();
-  if (root == nullptr || std::string(root->Name()) != "root") {
-    fail(root ? root->GetLineNum() : 1, "expected a BehaviorTree.CPP <root> element");
-  }
-  // BehaviorTree.CPP 4 reads a file without BTCPP_format (with a warning): so does selfsim.
-  const char* format = root->Attribute("BTCPP_format");
-  if (format != nullptr && std::string(format) != "4") {
-    fail(root->GetLineNum(),
-         "only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
-         "BTCPP_format=\"" +
-             std::string(format) + "\"");
-  }
-  for (const tinyxml2::XMLAttribute* a = root->FirstAttribute(); a; a = a->Next()) {
-    const std::string key = a->Name();
-    if (key != "BTCPP_format" && key != "main_tree_to_execute") {
-      fail(root->GetLineNum(), "unknown attribute " + quoted(key) +
-                                   " on <root> (it takes BTCPP_format and main_tree_to_execute)");
-    }
-  }
+  const XmlSources sources(text, file, options.packages);
+  // The trees of every file, included ones too, are known to SubTree (BehaviorTree.CPP's
+  // registry of trees); main_tree_to_execute is the read file's (an included one's is ignored).
   std::map<std::string, const XMLElement*> trees;
   std::vector<std::string> order;
-  const XMLElement* models = nullptr;
-  for (const XMLElement* child = root->FirstChildElement(); child;
-       child = child->NextSiblingElement()) {
-    const std::string tag = child->Name();
-    if (tag == "TreeNodesModel") {
-      if (models != nullptr) fail(child->GetLineNum(), "a second <TreeNodesModel>");
-      models = child;
-      continue;
-    }
-    if (tag == "include") {
-      fail(child->GetLineNum(),
-           "<include> is not read by selfsim yet: put the included "
-           "BehaviorTrees in this file");
-    }
-    if (tag != "BehaviorTree") fail(child->GetLineNum(), "unexpected <" + tag + "> in <root>");
-    for (const tinyxml2::XMLAttribute* a = child->FirstAttribute(); a; a = a->Next()) {
-      if (std::string(a->Name()) != "ID") {
-        fail(child->GetLineNum(),
-             "unknown attribute " + quoted(a->Name()) + " on <BehaviorTree> (it takes ID)");
+  std::vector<const XMLElement*> models;
+  for (const XMLElement* root : sources.roots()) {
+    const XMLElement* file_models = nullptr;
+    for (const XMLElement* child = root->FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
+      const std::string tag = child->Name();
+      if (tag == "TreeNodesModel") {
+        if (file_models != nullptr) sources.fail(child, "a second <TreeNodesModel>");
+        file_models = child;
+        models.push_back(child);
+        continue;
       }
+      if (tag == "include") continue;  // read by XmlSources
+      if (tag != "BehaviorTree") sources.fail(child, "unexpected <" + tag + "> in <root>");
+      for (const tinyxml2::XMLAttribute* a = child->FirstAttribute(); a; a = a->Next()) {
+        if (std::string(a->Name()) != "ID") {
+          sources.fail(
+              child, "unknown attribute " + quoted(a->Name()) + " on <BehaviorTree> (it takes ID)",
+              a->Name());
+        }
+      }
+      const std::string id = XmlReader::id_of(child);
+      if (id.empty()) sources.fail(child, "a BehaviorTree needs an ID");
+      if (const auto [there, added] = trees.emplace(id, child); !added) {
+        sources.fail(child,
+                     "two BehaviorTrees with ID " + quoted(id) + " (the other at " +
+                         sources.where(there->second) + ")",
+                     "ID");
+      }
+      order.push_back(id);
     }
-    const std::string id = XmlReader::id_of(child);
-    if (id.empty()) fail(child->GetLineNum(), "a BehaviorTree needs an ID");
-    if (!trees.emplace(id, child).second) {
-      fail(child->GetLineNum(), "two BehaviorTrees with ID " + quoted(id));
-    }
-    order.push_back(id);
   }
-  if (trees.empty()) fail(root->GetLineNum(), "no <BehaviorTree> in the file");
+  const XMLElement* root = sources.roots().front();
+  if (trees.empty()) sources.fail(root, "no <BehaviorTree> in the file");
   std::string main;
   if (const char* named = root->Attribute("main_tree_to_execute")) {
     main = named;
     if (trees.count(main) == 0) {
-      fail(root->GetLineNum(), "main_tree_to_execute names " + quoted(main) +
-                                   ", which is not a BehaviorTree here" +
-                                   did_you_mean(main, order));
+      sources.fail(root,
+                   "main_tree_to_execute names " + quoted(main) +
+                       ", which is not a BehaviorTree here" + did_you_mean(main, order),
+                   "main_tree_to_execute");
     }
   } else if (trees.size() == 1) {
     main = order[0];
   } else {
-    fail(root->GetLineNum(), "several BehaviorTrees and no main_tree_to_execute");
+    sources.fail(root, "several BehaviorTrees and no main_tree_to_execute");
   }
   if (const std::string problem = check_tree_text(main); !problem.empty()) {
-    fail(trees.at(main)->GetLineNum(), "the BehaviorTree ID: " + problem);
+    sources.fail(trees.at(main), "the BehaviorTree ID: " + problem, "ID");
   }
-  XmlReader reader(file, options, trees);
-  reader.only_elements(root);
-  if (models != nullptr) reader.read_models(models);
+  XmlReader reader(sources, options, trees);
+  for (const XMLElement* file_root : sources.roots()) reader.only_elements(file_root);
+  for (const XMLElement* file_models : models) reader.read_models(file_models);
   return Tree(main, reader.tree_body(trees.at(main)));
 }
 

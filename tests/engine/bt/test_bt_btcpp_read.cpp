@@ -23,7 +23,8 @@ std::string error_of(const std::string& text) {
   try {
     load_tree_xml(text, "tree.xml", options());
   } catch (const InputError& error) {
-    return error.what();
+    const std::string text = error.what();
+    return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ... (not the caret)
   }
   return "(no error)";
 }
@@ -64,52 +65,52 @@ TEST_CASE("a port given in the file wins over the model's default", "[bt][xml][b
   REQUIRE(error_of(file("<scripted/>",
                         "<TreeNodesModel><Action ID=\"scripted\"><input_port "
                         "name=\"speed\" default=\"2\"/></Action></TreeNodesModel>\n")) ==
-          "tree.xml:3: error: action `scripted`: unknown parameter `speed` (this action takes: "
+          "tree.xml:3:1: error: action `scripted`: unknown parameter `speed` (this action takes: "
           "frames, outcome, label)");
 }
 
 TEST_CASE("what selfsim does not read is refused at its line, never dropped", "[bt][xml][btcpp]") {
   REQUIRE(error_of("<root BTCPP_format=\"4\">\n<include path=\"other.xml\"/>\n<BehaviorTree "
                    "ID=\"t\"><scripted/></BehaviorTree></root>") ==
-          "tree.xml:2: error: <include> is not read by selfsim yet: put the included "
-          "BehaviorTrees in this file");
+          "tree.xml:2:10: error: cannot read the included file `other.xml`: no such file");
   REQUIRE(error_of(file("<SubTree ID=\"u\" target=\"{goal}\"/>",
                         "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
-          "tree.xml:3: error: SubTree attribute `target`: remapping ports and _autoremap need a "
+          "tree.xml:3:17: error: SubTree attribute `target`: remapping ports and _autoremap need a "
           "blackboard, which selfsim's trees do not have yet");
   REQUIRE(error_of(file("<SubTree ID=\"u\" _autoremap=\"true\"/>",
                         "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
-          "tree.xml:3: error: SubTree attribute `_autoremap`: remapping ports and _autoremap "
+          "tree.xml:3:17: error: SubTree attribute `_autoremap`: remapping ports and _autoremap "
           "need a blackboard, which selfsim's trees do not have yet");
   REQUIRE(error_of("<root BTCPP_format=\"4\" version=\"2\">\n<BehaviorTree ID=\"t\"><scripted/>"
                    "</BehaviorTree></root>") ==
-          "tree.xml:1: error: unknown attribute `version` on <root> (it takes BTCPP_format and "
+          "tree.xml:1:24: error: unknown attribute `version` on <root> (it takes BTCPP_format and "
           "main_tree_to_execute)");
   REQUIRE(error_of("<root>\n<BehaviorTree ID=\"t\" _fullpath=\"x\"><scripted/></BehaviorTree>"
                    "</root>") ==
-          "tree.xml:2: error: unknown attribute `_fullpath` on <BehaviorTree> (it takes ID)");
+          "tree.xml:2:22: error: unknown attribute `_fullpath` on <BehaviorTree> (it takes ID)");
   REQUIRE(error_of(file("<scripted/>", "<TreeNodesModel/>\n<TreeNodesModel/>\n")) ==
-          "tree.xml:6: error: a second <TreeNodesModel>");
+          "tree.xml:6:1: error: a second <TreeNodesModel>");
   REQUIRE(error_of(file("<scripted/>",
                         "<TreeNodesModel>\n<Actoin ID=\"x\"/>\n"
                         "</TreeNodesModel>\n")) ==
-          "tree.xml:6: error: unknown <Actoin> in <TreeNodesModel> (it holds Action, Condition, "
+          "tree.xml:6:1: error: unknown <Actoin> in <TreeNodesModel> (it holds Action, Condition, "
           "Control, Decorator and SubTree models); did you mean `Action`?");
   REQUIRE(error_of(file("<scripted/>",
                         "<TreeNodesModel>\n<Action ID=\"x\">\n<port "
                         "name=\"a\"/>\n</Action>\n</TreeNodesModel>\n")) ==
-          "tree.xml:7: error: unknown <port> in a node model (ports are input_port, output_port "
+          "tree.xml:7:1: error: unknown <port> in a node model (ports are input_port, output_port "
           "and inout_port)");
   REQUIRE(
       error_of(file("<scripted/>",
                     "<TreeNodesModel>\n<Action ID=\"x\">\n<input_port "
                     "name=\"a\" deafult=\"1\"/>\n</Action>\n</TreeNodesModel>\n")) ==
-      "tree.xml:7: error: unknown attribute `deafult` on <input_port>; did you mean `default`?");
+      "tree.xml:7:22: error: unknown attribute `deafult` on <input_port>; did you mean `default`?");
   REQUIRE(error_of(file("<SubTree ID=\"u\"><scripted/></SubTree>",
                         "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
-          "tree.xml:3: error: a <SubTree> has no children");
-  REQUIRE(error_of("<root BTCPP_format=\"3\"><BehaviorTree ID=\"t\"><scripted/></BehaviorTree>"
-                   "</root>") ==
-          "tree.xml:1: error: only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
-          "BTCPP_format=\"3\"");
+          "tree.xml:3:17: error: a <SubTree> has no children");
+  REQUIRE(
+      error_of("<root BTCPP_format=\"3\"><BehaviorTree ID=\"t\"><scripted/></BehaviorTree>"
+               "</root>") ==
+      "tree.xml:1:7: error: only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
+      "BTCPP_format=\"3\"");
 }

@@ -180,14 +180,15 @@ TEST_CASE("the new nodes read from both forms and are refused with their place w
                         "\n</BehaviorTree>\n</root>",
                     "t.xml", options());
     } catch (const InputError& error) {
-      return std::string(error.what());
+      const std::string text = error.what();
+      return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ...
     }
     return std::string("(no error)");
   };
   REQUIRE(xml_error("<AlwaysFailure>\n<AlwaysSuccess/>\n</AlwaysFailure>") ==
-          "t.xml:4: error: <AlwaysFailure> has no children");
+          "t.xml:4:1: error: <AlwaysFailure> has no children");
   REQUIRE(xml_error("<ForceSuccess/>") ==
-          "t.xml:3: error: <ForceSuccess> needs exactly one child, has 0");
+          "t.xml:3:1: error: <ForceSuccess> needs exactly one child, has 0");
   REQUIRE(xml_error("<ForceSuccess count=\"2\"><AlwaysSuccess/></ForceSuccess>") ==
-          "t.xml:3: error: unknown attribute `count` on <ForceSuccess>");
+          "t.xml:3:15: error: unknown attribute `count` on <ForceSuccess>");
 }

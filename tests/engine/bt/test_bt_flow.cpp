@@ -164,18 +164,19 @@ TEST_CASE("the flow nodes read from both forms, save back the same, and are plac
                         "\n</BehaviorTree>\n</root>",
                     "t.xml", options());
     } catch (const InputError& error) {
-      return std::string(error.what());
+      const std::string text = error.what();
+      return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ...
     }
     return std::string("(no error)");
   };
   REQUIRE(xml_error("<IfThenElse><AlwaysSuccess/></IfThenElse>") ==
-          "t.xml:3: error: <IfThenElse> needs 2 or 3 children (condition, then, else), has 1");
+          "t.xml:3:1: error: <IfThenElse> needs 2 or 3 children (condition, then, else), has 1");
   REQUIRE(xml_error("<Repeat><AlwaysSuccess/></Repeat>") ==
-          "t.xml:3: error: <Repeat> needs num_cycles");
+          "t.xml:3:1: error: <Repeat> needs num_cycles");
   REQUIRE(xml_error("<Repeat num_cycles=\"-2\"><AlwaysSuccess/></Repeat>") ==
-          "t.xml:3: error: num_cycles must be -1 (for ever) or from 0 to 1000, got -2");
+          "t.xml:3:1: error: num_cycles must be -1 (for ever) or from 0 to 1000, got -2");
   REQUIRE(xml_error("<KeepRunningUntilFailure/>") ==
-          "t.xml:3: error: <KeepRunningUntilFailure> needs exactly one child, has 0");
+          "t.xml:3:1: error: <KeepRunningUntilFailure> needs exactly one child, has 0");
   const auto json_error = [](const std::string& root) {
     try {
       load_tree_json("{\"root\": " + root + "}", "t.json", options());

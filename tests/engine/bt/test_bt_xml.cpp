@@ -21,7 +21,8 @@ std::string error_of(const std::string& text) {
   try {
     load_tree_xml(text, "tree.xml", options());
   } catch (const InputError& error) {
-    return error.what();
+    const std::string text = error.what();
+    return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ... (not the caret)
   }
   return "(no error)";
 }
@@ -111,47 +112,49 @@ TEST_CASE("XML integers are read strictly and Retry attempts are bounded", "[bt]
   };
   // tinyxml2's own query would read 1.5 as 1 and wrap 4294967297 to 1.
   REQUIRE(retry("1.5") ==
-          "tree.xml:3: error: attribute `num_attempts` must be an integer, got `1.5`");
+          "tree.xml:3:23: error: attribute `num_attempts` must be an integer, got `1.5`");
   REQUIRE(retry("4294967297") ==
-          "tree.xml:3: error: attribute `num_attempts` must be an integer, got `4294967297`");
-  REQUIRE(retry("1001") ==
-          "tree.xml:3: error: num_attempts must be from 1 to 1000 (no endless retries), got 1001");
+          "tree.xml:3:23: error: attribute `num_attempts` must be an integer, got `4294967297`");
+  REQUIRE(
+      retry("1001") ==
+      "tree.xml:3:1: error: num_attempts must be from 1 to 1000 (no endless retries), got 1001");
   REQUIRE(retry("1000") == "(no error)");
 }
 
-TEST_CASE("bad XML trees get errors with the line", "[bt][xml]") {
+TEST_CASE("bad XML trees get errors with the line and column", "[bt][xml]") {
   REQUIRE_THAT(error_of("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\n<Sequence>\n</root>"),
                Catch::StartsWith("tree.xml:") && Catch::Contains("malformed XML"));
   REQUIRE(
       error_of(
           "<root BTCPP_format=\"3\"><BehaviorTree ID=\"t\"><Sequence/></BehaviorTree></root>") ==
-      "tree.xml:1: error: only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
+      "tree.xml:1:7: error: only BehaviorTree.CPP v4 XML is read: <root BTCPP_format=\"4\">, got "
       "BTCPP_format=\"3\"");
   REQUIRE(error_of(v4("<Sequense/>")) ==
-          "tree.xml:3: error: unknown node <Sequense> (selfsim reads Sequence, Fallback, "
+          "tree.xml:3:1: error: unknown node <Sequense> (selfsim reads Sequence, Fallback, "
           "ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, AlwaysSuccess, "
           "AlwaysFailure, ForceSuccess, ForceFailure, SequenceWithMemory, ReactiveFallback, "
           "IfThenElse, WhileDoElse, Repeat, KeepRunningUntilFailure, Condition, Action, SubTree "
           "and registered actions); did you mean `Sequence`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"cylinder\" hnd=\"left\"/>")) ==
-          "tree.xml:3: error: action `grab`: unknown parameter `hnd` (this action takes: object, "
+          "tree.xml:3:1: error: action `grab`: unknown parameter `hnd` (this action takes: object, "
           "hand); did you mean `hand`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"{target}\" hand=\"left\"/>")) ==
-          "tree.xml:3: error: port `object` refers to the blackboard ({target}); selfsim trees "
+          "tree.xml:3:19: error: port `object` refers to the blackboard ({target}); selfsim trees "
           "take literal values only");
   REQUIRE(error_of(v4("<Inverter>\n<Condition ID=\"Clause\" clause=\"a in b\"/>\n<Condition "
                       "ID=\"Clause\" clause=\"b in c\"/>\n</Inverter>")) ==
-          "tree.xml:3: error: <Inverter> needs exactly one child, has 2");
+          "tree.xml:3:1: error: <Inverter> needs exactly one child, has 2");
   REQUIRE(error_of(v4(
               "<RetryUntilSuccessful num_attempts=\"many\"><Sequence/></RetryUntilSuccessful>")) ==
-          "tree.xml:3: error: attribute `num_attempts` must be an integer, got `many`");
+          "tree.xml:3:23: error: attribute `num_attempts` must be an integer, got `many`");
   REQUIRE(error_of(v4("<Condition ID=\"IsDoorOpen\"/>")) ==
-          "tree.xml:3: error: unknown condition `IsDoorOpen`; selfsim conditions are <Condition "
+          "tree.xml:3:1: error: unknown condition `IsDoorOpen`; selfsim conditions are <Condition "
           "ID=\"Clause\" clause=\"...\"/>");
-  REQUIRE(error_of(v4("<SubTree ID=\"t\"/>")) == "tree.xml:3: error: SubTree `t` includes itself");
+  REQUIRE(error_of(v4("<SubTree ID=\"t\"/>")) ==
+          "tree.xml:3:1: error: SubTree `t` includes itself");
   REQUIRE(error_of("<root BTCPP_format=\"4\" main_tree_to_execute=\"mainn\"><BehaviorTree "
                    "ID=\"main\"><Sequence/></BehaviorTree></root>") ==
-          "tree.xml:1: error: main_tree_to_execute names `mainn`, which is not a BehaviorTree "
+          "tree.xml:1:24: error: main_tree_to_execute names `mainn`, which is not a BehaviorTree "
           "here; did you mean `main`?");
 }
 
@@ -177,24 +180,25 @@ TEST_CASE("an XML tree of as many nodes as the cap reads; one more is refused at
   const Tree full = load_tree_xml(wide(kMaxTreeNodes - 1), "tree.xml", options());
   REQUIRE(full.root().children().size() == static_cast<std::size_t>(kMaxTreeNodes - 1));
   REQUIRE(error_of(wide(kMaxTreeNodes)) ==
-          "tree.xml:100003: error: the tree has more than 100000 nodes once its SubTrees are "
+          "tree.xml:100003:1: error: the tree has more than 100000 nodes once its SubTrees are "
           "inlined");
 }
 
 TEST_CASE("text and CDATA inside a tree are refused at their line, not dropped", "[bt][xml]") {
   REQUIRE(error_of(v4("<Sequence>\n  grab the cylinder\n  <scripted/>\n</Sequence>")) ==
-          "tree.xml:4: error: text inside <Sequence>: a tree holds only elements and attributes "
+          "tree.xml:4:3: error: text inside <Sequence>: a tree holds only elements and attributes "
           "(parameters are attributes)");
-  REQUIRE(error_of(v4("<scripted><![CDATA[frames=3]]></scripted>")) ==
-          "tree.xml:3: error: CDATA inside <scripted>: a tree holds only elements and attributes "
-          "(parameters are attributes)");
+  REQUIRE(
+      error_of(v4("<scripted><![CDATA[frames=3]]></scripted>")) ==
+      "tree.xml:3:11: error: CDATA inside <scripted>: a tree holds only elements and attributes "
+      "(parameters are attributes)");
   REQUIRE(error_of("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\nhello <scripted/>\n"
                    "</BehaviorTree>\n</root>") ==
-          "tree.xml:3: error: text inside <BehaviorTree>: a tree holds only elements and "
+          "tree.xml:3:1: error: text inside <BehaviorTree>: a tree holds only elements and "
           "attributes (parameters are attributes)");
   REQUIRE(error_of("<root BTCPP_format=\"4\">\nstray words\n<BehaviorTree ID=\"t\"><scripted/>"
                    "</BehaviorTree>\n</root>") ==
-          "tree.xml:2: error: text inside <root>: a tree holds only elements and attributes "
+          "tree.xml:2:1: error: text inside <root>: a tree holds only elements and attributes "
           "(parameters are attributes)");
   // White space between elements is layout, not text.
   REQUIRE(error_of(v4("<Sequence>\n\t <scripted/>\r\n</Sequence>")) == "(no error)");
