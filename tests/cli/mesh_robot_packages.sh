@@ -2,13 +2,15 @@
 # A robot with collision meshes and an SRDF through the command line: `--package-path` (and
 # ROS_PACKAGE_PATH) finds its package:// meshes for every command that reads the scene; without
 # them the error names the package and the URDF's line, exit 2. `simulate` runs the hidden carry
-# tree to the goal with the SRDF's `behind` and `home` postures (whether it stays hidden depends
-# on motions bound for the primitive robot, so the sight goal is not asked here).
+# tree to the goal with the SRDF's `behind` and `home` postures, the cylinder unseen; `plan` finds
+# a hiding plan for the mesh robot itself, whose replay keeps the cylinder hidden with other
+# seeds too (its motions are bound to the seeds it was checked with). A mesh file past
+# the 200,000-triangle cap (written here, never stored) is exit 2 with the URDF's line.
 set -euo pipefail
 selfsim=$1
 cd "$2"
-out=$(mktemp); err=$(mktemp)
-trap 'rm -f "$out" "$err"' EXIT
+out=$(mktemp); err=$(mktemp); big=$(mktemp -d)
+trap 'rm -rf "$out" "$err" "$big"' EXIT
 scene=tests/data/scenes/game_mesh_robot.json
 urdf=tests/data/scenes/../robots/mesh_manipulator/urdf/robot.urdf
 unset ROS_PACKAGE_PATH
@@ -41,4 +43,42 @@ for posture in behind home; do
     || { echo "simulate: the SRDF's posture $posture was not used:"; cat "$out"; exit 1; }
 done
 grep -q "cylinder: in robot_goal" "$out" || { echo "simulate: not carried:"; cat "$out"; exit 1; }
+# The shipped hidden carry keeps the cylinder hidden from the human with the mesh robot's body
+# too (on this engine; the issue saw it on frame 93 with an earlier one); and a plan
+# made for the mesh robot does, replayed with any seed.
+"$selfsim" simulate $scene examples/competitive_game/trees/carry_hidden.json \
+  --goals examples/competitive_game/trees/carry.goals --goals-name hidden \
+  --package-path tests/data/robots >"$out"
+grep -q "never human sees robot carries cylinder: satisfied" "$out" \
+  || { echo "simulate: the shipped hidden carry is seen with the mesh robot:"; cat "$out"; exit 1; }
+tree="$big/hide.json"
+"$selfsim" plan $scene examples/competitive_game/game.goals --goals hide \
+  --package-path tests/data/robots --tree "$tree" >"$out"
+grep -q "^plan hide in $scene: found" "$out" || { echo "plan: no hiding plan:"; cat "$out"; exit 1; }
+for seed in 1 2 3; do
+  "$selfsim" simulate $scene "$tree" --goals examples/competitive_game/game.goals \
+    --goals-name hide --package-path tests/data/robots --seed $seed >"$out"
+  for goal in "finally cylinder in robot_goal" "never human sees robot carries cylinder"; do
+    grep -q "$goal: satisfied" "$out" \
+      || { echo "simulate the plan, seed $seed: $goal not met:"; cat "$out"; exit 1; }
+  done
+done
+# The mesh robot's package again, its torso a binary STL of 200,001 triangles (10 MB).
+cp -r tests/data/robots/mesh_manipulator "$big/"
+python3 - "$big/mesh_manipulator/meshes/torso.stl" <<'PY'
+import struct, sys
+count = 200001
+with open(sys.argv[1], "wb") as out:
+    out.write(b" " * 80 + struct.pack("<I", count))
+    for i in range(count):
+        x, y = (i % 1000) * 0.001, (i // 1000) * 0.001
+        out.write(struct.pack("<12fH", 0, 0, 1, x, y, 0, x + 0.0005, y, 0, x, y + 0.0005, 0, 0))
+PY
+set +e
+"$selfsim" check $scene --package-path "$big" >"$out" 2>"$err"
+status=$?
+set -e
+[ "$status" = 2 ] || { echo "check, too many triangles: exit $status, expected 2"; cat "$err"; exit 1; }
+grep -qF "$urdf:31: error: link \`torso_link\`: mesh \`package://mesh_manipulator/meshes/torso.stl\`: cannot read \`$big/mesh_manipulator/meshes/torso.stl\`: it has more than 200000 triangles" "$err" \
+  || { echo "check, too many triangles: unexpected stderr: $(cat "$err")"; exit 1; }
 echo ok
