@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Fuzzes the input readers with libFuzzer under ASan+UBSan:
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
-# TARGET is goal_parser, event_script, scene, tree or urdf (default: all five), each run for SECONDS
+# TARGET is goal_parser, event_script, scene, tree, urdf or mesh (default: all six), each run for SECONDS
 # (default 60). Needs the sanitizer build in build-asan/ (configured here if missing, as
 # scripts/test.sh does). Each corpus starts from the shipped examples and the test inputs. A
 # finding is left as build-asan/fuzz/TARGET/crash-* (or leak-*, timeout-*) and the script fails:
 # fix the bug, then make the input a test case (a golden error case for the goal parser:
-# tests/golden/dsl/ and scripts/approve-golden.sh; an event script, scene, tree or URDF under
+# tests/golden/dsl/ and scripts/approve-golden.sh; an event script, scene, tree, URDF or mesh under
 # tests/data/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +14,7 @@ root=$(pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(goal_parser event_script scene tree urdf)
+[ ${#targets[@]} -gt 0 ] || targets=(goal_parser event_script scene tree urdf mesh)
 build_dir=${SELFSIM_ASAN_DIR:-build-asan}
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -36,7 +36,9 @@ for target in "${targets[@]}"; do
       dict=fuzz/tree.dict; max_len=8192; timeout=20 ;;
     urdf) seeds=(robots/*/*.urdf tests/data/robots/*/urdf/*.urdf tests/data/scenes/bad/*.urdf); dict=fuzz/urdf.dict
       max_len=8192; timeout=20 ;;
-    *) echo "fuzz: unknown target '$target' (goal_parser, event_script, scene, tree, urdf)" >&2
+    # Mesh files (STL, COLLADA, OBJ) through Assimp; the first byte picks the extension.
+    mesh) seeds=(tests/data/robots/*/meshes/*); dict=fuzz/mesh.dict; max_len=8192; timeout=20 ;;
+    *) echo "fuzz: unknown target '$target' (goal_parser, event_script, scene, tree, urdf, mesh)" >&2
       exit 2 ;;
   esac
   cmake --build "$build_dir" -j2 --target "fuzz_$target"

@@ -34,7 +34,9 @@ cmake --build build-asan -j2
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j2 -L unit -E "scenario:"
 
-echo "== fuzzing: the goal parser, then event scripts, scenes, behaviour trees and URDF robots"
+echo "== fuzzing: the goal parser, then event scripts, scenes, behaviour trees, URDF robots and meshes"
 scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-40}" goal_parser
 # 15 s each (a minute for the four), so that CI keeps within its time with the browser test.
 scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-15}" event_script scene tree urdf
+# The mesh reader (Assimp) for 10 s.
+scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_MESH:-10}" mesh
