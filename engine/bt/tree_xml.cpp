@@ -180,7 +180,7 @@ class XmlReader {
     } catch (const NodeSpecError& error) {
       fail(element, error.what());
     }
-    made->set_place(SourcePlace{file_, element->GetLineNum(), 0, ""});
+    made->set_place(SourcePlace{sources_.file_of(element), element->GetLineNum(), 0, ""});
     return made;
   }
 

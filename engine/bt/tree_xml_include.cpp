@@ -56,6 +56,14 @@ void XmlSources::fail(const tinyxml2::XMLNode* node, const std::string& message,
   throw InputError(diagnostic);
 }
 
+const std::string& XmlSources::file_of(const tinyxml2::XMLNode* node) const {
+  static const std::string kNone;
+  for (const auto& source : sources_) {
+    if (node != nullptr && node->GetDocument() == &source->document) return source->file;
+  }
+  return kNone;
+}
+
 std::string XmlSources::where(const tinyxml2::XMLNode* node) const {
   try {
     fail(node, "");

@@ -40,6 +40,8 @@ class XmlSources {
   /// FILE:LINE:COL and the line with a caret.
   [[noreturn]] void fail(const tinyxml2::XMLNode* node, const std::string& message,
                          const char* attribute = nullptr) const;
+  /// The file `node` is in (empty when it is in none of them).
+  const std::string& file_of(const tinyxml2::XMLNode* node) const;
   /// `FILE:LINE:COL` of `node`, for a message that points at a second place.
   std::string where(const tinyxml2::XMLNode* node) const;
 
