@@ -79,7 +79,8 @@ std::string error_of(const std::string& text) {
   try {
     run(load_tree_xml(text, "tree.xml", selfsim::testing::toy_read_options()));
   } catch (const InputError& error) {
-    return error.what();
+    const std::string text = error.what();
+    return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ... (not the caret)
   }
   return "(no error)";
 }
@@ -226,19 +227,21 @@ TEST_CASE("a copied tree has its own blackboard", "[bt][blackboard]") {
 
 TEST_CASE("scripts outside the subset are refused at their line when the tree is read",
           "[bt][blackboard]") {
-  REQUIRE(error_of(file("<Sequence>\n<Script code=\"a := b &amp; 1\"/>\n</Sequence>")) ==
-          "tree.xml:4: error: the script `code`, column 8: `&` (a bitwise operator) is outside the "
-          "script subset (selfsim's script subset: numbers, 'text', true, false, blackboard keys, "
-          "( ), ! - * / + - .. < <= > >= == != && || ?: and := = += -= *= /=, statements "
-          "separated by ;)");
-  REQUIRE(error_of(file("<scripted _skipIf=\"x ==\"/>")) ==
-          "tree.xml:3: error: the script `_skipIf`, column 5: expected a value (a number, 'text', "
-          "true, false, a key or `(`), got the end of the script");
+  REQUIRE(
+      error_of(file("<Sequence>\n<Script code=\"a := b &amp; 1\"/>\n</Sequence>")) ==
+      "tree.xml:4:1: error: the script `code`, column 8: `&` (a bitwise operator) is outside the "
+      "script subset (selfsim's script subset: numbers, 'text', true, false, blackboard keys, "
+      "( ), ! - * / + - .. < <= > >= == != && || ?: and := = += -= *= /=, statements "
+      "separated by ;)");
+  REQUIRE(
+      error_of(file("<scripted _skipIf=\"x ==\"/>")) ==
+      "tree.xml:3:1: error: the script `_skipIf`, column 5: expected a value (a number, 'text', "
+      "true, false, a key or `(`), got the end of the script");
   REQUIRE(error_of(file("<Script code=\"0x10 == a\"/>")) ==
-          "tree.xml:3: error: the script `code`, column 1: the number `0x10` is not a decimal "
+          "tree.xml:3:1: error: the script `code`, column 1: the number `0x10` is not a decimal "
           "number (hexadecimal is outside the subset)");
   REQUIRE(error_of(file("<Script code=\"3 := a\"/>")) ==
-          "tree.xml:3: error: the script `code`, column 3: the left of `:=` must be a blackboard "
+          "tree.xml:3:1: error: the script `code`, column 3: the left of `:=` must be a blackboard "
           "key");
   // Deep nesting is refused, not a risk to the stack (parsing and running recurse).
   REQUIRE_THROWS_WITH(Script::parse(std::string(300, '(') + "1" + std::string(300, ')')),
@@ -249,7 +252,7 @@ TEST_CASE("scripts outside the subset are refused at their line when the tree is
   REQUIRE_THROWS_WITH(Script::parse(std::string(100000, '!') + "true"),
                       "the script is nested deeper than 200");
   REQUIRE(error_of(file("<Delay delay_msec=\"soon\"><scripted/></Delay>")) ==
-          "tree.xml:3: error: the port `delay_msec` must be whole milliseconds from 0 to "
+          "tree.xml:3:1: error: the port `delay_msec` must be whole milliseconds from 0 to "
           "1000000000 or a {blackboard key}, got `soon`");
 }
 

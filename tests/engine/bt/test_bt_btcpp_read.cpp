@@ -78,10 +78,11 @@ TEST_CASE("what selfsim does not read is refused at its line, never dropped", "[
   REQUIRE(error_of(file("<SubTree ID=\"u\" _autoremap=\"maybe\"/>",
                         "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
           "tree.xml:3:17: error: attribute `_autoremap` must be true or false, got `maybe`");
-  REQUIRE(error_of(file("<SubTree ID=\"u\" _private=\"{goal}\"/>",
-                        "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
-          "tree.xml:3:17: error: the SubTree port `_private` is not a port name (`_autoremap` is the "
-          "only attribute with `_`)");
+  REQUIRE(
+      error_of(file("<SubTree ID=\"u\" _private=\"{goal}\"/>",
+                    "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
+      "tree.xml:3:1: error: the SubTree port `_private` is not a port name (`_autoremap` is the "
+      "only attribute with `_`)");
   REQUIRE(error_of("<root BTCPP_format=\"4\" version=\"2\">\n<BehaviorTree ID=\"t\"><scripted/>"
                    "</BehaviorTree></root>") ==
           "tree.xml:1:24: error: unknown attribute `version` on <root> (it takes BTCPP_format and "

@@ -35,8 +35,14 @@ std::string error_of(const std::string& path, const TreeReadOptions& read = opti
   return "(no error)";
 }
 
+// A SubTree is a node over its BehaviorTree's body (with its own blackboard): look through it.
+const Node& through_subtrees(const Node& node) {
+  if (node.kind() == NodeKind::kSubTree) return through_subtrees(*node.children().at(0));
+  return node;
+}
+
 std::string label_of(const Node& node) {
-  return static_cast<const ActionNode&>(node).params().values().at("label");
+  return static_cast<const ActionNode&>(through_subtrees(node)).params().values().at("label");
 }
 
 // A fresh folder for files a test writes, removed when it ends.
@@ -65,7 +71,8 @@ TEST_CASE(
   REQUIRE(tree.id() == "main");
   const Node& root = tree.root();
   REQUIRE(root.children().size() == 2);
-  const Node& carry = *root.children()[0];
+  REQUIRE(root.children()[0]->kind() == NodeKind::kSubTree);
+  const Node& carry = through_subtrees(*root.children()[0]);
   REQUIRE(carry.children().size() == 2);
   REQUIRE(label_of(*carry.children()[0]) == "carry");
   REQUIRE(label_of(*carry.children()[1]) == "rest");
