@@ -52,6 +52,7 @@ struct PlanOptions {
   int max_depth = 8;
   long long max_sequences = 3000;
   int motion_samples = 1;
+  bool concealing_headings = false;
   bool json = false;
   std::string tree;
   std::string bt_xml;
@@ -151,6 +152,7 @@ int run_plan(const PlanOptions& options) {
   search_options.max_sequences = options.max_sequences;
   search_options.time_limit_s = options.time_limit_s;
   search_options.motion_samples = options.motion_samples;
+  search_options.concealing_headings = options.concealing_headings;
   search_options.actions = options.actions;
   search_options.interrupt = &interrupted;
   SearchLog search_log;
@@ -281,6 +283,9 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
                    "Motion seeds a plan must keep hidden what it hides (default 1)")
       ->check(decimal())
       ->check(CLI::Range(1, 64));
+  command->add_flag("--concealing-headings", options->concealing_headings,
+                    "Let turn and navigate also offer headings that hide what the goals forbid "
+                    "someone to see (docs/actions.md)");
   command->add_flag("--json", options->json, "Print the plan object as JSON");
   command
       ->add_option(

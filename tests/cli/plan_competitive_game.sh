@@ -100,6 +100,16 @@ grep -q "not found" "$tmp/nf.txt" || fail "not found is not said"
 grep -q "never human sees robot carries cylinder: broken in [1-9]" "$tmp/nf.txt" \
   || { cat "$tmp/nf.txt"; fail "the broken goal's fate is not reported"; }
 
+# --concealing-headings: the search also tries the headings that hide the cylinder (more
+# sequences), and finds the same decoy plan: the same actions, goals and final state.
+"$selfsim" plan $game/scene.json $game/game.goals --goals decoy --concealing-headings --json \
+  > "$tmp/decoy_conceal.json" || fail "decoy with --concealing-headings: not found"
+same() { python3 -c "import json; a=json.load(open('$1')); b=json.load(open('$2')); print(all(a[k]==b[k] for k in ('actions','goals','final')))"; }
+[ "$(same "$tmp/decoy.json" "$tmp/decoy_conceal.json")" = True ] ||
+  fail "decoy with --concealing-headings: another plan than without"
+[ "$(field "$tmp/decoy_conceal.json" "d['stats']['simulations'] > $(field "$tmp/decoy.json" "d['stats']['simulations']")")" = True ] ||
+  fail "decoy with --concealing-headings: no more sequences tried (the headings were not offered)"
+
 # Bad input: exit 2 with the place, and nothing written.
 for args in "--goals nosuch" "--goals open --strategy bfs" "--goals open --actions grap" \
   "--goals open --relevance some"; do
