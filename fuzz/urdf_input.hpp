@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -15,18 +14,16 @@
 
 namespace selfsim {
 
-/// Reads `data` as a robot's URDF (written to `path` first, as a scene's robot file is read):
-/// a robot model or an InputError. A robot that reads is posed at the zero joint vector and at
-/// its joints' limits, and the shipped robot's sidecar is applied to it. True when it read.
+/// Reads `data` as a robot's URDF, as if read from the file `path` (its name in messages; the
+/// text is not written there: `read_urdf_text` is what `read_urdf` runs once it has the file's
+/// bytes): a robot model or an InputError. A robot that reads is posed at the zero joint vector
+/// and at its joints' limits, and the shipped robot's sidecar is applied to it. True when it
+/// read.
 inline bool read_and_pose_urdf(const std::uint8_t* data, std::size_t size,
                                const std::string& path) {
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
   RobotModel model;
   try {
-    read_urdf(model, path);
+    read_urdf_text(model, std::string(reinterpret_cast<const char*>(data), size), path);
   } catch (const InputError&) {
     return false;  // bad input is expected; only crashes and hangs are findings
   }

@@ -35,7 +35,7 @@ for target in "${targets[@]}"; do
       tests/data/trees/*.xml tests/data/trees/*/*.xml)
       dict=fuzz/tree.dict; max_len=8192; timeout=20 ;;
     urdf) seeds=(robots/*/*.urdf tests/data/robots/*/urdf/*.urdf tests/data/scenes/bad/*.urdf); dict=fuzz/urdf.dict
-      max_len=8192; timeout=20 ;;
+      max_len=16384; timeout=20 ;;  # the shipped robot is 9,077 bytes: whole in the corpus
     # Mesh files (STL, COLLADA, OBJ) through Assimp; the first byte picks the extension.
     mesh) seeds=(tests/data/robots/*/meshes/*); dict=fuzz/mesh.dict; max_len=8192; timeout=20 ;;
     *) echo "fuzz: unknown target '$target' (goal_parser, event_script, scene, tree, urdf, mesh)" >&2

@@ -397,7 +397,11 @@ void add_adjacent_pairs(RobotModel& model) {
 // Reads the URDF into the model's links and joints, parents first (depth first from the root,
 // children in urdfdom's order, which is by joint name).
 void read_urdf(RobotModel& model, const std::string& path, const PackagePath& packages) {
-  const std::string text = read_input_file(path, "the URDF file");
+  read_urdf_text(model, read_input_file(path, "the URDF file"), path, packages);
+}
+
+void read_urdf_text(RobotModel& model, const std::string& text, const std::string& path,
+                    const PackagePath& packages) {
   require_utf8(text, path);
   const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf_text(path, text);
   model.name_ = urdf_model->getName();

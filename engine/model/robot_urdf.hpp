@@ -12,4 +12,9 @@ namespace selfsim {
 /// line on any problem.
 void read_urdf(RobotModel& model, const std::string& path, const PackagePath& packages = {});
 
+/// The same from the URDF's `text`, as if read from `path` (which names it in messages and
+/// against which relative mesh files are found); `read_urdf` reads the file and calls this.
+void read_urdf_text(RobotModel& model, const std::string& text, const std::string& path,
+                    const PackagePath& packages = {});
+
 }  // namespace selfsim
