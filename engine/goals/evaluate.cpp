@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "engine/model/regions.hpp"
+
 namespace selfsim {
 namespace {
 
@@ -24,16 +26,6 @@ std::optional<Vec3> position_in(const SceneModel& scene, const WorldState& world
       return scene.regions[entity.index].pose.translation();
   }
   return std::nullopt;
-}
-
-bool region_contains(const Region& region, const Vec3& point) {
-  return contains(PlacedShape{region.shape, region.pose, {}}, point);
-}
-
-int region_level(const SceneModel& scene, int region) {
-  int level = 0;
-  for (int r = region; r >= 0 && level < 1000; r = scene.regions[r].parent) ++level;
-  return level;
 }
 
 bool sees_entity(const Mind& model, EntityRef entity) {
@@ -163,22 +155,11 @@ int region_of(const SceneModel& scene, const WorldState& world, EntityRef entity
   if (entity.kind == EntityRef::Kind::kObject) return scene.region_at(*position);
   if (entity.kind == EntityRef::Kind::kRegion) return entity.index;
   // An agent stands in the regions its floor position is in, whatever their height.
-  int best = -1;
-  for (int r = 0; r < static_cast<int>(scene.regions.size()); ++r) {
-    const Region& region = scene.regions[r];
-    const Vec3 point(position->x(), position->y(), region.pose.translation().z());
-    if (!region_contains(region, point)) continue;
-    if (best < 0 || region_level(scene, r) > region_level(scene, best)) best = r;
-  }
-  return best;
+  return floor_region(scene, position->x(), position->y());
 }
 
 bool in_region(const SceneModel& scene, const WorldState& world, EntityRef entity, int region) {
-  int r = region_of(scene, world, entity);
-  for (int guard = 0; r >= 0 && guard < 1000; ++guard, r = scene.regions[r].parent) {
-    if (r == region) return true;
-  }
-  return false;
+  return region_within(scene, region_of(scene, world, entity), region);
 }
 
 bool fact_holds_in(const CompiledClause& clause, const SceneModel& scene, const WorldState& world) {

@@ -5,7 +5,7 @@
 
 #include "engine/mind/mind.hpp"
 #include "engine/mind/update.hpp"
-#include "engine/model/geometry.hpp"
+#include "engine/model/regions.hpp"
 
 namespace selfsim {
 namespace {
@@ -14,38 +14,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr char kActive = 1;   // perceived walking, turning or holding something this frame
 constexpr char kWalked = 2;   // perceived at another place than on the frame before
 constexpr int kWalking = -2;  // drawn_by_: last seen walking
-
-int region_depth(const SceneModel& scene, int region) {
-  int depth = 0;
-  for (int r = scene.regions[region].parent; r >= 0 && depth < 1000; r = scene.regions[r].parent)
-    ++depth;
-  return depth;
-}
-
-// The most specific region whose floor holds where `agent` stands (the replay's room of a
-// person), or -1.
-int room_of(const SceneModel& scene, const AgentState& agent) {
-  int best = -1;
-  int best_depth = -1;
-  for (int r = 0; r < static_cast<int>(scene.regions.size()); ++r) {
-    const Region& region = scene.regions[r];
-    const Vec3 point(agent.base.x, agent.base.y, region.pose.translation().z());
-    if (!contains(PlacedShape{region.shape, region.pose, {}}, point)) continue;
-    const int depth = region_depth(scene, r);
-    if (depth > best_depth) {
-      best = r;
-      best_depth = depth;
-    }
-  }
-  return best;
-}
-
-bool region_inside(const SceneModel& scene, int inner, int outer) {
-  for (int r = inner, guard = 0; r >= 0 && guard < 1000; r = scene.regions[r].parent, ++guard) {
-    if (r == outer) return true;
-  }
-  return false;
-}
 
 double heading_between(const AgentState& from, const AgentState& to) {
   const double dx = to.base.x - from.base.x;
@@ -120,7 +88,7 @@ void Mind::expect_attention(Update& update) {
       continue;
     const bool seen = percepts_.sees_agent(b);
     if (!any_mover && !seen && drawn_by_[b] < 0) continue;
-    const int room = room_of(scene, person);
+    const int room = floor_region(scene, person.base.x, person.base.y);
     if (room < 0) continue;
     int watched = -1;
     double nearest = 0;
@@ -128,7 +96,7 @@ void Mind::expect_attention(Update& update) {
       const AgentState& mover = believed_.agents[m];
       if (m == b || !mover.present || !holds_something(mover) || !perceived(m)) continue;
       if (!seen && m == not_watching_[b]) continue;
-      if (!region_inside(scene, room_of(scene, mover), room)) continue;
+      if (!region_within(scene, floor_region(scene, mover.base.x, mover.base.y), room)) continue;
       const double distance =
           std::hypot(mover.base.x - person.base.x, mover.base.y - person.base.y);
       if (watched < 0 || distance < nearest) {

@@ -15,13 +15,6 @@ constexpr double kPastDoor = 0.8;  // how far past a door someone stands outside
 constexpr double kGridStep = 0.5;  // the spacing of the other places tried in a region (m)
 constexpr int kMostPlaces = 400;   // of those, the nearest kept
 
-int depth_of(const SceneModel& scene, int region) {
-  int depth = 0;
-  for (int r = scene.regions[region].parent; r >= 0 && depth < 1000; r = scene.regions[r].parent)
-    ++depth;
-  return depth;
-}
-
 }  // namespace
 
 Eigen::Vector2d planar_half_extents(const Region& region) {
@@ -30,24 +23,6 @@ Eigen::Vector2d planar_half_extents(const Region& region) {
 }
 
 Eigen::Vector2d centre_of(const Region& region) { return region.pose.translation().head<2>(); }
-
-int floor_region(const SceneModel& scene, const Eigen::Vector2d& point) {
-  int best = -1;
-  for (int r = 0; r < static_cast<int>(scene.regions.size()); ++r) {
-    const Region& region = scene.regions[r];
-    const Vec3 at(point.x(), point.y(), region.pose.translation().z());
-    if (!contains(PlacedShape{region.shape, region.pose, {}}, at)) continue;
-    if (best < 0 || depth_of(scene, r) > depth_of(scene, best)) best = r;
-  }
-  return best;
-}
-
-bool region_within(const SceneModel& scene, int inner, int outer) {
-  for (int r = inner, guard = 0; r >= 0 && guard < 1000; r = scene.regions[r].parent, ++guard) {
-    if (r == outer) return true;
-  }
-  return false;
-}
 
 std::vector<Eigen::Vector2d> points_round(const Eigen::Vector2d& target,
                                           const Eigen::Vector2d& from, double distance) {

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "engine/model/regions.hpp"
 #include "engine/model/scene.hpp"
 
 namespace selfsim {
@@ -14,12 +15,10 @@ Eigen::Vector2d planar_half_extents(const Region& region);
 /// The centre of a region on the floor.
 Eigen::Vector2d centre_of(const Region& region);
 
-/// The most specific region whose floor holds the point (an agent standing there is in it), or
-/// -1.
-int floor_region(const SceneModel& scene, const Eigen::Vector2d& point);
-
-/// Whether region `inner` is `outer` or lies inside it.
-bool region_within(const SceneModel& scene, int inner, int outer);
+/// `floor_region` (engine/model/regions.hpp) of a point on the floor.
+inline int floor_region(const SceneModel& scene, const Eigen::Vector2d& point) {
+  return floor_region(scene, point.x(), point.y());
+}
 
 /// Where agent `agent` stands in a region, best first: its own place on a ring round the
 /// region's middle (one place per agent of the scene, at least 0.8 m apart where the region
