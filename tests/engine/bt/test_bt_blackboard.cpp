@@ -85,10 +85,7 @@ std::string error_of(const std::string& text) {
   return "(no error)";
 }
 
-std::string file(const std::string& body, const std::string& rest = "") {
-  return "<root BTCPP_format=\"4\" main_tree_to_execute=\"t\">\n<BehaviorTree ID=\"t\">\n" + body +
-         "\n</BehaviorTree>\n" + rest + "</root>";
-}
+using selfsim::testing::v4_file;
 
 }  // namespace
 
@@ -134,10 +131,10 @@ TEST_CASE("pre- and post-condition scripts run in BehaviorTree.CPP's order", "[b
   REQUIRE(key(result.tree, "log") == "the text 'SFAH'");
   REQUIRE(key(result.tree, "tries") == "the number 4");
   // A Fallback passes over a skipped child to the next, as over a failed one.
-  const Run fallback = run(
-      load_tree_xml(file("<Fallback><scripted label=\"a\" _skipIf=\"true\"/><scripted label=\"b\" "
-                         "frames=\"0\"/></Fallback>"),
-                    "tree.xml", selfsim::testing::toy_read_options()));
+  const Run fallback = run(load_tree_xml(
+      v4_file("<Fallback><scripted label=\"a\" _skipIf=\"true\"/><scripted label=\"b\" "
+              "frames=\"0\"/></Fallback>"),
+      "tree.xml", selfsim::testing::toy_read_options()));
   REQUIRE(fallback.status == Status::kSuccess);
   REQUIRE(fallback.log == Log{"0 start scripted frames=0 label=b", "0 end b success"});
 }
@@ -228,19 +225,19 @@ TEST_CASE("a copied tree has its own blackboard", "[bt][blackboard]") {
 TEST_CASE("scripts outside the subset are refused at their line when the tree is read",
           "[bt][blackboard]") {
   REQUIRE(
-      error_of(file("<Sequence>\n<Script code=\"a := b &amp; 1\"/>\n</Sequence>")) ==
+      error_of(v4_file("<Sequence>\n<Script code=\"a := b &amp; 1\"/>\n</Sequence>")) ==
       "tree.xml:4:1: error: the script `code`, column 8: `&` (a bitwise operator) is outside the "
       "script subset (selfsim's script subset: numbers, 'text', true, false, blackboard keys, "
       "( ), ! - * / + - .. < <= > >= == != && || ?: and := = += -= *= /=, statements "
       "separated by ;)");
   REQUIRE(
-      error_of(file("<scripted _skipIf=\"x ==\"/>")) ==
+      error_of(v4_file("<scripted _skipIf=\"x ==\"/>")) ==
       "tree.xml:3:1: error: the script `_skipIf`, column 5: expected a value (a number, 'text', "
       "true, false, a key or `(`), got the end of the script");
-  REQUIRE(error_of(file("<Script code=\"0x10 == a\"/>")) ==
+  REQUIRE(error_of(v4_file("<Script code=\"0x10 == a\"/>")) ==
           "tree.xml:3:1: error: the script `code`, column 1: the number `0x10` is not a decimal "
           "number (hexadecimal is outside the subset)");
-  REQUIRE(error_of(file("<Script code=\"3 := a\"/>")) ==
+  REQUIRE(error_of(v4_file("<Script code=\"3 := a\"/>")) ==
           "tree.xml:3:1: error: the script `code`, column 3: the left of `:=` must be a blackboard "
           "key");
   // Deep nesting is refused, not a risk to the stack (parsing and running recurse).
@@ -251,34 +248,34 @@ TEST_CASE("scripts outside the subset are refused at their line when the tree is
   REQUIRE_THROWS_WITH(Script::parse(chain), "the script is nested deeper than 200");
   REQUIRE_THROWS_WITH(Script::parse(std::string(100000, '!') + "true"),
                       "the script is nested deeper than 200");
-  REQUIRE(error_of(file("<Delay delay_msec=\"soon\"><scripted/></Delay>")) ==
+  REQUIRE(error_of(v4_file("<Delay delay_msec=\"soon\"><scripted/></Delay>")) ==
           "tree.xml:3:1: error: the port `delay_msec` must be whole milliseconds from 0 to "
           "1000000000 or a {blackboard key}, got `soon`");
 }
 
 TEST_CASE("a port reading a key nobody set, or a value of the wrong type, fails at its line",
           "[bt][blackboard]") {
-  REQUIRE(error_of(file("<Sequence>\n<scripted label=\"{who}\"/>\n</Sequence>")) ==
+  REQUIRE(error_of(v4_file("<Sequence>\n<scripted label=\"{who}\"/>\n</Sequence>")) ==
           "tree.xml:4: error: Action: action `scripted`: the port `label` reads the blackboard key "
           "`who`, which is not set");
-  REQUIRE(error_of(file("<Sequence>\n<Script code=\"n := 'many'\"/>\n<scripted "
-                        "frames=\"{n}\"/>\n</Sequence>")) ==
+  REQUIRE(error_of(v4_file("<Sequence>\n<Script code=\"n := 'many'\"/>\n<scripted "
+                           "frames=\"{n}\"/>\n</Sequence>")) ==
           "tree.xml:5: error: Action: action `scripted`: the port `frames` reads the blackboard "
           "key `n` (the text 'many'): expected a number from -1000000 to 1000000, got `many`");
-  REQUIRE(error_of(file("<Sequence>\n<Script code=\"n := 3\"/>\n<grab object=\"{n}\" "
-                        "hand=\"left\"/>\n</Sequence>")) ==
+  REQUIRE(error_of(v4_file("<Sequence>\n<Script code=\"n := 3\"/>\n<grab object=\"{n}\" "
+                           "hand=\"left\"/>\n</Sequence>")) ==
           "tree.xml:5: error: Action: action `grab`: the port `object` (object) reads the "
           "blackboard key `n`, which holds the number 3, not a name");
-  REQUIRE(error_of(file("<Sequence>\n<Script code=\"n := 1\"/>\n<Script code=\"n = n + "
-                        "'a'\"/>\n</Sequence>")) ==
+  REQUIRE(error_of(v4_file("<Sequence>\n<Script code=\"n := 1\"/>\n<Script code=\"n = n + "
+                           "'a'\"/>\n</Sequence>")) ==
           "tree.xml:5: error: Script: the script `code` (n = n + 'a'), column 7: `+` needs "
           "numbers, got the text 'a'");
-  REQUIRE(error_of(file("<Script code=\"m = 1\"/>")) ==
+  REQUIRE(error_of(v4_file("<Script code=\"m = 1\"/>")) ==
           "tree.xml:3: error: Script: the script `code` (m = 1), column 3: the blackboard key `m` "
           "is not set yet; `:=` creates it, `=` only changes it");
-  REQUIRE(error_of(file("<Sequence>\n<Script code=\"n := 0\"/>\n<Repeat num_cycles=\"{n}\">"
-                        "<scripted/></Repeat>\n<RetryUntilSuccessful num_attempts=\"{n}\">"
-                        "<scripted/></RetryUntilSuccessful>\n</Sequence>")) ==
+  REQUIRE(error_of(v4_file("<Sequence>\n<Script code=\"n := 0\"/>\n<Repeat num_cycles=\"{n}\">"
+                           "<scripted/></Repeat>\n<RetryUntilSuccessful num_attempts=\"{n}\">"
+                           "<scripted/></RetryUntilSuccessful>\n</Sequence>")) ==
           "tree.xml:6: error: Retry: the port `num_attempts` reads the blackboard key `n`, which "
           "holds the number 0, not an integer from 1 to 1000");
 }

@@ -29,10 +29,7 @@ std::string error_of(const std::string& text) {
   return "(no error)";
 }
 
-std::string file(const std::string& body, const std::string& rest = "") {
-  return "<root BTCPP_format=\"4\" main_tree_to_execute=\"t\">\n<BehaviorTree ID=\"t\">\n" + body +
-         "\n</BehaviorTree>\n" + rest + "</root>";
-}
+using selfsim::testing::v4_file;
 }  // namespace
 
 TEST_CASE("a BehaviorTree.CPP file without BTCPP_format, with model defaults, loads and runs",
@@ -57,14 +54,15 @@ TEST_CASE("a port given in the file wins over the model's default", "[bt][xml][b
   const std::string models =
       "<TreeNodesModel><Action ID=\"scripted\"><input_port name=\"label\" default=\"d\"/>"
       "</Action></TreeNodesModel>\n";
-  const Tree given = load_tree_xml(file("<scripted label=\"mine\"/>", models), "t.xml", options());
+  const Tree given =
+      load_tree_xml(v4_file("<scripted label=\"mine\"/>", models), "t.xml", options());
   REQUIRE(static_cast<const ActionNode&>(given.root()).params() == ActionParams{{"label", "mine"}});
-  const Tree left_out = load_tree_xml(file("<scripted/>", models), "t.xml", options());
+  const Tree left_out = load_tree_xml(v4_file("<scripted/>", models), "t.xml", options());
   REQUIRE(static_cast<const ActionNode&>(left_out.root()).params() == ActionParams{{"label", "d"}});
   // A default for a port the action does not have is the same error as the port written out.
-  REQUIRE(error_of(file("<scripted/>",
-                        "<TreeNodesModel><Action ID=\"scripted\"><input_port "
-                        "name=\"speed\" default=\"2\"/></Action></TreeNodesModel>\n")) ==
+  REQUIRE(error_of(v4_file("<scripted/>",
+                           "<TreeNodesModel><Action ID=\"scripted\"><input_port "
+                           "name=\"speed\" default=\"2\"/></Action></TreeNodesModel>\n")) ==
           "tree.xml:3:1: error: action `scripted`: unknown parameter `speed` (this action takes: "
           "frames, outcome, label)");
 }
@@ -75,12 +73,12 @@ TEST_CASE("what selfsim does not read is refused at its line, never dropped", "[
           "tree.xml:2:10: error: cannot read the included file `other.xml`: no such file");
   // SubTree remapping and _autoremap are read (test_bt_blackboard.cpp); what they cannot be is
   // refused.
-  REQUIRE(error_of(file("<SubTree ID=\"u\" _autoremap=\"maybe\"/>",
-                        "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
+  REQUIRE(error_of(v4_file("<SubTree ID=\"u\" _autoremap=\"maybe\"/>",
+                           "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
           "tree.xml:3:17: error: attribute `_autoremap` must be true or false, got `maybe`");
   REQUIRE(
-      error_of(file("<SubTree ID=\"u\" _private=\"{goal}\"/>",
-                    "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
+      error_of(v4_file("<SubTree ID=\"u\" _private=\"{goal}\"/>",
+                       "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
       "tree.xml:3:1: error: the SubTree port `_private` is not a port name (`_autoremap` is the "
       "only attribute with `_`)");
   REQUIRE(error_of("<root BTCPP_format=\"4\" version=\"2\">\n<BehaviorTree ID=\"t\"><scripted/>"
@@ -90,25 +88,25 @@ TEST_CASE("what selfsim does not read is refused at its line, never dropped", "[
   REQUIRE(error_of("<root>\n<BehaviorTree ID=\"t\" _fullpath=\"x\"><scripted/></BehaviorTree>"
                    "</root>") ==
           "tree.xml:2:22: error: unknown attribute `_fullpath` on <BehaviorTree> (it takes ID)");
-  REQUIRE(error_of(file("<scripted/>", "<TreeNodesModel/>\n<TreeNodesModel/>\n")) ==
+  REQUIRE(error_of(v4_file("<scripted/>", "<TreeNodesModel/>\n<TreeNodesModel/>\n")) ==
           "tree.xml:6:1: error: a second <TreeNodesModel>");
-  REQUIRE(error_of(file("<scripted/>",
-                        "<TreeNodesModel>\n<Actoin ID=\"x\"/>\n"
-                        "</TreeNodesModel>\n")) ==
+  REQUIRE(error_of(v4_file("<scripted/>",
+                           "<TreeNodesModel>\n<Actoin ID=\"x\"/>\n"
+                           "</TreeNodesModel>\n")) ==
           "tree.xml:6:1: error: unknown <Actoin> in <TreeNodesModel> (it holds Action, Condition, "
           "Control, Decorator and SubTree models); did you mean `Action`?");
-  REQUIRE(error_of(file("<scripted/>",
-                        "<TreeNodesModel>\n<Action ID=\"x\">\n<port "
-                        "name=\"a\"/>\n</Action>\n</TreeNodesModel>\n")) ==
+  REQUIRE(error_of(v4_file("<scripted/>",
+                           "<TreeNodesModel>\n<Action ID=\"x\">\n<port "
+                           "name=\"a\"/>\n</Action>\n</TreeNodesModel>\n")) ==
           "tree.xml:7:1: error: unknown <port> in a node model (ports are input_port, output_port "
           "and inout_port)");
   REQUIRE(
-      error_of(file("<scripted/>",
-                    "<TreeNodesModel>\n<Action ID=\"x\">\n<input_port "
-                    "name=\"a\" deafult=\"1\"/>\n</Action>\n</TreeNodesModel>\n")) ==
+      error_of(v4_file("<scripted/>",
+                       "<TreeNodesModel>\n<Action ID=\"x\">\n<input_port "
+                       "name=\"a\" deafult=\"1\"/>\n</Action>\n</TreeNodesModel>\n")) ==
       "tree.xml:7:22: error: unknown attribute `deafult` on <input_port>; did you mean `default`?");
-  REQUIRE(error_of(file("<SubTree ID=\"u\"><scripted/></SubTree>",
-                        "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
+  REQUIRE(error_of(v4_file("<SubTree ID=\"u\"><scripted/></SubTree>",
+                           "<BehaviorTree ID=\"u\"><scripted/></BehaviorTree>\n")) ==
           "tree.xml:3:17: error: a <SubTree> has no children");
   REQUIRE(
       error_of("<root BTCPP_format=\"3\"><BehaviorTree ID=\"t\"><scripted/></BehaviorTree>"

@@ -121,4 +121,11 @@ struct TreeBench {
   }
 };
 
+/// A BehaviorTree.CPP 4 file whose main tree `t` is `body`, with `rest` (more trees, a model)
+/// after it: line 3 is the body's first line.
+inline std::string v4_file(const std::string& body, const std::string& rest = "") {
+  return "<root BTCPP_format=\"4\" main_tree_to_execute=\"t\">\n<BehaviorTree ID=\"t\">\n" + body +
+         "\n</BehaviorTree>\n" + rest + "</root>";
+}
+
 }  // namespace selfsim::testing
