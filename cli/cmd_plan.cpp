@@ -67,6 +67,24 @@ std::string params_text(const nlohmann::ordered_json& params) {
   return out;
 }
 
+// A not-found answer says whether it is the search's last word or its budget's.
+std::string why_it_ended(const std::string& stopped_by, const PlanOptions& options) {
+  if (stopped_by == "max_sequences") {
+    return "the budget of " + std::to_string(options.max_sequences) +
+           " sequences ran out before every sequence was tried: a larger --max-sequences tries "
+           "more";
+  }
+  if (stopped_by == "time_limit") {
+    return "the wall-time safety limit (--time-limit) stopped the search: on another machine the "
+           "same search may go further";
+  }
+  if (stopped_by == "interrupt") return "interrupted: the best sequence so far";
+  if (!stopped_by.empty()) return "the search's budget (" + stopped_by + ") ran out";
+  return "every sequence of up to " + std::to_string(options.max_depth) + " actions" +
+         (options.relevance == "prune" ? " that --relevance prune keeps" : "") +
+         " was tried (--max-depth): none meets every goal";
+}
+
 std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& options) {
   std::ostringstream out;
   const bool found = plan["status"] == "found";
@@ -108,10 +126,10 @@ std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& o
       << stats["frames"].get<long long>() << " frames, depth "
       << stats["max_depth_reached"].get<int>() << ", " << fixed(stats["wall_ms"].get<double>(), 1)
       << " ms";
-  if (!stats["stopped_by"].get<std::string>().empty()) {
-    out << "; stopped by " << stats["stopped_by"].get<std::string>();
-  }
+  const std::string stopped_by = stats["stopped_by"].get<std::string>();
+  if (!stopped_by.empty()) out << "; stopped by " << stopped_by;
   out << "\n";
+  if (!found) out << "  " << why_it_ended(stopped_by, options) << "\n";
   if (!options.tree.empty() && options.events.empty()) {
     out << "tree: " << options.tree << " (selfsim simulate " << options.scene << " " << options.tree
         << " --seed " << plan["seed"] << ")\n";

@@ -99,6 +99,16 @@ status=0
 grep -q "not found" "$tmp/nf.txt" || fail "not found is not said"
 grep -q "never human sees robot carries cylinder: broken in [1-9]" "$tmp/nf.txt" \
   || { cat "$tmp/nf.txt"; fail "the broken goal's fate is not reported"; }
+grep -q "every sequence of up to 2 actions was tried" "$tmp/nf.txt" \
+  || { cat "$tmp/nf.txt"; fail "an exhausted search does not say so"; }
+# A search the budget stops says that it is the budget's answer, not the search's last word.
+status=0
+"$selfsim" plan $game/scene.json $game/game.goals --goals hide --max-sequences 3 > "$tmp/budget.txt" \
+  || status=$?
+[ "$status" = 1 ] || fail "hide in 3 sequences: exit $status, expected 1"
+grep -q "stopped by max_sequences" "$tmp/budget.txt" || fail "the budget's stop is not said"
+grep -q "budget of 3 sequences ran out before every sequence was tried" "$tmp/budget.txt" \
+  || { cat "$tmp/budget.txt"; fail "the budget's stop is not explained"; }
 
 # --concealing-headings: the search also tries the headings that hide the cylinder (more
 # sequences), and finds the same decoy plan: the same actions, goals and final state.
