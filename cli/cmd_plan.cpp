@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "actions/builtins.hpp"
@@ -65,6 +66,16 @@ std::string params_text(const nlohmann::ordered_json& params) {
   std::string out;
   for (const auto& [key, value] : params.items()) out += " " + key + "=" + value.get<std::string>();
   return out;
+}
+
+// An unknown choice: the closest name, or else every name there is.
+std::string choice_problem(const std::string& given, const std::vector<std::string>& names,
+                           const std::string& kind) {
+  const NameLookup name = look_up_name(given, names, kind);
+  if (name.problem.find("did you mean") != std::string::npos) return name.problem;
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return name.problem + " (one of: " + list + ")";
 }
 
 // A not-found answer says whether it is the search's last word or its budget's.
@@ -152,8 +163,9 @@ int run_plan(const PlanOptions& options) {
   SearchOptions search_options;
   const std::optional<SearchStrategy> strategy = strategy_from_name(options.strategy);
   if (!strategy) {
-    const NameLookup name = look_up_name(options.strategy, strategy_names(), "strategy");
-    throw InputError(Diagnostic{SourcePlace{"--strategy", 0, 0, ""}, name.problem, ""});
+    throw InputError(Diagnostic{SourcePlace{"--strategy", 0, 0, ""},
+                                choice_problem(options.strategy, strategy_names(), "strategy"),
+                                ""});
   }
   search_options.strategy = *strategy;
   if (options.relevance == "order") {
@@ -163,8 +175,9 @@ int run_plan(const PlanOptions& options) {
   } else if (options.relevance == "off") {
     search_options.relevance = Relevance::kOff;
   } else {
-    const NameLookup name = look_up_name(options.relevance, {"order", "prune", "off"}, "relevance");
-    throw InputError(Diagnostic{SourcePlace{"--relevance", 0, 0, ""}, name.problem, ""});
+    throw InputError(
+        Diagnostic{SourcePlace{"--relevance", 0, 0, ""},
+                   choice_problem(options.relevance, {"order", "prune", "off"}, "relevance"), ""});
   }
   search_options.max_depth = options.max_depth;
   search_options.max_sequences = options.max_sequences;
@@ -181,9 +194,20 @@ int run_plan(const PlanOptions& options) {
   ActionRegistry registry;
   register_builtin_actions(registry);
   for (const std::string& plugin : options.plugins) load_plugin(plugin, registry);
+  for (const std::string& name : options.actions) {
+    if (registry.find(name) == nullptr) {
+      throw InputError(
+          Diagnostic{SourcePlace{"--actions", 0, 0, ""}, registry.unknown_message(name), ""});
+    }
+  }
   Problem problem = Problem::load(options.scene, registry, simulator_options,
                                   scene_load_options(options.package_path));
-  problem.load_goals(options.goals, options.goals_name);
+  const SourcePlace set_place = problem.load_goals(options.goals, options.goals_name, "--goals");
+  if (problem.goals().empty()) {
+    throw InputError(Diagnostic{
+        set_place, "goal set " + quoted(problem.goal_set_name()) + " has no goals to plan for",
+        ""});
+  }
   if (!options.events.empty()) {
     problem.start_from(story_mind(problem, options.scene, options.events));
   }

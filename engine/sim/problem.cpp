@@ -49,12 +49,14 @@ Problem Problem::load(const std::string& scene_file, const ActionRegistry& regis
   return Problem(load_scene(scene_file, load), registry, options, scene_file);
 }
 
-void Problem::load_goals(const std::string& path, const std::string& name) {
+SourcePlace Problem::load_goals(const std::string& path, const std::string& name,
+                                const std::string& option) {
   const GoalFile file = load_goal_file(path);
   resolve_names(file, name_table(model()));
-  const GoalSet& set = choose_goal_set(file, name);
+  const GoalSet& set = choose_goal_set(file, name, option);
   goals_ = set.goals;
   goal_set_name_ = set.name;
+  return set.place;
 }
 
 void Problem::set_goals(std::vector<Goal> goals, std::string set_name) {
@@ -104,17 +106,24 @@ Simulator Problem::simulator() const {
   return simulator;
 }
 
-const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name) {
+const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name,
+                               const std::string& option) {
   const SourcePlace place{file.file, 0, 0, ""};
+  std::string names;
+  for (const std::string& set : file.set_names()) names += (names.empty() ? "" : ", ") + set;
   if (name.empty()) {
     if (file.sets.size() == 1) return file.sets.front();
-    std::string names;
-    for (const std::string& set : file.set_names()) names += (names.empty() ? "" : ", ") + set;
     throw InputError(Diagnostic{
-        place, "the file has several goal sets; choose one with --goals-name (" + names + ")", ""});
+        place, "the file has several goal sets; choose one with " + option + " (" + names + ")",
+        ""});
   }
   const NameLookup set = look_up_goal_set(file, name);
-  if (!set.found()) throw InputError(Diagnostic{place, set.problem, ""});
+  if (!set.found()) {
+    // With no close name to suggest, the names there are to choose from.
+    const bool suggested = set.problem.find("did you mean") != std::string::npos;
+    throw InputError(Diagnostic{
+        place, suggested ? set.problem : set.problem + " (" + option + ": " + names + ")", ""});
+  }
   return file.sets[set.index];
 }
 

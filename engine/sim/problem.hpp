@@ -32,9 +32,11 @@ class Problem {
   static Problem load(const std::string& scene_file, const ActionRegistry& registry,
                       SimulatorOptions options = {}, const SceneLoadOptions& load = {});
 
-  /// Follows goal set `name` of the goal file at `path` ("": the file's only set). Throws
-  /// InputError with the place for a bad file, a name the scene lacks, or a set not there.
-  void load_goals(const std::string& path, const std::string& name = "");
+  /// Follows goal set `name` of the goal file at `path` ("": the file's only set) and returns
+  /// the place of the set's name. Throws InputError with the place for a bad file, a name the
+  /// scene lacks, or a set not there (`option` is how the user chooses a set, for the message).
+  SourcePlace load_goals(const std::string& path, const std::string& name = "",
+                         const std::string& option = "--goals-name");
   /// Follows `goals` (their names are resolved against the scene: InputError at the name).
   void set_goals(std::vector<Goal> goals, std::string set_name = "");
 
@@ -85,7 +87,9 @@ class Problem {
 };
 
 /// The goal set named `name` in `file`, or its only one when `name` is empty. Throws InputError
-/// naming the sets to choose from (several and none chosen) or the closest name (not found).
-const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name);
+/// naming the sets to choose from (several and none chosen, or not found) and `option`, how the
+/// user chooses one.
+const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name,
+                               const std::string& option = "--goals-name");
 
 }  // namespace selfsim

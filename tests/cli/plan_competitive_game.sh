@@ -130,5 +130,23 @@ for args in "--goals nosuch" "--goals open --strategy bfs" "--goals open --actio
   grep -q "error" "$tmp/err" || fail "'$args': no error message"
   [ ! -e "$tmp/bad.json" ] || fail "'$args': a tree was written"
 done
-grep -q "did you mean \`relevance\`\|order, prune\|order" "$tmp/err" || true
+grep -q "^--relevance: error: unknown relevance \`some\` (one of: order, prune, off)$" "$tmp/err" ||
+  { cat "$tmp/err"; fail "an unknown relevance does not list the choices"; }
+# Each message names where the mistake is: the option, or the goal file and the set's line.
+expect_refusal() {  # expect_refusal PATTERN ARGS...: exit 2 and stderr matching PATTERN
+  local pattern=$1; shift
+  status=0
+  "$selfsim" plan "$@" > "$tmp/out" 2> "$tmp/err" || status=$?
+  [ "$status" = 2 ] || fail "'$*': exit $status, expected 2"
+  grep -qE -- "$pattern" "$tmp/err" || { cat "$tmp/err"; fail "'$*': message does not match $pattern"; }
+}
+expect_refusal "^--actions: error: unknown action \`grap\` .*did you mean \`grab\`" \
+  $game/scene.json $game/game.goals --goals open --actions grab grap
+expect_refusal "game.goals: error: the file has several goal sets; choose one with --goals \(decoy, hide, open\)$" \
+  $game/scene.json $game/game.goals
+expect_refusal "game.goals: error: no goal set \`nosuch\` in the file \(--goals: decoy, hide, open\)$" \
+  $game/scene.json $game/game.goals --goals nosuch
+printf '# nothing to plan for\ngoals empty { }\n' > "$tmp/empty.goals"
+expect_refusal "empty.goals:2:7: error: goal set \`empty\` has no goals to plan for$" \
+  $game/scene.json "$tmp/empty.goals"
 echo ok
