@@ -15,12 +15,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kSameHeading = kPi / 180;  // headings within a degree are one
 constexpr double kHandAtCentre = 0.01;      // m: a hand this near the base axis has no side
 
-void add_heading(double heading, std::vector<double>& headings) {
+void add_heading(double heading, int watcher, std::vector<ConcealingHeading>& headings) {
   heading = wrap_angle(heading);
-  for (double known : headings) {
-    if (std::abs(wrap_angle(known - heading)) < kSameHeading) return;
+  for (const ConcealingHeading& known : headings) {
+    if (std::abs(wrap_angle(known.heading - heading)) < kSameHeading) return;
   }
-  headings.push_back(heading);
+  headings.push_back(ConcealingHeading{heading, watcher});
 }
 
 // The direction (radians) in the middle of the widest angle between `bearings` (two or more).
@@ -43,6 +43,15 @@ double widest_gap_middle(std::vector<double> bearings) {
 
 std::vector<double> concealing_headings(const ActionQuery& query, double x, double y) {
   std::vector<double> headings;
+  for (const ConcealingHeading& h : concealing_headings_from(query, x, y)) {
+    headings.push_back(h.heading);
+  }
+  return headings;
+}
+
+std::vector<ConcealingHeading> concealing_headings_from(const ActionQuery& query, double x,
+                                                        double y) {
+  std::vector<ConcealingHeading> headings;
   const Concealment* concealment =
       query.services != nullptr ? query.services->find<Concealment>() : nullptr;
   if (concealment == nullptr) return headings;
@@ -66,9 +75,10 @@ std::vector<double> concealing_headings(const ActionQuery& query, double x, doub
       const Pose2& at = world.agents[watcher].base;
       const double bearing = std::atan2(at.y - y, at.x - x);
       bearings.push_back(bearing);
-      add_heading(bearing + kPi - hand_side, headings);  // the hand straight beyond the body
+      add_heading(bearing + kPi - hand_side, watcher,
+                  headings);  // the hand straight beyond the body
     }
-    if (bearings.size() >= 2) add_heading(widest_gap_middle(bearings) - hand_side, headings);
+    if (bearings.size() >= 2) add_heading(widest_gap_middle(bearings) - hand_side, -1, headings);
   }
   return headings;
 }

@@ -18,4 +18,15 @@ namespace selfsim::actions {
 /// when the robot holds nothing it names.
 std::vector<double> concealing_headings(const ActionQuery& query, double x, double y);
 
+/// A concealing heading and whom it turns the hand away from: a watcher's agent index, or -1 for
+/// the heading between the watchers.
+struct ConcealingHeading {
+  double heading = 0;
+  int watcher = -1;
+};
+
+/// The same headings, in the same order, each with whom it hides the hand from.
+std::vector<ConcealingHeading> concealing_headings_from(const ActionQuery& query, double x,
+                                                        double y);
+
 }  // namespace selfsim::actions

@@ -1,6 +1,7 @@
 // navigate: a standing pose for a region, then an OMPL SE(2) base motion followed frame by frame.
 #include "actions/navigate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "actions/conceal.hpp"
 #include "dsl/names.hpp"
 #include "planners/collision.hpp"
+#include "planners/concealment.hpp"
 
 namespace selfsim::actions {
 
@@ -21,10 +23,39 @@ bool near(const Pose2& a, const Pose2& b) {
   return std::hypot(a.x - b.x, a.y - b.y) < 1e-3 && std::abs(wrap_angle(a.yaw - b.yaw)) < 1e-3;
 }
 
+// Of `headings` (not empty), the one nearest `heading`.
+double nearest(const std::vector<double>& headings, double heading) {
+  double best = headings.front();
+  for (double h : headings) {
+    if (std::abs(wrap_angle(h - heading)) < std::abs(wrap_angle(best - heading))) best = h;
+  }
+  return best;
+}
+
 bool visit_pose(const Pose2& pose, const ParameterVisitor& visit) {
   char text[96];
   std::snprintf(text, sizeof text, "%.4f %.4f %.4f", pose.x, pose.y, pose.yaw * 180 / kPi);
   return visit(ActionParams{{"pose", text}});
+}
+
+// The first ring from `centre` in `direction` where the robot, turned to hide the hand from
+// `watcher`, fits: visited (false when the visitor says stop).
+template <class Fits>
+bool shielding_pose(const ActionQuery& query, const Vec3& centre, double direction, int watcher,
+                    const Pose2& here, const Fits& fits, const ParameterVisitor& visit) {
+  for (double ring : kRings) {
+    Pose2 pose{centre.x() + ring * std::cos(direction), centre.y() + ring * std::sin(direction), 0};
+    bool hides = false;
+    for (const ConcealingHeading& h : concealing_headings_from(query, pose.x, pose.y)) {
+      if (h.watcher != watcher) continue;
+      pose.yaw = h.heading;
+      hides = true;
+      break;
+    }
+    if (!hides || near(pose, here)) return true;
+    if (fits(pose)) return visit_pose(pose, visit);
+  }
+  return true;
 }
 
 }  // namespace
@@ -95,23 +126,73 @@ void Navigate::valid_parameters(const ActionQuery& query, const ParameterVisitor
     if (!visit_pose(*stand.far_pose, visit)) return;
   }
   // Last, while the robot holds what the goals forbid some watcher to see: each standing pose
-  // (near, then far) turned to each concealing heading (actions/conceal.hpp) at which the base
-  // is free there; the heading turns along the walk, so the hand stays beyond the body.
+  // (near, then far) turned to each concealing heading (actions/conceal.hpp); the heading turns
+  // along the walk, so the hand stays beyond the body. Where the robot, arms as they are, does
+  // not fit at that heading (checked with the padding the base's motion is planned with), the
+  // pose goes out along its direction from the region's centre to the first ring where it fits,
+  // turned there to the concealing heading nearest the one it had.
   if (concealing_headings(query, here.x, here.y).empty()) return;  // nothing secret held
   std::optional<CollisionWorld> world;
-  for (const Stands& stand : stands) {
-    for (const std::optional<Pose2>& at : {stand.near_pose, stand.far_pose}) {
+  const auto fits = [&](const Pose2& pose) {
+    if (!world) {
+      CollisionOptions options;
+      options.padding = motion_planner(query)->settings().base_padding;
+      world.emplace(query.scene, *query.world, query.agent, options);
+      world->fix_joints(query.world->agents[query.agent].joints);
+    }
+    return world->is_valid_base(pose);
+  };
+  for (int region = 0; region < static_cast<int>(scene.regions.size()); ++region) {
+    const Vec3 centre = scene.regions[region].pose.translation();
+    for (const std::optional<Pose2>& at : {stands[region].near_pose, stands[region].far_pose}) {
       if (!at) continue;
+      const double direction = wrap_angle(at->yaw + kPi);  // from the centre to the pose
+      const double from = std::hypot(at->x - centre.x(), at->y - centre.y());
       for (double heading : concealing_headings(query, at->x, at->y)) {
-        const Pose2 pose{at->x, at->y, heading};
-        if (std::abs(wrap_angle(heading - at->yaw)) < kPi / 180 || near(pose, here)) continue;
-        if (!world) {
-          CollisionOptions options;
-          options.padding = padding;
-          world.emplace(query.scene, *query.world, query.agent, options);
-          world->fix_joints(query.world->agents[query.agent].joints);
+        if (std::abs(wrap_angle(heading - at->yaw)) < kPi / 180) continue;  // offered above
+        for (double ring : kRings) {
+          if (ring < from - 1e-6) continue;
+          Pose2 pose{centre.x() + ring * std::cos(direction),
+                     centre.y() + ring * std::sin(direction), heading};
+          if (ring > from + 1e-6) {
+            const std::vector<double> there = concealing_headings(query, pose.x, pose.y);
+            if (there.empty()) break;
+            pose.yaw = nearest(there, heading);
+          }
+          if (near(pose, here)) break;
+          if (fits(pose)) {
+            if (!visit_pose(pose, visit)) return;
+            break;
+          }
         }
-        if (world->is_valid_base(pose) && !visit_pose(pose, visit)) return;
+      }
+    }
+  }
+  // Then, for each held secret, each region the goals want it in and each of its watchers:
+  // where the robot's body stands between that watcher and the region, so that the hand puts it
+  // down out of the watcher's sight: from the region's centre towards the watcher, on the first
+  // ring where the robot fits turned to hide the hand from that watcher.
+  const Concealment* concealment = query.services->find<Concealment>();
+  for (const Concealment::Secret& secret : concealment->secrets) {
+    if (secret.object < 0 || secret.object >= static_cast<int>(query.world->objects.size()) ||
+        query.world->objects[secret.object].holder != query.agent) {
+      continue;
+    }
+    for (int region : secret.destinations) {
+      if (region < 0 || region >= static_cast<int>(scene.regions.size()) ||
+          !stands[region].near_pose) {
+        continue;  // a room, or nowhere to stand
+      }
+      const Vec3 centre = scene.regions[region].pose.translation();
+      for (int watcher : secret.watchers) {
+        if (watcher == query.agent || watcher < 0 ||
+            watcher >= static_cast<int>(query.world->agents.size()) ||
+            !query.world->agents[watcher].present) {
+          continue;
+        }
+        const Pose2& from = query.world->agents[watcher].base;
+        const double direction = std::atan2(from.y - centre.y(), from.x - centre.x());
+        if (!shielding_pose(query, centre, direction, watcher, here, fits, visit)) return;
       }
     }
   }

@@ -21,6 +21,22 @@ std::vector<int> watchers_of(const SceneModel& scene, const ResolvedSpecifier& s
   return agents;
 }
 
+void add_once(int value, std::vector<int>& values) {
+  if (std::find(values.begin(), values.end(), value) == values.end()) values.push_back(value);
+}
+
+// The regions `R` of the facts `object in R` anywhere in `clause`.
+void destinations_of(const CompiledClause& clause, int object, std::vector<int>& regions) {
+  if (clause.kind == Clause::Kind::kFact && clause.relation == Relation::kIn &&
+      clause.args[0].kind == EntityRef::Kind::kObject && clause.args[0].index == object &&
+      clause.args[1].kind == EntityRef::Kind::kRegion && clause.args[1].index >= 0) {
+    add_once(clause.args[1].index, regions);
+  }
+  for (const CompiledClausePtr& operand : clause.operands) {
+    destinations_of(*operand, object, regions);
+  }
+}
+
 }  // namespace
 
 Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals) {
@@ -37,11 +53,14 @@ Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals) {
         concealment.secrets.push_back(Concealment::Secret{object, {}});
         secret = concealment.secrets.end() - 1;
       }
-      for (int watcher : watchers) {
-        if (std::find(secret->watchers.begin(), secret->watchers.end(), watcher) ==
-            secret->watchers.end()) {
-          secret->watchers.push_back(watcher);
-        }
+      for (int watcher : watchers) add_once(watcher, secret->watchers);
+    }
+  }
+  for (Concealment::Secret& secret : concealment.secrets) {
+    for (const GoalProgress& goal : goals.goals()) {
+      if (goal.clause &&
+          (goal.modality == Modality::kFinally || goal.modality == Modality::kEventually)) {
+        destinations_of(*goal.clause, secret.object, secret.destinations);
       }
     }
   }

@@ -13,10 +13,12 @@ namespace selfsim {
 /// see it. A constant of the search, given to actions through `ActionServices` (provided by
 /// `search()`; an action without it offers no concealing parameters).
 struct Concealment {
-  /// One object and its watchers (agent indices of the scene).
+  /// One object, its watchers (agent indices of the scene) and the regions the goals want it in
+  /// (where the robot's hand will put it down, under the watchers' eyes or not).
   struct Secret {
     int object = -1;
     std::vector<int> watchers;
+    std::vector<int> destinations;
   };
   std::vector<Secret> secrets;
 };
@@ -24,7 +26,8 @@ struct Concealment {
 /// The secrets of the goals that forbid being seen (`A not-sees ...`, `never A sees ...`): the
 /// objects each is about (`A not-sees O`, or the objects of the facts in `A not-sees P`), and
 /// the agents its outermost specifier names (every agent of the kind for `every`/`some`),
-/// merged by object, in goal order.
+/// merged by object, in goal order; each with the regions `R` of the facts `O in R` that
+/// `finally` / `eventually` goals hold anywhere in their clauses.
 Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals);
 
 }  // namespace selfsim
