@@ -146,3 +146,70 @@ TEST_CASE("no concealing heading without a held secret or without the search's s
           bt::Status::kSuccess);
   CHECK(turn_headings(game).empty());  // what is held is no secret
 }
+
+TEST_CASE(
+    "navigate offers where the body stands between a watcher and the region the secret is to go "
+    "in, and it moves with the watcher") {
+  Holding holding;
+  Game& game = holding.game;
+  REQUIRE(play(game, "posture", {{"hand", "right"}, {"posture", "home"}}).status ==
+          bt::Status::kSuccess);
+  const int goal = game.region("robot_goal");
+  const Vec3 centre = game.scene->regions[goal].pose.translation();
+  Pose2& human = game.world.agents[game.human].base;
+  // The offered poses on the line from the goal's centre towards the human.
+  const auto between = [&] {
+    std::vector<Pose2> poses;
+    const std::unique_ptr<Action> navigate = game.registry.create("navigate");
+    const double towards = std::atan2(human.y - centre.y(), human.x - centre.x());
+    for (const ActionParams& params : all_valid_parameters(*navigate, game.query())) {
+      if (!params.has("pose")) continue;
+      const Pose2 at = params.pose("pose").value();
+      if (degrees_between(std::atan2(at.y - centre.y(), at.x - centre.x()), towards) < 0.01)
+        poses.push_back(at);
+    }
+    return poses;
+  };
+  human = Pose2{0, 2.4, -kPi / 2};  // behind the robot's side of the table
+  CHECK(between().empty());         // the goals want the secret nowhere: no such pose
+  holding.concealment.secrets[0].destinations = {goal};
+  const std::vector<Pose2> poses = between();
+  REQUIRE(poses.size() == 1);
+  // Within navigate's rings, turned so that the hand is straight beyond the body from the human.
+  const double ring = std::hypot(poses[0].x - centre.x(), poses[0].y - centre.y());
+  CHECK(ring >= 0.5 - 1e-6);
+  CHECK(ring <= 1.0 + 1e-6);
+  const Pose2 robot = game.world.agents[game.robot].base;
+  game.world.agents[game.robot].base = poses[0];
+  CHECK(degrees_between(hand_bearing_at(game, poses[0].yaw), bearing(human, poses[0])) < 1.0);
+  game.world.agents[game.robot].base = robot;
+  // The human 0.7 m along the table: the pose goes round the goal with him.
+  human = Pose2{-0.7, 2.4, -kPi / 2};
+  const std::vector<Pose2> moved = between();
+  REQUIRE(moved.size() == 1);
+  CHECK(std::hypot(moved[0].x - poses[0].x, moved[0].y - poses[0].y) > 0.1);
+}
+
+TEST_CASE("every concealing standing pose navigate offers is one the base can stand at") {
+  // The arm held low at `home` beside a table: turned to hide it, the arm may not fit where the
+  // base does; such a pose goes out to a ring where the robot, arm and all, fits.
+  Holding holding;
+  Game& game = holding.game;
+  REQUIRE(play(game, "posture", {{"hand", "right"}, {"posture", "home"}}).status ==
+          bt::Status::kSuccess);
+  game.world.agents[game.human].base = Pose2{0, 2.4, -kPi / 2};  // behind the robot's side
+  const std::unique_ptr<Action> navigate = game.registry.create("navigate");
+  int turned = 0;
+  for (const ActionParams& params : all_valid_parameters(*navigate, game.query())) {
+    if (!params.has("pose")) continue;
+    const Pose2 at = params.pose("pose").value();
+    const std::vector<double> there = actions::concealing_headings(game.query(), at.x, at.y);
+    REQUIRE(there.size() == 1);
+    if (degrees_between(at.yaw, there[0]) > 0.01) continue;  // a region's far pose
+    ++turned;
+    const MotionResult walk = game.planner->plan_base(game.world, game.robot, at, MotionRequest{});
+    INFO(params.text("pose").value() << ": " << walk.reason);
+    CHECK(walk.status != MotionStatus::kGoalInvalid);
+  }
+  CHECK(turned >= 4);
+}

@@ -2,6 +2,7 @@
 // behaviours, hiding, decoying and showing, come from the geometry. Each test checks what the
 // plan does when simulated again (who saw what on which frame, which hand held the cylinder,
 // where the arm was during the walk, where the cylinder ended), never a list of actions.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
@@ -57,8 +58,10 @@ struct Scenario {
     o.max_depth = max_depth;
     o.max_sequences = max_sequences;
     o.actions = std::move(actions);
+    o.concealing_headings = concealing_headings;
     return search(problem, o);
   }
+  bool concealing_headings = false;  ///< SearchOptions::concealing_headings
   ActionRegistry registry;
   Problem problem;
   MotionPlanner planner;
@@ -69,6 +72,7 @@ struct FrameSeen {
   std::int64_t frame = 0;
   int cylinder_hand = -1;  ///< the robot's hand holding the cylinder, or -1
   Eigen::VectorXd joints;  ///< the robot's joints
+  double cylinder_z = 0;   ///< the height of the cylinder's centre
 };
 
 // A plan simulated again on a scenario's problem (possibly another scene than it was found on),
@@ -80,8 +84,8 @@ struct Replay {
     const int cylinder = simulator.scene().find_object("cylinder");
     simulator.add_frame_hook([this, robot, cylinder](const Simulator& s) {
       const ObjectState& held = s.world().objects[cylinder];
-      frames.push_back(
-          {s.frame(), held.holder == robot ? held.hand : -1, s.world().agents[robot].joints});
+      frames.push_back({s.frame(), held.holder == robot ? held.hand : -1,
+                        s.world().agents[robot].joints, held.pose.translation().z()});
       return true;
     });
     met = replay_plan(simulator, plan_tree(result, scenario.registry, "plan"), log, 30 * 600);
@@ -290,23 +294,10 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "scenario: watched from both sides of the table, no plan within the budget hides the cylinder "
-    "from every human",
+    "scenario: watched from both sides of the table, each human alone can be kept from seeing the "
+    "cylinder, and each such plan is seen by the other",
     "[scenario]") {
-  // `always ... not-sees`: on every frame no human sees it. (Written without a modality,
-  // `every human not-sees ...` is stored as `never every human sees ...`, which only all the
-  // humans seeing it at once breaks.)
-  Scenario two(variant("game_two_humans"),
-               "cylinder in robot_goal; always every human not-sees robot carries cylinder");
-  const SearchResult result = two.run(300);
-  INFO(fates_text(result));
-  CHECK_FALSE(result.found);
-  REQUIRE(result.fates.size() == 2);
-  CHECK(result.fates[1].goal == "always every human not-sees robot carries cylinder");
-  CHECK(result.fates[1].violated > 0);
-  CHECK(result.stats.stopped_by == "max_sequences");
-  // Each one alone can be kept from seeing it, and each such plan is seen by the other: hidden
-  // from alice (across the table) the arm swings to the side, which bob sees from behind;
+  // Hidden from alice (across the table) the arm swings to the side, which bob sees from behind;
   // hidden from bob it is held in front, which alice sees through the table's middle.
   Scenario from_alice(variant("game_two_humans"),
                       "cylinder in robot_goal; alice not-sees robot carries cylinder");
@@ -325,6 +316,54 @@ TEST_CASE(
   CHECK(hidden_from_bob.goal(2).status == GoalStatus::kFailed);
   CHECK(hidden_from_bob.goal(1).status == GoalStatus::kSatisfied);  // alice saw it
   CHECK(hidden_from_alice.walk() != hidden_from_bob.walk());
+}
+
+TEST_CASE(
+    "scenario: watched from both sides of the table, the concealing walks hide the cylinder from "
+    "every human: carried low beside the table, put down behind the body from bob",
+    "[scenario]") {
+  // `always ... not-sees`: on every frame no human sees it. (Written without a modality,
+  // `every human not-sees ...` is stored as `never every human sees ...`, which only all the
+  // humans seeing it at once breaks.)
+  const std::string goals =
+      "cylinder in robot_goal; always every human not-sees robot carries cylinder";
+  Scenario two(variant("game_two_humans"), goals);
+  Scenario moved(variant("game_two_humans_bob_moved"), goals);  // bob 0.7 m to the -x side
+  // Without the concealing headings (the default) no plan within this budget hides it.
+  const SearchResult plain = two.run(300);
+  INFO(fates_text(plain));
+  CHECK_FALSE(plain.found);
+  REQUIRE(plain.fates.size() == 2);
+  CHECK(plain.fates[1].violated > 0);
+  two.concealing_headings = moved.concealing_headings = true;
+  const SearchResult here = two.run(400);
+  const SearchResult there = moved.run(400);
+  INFO(fates_text(here) << " | " << fates_text(there));
+  REQUIRE(here.found);
+  REQUIRE(there.found);
+  for (Scenario* scenario : {&two, &moved}) {
+    scenario->follow("cylinder in robot_goal" + std::string(kWatchers));
+  }
+  const Replay a(two, here);
+  const Replay b(moved, there);
+  for (const Replay* replay : {&a, &b}) {
+    CHECK(replay->cylinder_region() == replay->simulator.scene().find_region("robot_goal"));
+    CHECK(replay->goal(1).status == GoalStatus::kFailed);  // alice never saw it carried
+    CHECK(replay->goal(2).status == GoalStatus::kFailed);  // nor bob
+    // The whole walk below the table's top (0.75 m): the table hides it from alice even in the
+    // open middle, where no occluder stands; the body hides it from bob.
+    const std::vector<const FrameSeen*> walk = replay->carrying_during("navigate");
+    REQUIRE_FALSE(walk.empty());
+    double top = 0;
+    for (const FrameSeen* f : walk) top = std::max(top, f->cylinder_z);
+    CHECK(top < 0.75);
+  }
+  // Where it is put down from depends on where bob stands: each plan, with bob where the other
+  // was found, is seen by him.
+  const Replay a_moved(moved, here);
+  const Replay b_here(two, there);
+  CHECK(a_moved.goal(2).status == GoalStatus::kSatisfied);
+  CHECK(b_here.goal(2).status == GoalStatus::kSatisfied);
 }
 
 TEST_CASE(
