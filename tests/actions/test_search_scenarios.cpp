@@ -171,6 +171,12 @@ std::string fates_text(const SearchResult& result) {
   return out + std::to_string(result.stats.simulations) + " sequences";
 }
 
+// `always ... not-sees`: on every frame no human sees it. (Written without a modality,
+// `every human not-sees ...` is stored as `never every human sees ...`, which only all the
+// humans seeing it at once breaks.)
+const char* const kFromEveryHuman =
+    "cylinder in robot_goal; always every human not-sees robot carries cylinder";
+
 const char* const kWatchers =
     "; eventually alice sees robot carries cylinder; eventually bob sees robot carries cylinder";
 
@@ -322,11 +328,7 @@ TEST_CASE(
     "scenario: watched from both sides of the table, the concealing walks hide the cylinder from "
     "every human: carried low beside the table, put down behind the body from bob",
     "[scenario]") {
-  // `always ... not-sees`: on every frame no human sees it. (Written without a modality,
-  // `every human not-sees ...` is stored as `never every human sees ...`, which only all the
-  // humans seeing it at once breaks.)
-  const std::string goals =
-      "cylinder in robot_goal; always every human not-sees robot carries cylinder";
+  const std::string goals = kFromEveryHuman;
   Scenario two(variant("game_two_humans"), goals);
   Scenario moved(variant("game_two_humans_bob_moved"), goals);  // bob 0.7 m to the -x side
   // Without the concealing headings (the default) no plan within this budget hides it.
@@ -372,8 +374,7 @@ TEST_CASE(
     "[scenario]") {
   // What hides it from alice (the table's edge, the occluders) and from bob (the screen) can be
   // had at once; without the screen the same plan is seen.
-  const std::string goals =
-      "cylinder in robot_goal; always every human not-sees robot carries cylinder";
+  const std::string goals = kFromEveryHuman;
   Scenario screened(variant("game_two_humans_screen"), goals);
   const SearchResult result = screened.run(300);
   INFO(fates_text(result));
