@@ -19,9 +19,8 @@ namespace selfsim {
 namespace {
 
 bool owner_ignored(const std::vector<ShapeOwner>& ignored, const ShapeOwner& owner) {
-  for (const ShapeOwner& o : ignored) {
+  for (const ShapeOwner& o : ignored)
     if (o.kind == owner.kind && o.index == owner.index) return true;
-  }
   return false;
 }
 
@@ -51,7 +50,8 @@ struct CollisionWorld::Impl {
     double margin = 0, self_margin = 0;
     Pose origin = Pose::Identity();  // link from shape
     ShapeOwner owner;
-    double radius = 0;                // bounding sphere radius (padded)
+    double radius = 0;  // bounding sphere radius (padded)
+    double ball = 0;    // radius of the ball around its bounding box, and a millimetre
     Pose in_base = Pose::Identity();  // base from shape, with the joints of fix_joints
     bool moving = true;               // moved by the arm of fix_base_for_arm
     // Where the shape is and the axis-aligned boxes around its bounding boxes. The arm's fast
@@ -113,16 +113,20 @@ struct CollisionWorld::Impl {
     for (const RobotShape& s : shapes) s.set_pose(link_world[s.link] * s.origin);
   }
 
-  // The arm's fast path: are the moving shapes free of the world and of the robot? Boxes first
-  // (axis-aligned, then oriented), FCL's exact test only for the pairs they cannot tell apart.
+  // Does the placed shape touch the world entry? Boxes first (axis-aligned, then oriented), the
+  // FCL object moved and FCL's exact test only when they cannot tell the two apart.
+  bool placed_touches(const RobotShape& s, const WorldEntry& w) const {
+    if (!overlaps(s.box, w.box) || boxes_apart(s.placed, s.half, w.pose, w.half)) return false;
+    s.sync();
+    return objects_touch(s.object.get(), w.object.get(), s.margin);
+  }
+
+  // The arm's fast path: are the moving shapes free of the world and of the robot?
   bool moving_shapes_free() const {
     for (const RobotShape& s : shapes) {
       if (!s.moving) continue;
-      for (const WorldEntry& w : world) {
-        if (!overlaps(s.box, w.box) || boxes_apart(s.placed, s.half, w.pose, w.half)) continue;
-        s.sync();
-        if (objects_touch(s.object.get(), w.object.get(), s.margin)) return false;
-      }
+      for (const WorldEntry& w : world)
+        if (placed_touches(s, w)) return false;
     }
     for (const auto& [i, k] : moving_pairs) {
       const RobotShape& a = shapes[i];
@@ -155,8 +159,7 @@ struct CollisionWorld::Impl {
   static bool candidate_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
     auto* out = static_cast<std::vector<int>*>(data);
     for (fcl::CollisionObjectd* o : {o1, o2})
-      if (o->getUserData())
-        out->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData())) - 1);
+      if (o->getUserData()) out->push_back(world_index(o));
     return false;
   }
 
@@ -172,10 +175,8 @@ struct CollisionWorld::Impl {
     auto* hit = static_cast<HitData*>(data);
     const fcl::CollisionObjectd* other = o1 == hit->robot_object ? o2 : o1;
     const WorldEntry& entry = hit->impl->world[world_index(other)];
-    if (boxes_apart(hit->robot_object->getTransform(), hit->robot_half, other->getTransform(),
-                    entry.half)) {
-      return false;
-    }
+    const Pose& at = hit->robot_object->getTransform();
+    if (boxes_apart(at, hit->robot_half, other->getTransform(), entry.half)) return false;
     if (objects_touch(o1, o2, hit->margin)) hit->hit = other;
     return hit->hit != nullptr;  // true stops the traversal
   }
@@ -189,16 +190,14 @@ struct CollisionWorld::Impl {
     if (s.proxy) {
       candidates.clear();
       manager.collide(s.proxy.get(), &candidates, &candidate_callback);
-      for (int c : candidates) {
+      for (int c : candidates)
         if (pair_hits(s.object.get(), s.half, world[c].object.get(), world[c].half, s.margin))
           return c;
-      }
       return -1;
     }
     HitData data{this, s.object.get(), s.half, s.margin};
     manager.collide(s.object.get(), &data, &hit_callback);
-    if (!data.hit) return -1;
-    return world_index(data.hit);
+    return data.hit ? world_index(data.hit) : -1;
   }
 
   std::optional<Contact> contact(bool only_moving, bool include_self) const {
@@ -383,6 +382,7 @@ void CollisionWorld::fix_joints(const Eigen::VectorXd& q) {
   for (auto& s : m.shapes) {
     s.in_base = m.link_world[s.link] * s.origin;
     s.moving = true;
+    s.ball = s.half.norm() + 1e-3;
     m.fixed_radius = std::max(m.fixed_radius, s.in_base.translation().head<2>().norm() + s.radius);
     z_low = std::min(z_low, s.in_base.translation().z() - s.radius);
     z_high = std::max(z_high, s.in_base.translation().z() + s.radius);
@@ -407,13 +407,17 @@ bool CollisionWorld::is_valid_base(const Pose2& base) const {
   m.candidates.clear();
   m.manager.collide(m.bound.get(), &m.candidates, &Impl::candidate_callback);
   if (m.candidates.empty()) return true;
+  // Each shape's ball first (its centre is cheap), placed only when a candidate is near.
   const Pose lift = to_pose(base);
   for (const auto& s : m.shapes) {
-    s.object->setTransform(lift * s.in_base);
-    s.object->computeAABB();
-    for (int c : m.candidates)
-      if (m.pair_hits(s.object.get(), s.half, m.world[c].object.get(), m.world[c].half, s.margin))
-        return false;
+    const Vec3 centre = lift.linear() * s.in_base.translation() + lift.translation();
+    const Vec3 reach = Vec3::Constant(s.ball);
+    bool placed = false;
+    for (int c : m.candidates) {
+      if (!overlaps(Aabb{centre - reach, centre + reach}, m.world[c].box)) continue;
+      if (!std::exchange(placed, true)) s.place(lift * s.in_base);
+      if (m.placed_touches(s, m.world[c])) return false;
+    }
   }
   return true;
 }

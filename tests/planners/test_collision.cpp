@@ -1,5 +1,6 @@
 // The FCL collision world: the world, the robot's own links, held objects, ignored owners.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "fixtures.hpp"
 #include "planners/collision.hpp"
@@ -121,4 +122,24 @@ TEST_CASE("the base and arm fast paths agree with the full check", "[collision]"
     CHECK(world.is_valid_base(Pose2{x, -2.5, 0.3}) ==
           world.is_valid(Pose2{x, -2.5, 0.3}, arm(0, 0)));
   }
+}
+
+TEST_CASE("the base fast path sees what a padded corner touches", "[collision]") {
+  // Padding grows each half extent of the base's box, so its corners reach farther than its
+  // bounding ball grown by the padding: at 45 degrees the corner is what touches the south wall
+  // (its face at y = -2.9) first.
+  test::TestScene t = test::make_room();
+  CollisionOptions padded;
+  padded.padding = 0.3;
+  CollisionWorld world(t.model, t.world, 0, padded);
+  world.fix_joints(arm(0, 0));
+  int invalid = 0;
+  for (double y = -2.3; y <= -2.0; y += 0.005) {
+    INFO("y " << y);
+    const Pose2 base{1, y, M_PI / 4};
+    const bool valid = world.is_valid(base, arm(0, 0));
+    CHECK(world.is_valid_base(base) == valid);
+    invalid += valid ? 0 : 1;
+  }
+  CHECK(invalid > 0);
 }
