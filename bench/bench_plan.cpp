@@ -2,13 +2,15 @@
 // (a fresh motion planner each time, so motion planning is paid in full), and the paper's literal
 // loop (every sequence re-simulated from the start) against the snapshot search on the same goals,
 // with the motion cache and without it (the paper's loop has no memo of motions: each re-run
-// plans every motion again). Times are wall time and this thread's CPU time (what one core
-// spent, less disturbed by a busy machine).
+// plans every motion again), with a few actions at depths 5-7 and in the main configuration (all
+// built-in actions, depth 8), and how many actions it simulates again per sequence. Times are wall
+// time and this thread's CPU time (what one core spent, less disturbed by a busy machine).
 #include <time.h>
 
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "actions/builtins.hpp"
 #include "engine/sim/problem.hpp"
@@ -34,7 +36,8 @@ double thread_cpu_ms() {
 }
 
 Run plan(const std::string& goals, SearchStrategy strategy, const std::vector<std::string>& actions,
-         int max_depth, long long max_sequences, bool motion_cache = true) {
+         int max_depth, long long max_sequences, bool motion_cache = true,
+         SearchListener* listener = nullptr) {
   ActionRegistry registry;
   register_builtin_actions(registry);
   Problem problem = Problem::load(kGame + "scene.json", registry);
@@ -48,6 +51,7 @@ Run plan(const std::string& goals, SearchStrategy strategy, const std::vector<st
   options.actions = actions;
   options.max_depth = max_depth;
   options.max_sequences = max_sequences;
+  options.listener = listener;
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = thread_cpu_ms();
   Run run;
@@ -67,12 +71,32 @@ void print(const char* goals, const char* strategy, const Run& run) {
       s.stopped_by.c_str());
 }
 
+// Which of the sequences tried the literal loop simulates again from the start, and the actions
+// it simulates again for them: every sequence but one that goes on from the one just before it
+// (which ended its last action with the goals still open: `unmet`). dfs tries the same ones.
+struct Restarts : SearchListener {
+  long long sequences = 0, restarts = 0, prefix_actions = 0;
+  long long last_id = -1;
+  bool last_goes_on = false;
+  void sequence_tried(const TriedSequence& tried) override {
+    ++sequences;
+    if (!(tried.parent == last_id && last_goes_on) && tried.steps.size() > 1) {
+      ++restarts;
+      prefix_actions += static_cast<long long>(tried.steps.size()) - 1;
+    }
+    last_id = tried.id;
+    last_goes_on = tried.end == "unmet";
+  }
+};
+
 }  // namespace
 
 // bench_plan [all | best-first | literal]: everything (the default), or one part.
 int main(int argc, char** argv) {
   const std::string part = argc > 1 ? argv[1] : "all";
-  std::printf("== each condition, each strategy (all built-in actions, depth 8, 3000 sequences)\n");
+  if (part != "literal")
+    std::printf(
+        "== each condition, each strategy (all built-in actions, depth 8, 3000 sequences)\n");
   for (const char* goals : {"open", "hide", "decoy"}) {
     for (SearchStrategy strategy : {SearchStrategy::kBestFirst, SearchStrategy::kDepthFirst,
                                     SearchStrategy::kIterativeDeepening}) {
@@ -88,15 +112,25 @@ int main(int argc, char** argv) {
     const char* goals;
     int depth;
     long long sequences;
+    std::vector<std::string> actions;  // empty: every built-in action
   };
-  std::printf(
-      "\n== the literal loop against snapshots (dfs order; grab, navigate, place, posture)\n");
-  for (const Comparison& c :
-       {Comparison{"open", 5, 300}, Comparison{"hide", 5, 300}, Comparison{"decoy", 7, 120}}) {
+  const std::vector<std::string> four = {"grab", "navigate", "place", "posture"};
+  const std::vector<Comparison> comparisons = {{"open", 5, 300, four},  {"hide", 5, 300, four},
+                                               {"decoy", 7, 120, four}, {"open", 8, 600, {}},
+                                               {"hide", 8, 600, {}},    {"decoy", 8, 600, {}}};
+  for (const Comparison& c : comparisons) {
+    if (&c == &comparisons.front())
+      std::printf(
+          "\n== the literal loop against snapshots (dfs order; grab, navigate, place, "
+          "posture)\n");
+    if (&c == &comparisons[3])
+      std::printf("\n== the same in the main configuration (all built-in actions, depth 8)\n");
     const char* goals = c.goals;
     std::printf("-- %s: depth %d, %lld sequences at most\n", goals, c.depth, c.sequences);
-    const std::vector<std::string> actions = {"grab", "navigate", "place", "posture"};
-    const Run snapshots = plan(goals, SearchStrategy::kDepthFirst, actions, c.depth, c.sequences);
+    const std::vector<std::string>& actions = c.actions;
+    Restarts restarts;
+    const Run snapshots =
+        plan(goals, SearchStrategy::kDepthFirst, actions, c.depth, c.sequences, true, &restarts);
     const Run literal = plan(goals, SearchStrategy::kLiteral, actions, c.depth, c.sequences);
     const Run paper = plan(goals, SearchStrategy::kLiteral, actions, c.depth, c.sequences, false);
     print(goals, "dfs (snapshots, cache)", snapshots);
@@ -109,6 +143,15 @@ int main(int argc, char** argv) {
         literal.cpu_ms / snapshots.cpu_ms, literal.ms / snapshots.ms, frames);
     std::printf("%-6s literal without it / snapshots:   %.2fx cpu, %.2fx wall (the same frames)\n",
                 goals, paper.cpu_ms / snapshots.cpu_ms, paper.ms / snapshots.ms);
+    const double mean_prefix =
+        restarts.restarts > 0
+            ? static_cast<double>(restarts.prefix_actions) / static_cast<double>(restarts.restarts)
+            : 0.0;
+    std::printf(
+        "%-6s %lld of %lld sequences restart, mean prefix %.2f actions: 1 + %.2f actions "
+        "simulated again per sequence\n",
+        goals, restarts.restarts, restarts.sequences, mean_prefix,
+        static_cast<double>(restarts.prefix_actions) / static_cast<double>(restarts.sequences));
   }
   return 0;
 }
