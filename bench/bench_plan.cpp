@@ -73,7 +73,8 @@ void print(const char* goals, const char* strategy, const Run& run) {
 
 // Which of the sequences tried the literal loop simulates again from the start, and the actions
 // it simulates again for them: every sequence but one that goes on from the one just before it
-// (which ended its last action with the goals still open: `unmet`). dfs tries the same ones.
+// (which ended its last action with the goals still open: `unmet`), and but one of a single action
+// (no prefix to simulate again). dfs tries the same sequences in the same order.
 struct Restarts : SearchListener {
   long long sequences = 0, restarts = 0, prefix_actions = 0;
   long long last_id = -1;
