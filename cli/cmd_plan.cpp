@@ -53,7 +53,7 @@ struct PlanOptions {
   int max_depth = 8;
   long long max_sequences = 3000;
   int motion_samples = 1;
-  bool concealing_headings = false;
+  ConcealingHeadings concealing_headings = ConcealingHeadings::kAuto;
   bool json = false;
   std::string tree;
   std::string bt_xml;
@@ -325,9 +325,18 @@ void add_plan_command(CLI::App& app, CommandBody& body) {
                    "Motion seeds a plan must keep hidden what it hides (default 1)")
       ->check(decimal())
       ->check(CLI::Range(1, 64));
-  command->add_flag("--concealing-headings", options->concealing_headings,
-                    "Let turn and navigate also offer headings that hide what the goals forbid "
-                    "someone to see (docs/actions.md)");
+  CLI::Option* conceal = command->add_flag_callback(
+      "--concealing-headings",
+      [options] { options->concealing_headings = ConcealingHeadings::kOn; },
+      "Let turn and navigate offer the headings and poses that hide what the goals forbid "
+      "someone to see, for every secret (default: for a secret two or more people must not see; "
+      "docs/actions.md)");
+  command
+      ->add_flag_callback(
+          "--no-concealing-headings",
+          [options] { options->concealing_headings = ConcealingHeadings::kOff; },
+          "Never offer the concealing headings and poses")
+      ->excludes(conceal);
   command->add_flag("--json", options->json, "Print the plan object as JSON");
   command
       ->add_option(

@@ -67,4 +67,12 @@ Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals) {
   return concealment;
 }
 
+bool offers_concealment(const Concealment& concealment, ConcealingHeadings when) {
+  for (const Concealment::Secret& secret : concealment.secrets) {
+    if (when == ConcealingHeadings::kOn) return true;
+    if (when == ConcealingHeadings::kAuto && secret.watchers.size() >= 2) return true;
+  }
+  return false;
+}
+
 }  // namespace selfsim

@@ -9,6 +9,14 @@
 
 namespace selfsim {
 
+/// Whether `turn` and `navigate` also offer the headings and poses that hide what the goals
+/// forbid someone to see (docs/actions.md, "Concealing headings").
+enum class ConcealingHeadings {
+  kAuto,  ///< when the goals forbid two or more people to see the same object (the default)
+  kOn,    ///< whenever the goals forbid someone to see something
+  kOff,   ///< never
+};
+
 /// The objects that goals forbidding being seen are about, each with the agents who must not
 /// see it. A constant of the search, given to actions through `ActionServices` (provided by
 /// `search()`; an action without it offers no concealing parameters).
@@ -29,5 +37,11 @@ struct Concealment {
 /// merged by object, in goal order; each with the regions `R` of the facts `O in R` that
 /// `finally` / `eventually` goals hold anywhere in their clauses.
 Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals);
+
+/// Whether the search offers the concealing headings and poses for `concealment`: with `kOn`
+/// when there is a secret at all, with `kAuto` when some secret has two watchers or more (the
+/// poses and postures offered anyway put the body between a hand and one person; between a
+/// hand and several people it takes the headings chosen for them).
+bool offers_concealment(const Concealment& concealment, ConcealingHeadings when);
 
 }  // namespace selfsim

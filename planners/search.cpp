@@ -77,7 +77,9 @@ class Searcher {
       const ActionType& type = problem.registry().at(name);  // InputError for an unknown name
       instances_.emplace(name, type.factory());
     }
-    if (options.concealing_headings) sim_.services().provide(&concealment_);
+    if (offers_concealment(concealment_, options.concealing_headings)) {
+      sim_.services().provide(&concealment_);
+    }
     initial_ = sim_.snapshot();
     result_.seed = problem.options().seed;
     result_.stats.strategy = strategy_name(options.strategy);

@@ -14,6 +14,7 @@
 #include "engine/bt/tree.hpp"
 #include "engine/goals/tracker.hpp"
 #include "engine/sim/problem.hpp"
+#include "planners/concealment.hpp"
 
 namespace selfsim {
 
@@ -74,10 +75,10 @@ struct SearchOptions {
   std::int64_t max_action_frames = 30 * 120;  ///< one action still running after these fails
   double time_limit_s = 300;  ///< wall-time safety limit only: reported when it stops
   int motion_samples = 1;     ///< motions per action that must hide (docs/planning.md)
-  /// `turn` and `navigate` also offer the headings that hide what the goals forbid someone to
-  /// see (docs/actions.md, "Concealing headings"). Off by default: on the paper's conditions
-  /// they add sequences (hide 33 -> 51, decoy 30 -> 41) and find the same plans.
-  bool concealing_headings = false;
+  /// The concealing headings and poses (docs/actions.md, "Concealing headings"). By default
+  /// only for a secret two or more people must not see: with one watcher, on the paper's
+  /// conditions, they add sequences (hide 33 -> 57, decoy 30 -> 45) and find the same plans.
+  ConcealingHeadings concealing_headings = ConcealingHeadings::kAuto;
   Relevance relevance = Relevance::kOrder;
   /// The action types the search may use; empty: every type in the problem's registry.
   std::vector<std::string> actions;

@@ -61,7 +61,7 @@ struct Scenario {
     o.concealing_headings = concealing_headings;
     return search(problem, o);
   }
-  bool concealing_headings = false;  ///< SearchOptions::concealing_headings
+  ConcealingHeadings concealing_headings = ConcealingHeadings::kAuto;  ///< SearchOptions's
   ActionRegistry registry;
   Problem problem;
   MotionPlanner planner;
@@ -331,13 +331,15 @@ TEST_CASE(
   const std::string goals = kFromEveryHuman;
   Scenario two(variant("game_two_humans"), goals);
   Scenario moved(variant("game_two_humans_bob_moved"), goals);  // bob 0.7 m to the -x side
-  // Without the concealing headings (the default) no plan within this budget hides it.
+  // Without the concealing headings no plan within this budget hides it.
+  two.concealing_headings = ConcealingHeadings::kOff;
   const SearchResult plain = two.run(300);
   INFO(fates_text(plain));
   CHECK_FALSE(plain.found);
   REQUIRE(plain.fates.size() == 2);
   CHECK(plain.fates[1].violated > 0);
-  two.concealing_headings = moved.concealing_headings = true;
+  // They are offered by default here: two people must not see the cylinder.
+  two.concealing_headings = ConcealingHeadings::kAuto;
   const SearchResult here = two.run(400);
   const SearchResult there = moved.run(400);
   INFO(fates_text(here) << " | " << fates_text(there));
