@@ -1,15 +1,14 @@
-// libFuzzer target: any bytes given to the mesh reader (Assimp) as an STL, COLLADA or OBJ file
-// give a mesh or a std::runtime_error with the reason, never a crash or a hang. The first
-// byte's remainder by 3 picks the file's extension (.stl, .dae, .obj; Assimp also looks at the
-// content), the second byte's lowest bit a triangle cap of 64 instead of the file cap, so that
-// both the cap and the reading past it are reached. A mesh that reads is checked as the sight
-// lines use it: every triangle's indices in range, every vertex finite, and every node of the
-// hierarchy inside its parent's box with its triangles inside its own.
+// libFuzzer target: any bytes given to the mesh reader as an STL or COLLADA file (through Assimp)
+// or an OBJ file (selfsim's own reader) give a mesh or a std::runtime_error with the reason, never
+// a crash or a hang. The first byte's remainder by 3 picks the extension (.stl, .dae, .obj; Assimp
+// also looks at the content), the second byte's lowest bit a triangle cap of 64 instead of the
+// file cap, so that both the cap and the reading past it are reached. A mesh that reads is
+// checked as the sight lines use it: every triangle's indices in range, every vertex finite, and
+// every node of the hierarchy inside its parent's box with its triangles inside its own.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -58,15 +57,14 @@ long check_node(const selfsim::TriangleMesh& mesh, int index, int depth) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const char* const kExtensions[] = {"stl", "dae", "obj"};
-  const std::string path = std::string("fuzz_mesh.") + kExtensions[size > 0 ? data[0] % 3 : 0];
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
+  const std::string extension = kExtensions[size > 0 ? data[0] % 3 : 0];
+  // The bytes as read_mesh_file reads them from a file (read from memory: no file written).
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
   const int cap = size > 1 && (data[1] & 1) != 0 ? 64 : selfsim::kMaxMeshTriangles;
   std::shared_ptr<const selfsim::TriangleMesh> mesh;
   try {
-    mesh = selfsim::read_mesh_file(path, "package://fuzz/" + path, selfsim::Vec3::Ones(), cap);
+    mesh = selfsim::read_mesh_bytes(bytes, extension, "package://fuzz/mesh." + extension,
+                                    selfsim::Vec3::Ones(), cap);
   } catch (const std::runtime_error&) {
     return 0;  // bad input is expected; only crashes, hangs and broken meshes are findings
   }

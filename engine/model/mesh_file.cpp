@@ -1,19 +1,25 @@
-// Mesh files through Assimp: every mesh of the file's node tree, placed by the nodes' transforms.
+// Mesh files: OBJ by our own reader, the other formats through Assimp (every mesh of the file's
+// node tree, placed by the nodes' transforms).
 #include "engine/model/mesh_file.hpp"
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <array>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
+#include "engine/model/obj_file.hpp"
 
 namespace selfsim {
 
@@ -25,12 +31,40 @@ constexpr int kMaxNodeDepth = 64;
 // Coordinates (m, after scaling) a link's mesh may reach.
 constexpr double kMaxMeshCoordinate = 100;
 
+// The triangles of a file being read, scaled and checked, whatever format gives them.
 struct Collector {
-  const aiScene& scene;
   Vec3 scale;
   int max_triangles;
   std::vector<Vec3> vertices;
   std::vector<std::array<int, 3>> triangles;
+
+  void add_vertex(double x, double y, double z) {
+    const Vec3 point(x * scale.x(), y * scale.y(), z * scale.z());
+    if (!(point.cwiseAbs().maxCoeff() <= kMaxMeshCoordinate)) {
+      throw std::runtime_error("a vertex is not finite or lies farther than " +
+                               format_number(kMaxMeshCoordinate) + " m from the origin");
+    }
+    vertices.push_back(point);
+  }
+
+  // Corners are indices into `vertices`.
+  void add_triangle(const std::array<int, 3>& triangle) {
+    // A triangle without area blocks nothing and collides with nothing.
+    const Vec3 normal = (vertices[triangle[1]] - vertices[triangle[0]])
+                            .cross(vertices[triangle[2]] - vertices[triangle[0]]);
+    if (!(normal.squaredNorm() > 0)) return;
+    if (int(triangles.size()) >= max_triangles) {
+      throw std::runtime_error("it has more than " + std::to_string(max_triangles) +
+                               " triangles (the most a mesh may have; docs/scene.md)");
+    }
+    triangles.push_back(triangle);
+  }
+};
+
+// Every mesh of an Assimp scene's node tree, placed by the nodes' transforms.
+struct SceneWalk {
+  const aiScene& scene;
+  Collector& out;
 
   void add_node(const aiNode& node, const aiMatrix4x4& parent, int depth) {
     if (depth > kMaxNodeDepth) {
@@ -48,15 +82,10 @@ struct Collector {
   }
 
   void add_mesh(const aiMesh& mesh, const aiMatrix4x4& transform) {
-    const int base = int(vertices.size());
+    const int base = int(out.vertices.size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D p = transform * mesh.mVertices[v];
-      const Vec3 point(double(p.x) * scale.x(), double(p.y) * scale.y(), double(p.z) * scale.z());
-      if (!(point.cwiseAbs().maxCoeff() <= kMaxMeshCoordinate)) {
-        throw std::runtime_error("a vertex is not finite or lies farther than " +
-                                 format_number(kMaxMeshCoordinate) + " m from the origin");
-      }
-      vertices.push_back(point);
+      out.add_vertex(double(p.x), double(p.y), double(p.z));
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -67,39 +96,13 @@ struct Collector {
           throw std::runtime_error("a face names no vertex");
         triangle[k] = base + int(face.mIndices[k]);
       }
-      // A triangle without area blocks nothing and collides with nothing.
-      const Vec3 normal = (vertices[triangle[1]] - vertices[triangle[0]])
-                              .cross(vertices[triangle[2]] - vertices[triangle[0]]);
-      if (!(normal.squaredNorm() > 0)) continue;
-      if (int(triangles.size()) >= max_triangles) {
-        throw std::runtime_error("it has more than " + std::to_string(max_triangles) +
-                                 " triangles (the most a mesh may have; docs/scene.md)");
-      }
-      triangles.push_back(triangle);
+      out.add_triangle(triangle);
     }
   }
 };
 
-}  // namespace
-
-std::shared_ptr<const TriangleMesh> read_mesh_file(const std::string& path,
-                                                   const std::string& written, const Vec3& scale,
-                                                   int max_triangles) {
-  const std::string problem = input_file_problem(path);
-  if (!problem.empty()) throw std::runtime_error(problem);
-  std::string bytes;
-  try {
-    bytes = read_input_file(path, "the mesh file");
-  } catch (const InputError& error) {
-    throw std::runtime_error(error.diagnostic().message);
-  }
-  if (bytes.empty()) throw std::runtime_error("the file is empty");
-  const std::size_t dot = path.find_last_of('.');
-  const std::size_t slash = path.find_last_of('/');
-  const std::string extension =
-      dot == std::string::npos || (slash != std::string::npos && dot < slash)
-          ? std::string()
-          : path.substr(dot + 1);
+// STL, COLLADA and the other formats through Assimp.
+void read_with_assimp(const std::string& bytes, const std::string& extension, Collector& out) {
   Assimp::Importer importer;
   // ROS's convention: z is up, whatever up axis a COLLADA file declares (Assimp would turn the
   // model to its own y-up convention); the file's unit still scales it.
@@ -116,8 +119,35 @@ std::shared_ptr<const TriangleMesh> read_mesh_file(const std::string& path,
                              importer.GetErrorString());
   }
   if (scene->mRootNode == nullptr) throw std::runtime_error("the file holds no meshes");
-  Collector collector{*scene, scale, max_triangles, {}, {}};
-  collector.add_node(*scene->mRootNode, aiMatrix4x4(), 0);
+  SceneWalk{*scene, out}.add_node(*scene->mRootNode, aiMatrix4x4(), 0);
+}
+
+// OBJ by our own reader: Assimp's fills a 16 MB buffer for every file it reads (4 ms each).
+void read_obj(const std::string& bytes, Collector& out) {
+  const ObjGeometry obj = read_obj_text(bytes);
+  for (const Vec3& p : obj.positions) out.add_vertex(p.x(), p.y(), p.z());
+  for (const std::array<int, 3>& triangle : obj.triangles) out.add_triangle(triangle);
+}
+
+bool is_obj(const std::string& extension) {
+  return extension.size() == 3 && std::tolower(static_cast<unsigned char>(extension[0])) == 'o' &&
+         std::tolower(static_cast<unsigned char>(extension[1])) == 'b' &&
+         std::tolower(static_cast<unsigned char>(extension[2])) == 'j';
+}
+
+}  // namespace
+
+std::shared_ptr<const TriangleMesh> read_mesh_bytes(const std::string& bytes,
+                                                    const std::string& extension,
+                                                    const std::string& written, const Vec3& scale,
+                                                    int max_triangles) {
+  if (bytes.empty()) throw std::runtime_error("the file is empty");
+  Collector collector{scale, max_triangles, {}, {}};
+  if (is_obj(extension)) {
+    read_obj(bytes, collector);
+  } else {
+    read_with_assimp(bytes, extension, collector);
+  }
   if (collector.triangles.empty()) {
     throw std::runtime_error("the file holds no triangles (a collision mesh needs some)");
   }
@@ -126,6 +156,26 @@ std::shared_ptr<const TriangleMesh> read_mesh_file(const std::string& path,
   mesh->source = written;
   mesh->scale = scale;
   return mesh;
+}
+
+std::shared_ptr<const TriangleMesh> read_mesh_file(const std::string& path,
+                                                   const std::string& written, const Vec3& scale,
+                                                   int max_triangles) {
+  const std::string problem = input_file_problem(path);
+  if (!problem.empty()) throw std::runtime_error(problem);
+  std::string bytes;
+  try {
+    bytes = read_input_file(path, "the mesh file");
+  } catch (const InputError& error) {
+    throw std::runtime_error(error.diagnostic().message);
+  }
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  const std::string extension =
+      dot == std::string::npos || (slash != std::string::npos && dot < slash)
+          ? std::string()
+          : path.substr(dot + 1);
+  return read_mesh_bytes(bytes, extension, written, scale, max_triangles);
 }
 
 }  // namespace selfsim

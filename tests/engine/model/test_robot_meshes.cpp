@@ -234,6 +234,16 @@ TEST_CASE("bad meshes are errors at the mesh's URDF line naming the file", "[mes
     CHECK(scratch.error() == scratch.path("urdf/") + place_prefix +
                                  scratch.path("meshes/torso.stl") + "`: no such file");
   }
+  SECTION("an OBJ whose face names a vertex it lacks: the OBJ's line too") {
+    const Scratch scratch;
+    scratch.edit("meshes/forearm.obj", "f 2 8 4", "f 2 9 4");
+    const std::string message = scratch.error();
+    INFO(message);
+    CHECK(message.find("link `left_forearm_link`: mesh `../meshes/forearm.obj`: cannot read `" +
+                       scratch.path("urdf/../meshes/forearm.obj") +
+                       "`: line 21: a face names vertex 9, but the file has 8") !=
+          std::string::npos);
+  }
   SECTION("a scale that is not positive") {
     const Scratch scratch;
     scratch.edit("urdf/robot.urdf", "scale=\"0.1 0.1 0.1\"", "scale=\"0.1 0 0.1\"");
