@@ -55,6 +55,12 @@ if(NOT SELFSIM_UNIT_TESTS_ONLY)
     $<TARGET_FILE:selfsim> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:selfsim_wave> ${bad_plugins}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties("cli: plugins" PROPERTIES LABELS cli)
+  # The custom_action example's tree for seeds 1 to 100 (issue 10).
+  add_test(NAME "cli: custom_action_every_seed"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/custom_action_every_seed.sh
+    $<TARGET_FILE:selfsim> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:selfsim_wave>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("cli: custom_action_every_seed" PROPERTIES LABELS cli)
 endif()
 
 # The one-way rules of README.md's layout tables (modules and engine rooms).

@@ -20,8 +20,10 @@ using namespace selfsim;
 class Wave : public ClonableAction<Wave, actions::MotionAction> {
  public:
   static PortList ports() {
-    return {port("hand", PortType::kHand, "the hand that waves"),
-            optional_port("times", PortType::kNumber, "how many swings (default 2)")};
+    // with_motion_seed: the optional `seed` port, so that a tree can bind its motions' seed.
+    return actions::with_motion_seed(
+        {port("hand", PortType::kHand, "the hand that waves"),
+         optional_port("times", PortType::kNumber, "how many swings (default 2)")});
   }
 
   // The query side: asked of a const state (a search asks it of states it branches from).
@@ -67,10 +69,11 @@ class Wave : public ClonableAction<Wave, actions::MotionAction> {
 
  private:
   // Each swing is planned from where the arm is, so a swing that would hit something fails the
-  // action with the planner's reason instead of passing through it.
+  // action with the planner's reason instead of passing through it; request() carries the
+  // action's `seed`, if the tree binds one.
   ActionResult plan_next(ActionContext& context, MotionPlanner& planner) {
     MotionResult motion =
-        planner.plan_arm(context.believed(), context.agent, hand_, goals_[next_++]);
+        planner.plan_arm(context.believed(), context.agent, hand_, goals_[next_++], request());
     if (!motion.solved()) return ActionResult::failure(actions::motion_failure("to wave", motion));
     return follow(std::move(motion.trajectory));
   }

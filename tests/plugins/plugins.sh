@@ -27,7 +27,7 @@ expect_error() {  # expect_error PATTERN COMMAND ARGS...: exit 2, stderr matchin
 # Without the plugin the tree's action is unknown; with it the tree runs and waves.
 expect_error "unknown action \`wave\`" simulate $game/scene.json $tree
 "$selfsim" simulate $game/scene.json $tree --plugin "$wave" > "$tmp/out"
-grep -qE "wave hand=right times=2: success" "$tmp/out" || { cat "$tmp/out"; exit 1; }
+grep -qE "wave hand=right seed=1 times=2: success" "$tmp/out" || { cat "$tmp/out"; exit 1; }
 grep -q "^simulate .*: success" "$tmp/out" || { cat "$tmp/out"; exit 1; }
 echo "ok: simulate --plugin runs the plugin's action in the tree"
 
