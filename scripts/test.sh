@@ -43,5 +43,5 @@ echo "== fuzzing: the goal parser, then event scripts, scenes, behaviour trees, 
 scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS:-40}" goal_parser
 # 15 s each (a minute for the four), so that CI keeps within its time with the browser test.
 scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_OTHERS:-15}" event_script scene tree urdf
-# The mesh reader (Assimp) for 10 s.
+# The mesh reader (Assimp for STL and COLLADA, our own for OBJ) for 10 s.
 scripts/fuzz.sh "${SELFSIM_FUZZ_SECONDS_MESH:-10}" mesh
