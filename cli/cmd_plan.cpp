@@ -113,6 +113,9 @@ std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& o
     if (action["outcome"] != "success") out << ": " << action["outcome"].get<std::string>();
     out << "\n";
   }
+  if (plan["actions"].empty()) {
+    out << (found ? "  none: the start already meets every goal\n" : "  none\n");
+  }
   out << "goals:\n";
   for (const auto& goal : plan["goals"]) {
     out << "  " << goal["goal"].get<std::string>() << ": "

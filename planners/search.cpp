@@ -283,11 +283,12 @@ class Searcher {
   // A found plan loses every action it does not need: each in turn is left out, and the plan
   // without it is kept when it still meets every goal (for every motion sample). The plan
   // without step i is simulated from the boundary before step i, which it shares with the plan
-  // (from the start when the search did not keep the boundaries).
+  // (from the start when the search did not keep the boundaries). Goals the start already
+  // meets leave the empty plan.
   void minimise() {
     std::vector<PlanStep>& steps = result_.steps;
     std::vector<BoundaryPtr> chain = found_chain();
-    for (std::size_t i = 0; i < steps.size() && steps.size() > 1;) {
+    for (std::size_t i = 0; i < steps.size();) {
       std::vector<PlanStep> shorter = steps;
       shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(i));
       ++result_.stats.minimise_checks;

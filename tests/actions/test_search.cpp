@@ -427,4 +427,29 @@ TEST_CASE("goals that forbid being seen are told apart", "[search]") {
   CHECK(search_detail::forbids_being_seen(goals[3]));
 }
 
+TEST_CASE("goals the start already meets give the empty plan, with every strategy", "[search]") {
+  // Before, a plan kept one action at least: a `look_at` or a grab the goals did not need.
+  for (SearchStrategy strategy : {SearchStrategy::kDepthFirst, SearchStrategy::kBestFirst,
+                                  SearchStrategy::kIterativeDeepening, SearchStrategy::kLiteral}) {
+    for (const char* goals : {"cylinder in robot_repository", "robot sees cylinder",
+                              "human knows human_cylinder in human_repository"}) {
+      Planning planning(goals);
+      const SearchResult result = planning.run(strategy);
+      INFO(strategy_name(strategy) << ", " << goals << ": " << steps_text(result));
+      REQUIRE(result.found);
+      CHECK(result.steps.empty());
+      // Simulated again, the empty plan meets the goals too.
+      Simulator replay = planning.problem.simulator();
+      ActionLog log;
+      CHECK(replay_plan(replay, plan_tree(result, planning.registry, "plan"), log, 30 * 60));
+      CHECK(log.records().empty());
+    }
+  }
+  // A goal the start does not meet still needs its actions.
+  Planning needed("football in robot_goal");
+  const SearchResult result = needed.run(SearchStrategy::kBestFirst);
+  REQUIRE(result.found);
+  CHECK_FALSE(result.steps.empty());
+}
+
 }  // namespace selfsim

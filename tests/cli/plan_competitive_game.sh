@@ -101,6 +101,12 @@ grep -q "never human sees robot carries cylinder: broken in [1-9]" "$tmp/nf.txt"
   || { cat "$tmp/nf.txt"; fail "the broken goal's fate is not reported"; }
 grep -q "every sequence of up to 2 actions was tried" "$tmp/nf.txt" \
   || { cat "$tmp/nf.txt"; fail "an exhausted search does not say so"; }
+# Goals the start already meets: the empty plan, said as such, and exit 0.
+printf 'goals already { cylinder in robot_repository }\n' > "$tmp/already.goals"
+"$selfsim" plan $game/scene.json "$tmp/already.goals" > "$tmp/already.txt" ||
+  fail "goals already met: not found"
+grep -q "found (0 actions" "$tmp/already.txt" || { cat "$tmp/already.txt"; fail "goals already met: actions planned"; }
+grep -q "^  none: the start already meets every goal$" "$tmp/already.txt" || fail "the empty plan is not said"
 # A search the budget stops says that it is the budget's answer, not the search's last word.
 status=0
 "$selfsim" plan $game/scene.json $game/game.goals --goals hide --max-sequences 3 > "$tmp/budget.txt" \
