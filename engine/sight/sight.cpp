@@ -97,9 +97,11 @@ SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shap
   // queries sooner. The order never changes an answer, only how fast it comes.
   std::vector<int> order(shapes_.size());
   std::iota(order.begin(), order.end(), 0);
-  auto volume = [&boxes](int i) { return (boxes[i].max - boxes[i].min).prod(); };
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const double va = volume(a), vb = volume(b);
+  std::vector<double> volumes(shapes_.size());
+  for (std::size_t i = 0; i < shapes_.size(); ++i)
+    volumes[i] = (boxes[i].max - boxes[i].min).prod();
+  std::sort(order.begin(), order.end(), [&volumes](int a, int b) {
+    const double va = volumes[a], vb = volumes[b];
     return va > vb || (va == vb && a < b);
   });
   padded_ = int((shapes_.size() + kBlock - 1) / kBlock * kBlock);
@@ -228,7 +230,8 @@ bool SightIndex::may_block(int i, const Vec3& from, const Vec3& axis, double axi
   return box_meets(i, from, inverse_of(axis), radius);
 }
 
-bool SightIndex::box_meets(int i, const Vec3& from, const Vec3& inverse_axis, double radius) const {
+inline bool SightIndex::box_meets(int i, const Vec3& from, const Vec3& inverse_axis,
+                                  double radius) const {
   const Prepared& shape = prepared_[i];
   return slab_interval_meets(inverse_axis, shape.low - Vec3::Constant(radius) - from,
                              shape.high + Vec3::Constant(radius) - from);
@@ -318,6 +321,7 @@ void SightIndex::add_candidate(int i, SightBundle& bundle) const {
   const Prepared& shape = prepared_[i];
   SightBundle::Candidate& candidate = bundle.candidates_.emplace_back();
   candidate.shape = i;
+  candidate.sphere = shape.kind == ShapeKind::kSphere;
   // Spheres are tested in world coordinates; the others from `from` in their own frame.
   candidate.origin = shape.kind == ShapeKind::kSphere
                          ? Vec3(bundle.from_)
@@ -366,14 +370,12 @@ bool SightIndex::line_clear(const SightBundle& bundle, const Vec3& to) const {
   const Vec3 delta = to - from;
   const Vec3 inverse = inverse_of(delta);
   for (const SightBundle::Candidate& candidate : bundle.candidates_) {
-    const Prepared& shape = prepared_[candidate.shape];
     // The widened bounding box first, as line_clear's prefilter does: it holds the shape with a
     // margin, so a segment that misses it misses the shape, and the exact test is not needed.
-    if (shape.kind != ShapeKind::kSphere &&
-        !slab_interval_meets(inverse, candidate.low, candidate.high)) {
+    if (!candidate.sphere && !slab_interval_meets(inverse, candidate.low, candidate.high)) {
       continue;
     }
-    if (blocks(shape, from, candidate.origin, delta)) return false;
+    if (blocks(prepared_[candidate.shape], from, candidate.origin, delta)) return false;
   }
   return true;
 }

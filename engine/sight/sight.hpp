@@ -48,9 +48,10 @@ class SightBundle {
   /// A shape the bundle's lines are tested against, with what every line's test needs of it
   /// computed once for all of them.
   struct Candidate {
-    int shape = 0;  ///< index into the index's prepared shapes
-    Vec3 origin;    ///< `from` in the shape's own frame (spheres: `from` itself)
-    Vec3 low;       ///< the shape's widened bounding box, less `from`
+    int shape = 0;        ///< index into the index's prepared shapes
+    bool sphere = false;  ///< a sphere: no bounding-box test before the exact one
+    Vec3 origin;          ///< `from` in the shape's own frame (spheres: `from` itself)
+    Vec3 low;             ///< the shape's widened bounding box, less `from`
     Vec3 high;
   };
   std::vector<Candidate> candidates_;  ///< in test order

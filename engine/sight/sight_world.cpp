@@ -8,53 +8,6 @@ namespace selfsim {
 
 namespace {
 
-// Surface samples sit this fraction of the way out from the centre, just inside the surface,
-// so that an object resting on a table is not decided by a line ending exactly on the table.
-constexpr double kSurfaceInset = 0.95;
-
-// Directions from a shape's centre to its surface samples: the six local axes, then the eight
-// diagonals of a cube.
-const Vec3& sample_direction(int k) {
-  static const double d = 1 / std::sqrt(3.0);
-  static const Vec3 directions[14] = {
-      Vec3(1, 0, 0),  Vec3(-1, 0, 0),  Vec3(0, 1, 0),   Vec3(0, -1, 0),  Vec3(0, 0, 1),
-      Vec3(0, 0, -1), Vec3(d, d, d),   Vec3(-d, d, d),  Vec3(d, -d, d),  Vec3(-d, -d, d),
-      Vec3(d, d, -d), Vec3(-d, d, -d), Vec3(d, -d, -d), Vec3(-d, -d, -d)};
-  return directions[k];
-}
-
-// How far from the centre the surface is along the unit local direction `u`.
-double surface_distance(const Shape& shape, const Vec3& u) {
-  constexpr double kHuge = 1e300;
-  const double across = std::sqrt(u.x() * u.x() + u.y() * u.y());
-  const double half_length = shape.length / 2;
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-    case ShapeKind::kMesh: {  // as its bounding box
-      double distance = kHuge;
-      for (int axis = 0; axis < 3; ++axis) {
-        if (u[axis] != 0) distance = std::min(distance, shape.size[axis] / 2 / std::abs(u[axis]));
-      }
-      return distance;
-    }
-    case ShapeKind::kSphere:
-      return shape.radius;
-    case ShapeKind::kCylinder:
-      return std::min(across > 0 ? shape.radius / across : kHuge,
-                      u.z() != 0 ? half_length / std::abs(u.z()) : kHuge);
-    case ShapeKind::kCapsule: {
-      if (across > 0 && std::abs(u.z()) * shape.radius / across <= half_length) {
-        return shape.radius / across;
-      }
-      // On a cap: |s u - (0, 0, +-h)| = r, the far root.
-      const double along = half_length * std::abs(u.z());
-      return along +
-             std::sqrt(along * along - half_length * half_length + shape.radius * shape.radius);
-    }
-  }
-  return 0;
-}
-
 // The kind of owner a target is, as an index into the owner groups: objects, then agents.
 int owner_slot(const SceneModel& scene, const ShapeOwner& owner) {
   switch (owner.kind) {
@@ -88,12 +41,6 @@ ShapeOwner object_owner(int object) { return ShapeOwner{ShapeOwner::Kind::kObjec
 ShapeOwner agent_owner(int agent) { return ShapeOwner{ShapeOwner::Kind::kAgent, agent, 0}; }
 
 }  // namespace
-
-Vec3 sample_point(const PlacedShape& shape, int k) {
-  if (k < 0) return shape.pose.translation();
-  const Vec3& u = sample_direction(k);
-  return shape.pose * (u * (kSurfaceInset * surface_distance(shape.shape, u)));
-}
 
 Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye) {
   const AgentModel& model = scene.agents[observer];
@@ -191,7 +138,10 @@ const Vec3* SightWorld::sample_points(int shape, int surface_points) {
   if (point_first_[shape] < 0) {
     point_first_[shape] = int(points_.size());
     const PlacedShape& placed = index_->shapes()[shape];
-    for (int k = -1; k < surface_points; ++k) points_.push_back(sample_point(placed, k));
+    // As sample_point, with each shape's local samples computed once per thread.
+    const Vec3* local = local_samples(placed.shape);
+    points_.push_back(placed.pose.translation());
+    for (int k = 0; k < surface_points; ++k) points_.push_back(placed.pose * local[k]);
   }
   return points_.data() + point_first_[shape];
 }
@@ -230,8 +180,13 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
     const int count = int(scratch.points.size()) - before;
     if (count > 0) scratch.shapes.push_back(SightScratch::InView{shape, before, count});
   }
+  // The fewest points seen that reach `threshold` (double(n) / total grows with n, so
+  // `double(n) / total < threshold` is `n < needed`): no division per line.
+  int needed = std::clamp(int(std::clamp(threshold, 0.0, 1.0) * total) - 1, 0, total + 1);
+  while (needed > 0 && !(double(needed - 1) / total < threshold)) --needed;
+  while (needed <= total && double(needed) / total < threshold) ++needed;
   int remaining = int(scratch.points.size());
-  if (double(remaining) / total < threshold) return -1;
+  if (remaining < needed) return -1;
   SightIgnore ignore;
   ignore.add(target, true);
   ignore.add(view.head, false);
@@ -253,6 +208,8 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
     // Wider by far more than rounding, so that the outer gather never misses a shape an inner
     // one would take.
     index_->gather(fan, centre, radius * (1 + 1e-9) + 1e-6, ignore, scratch.coarse);
+    // Nothing can block a line to any of them: every point in view is seen.
+    if (scratch.coarse.size() == 0) return double(remaining) / total;
   }
   int visible = 0;
   for (const SightScratch::InView& entry : scratch.shapes) {
@@ -272,7 +229,7 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
     for (int p = 0; p < entry.count; ++p) {
       if (index_->line_clear(scratch.bundle, scratch.points[entry.first + p])) ++visible;
       --remaining;
-      if (double(visible + remaining) / total < threshold) return -1;
+      if (visible + remaining < needed) return -1;
     }
   }
   return double(visible) / total;

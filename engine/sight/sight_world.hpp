@@ -26,6 +26,11 @@ constexpr int kBodySurfacePoints = 6;
 /// eight diagonals of a cube).
 Vec3 sample_point(const PlacedShape& shape, int k);
 
+/// Sample points 0 to kObjectSurfacePoints - 1 of `shape` in its own frame (sample_point is
+/// its pose times them, bit for bit), computed once per thread for each distinct shape. Valid
+/// until this thread's next call.
+const Vec3* local_samples(const Shape& shape);
+
 /// What one observer's eyes tell of one world: the objects and agents it sees (at least the
 /// scene's visibility threshold of their sample points in clear sight), and how much of each.
 struct Sighting {
