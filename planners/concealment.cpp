@@ -50,7 +50,7 @@ Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals) {
           std::find_if(concealment.secrets.begin(), concealment.secrets.end(),
                        [object](const Concealment::Secret& s) { return s.object == object; });
       if (secret == concealment.secrets.end()) {
-        concealment.secrets.push_back(Concealment::Secret{object, {}});
+        concealment.secrets.push_back(Concealment::Secret{object, {}, {}});
         secret = concealment.secrets.end() - 1;
       }
       for (int watcher : watchers) add_once(watcher, secret->watchers);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace selfsim {
 
@@ -11,22 +12,28 @@ namespace {
 // End points of a segment are not part of it: a point on the surface is seen, not hidden.
 constexpr double kEndSlack = 1e-9;
 
-inline bool crosses_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& origin,
-                             const Vec3& delta) {
+// Where the segment crosses the triangle, as its fraction t, or -1 when it does not.
+inline double triangle_crossing(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& origin,
+                                const Vec3& delta) {
   const Vec3 e1 = b - a;
   const Vec3 e2 = c - a;
   const Vec3 p = delta.cross(e2);
   const double det = e1.dot(p);
-  if (det == 0) return false;  // in the triangle's plane: grazing
+  if (det == 0) return -1;  // in the triangle's plane: grazing
   const double inverse = 1.0 / det;
   const Vec3 s = origin - a;
   const double u = s.dot(p) * inverse;
-  if (u < 0 || u > 1) return false;
+  if (u < 0 || u > 1) return -1;
   const Vec3 q = s.cross(e1);
   const double v = delta.dot(q) * inverse;
-  if (v < 0 || u + v > 1) return false;
+  if (v < 0 || u + v > 1) return -1;
   const double t = e2.dot(q) * inverse;
-  return t > kEndSlack && t < 1 - kEndSlack;
+  return t > kEndSlack && t < 1 - kEndSlack ? t : -1;
+}
+
+inline bool crosses_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& origin,
+                             const Vec3& delta) {
+  return triangle_crossing(a, b, c, origin, delta) >= 0;
 }
 
 inline bool crosses(const TriangleMesh& mesh, int triangle, const Vec3& origin, const Vec3& delta) {
@@ -85,6 +92,17 @@ bool segment_crosses_mesh_brute_force(const TriangleMesh& mesh, const Vec3& orig
     if (crosses(mesh, i, origin, delta)) return true;
   }
   return false;
+}
+
+std::optional<double> segment_mesh_entry(const TriangleMesh& mesh, const Vec3& origin,
+                                         const Vec3& delta) {
+  std::optional<double> first;
+  for (const auto& corners : mesh.triangles) {
+    const double t = triangle_crossing(mesh.vertices[corners[0]], mesh.vertices[corners[1]],
+                                       mesh.vertices[corners[2]], origin, delta);
+    if (t >= 0 && (!first || t < *first)) first = t;
+  }
+  return first;
 }
 
 }  // namespace selfsim

@@ -443,6 +443,8 @@ std::optional<double> segment_entry(const PlacedShape& placed, const Vec3& from,
       }
       return first;
     }
+    case ShapeKind::kMesh:
+      return segment_mesh_entry(*placed.shape.mesh, origin, direction);
     case ShapeKind::kSphere:
       break;
   }
