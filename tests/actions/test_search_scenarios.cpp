@@ -172,8 +172,7 @@ std::string fates_text(const SearchResult& result) {
 }
 
 // `always ... not-sees`: on every frame no human sees it. (Written without a modality,
-// `every human not-sees ...` is stored as `never every human sees ...`, which only all the
-// humans seeing it at once breaks.)
+// `every human not-sees ...` is stored as `never some human sees ...`, the same goal.)
 const char* const kFromEveryHuman =
     "cylinder in robot_goal; always every human not-sees robot carries cylinder";
 
