@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "actions/conceal.hpp"
@@ -38,21 +39,19 @@ bool visit_pose(const Pose2& pose, const ParameterVisitor& visit) {
   return visit(ActionParams{{"pose", text}});
 }
 
-// The first ring from `centre` in `direction` where the robot, turned to hide the hand from
-// `watcher`, fits: visited (false when the visitor says stop).
-template <class Fits>
-bool shielding_pose(const ActionQuery& query, const Vec3& centre, double direction, int watcher,
-                    const Pose2& here, const Fits& fits, const ParameterVisitor& visit) {
+// Out from `centre` along `direction`, ring by ring from `from` metres on: the first pose where
+// the robot fits turned to the heading `turn(pose, ring)` gives there (none: no pose on this
+// line), visited. False when the visitor says stop.
+template <class Turn, class Fits>
+bool first_fitting_ring(const Vec3& centre, double direction, double from, const Pose2& here,
+                        const Turn& turn, const Fits& fits, const ParameterVisitor& visit) {
   for (double ring : kRings) {
+    if (ring < from - 1e-6) continue;
     Pose2 pose{centre.x() + ring * std::cos(direction), centre.y() + ring * std::sin(direction), 0};
-    bool hides = false;
-    for (const ConcealingHeading& h : concealing_headings_from(query, pose.x, pose.y)) {
-      if (h.watcher != watcher) continue;
-      pose.yaw = h.heading;
-      hides = true;
-      break;
-    }
-    if (!hides || near(pose, here)) return true;
+    const std::optional<double> heading = turn(pose, ring);
+    if (!heading) return true;
+    pose.yaw = *heading;
+    if (near(pose, here)) return true;
     if (fits(pose)) return visit_pose(pose, visit);
   }
   return true;
@@ -150,21 +149,13 @@ void Navigate::valid_parameters(const ActionQuery& query, const ParameterVisitor
       const double from = std::hypot(at->x - centre.x(), at->y - centre.y());
       for (double heading : concealing_headings(query, at->x, at->y)) {
         if (std::abs(wrap_angle(heading - at->yaw)) < kPi / 180) continue;  // offered above
-        for (double ring : kRings) {
-          if (ring < from - 1e-6) continue;
-          Pose2 pose{centre.x() + ring * std::cos(direction),
-                     centre.y() + ring * std::sin(direction), heading};
-          if (ring > from + 1e-6) {
-            const std::vector<double> there = concealing_headings(query, pose.x, pose.y);
-            if (there.empty()) break;
-            pose.yaw = nearest(there, heading);
-          }
-          if (near(pose, here)) break;
-          if (fits(pose)) {
-            if (!visit_pose(pose, visit)) return;
-            break;
-          }
-        }
+        const auto turn = [&](const Pose2& pose, double ring) -> std::optional<double> {
+          if (ring <= from + 1e-6) return heading;
+          const std::vector<double> there = concealing_headings(query, pose.x, pose.y);
+          if (there.empty()) return std::nullopt;
+          return nearest(there, heading);
+        };
+        if (!first_fitting_ring(centre, direction, from, here, turn, fits, visit)) return;
       }
     }
   }
@@ -192,7 +183,13 @@ void Navigate::valid_parameters(const ActionQuery& query, const ParameterVisitor
         }
         const Pose2& from = query.world->agents[watcher].base;
         const double direction = std::atan2(from.y - centre.y(), from.x - centre.x());
-        if (!shielding_pose(query, centre, direction, watcher, here, fits, visit)) return;
+        const auto turn = [&](const Pose2& pose, double) -> std::optional<double> {
+          for (const ConcealingHeading& h : concealing_headings_from(query, pose.x, pose.y)) {
+            if (h.watcher == watcher) return h.heading;  // the hand beyond the body from him
+          }
+          return std::nullopt;
+        };
+        if (!first_fitting_ring(centre, direction, 0, here, turn, fits, visit)) return;
       }
     }
   }

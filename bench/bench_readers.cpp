@@ -46,33 +46,8 @@ struct Cost {
   long faults = 0;
 };
 
-// `work` run once in a child process forked for it: its heap is the parent's, which never read.
-Cost in_child(const std::function<void()>& work) {
-  int pipe_ends[2];
-  if (pipe(pipe_ends) != 0) return {};
-  const pid_t child = fork();
-  if (child == 0) {
-    close(pipe_ends[0]);
-    rusage before{}, after{};
-    getrusage(RUSAGE_SELF, &before);
-    const double start = cpu_seconds();
-    work();
-    Cost cost;
-    cost.seconds = cpu_seconds() - start;
-    getrusage(RUSAGE_SELF, &after);
-    cost.faults = after.ru_minflt - before.ru_minflt;
-    const ssize_t written = write(pipe_ends[1], &cost, sizeof cost);
-    _exit(written == static_cast<ssize_t>(sizeof cost) ? 0 : 1);
-  }
-  close(pipe_ends[1]);
-  Cost cost;
-  const ssize_t got = read(pipe_ends[0], &cost, sizeof cost);
-  close(pipe_ends[0]);
-  waitpid(child, nullptr, 0);
-  return got == static_cast<ssize_t>(sizeof cost) ? cost : Cost{};
-}
-
-// `work` run in this process, as the benchmark measured before: kept to show the difference.
+// `work` run in this process (`--in-process`, as the benchmark measured before), and inside
+// each child of in_child.
 Cost in_process(const std::function<void()>& work) {
   rusage before{}, after{};
   getrusage(RUSAGE_SELF, &before);
@@ -83,6 +58,25 @@ Cost in_process(const std::function<void()>& work) {
   getrusage(RUSAGE_SELF, &after);
   cost.faults = after.ru_minflt - before.ru_minflt;
   return cost;
+}
+
+// `work` run once in a child process forked for it: its heap is the parent's, which never read.
+Cost in_child(const std::function<void()>& work) {
+  int pipe_ends[2];
+  if (pipe(pipe_ends) != 0) return {};
+  const pid_t child = fork();
+  if (child == 0) {
+    close(pipe_ends[0]);
+    const Cost cost = in_process(work);
+    const ssize_t written = write(pipe_ends[1], &cost, sizeof cost);
+    _exit(written == static_cast<ssize_t>(sizeof cost) ? 0 : 1);
+  }
+  close(pipe_ends[1]);
+  Cost cost;
+  const ssize_t got = read(pipe_ends[0], &cost, sizeof cost);
+  close(pipe_ends[0]);
+  waitpid(child, nullptr, 0);
+  return got == static_cast<ssize_t>(sizeof cost) ? cost : Cost{};
 }
 
 bool g_in_process = false;  // set by `--in-process`

@@ -71,11 +71,7 @@ std::string params_text(const nlohmann::ordered_json& params) {
 // An unknown choice: the closest name, or else every name there is.
 std::string choice_problem(const std::string& given, const std::vector<std::string>& names,
                            const std::string& kind) {
-  const NameLookup name = look_up_name(given, names, kind);
-  if (name.problem.find("did you mean") != std::string::npos) return name.problem;
-  std::string list;
-  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  return name.problem + " (one of: " + list + ")";
+  return unknown_name(kind, given) + did_you_mean_or_choices(given, names, "one of");
 }
 
 // A not-found answer says whether it is the search's last word or its budget's.

@@ -71,6 +71,16 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return closest.empty() ? std::string() : "; did you mean " + quoted(closest) + "?";
 }
 
+std::string did_you_mean_or_choices(const std::string& word,
+                                    const std::vector<std::string>& candidates,
+                                    const std::string& label) {
+  std::string suggestion = did_you_mean(word, candidates);
+  if (!suggestion.empty()) return suggestion;
+  std::string list;
+  for (const std::string& candidate : candidates) list += (list.empty() ? "" : ", ") + candidate;
+  return " (" + label + ": " + list + ")";
+}
+
 std::string unknown_name(const std::string& kind, const std::string& name) {
   return "unknown " + kind + " " + quoted(name);
 }

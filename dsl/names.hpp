@@ -34,6 +34,12 @@ std::string quoted(const std::string& name);
 /// candidate is close. Every "did you mean" of selfsim is built here.
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
+/// did_you_mean's suggestion or, when no candidate is close, every one of them to choose from:
+/// " (LABEL: a, b, c)". For a choice among a few fixed names (an option's values, goal sets).
+std::string did_you_mean_or_choices(const std::string& word,
+                                    const std::vector<std::string>& candidates,
+                                    const std::string& label);
+
 /// The usual message for a name not found: "unknown KIND `name`".
 std::string unknown_name(const std::string& kind, const std::string& name);
 

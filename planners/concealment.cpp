@@ -68,9 +68,9 @@ Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals) {
 }
 
 bool offers_concealment(const Concealment& concealment, ConcealingHeadings when) {
+  if (when == ConcealingHeadings::kOff) return false;
   for (const Concealment::Secret& secret : concealment.secrets) {
-    if (when == ConcealingHeadings::kOn) return true;
-    if (when == ConcealingHeadings::kAuto && secret.watchers.size() >= 2) return true;
+    if (when == ConcealingHeadings::kOn || secret.watchers.size() >= 2) return true;
   }
   return false;
 }

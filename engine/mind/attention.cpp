@@ -5,12 +5,12 @@
 
 #include "engine/mind/mind.hpp"
 #include "engine/mind/update.hpp"
+#include "engine/model/geometry.hpp"
 #include "engine/model/regions.hpp"
 
 namespace selfsim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr char kActive = 1;   // perceived walking, turning or holding something this frame
 constexpr char kWalked = 2;   // perceived at another place than on the frame before
 constexpr int kWalking = -2;  // drawn_by_: last seen walking
@@ -22,10 +22,7 @@ double heading_between(const AgentState& from, const AgentState& to) {
 }
 
 // The size of the angle between two headings, in [0, pi].
-double angle_between(double a, double b) {
-  const double turn = std::remainder(a - b, 2 * kPi);
-  return std::abs(turn);
-}
+double angle_between(double a, double b) { return std::abs(wrap_angle(a - b)); }
 
 bool holds_something(const AgentState& agent) {
   for (const int object : agent.held) {
@@ -69,12 +66,10 @@ void Mind::expect_attention(Update& update) {
     if (ignored >= 0 && !holds_something(believed_.agents[ignored])) not_watching_[a] = -1;
     Stance& stance = stances_[a];
     const bool now = agent.present && perceived(a);
-    const bool moved = !stance.known || std::abs(stance.x - agent.base.x) > 1e-9 ||
-                       std::abs(stance.y - agent.base.y) > 1e-9 ||
-                       std::abs(stance.gaze - agent.gaze_yaw) > 1e-9;
-    const bool holds = now && holds_something(agent);
     const bool walked = stance.known && (std::abs(stance.x - agent.base.x) > 1e-9 ||
                                          std::abs(stance.y - agent.base.y) > 1e-9);
+    const bool moved = !stance.known || walked || std::abs(stance.gaze - agent.gaze_yaw) > 1e-9;
+    const bool holds = now && holds_something(agent);
     active_[a] =
         static_cast<char>((now && (moved || holds) ? kActive : 0) | (now && walked ? kWalked : 0));
     any_mover = any_mover || holds;
@@ -115,7 +110,7 @@ void Mind::expect_attention(Update& update) {
       }
       if (watched < 0) continue;
       // Seen doing otherwise: the mover is outside the person's view as seen.
-      const double half_view = model.fov_horizontal_deg * kPi / 360;
+      const double half_view = model.fov_horizontal_deg * M_PI / 360;
       const double toward = heading_between(person, believed_.agents[watched]);
       if (angle_between(person.gaze_yaw, toward) > half_view) {
         not_watching_[b] = watched;

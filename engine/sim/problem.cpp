@@ -119,10 +119,12 @@ const GoalSet& choose_goal_set(const GoalFile& file, const std::string& name,
   }
   const NameLookup set = look_up_goal_set(file, name);
   if (!set.found()) {
-    // With no close name to suggest, the names there are to choose from.
-    const bool suggested = set.problem.find("did you mean") != std::string::npos;
+    // With no close name to suggest (set.problem ends in the suggestion), the sets there are.
+    const std::vector<std::string> sets = file.set_names();
+    const bool suggested = !did_you_mean(name, sets).empty();
     throw InputError(Diagnostic{
-        place, suggested ? set.problem : set.problem + " (" + option + ": " + names + ")", ""});
+        place, suggested ? set.problem : set.problem + did_you_mean_or_choices(name, sets, option),
+        ""});
   }
   return file.sets[set.index];
 }

@@ -76,13 +76,8 @@ std::string key(const Tree& tree, const std::string& name) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    run(load_tree_xml(text, "tree.xml", selfsim::testing::toy_read_options()));
-  } catch (const InputError& error) {
-    const std::string text = error.what();
-    return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ... (not the caret)
-  }
-  return "(no error)";
+  return selfsim::testing::error_line(
+      [&] { run(load_tree_xml(text, "tree.xml", selfsim::testing::toy_read_options())); });
 }
 
 using selfsim::testing::v4_file;

@@ -20,13 +20,7 @@ TreeReadOptions options() { return selfsim::testing::toy_read_options(); }
 const std::string kTrees = std::string(SELFSIM_SOURCE_DIR) + "/tests/data/trees/btcpp/";
 
 std::string error_of(const std::string& text) {
-  try {
-    load_tree_xml(text, "tree.xml", options());
-  } catch (const InputError& error) {
-    const std::string text = error.what();
-    return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ... (not the caret)
-  }
-  return "(no error)";
+  return selfsim::testing::error_line([&] { load_tree_xml(text, "tree.xml", options()); });
 }
 
 using selfsim::testing::v4_file;

@@ -175,15 +175,11 @@ TEST_CASE("the new nodes read from both forms and are refused with their place w
       Catch::StartsWith("t.json: error: at /root/child: unknown key `child` in an AlwaysSuccess "
                         "(allowed: type, name)"));
   const auto xml_error = [](const std::string& body) {
-    try {
+    return selfsim::testing::error_line([&] {
       load_tree_xml("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\n" + body +
                         "\n</BehaviorTree>\n</root>",
                     "t.xml", options());
-    } catch (const InputError& error) {
-      const std::string text = error.what();
-      return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ...
-    }
-    return std::string("(no error)");
+    });
   };
   REQUIRE(xml_error("<AlwaysFailure>\n<AlwaysSuccess/>\n</AlwaysFailure>") ==
           "t.xml:4:1: error: <AlwaysFailure> has no children");

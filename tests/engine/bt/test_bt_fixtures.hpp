@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dsl/diagnostics.hpp"
 #include "engine/action/action.hpp"
 #include "engine/bt/tree.hpp"
 #include "engine/bt/tree_io.hpp"
@@ -126,6 +127,19 @@ struct TreeBench {
 inline std::string v4_file(const std::string& body, const std::string& rest = "") {
   return "<root BTCPP_format=\"4\" main_tree_to_execute=\"t\">\n<BehaviorTree ID=\"t\">\n" + body +
          "\n</BehaviorTree>\n" + rest + "</root>";
+}
+
+/// The first line of the InputError that `read` throws (FILE:LINE:COL: error: ..., without the
+/// source line and caret under it), or "(no error)".
+template <typename Read>
+std::string error_line(Read&& read) {
+  try {
+    read();
+  } catch (const InputError& error) {
+    const std::string text = error.what();
+    return text.substr(0, text.find('\n'));
+  }
+  return "(no error)";
 }
 
 }  // namespace selfsim::testing

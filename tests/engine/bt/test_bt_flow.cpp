@@ -159,15 +159,11 @@ TEST_CASE("the flow nodes read from both forms, save back the same, and are plac
   REQUIRE(status == Status::kSuccess);
 
   const auto xml_error = [](const std::string& body) {
-    try {
+    return selfsim::testing::error_line([&] {
       load_tree_xml("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"t\">\n" + body +
                         "\n</BehaviorTree>\n</root>",
                     "t.xml", options());
-    } catch (const InputError& error) {
-      const std::string text = error.what();
-      return text.substr(0, text.find('\n'));  // FILE:LINE:COL: error: ...
-    }
-    return std::string("(no error)");
+    });
   };
   REQUIRE(xml_error("<IfThenElse><AlwaysSuccess/></IfThenElse>") ==
           "t.xml:3:1: error: <IfThenElse> needs 2 or 3 children (condition, then, else), has 1");

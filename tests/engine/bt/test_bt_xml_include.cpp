@@ -26,13 +26,7 @@ TreeReadOptions options() {
 
 // The first line of the error reading `path` (FILE:LINE:COL: error: ...), or "(no error)".
 std::string error_of(const std::string& path, const TreeReadOptions& read = options()) {
-  try {
-    load_tree(path, read);
-  } catch (const InputError& error) {
-    const std::string text = error.what();
-    return text.substr(0, text.find('\n'));
-  }
-  return "(no error)";
+  return selfsim::testing::error_line([&] { load_tree(path, read); });
 }
 
 // A SubTree is a node over its BehaviorTree's body (with its own blackboard): look through it.
