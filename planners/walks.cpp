@@ -11,13 +11,12 @@
 
 #include "dsl/names.hpp"
 #include "engine/model/bodies.hpp"
+#include "planners/collision_geometry.hpp"
 #include "planners/motion_cache.hpp"
 #include "planners/motion_search.hpp"
 
 namespace selfsim {
 namespace {
-
-using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
 
 constexpr double kLift = 0.05;  // the walker's body starts this far above the floor (rugs, sills)
 
@@ -26,20 +25,6 @@ std::string point_text(const Eigen::Vector2d& point) {
   char text[64];
   std::snprintf(text, sizeof text, "(%.2f, %.2f)", point.x(), point.y());
   return text;
-}
-
-Geometry geometry_of(const Shape& shape) {
-  switch (shape.kind) {
-    case ShapeKind::kBox:
-      return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
-    case ShapeKind::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
-    case ShapeKind::kSphere:
-      return std::make_shared<fcl::Sphered>(shape.radius);
-    case ShapeKind::kCapsule:
-      return std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
-  }
-  return nullptr;
 }
 
 // What one walker may touch in one world, and the walker's own upright cylinder.
@@ -98,10 +83,9 @@ class WalkWorld {
   };
 
   void add(const Shape& shape, const Pose& pose, int body, int agent) {
-    Geometry geometry = geometry_of(shape);
-    if (!geometry) return;
-    auto object =
-        std::make_unique<fcl::CollisionObjectd>(geometry, pose.linear(), pose.translation());
+    // The robot's checker's geometry, meshes included (walkers are not padded).
+    auto object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0), pose.linear(),
+                                                          pose.translation());
     object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(owners_.size())));
     object->computeAABB();
     owners_.push_back({body, agent});
@@ -112,10 +96,7 @@ class WalkWorld {
   static bool on_pair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
     auto* hit = static_cast<std::pair<const fcl::CollisionObjectd*, int>*>(data);
     fcl::CollisionObjectd* other = a == hit->first ? b : a;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(a, b, request, result);
-    if (!result.isCollision()) return false;
+    if (!objects_touch(a, b, 0)) return false;
     const int index = static_cast<int>(reinterpret_cast<std::intptr_t>(other->getUserData()));
     if (hit->second < 0 || index < hit->second) hit->second = index;
     return false;  // on to the next pair: the lowest index is reported, whatever the tree's order

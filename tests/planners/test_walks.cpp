@@ -6,6 +6,7 @@
 
 #include "engine/model/bodies.hpp"
 #include "engine/replay/replay.hpp"
+#include "fixtures.hpp"
 #include "planners/walks.hpp"
 
 using namespace selfsim;
@@ -61,6 +62,70 @@ TEST_CASE("a planned walk into a room keeps clear of every wall and goes in by i
   }
   CHECK(through_door);
   CHECK((plan.points.back() - goal).norm() < 1e-9);
+}
+
+TEST_CASE("a walk keeps clear of a robot's mesh links, not only of its primitive ones", "[mesh]") {
+  // The mesh manipulator (tests/data/robots/mesh_manipulator) at the origin, facing +x, holds its
+  // left arm straight ahead at 1.1 m: the upper arm (a cylinder) ends at x = 0.30, the forearm
+  // (a mesh only, 0.08 m thick) spans x = 0.30 to 0.58 and the hand (a box) starts there. A thin
+  // person (0.1 m with the walk's clearance) is to cross the arm along x = 0.44: the straight way
+  // meets the forearm and nothing else of the robot.
+  const std::string urdf = source("tests/data/robots/mesh_manipulator/urdf/");
+  RobotLoadOptions options;
+  options.packages.directories = {source("tests/data/robots")};
+  AgentModel robot;
+  robot.name = "robot";
+  robot.kind = AgentModel::Kind::kRobot;
+  robot.robot = RobotModel::load(urdf + "robot.urdf", urdf + "robot.sidecar.json", options);
+  AgentModel ann;
+  ann.name = "ann";
+  ann.body.torso_radius = 0.05;
+  Region room;
+  room.name = "room";
+  room.kind = "room";
+  room.shape = Shape::box(6, 6, 3);
+  room.pose.translation() = Vec3(0, 0, 1.5);
+  auto scene = std::make_shared<SceneModel>();
+  scene->agents = {robot, ann};
+  scene->regions = {room};
+  const std::vector<std::string> joints = robot.robot->moving_joint_names();
+  const auto pitch = std::find(joints.begin(), joints.end(), "left_shoulder_pitch");
+  REQUIRE(pitch != joints.end());
+  WorldState world;
+  world.agents.resize(2);
+  world.agents[0].joints = robot.robot->home();
+  world.agents[0].joints[pitch - joints.begin()] = M_PI / 2;
+  world.agents[0].held.assign(robot.robot->hands().size(), -1);
+  world.agents[1].held = {-1, -1};
+  const int forearm = robot.robot->find_link("left_forearm_link");
+  REQUIRE(robot.robot->links()[forearm].shapes.at(0).shape.kind == ShapeKind::kMesh);
+  // The robot's collision checker against the person standing at `p`: the first contact.
+  const auto contact_at = [&](const Eigen::Vector2d& p) {
+    world.agents[1].base = Pose2{p.x(), p.y(), M_PI / 2};
+    const CollisionWorld check(scene, world, 0);
+    return check.first_contact(world.agents[0].base, world.agents[0].joints);
+  };
+  const auto across = contact_at({0.44, 0.26});
+  REQUIRE(across.has_value());
+  REQUIRE(across->robot_part.part == forearm);
+  REQUIRE_FALSE(contact_at({0.44, -1.0}));
+  world.agents[1].base = Pose2{0.44, -1.0, M_PI / 2};
+  PlannedWalks walks;
+  const WalkPlan plan = walks.plan(*scene, world, 1, {Eigen::Vector2d(0.44, 1.5)});
+  REQUIRE(plan.found);
+  // Every centimetre of the way, the person's body is clear of every link of the robot.
+  std::string first_contact;
+  for (std::size_t i = 1; i < plan.points.size() && first_contact.empty(); ++i) {
+    const Eigen::Vector2d a = plan.points[i - 1], b = plan.points[i];
+    const int steps = std::max(1, static_cast<int>((b - a).norm() / 0.01));
+    for (int k = 0; k <= steps && first_contact.empty(); ++k) {
+      const Eigen::Vector2d p = a + (b - a) * (double(k) / steps);
+      if (const auto contact = contact_at(p))
+        first_contact = "at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ") " +
+                        contact->description;
+    }
+  }
+  CHECK(first_contact == "");
 }
 
 TEST_CASE("walking to a far room and back does not show a person the room beside its way") {
