@@ -24,6 +24,20 @@ Vec3 bounding_half_extents(const Shape& shape, double padding) {
   return Vec3::Zero();
 }
 
+double padded_bounding_radius(const Shape& shape, double padding) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return (shape.size / 2 + Vec3::Constant(padding)).norm();
+    case ShapeKind::kCylinder:
+      return std::hypot(shape.radius + padding, shape.length / 2 + padding);
+    case ShapeKind::kSphere:
+    case ShapeKind::kCapsule:  // its radius grown, its axis not
+    case ShapeKind::kMesh:     // what comes within the margin of its bounding box's ball
+      return bounding_radius(shape) + padding;
+  }
+  return 0;
+}
+
 bool boxes_apart(const Pose& a, const Vec3& half_a, const Pose& b, const Vec3& half_b,
                  double margin) {
   // Work in a's frame: r holds b's axes, t the offset of b's centre.

@@ -11,6 +11,12 @@ namespace selfsim {
 /// own, a cylinder's or capsule's axis along z, a sphere's centre).
 Vec3 bounding_half_extents(const Shape& shape, double padding);
 
+/// Radius of the smallest ball about the shape's origin that holds the shape grown by `padding`
+/// as a collision world grows it (make_geometry; a mesh by its margin). A box's or a cylinder's
+/// padded corners reach farther than bounding_radius + padding, a box's by up to
+/// (sqrt(3) - 1) x padding.
+double padded_bounding_radius(const Shape& shape, double padding);
+
 /// True only when the box of half extents `half_a` placed at `a` and the one of `half_b` at `b`
 /// are apart by more than `margin` along one of the 15 separating axes of two boxes (their
 /// faces' normals and the cross products of their edges). False means "maybe touching": the

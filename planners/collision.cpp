@@ -50,7 +50,8 @@ struct CollisionWorld::Impl {
     double margin = 0, self_margin = 0;
     Pose origin = Pose::Identity();  // link from shape
     ShapeOwner owner;
-    double radius = 0;  // bounding sphere radius (padded)
+    double radius = 0;  // bounding_radius + padding: the planner's metric (fixed_radius, lever)
+    double reach = 0;   // the padded shape's own bounding ball: what fix_joints' bound holds
     double ball = 0;    // radius of the ball around its bounding box, and a millimetre
     Pose in_base = Pose::Identity();  // base from shape, with the joints of fix_joints
     bool moving = true;               // moved by the arm of fix_base_for_arm
@@ -286,6 +287,7 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       r.origin = ls.origin;
       r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};
       r.radius = bounding_radius(ls.shape) + options.padding;
+      r.reach = padded_bounding_radius(ls.shape, options.padding);
       r.half = bounding_half_extents(ls.shape, options.padding);
       r.self_half = bounding_half_extents(ls.shape, options.self_padding);
       shapes.push_back(std::move(r));
@@ -317,6 +319,7 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       r.origin = hand.grasp;
       r.owner = ShapeOwner{ShapeOwner::Kind::kObject, object, 0};
       r.radius = bounding_radius(s.objects[object].shape) + options.padding;
+      r.reach = padded_bounding_radius(s.objects[object].shape, options.padding);
       r.half = bounding_half_extents(s.objects[object].shape, options.padding);
       r.self_half = bounding_half_extents(s.objects[object].shape, options.self_padding);
       shapes.push_back(std::move(r));
@@ -378,18 +381,20 @@ void CollisionWorld::fix_joints(const Eigen::VectorXd& q) {
   forward_kinematics(*m.robot, Pose2{}, q, m.link_world);
   m.placed_for_arm = false;
   m.fixed_radius = 0;
-  double z_low = 1e300, z_high = -1e300;
+  double reach = 0, z_low = 1e300, z_high = -1e300;
   for (auto& s : m.shapes) {
     s.in_base = m.link_world[s.link] * s.origin;
     s.moving = true;
     s.ball = s.half.norm() + 1e-3;
-    m.fixed_radius = std::max(m.fixed_radius, s.in_base.translation().head<2>().norm() + s.radius);
-    z_low = std::min(z_low, s.in_base.translation().z() - s.radius);
-    z_high = std::max(z_high, s.in_base.translation().z() + s.radius);
+    const double across = s.in_base.translation().head<2>().norm();
+    m.fixed_radius = std::max(m.fixed_radius, across + s.radius);
+    reach = std::max(reach, across + s.reach);
+    z_low = std::min(z_low, s.in_base.translation().z() - s.reach);
+    z_high = std::max(z_high, s.in_base.translation().z() + s.reach);
   }
-  // An upright box around the robot, whatever its heading: one broadphase query finds what it
-  // may touch.
-  const double side = 2 * m.fixed_radius;
+  // An upright box around the robot's padded shapes, whatever its heading: one broadphase
+  // query finds what it may touch.
+  const double side = 2 * reach;
   m.bound = std::make_unique<fcl::CollisionObjectd>(
       std::make_shared<fcl::Boxd>(side, side, std::max(z_high - z_low, 1e-6)));
   m.bound->setUserData(nullptr);  // FCL leaves it uninitialised
@@ -490,11 +495,5 @@ bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
 }
 
 double CollisionWorld::arm_lever() const { return impl_->lever; }
-
-bool shapes_overlap(const PlacedShape& a, const PlacedShape& b) {
-  const fcl::CollisionObjectd oa(make_geometry(a.shape, 0), a.pose);
-  const fcl::CollisionObjectd ob(make_geometry(b.shape, 0), b.pose);
-  return objects_touch(&oa, &ob, 0);
-}
 
 }  // namespace selfsim

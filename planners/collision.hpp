@@ -60,8 +60,9 @@ class CollisionWorld {
   void fix_joints(const Eigen::VectorXd& q);
   /// The robot with the joints given to fix_joints at base pose `base`: free of the world?
   bool is_valid_base(const Pose2& base) const;
-  /// Largest horizontal distance of any robot shape (and held object) from the base axis, with
-  /// the joints given to fix_joints (for the planner's distance metric).
+  /// Largest horizontal distance of any robot shape (and held object) from the base axis, each
+  /// as its bounding_radius + padding, with the joints given to fix_joints (for the planner's
+  /// distance metric; is_valid_base's broadphase bound holds the padded shapes' true reach).
   double fixed_radius() const;
 
   /// Fast path for arm motions: only shapes moved by `hand`'s arm joints are checked, the base

@@ -1,4 +1,5 @@
-// FCL shapes for selfsim's primitives and meshes; meshes' BVH models shared between worlds.
+// FCL shapes for selfsim's primitives and meshes; meshes' BVH models shared between worlds;
+// the exact test of two placed FCL objects, and of two placed shapes (collision.hpp).
 #include "planners/collision_geometry.hpp"
 
 #include <fcl/fcl.h>
@@ -7,6 +8,7 @@
 #include <mutex>
 
 #include "engine/model/mesh.hpp"
+#include "planners/collision.hpp"  // shapes_overlap
 
 namespace selfsim {
 
@@ -72,6 +74,12 @@ bool objects_touch(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* 
   fcl::DistanceRequestd distance_request;
   fcl::DistanceResultd distance_result;
   return fcl::distance(a, b, distance_request, distance_result) < margin;
+}
+
+bool shapes_overlap(const PlacedShape& a, const PlacedShape& b) {
+  const fcl::CollisionObjectd oa(make_geometry(a.shape, 0), a.pose);
+  const fcl::CollisionObjectd ob(make_geometry(b.shape, 0), b.pose);
+  return objects_touch(&oa, &ob, 0);
 }
 
 }  // namespace selfsim

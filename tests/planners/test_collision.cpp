@@ -15,6 +15,21 @@ Eigen::VectorXd arm(double shoulder, double elbow) {
   return q;
 }
 
+// The base fast path against the full check with the arm at home, at the bases (1, y, yaw) for
+// y from `from` to `to` by 5 mm: each must agree. How many of those bases are invalid.
+int invalid_bases_agreeing(CollisionWorld& world, double yaw, double from, double to) {
+  world.fix_joints(arm(0, 0));
+  int invalid = 0;
+  for (double y = from; y <= to; y += 0.005) {
+    INFO("y " << y);
+    const Pose2 base{1, y, yaw};
+    const bool valid = world.is_valid(base, arm(0, 0));
+    CHECK(world.is_valid_base(base) == valid);
+    invalid += valid ? 0 : 1;
+  }
+  return invalid;
+}
+
 }  // namespace
 
 TEST_CASE("a robot in open floor space touches nothing", "[collision]") {
@@ -132,14 +147,48 @@ TEST_CASE("the base fast path sees what a padded corner touches", "[collision]")
   CollisionOptions padded;
   padded.padding = 0.3;
   CollisionWorld world(t.model, t.world, 0, padded);
-  world.fix_joints(arm(0, 0));
-  int invalid = 0;
-  for (double y = -2.3; y <= -2.0; y += 0.005) {
-    INFO("y " << y);
-    const Pose2 base{1, y, M_PI / 4};
-    const bool valid = world.is_valid(base, arm(0, 0));
-    CHECK(world.is_valid_base(base) == valid);
-    invalid += valid ? 0 : 1;
+  CHECK(invalid_bases_agreeing(world, M_PI / 4, -2.3, -2.0) > 0);
+}
+
+TEST_CASE("the base fast path's bound reaches a padded box's corners, across and up",
+          "[collision]") {
+  // The fast path asks the broadphase once, with a box round the robot's reach; a box grown by
+  // the padding reaches up to (sqrt(3) - 1) x padding farther than its ball grown by it. Here
+  // such a corner is the robot's farthest point, and it alone reaches what it touches.
+  CollisionOptions padded;
+  padded.padding = 0.3;
+  SECTION("across: a flat base 2 m square, turned 45 degrees towards the south wall") {
+    // Its padded corner reaches sqrt(2) x 1.3 = 1.84 m from the base's axis, the padded ball
+    // 1.42 + 0.3 = 1.72 m; the wall's face is at y = -2.9.
+    auto robot = test::make_arm_robot();
+    robot->links_[0].shapes[0].shape = Shape::box(2, 2, 0.1);
+    test::TestScene t = test::make_room();
+    t.model->agents[0].robot = robot;
+    CollisionWorld world(t.model, t.world, 0, padded);
+    CHECK(invalid_bases_agreeing(world, M_PI / 4, -1.3, -0.95) > 0);
   }
-  CHECK(invalid > 0);
+  SECTION("up: a 0.3 m cube standing on its corner at 1.3 m, under ceilings of any height") {
+    // Its padded corner reaches sqrt(3) x 0.45 = 0.78 m above its centre, the padded ball
+    // 0.26 + 0.3 = 0.56 m.
+    auto robot = test::make_arm_robot();
+    Pose on_corner = Pose::Identity();
+    on_corner.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Vec3(1, 1, 1), Vec3::UnitZ()).toRotationMatrix();
+    on_corner.translation() = Vec3(0, 0, 1.3);
+    robot->links_[1].shapes[0] = LinkShape{Shape::box(0.3, 0.3, 0.3), on_corner};
+    int invalid = 0;
+    for (double underside = 1.8; underside <= 2.2; underside += 0.01) {
+      INFO("ceiling's underside at " << underside);
+      test::TestScene t = test::make_room();
+      t.model->agents[0].robot = robot;
+      t.add_body("ceiling", Shape::box(8, 6, 0.2), Vec3(2, 0, underside + 0.1));
+      CollisionWorld world(t.model, t.world, 0, padded);
+      world.fix_joints(arm(0, 0));
+      const Pose2 base{1, 0, 0};
+      const bool valid = world.is_valid(base, arm(0, 0));
+      CHECK(world.is_valid_base(base) == valid);
+      invalid += valid ? 0 : 1;
+    }
+    CHECK(invalid > 0);
+  }
 }
