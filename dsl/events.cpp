@@ -49,7 +49,10 @@ bool word_char(char c) {
 class LineReader {
  public:
   LineReader(std::string file, int line, std::string text, int first_column)
-      : file_(std::move(file)), line_(line), text_(std::move(text)) {
+      : LineReader(
+            std::make_shared<const ScriptLine>(ScriptLine{std::move(file), line, std::move(text)}),
+            first_column) {}
+  LineReader(std::shared_ptr<const ScriptLine> line, int first_column) : line_(std::move(line)) {
     cut(first_column);
   }
 
@@ -59,10 +62,10 @@ class LineReader {
   bool peek_word(const char* word) const {
     return peek().kind == Piece::Kind::kWord && peek().text == word;
   }
-  const std::string& text() const { return text_; }
+  const std::string& text() const { return line_->text; }
 
   [[noreturn]] void fail(int column, const std::string& message) const {
-    throw InputError({{file_, line_, column, ""}, message, text_});
+    throw InputError({place(column), message, line_->text});
   }
 
   static std::string describe(const Piece& piece) {
@@ -90,7 +93,7 @@ class LineReader {
       fail(piece.column, "expected " + what + where + ", found " + describe(piece));
     }
     Piece taken = take();
-    return NameRef{taken.text, SourcePlace{file_, line_, taken.column, ""}, text_};
+    return NameRef{taken.text, taken.column, line_};
   }
 
   /// The keyword `word`, or an error saying it was expected after `after`.
@@ -109,21 +112,23 @@ class LineReader {
 
   /// The text from `column` to the end of the line's meaningful part, trimmed.
   std::string rest_from(int column) const {
-    std::string rest = text_.substr(static_cast<std::size_t>(column - 1), end_column_ - column);
+    std::string rest =
+        line_->text.substr(static_cast<std::size_t>(column - 1), end_column_ - column);
     while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t')) rest.pop_back();
     return rest;
   }
 
-  SourcePlace place(int column) const { return SourcePlace{file_, line_, column, ""}; }
+  SourcePlace place(int column) const { return SourcePlace{line_->file, line_->line, column, ""}; }
 
   /// A reader of the rest of the line, from the next piece on.
-  LineReader from_here() const { return LineReader(file_, line_, text_, peek().column); }
+  LineReader from_here() const { return LineReader(line_, peek().column); }
 
  private:
   void cut(int first_column) {
+    const std::string& text = line_->text;
     std::size_t i = static_cast<std::size_t>(first_column - 1);
-    while (i < text_.size()) {
-      const char c = text_[i];
+    while (i < text.size()) {
+      const char c = text[i];
       if (c == '#') break;
       if (c == ' ' || c == '\t' || c == '\r') {
         ++i;
@@ -140,23 +145,21 @@ class LineReader {
         // Any other character (a whole UTF-8 sequence): the event grammar rejects it where it
         // stands, while a clause question hands it on to the goal language's parser.
         std::size_t end = i + 1;
-        while (end < text_.size() && (static_cast<unsigned char>(text_[end]) & 0xC0) == 0x80) ++end;
-        pieces_.push_back({Piece::Kind::kSymbol, text_.substr(i, end - i), column});
+        while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) ++end;
+        pieces_.push_back({Piece::Kind::kSymbol, text.substr(i, end - i), column});
         i = end;
         continue;
       }
       std::size_t end = i;
-      while (end < text_.size() && word_char(text_[end])) ++end;
-      pieces_.push_back({Piece::Kind::kWord, text_.substr(i, end - i), column});
+      while (end < text.size() && word_char(text[end])) ++end;
+      pieces_.push_back({Piece::Kind::kWord, text.substr(i, end - i), column});
       i = end;
     }
     end_column_ = static_cast<int>(i) + 1;
     pieces_.push_back({Piece::Kind::kEnd, "", end_column_});
   }
 
-  std::string file_;
-  int line_;
-  std::string text_;
+  std::shared_ptr<const ScriptLine> line_;  // shared with the names read from it
   std::vector<Piece> pieces_;
   std::size_t next_ = 0;
   int end_column_ = 1;
@@ -354,6 +357,20 @@ Question parse_question_at(LineReader& reader) {
 }
 
 }  // namespace
+
+NameRef::NameRef(std::string name, const SourcePlace& place, std::string source_line)
+    : NameRef(std::move(name), place.column,
+              std::make_shared<const ScriptLine>(
+                  ScriptLine{place.file, place.line, std::move(source_line)})) {}
+
+SourcePlace NameRef::place() const {
+  return line ? SourcePlace{line->file, line->line, column, ""} : SourcePlace{"", 0, column, ""};
+}
+
+const std::string& NameRef::source_line() const {
+  static const std::string kNone;
+  return line ? line->text : kNone;
+}
 
 Question parse_question(const std::string& text, const SourcePlace& start,
                         const std::string& source_line) {

@@ -1,6 +1,7 @@
 // Event scripts for the observer mode: scripted happenings and the questions asked about them.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,11 +11,29 @@
 
 namespace selfsim {
 
+/// A line of a script: its file, number and text, held once for every name read from it.
+struct ScriptLine {
+  std::string file;
+  int line = 0;
+  std::string text;
+};
+
 /// A name as written in a script, with its place (names are resolved against a scene later).
 struct NameRef {
   std::string name;
-  SourcePlace place;
-  std::string source_line;  ///< the whole line, for carets in later diagnostics
+  int column = 0;                          ///< in its line (0: unplaced)
+  std::shared_ptr<const ScriptLine> line;  ///< the line it is on (null: unplaced)
+
+  NameRef() = default;
+  NameRef(std::string name, int column, std::shared_ptr<const ScriptLine> line)
+      : name(std::move(name)), column(column), line(std::move(line)) {}
+  /// A name at `place` (its file, line and column) on the line `source_line`.
+  NameRef(std::string name, const SourcePlace& place, std::string source_line);
+
+  /// Where the name is (file, line and column; zeros and empty when unplaced).
+  SourcePlace place() const;
+  /// The whole line, for carets in later diagnostics ("" when unplaced).
+  const std::string& source_line() const;
 };
 
 /// One scripted happening.

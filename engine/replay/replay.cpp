@@ -17,7 +17,7 @@ constexpr double kReachDistance = 0.45;    // how close an agent walks to what i
 constexpr double kMaxEventSeconds = 3600;  // no event of a script takes an hour
 
 [[noreturn]] void fail_at(const NameRef& ref, const std::string& message) {
-  throw InputError({ref.place, message, ref.source_line});
+  throw InputError({ref.place(), message, ref.source_line()});
 }
 
 std::vector<std::string> names_of(const SceneModel& scene, bool objects, bool agents,

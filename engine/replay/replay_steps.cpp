@@ -18,7 +18,7 @@ constexpr int kMostReplans = 100;          // walks toward something that keeps 
 constexpr double kGiveWaySeconds = 1.0;    // how long a walker waits for another to pass
 
 [[noreturn]] void fail_at(const NameRef& ref, const std::string& message) {
-  throw InputError({ref.place, message, ref.source_line});
+  throw InputError({ref.place(), message, ref.source_line()});
 }
 
 // Where someone stands to reach what is at `at`: round it, the side facing `from` first, then
@@ -55,7 +55,7 @@ void Observer::start(const Event& event) {
   const SceneModel& scene = *scene_;
   Task task;
   task.place = event.place;
-  task.source_line = event.actor.source_line;
+  task.source_line = event.actor.source_line();
   task.text = event.text;
   task.kind = event.kind;
   using K = Step::Kind;

@@ -32,7 +32,7 @@ TEST_CASE("each event form is read with its names and places") {
   CHECK(script.events[0].kind == Event::Kind::kEnters);
   CHECK(script.events[0].actor.name == "sally");
   CHECK(script.events[0].region.name == "kitchen");
-  CHECK(script.events[0].region.place.column == 14);
+  CHECK(script.events[0].region.place().column == 14);
   CHECK(script.events[1].kind == Event::Kind::kExits);
   CHECK(script.events[2].kind == Event::Kind::kIsIn);
   CHECK(script.events[2].actor.name == "marble");
@@ -47,6 +47,15 @@ TEST_CASE("each event form is read with its names and places") {
   CHECK(script.events[5].place.line == 6);
   CHECK(script.events[5].place.file == "s.events");
   CHECK(script.items.size() == 6);
+  // A name's place and line, for later messages: the line is held once for all its names.
+  const Event& moves = script.events[3];
+  const SourcePlace to_box = moves.region.place();
+  CHECK((to_box.file == "s.events" && to_box.line == 4 && to_box.column == 22));
+  CHECK(moves.region.source_line() == "anne moves marble to box");
+  CHECK(moves.actor.line == moves.object.line);
+  CHECK(moves.actor.line == moves.region.line);
+  CHECK(script.events[1].to.place().line == 0);  // no `to PLACE`: unplaced
+  CHECK(script.events[1].to.source_line() == "");
 }
 
 TEST_CASE("comments, blank lines and times are read, and untimed events have no time") {
@@ -102,7 +111,7 @@ TEST_CASE("a question from the command line is placed in its own text") {
   const Question question =
       parse_question("where does sally think marble is", SourcePlace{"--ask", 1, 1, ""});
   CHECK(question.path.size() == 1);
-  CHECK(question.object.place.column == 24);
+  CHECK(question.object.place().column == 24);
   try {
     parse_question("where dose sally think marble is", SourcePlace{"--ask", 1, 1, ""});
     FAIL("no error");
@@ -246,7 +255,7 @@ TEST_CASE("one reader for every text format: NUL, control characters, lone CR an
   const EventScript script = parse_event_script("\xEF\xBB\xBFsally enters kitchen\r\n", "t.events");
   REQUIRE(script.events.size() == 1);
   CHECK(script.events[0].actor.name == "sally");
-  CHECK(script.events[0].actor.place.column == 1);
+  CHECK(script.events[0].actor.place().column == 1);
   CHECK(error_of("\xEF\xBB\xBFsally enters 5\n").find("t.events:1:14: error:") == 0);
 }
 

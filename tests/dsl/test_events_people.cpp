@@ -27,12 +27,12 @@ TEST_CASE("doors, exits to a place and goes to are read with their names") {
   REQUIRE(script.events.size() == 5);
   CHECK(script.events[0].kind == Event::Kind::kOpens);
   CHECK(script.events[0].door.name == "kitchen_door");
-  CHECK(script.events[0].door.place.column == 12);
+  CHECK(script.events[0].door.place().column == 12);
   CHECK(script.events[1].kind == Event::Kind::kCloses);
   CHECK(script.events[2].kind == Event::Kind::kExits);
   CHECK(script.events[2].region.name == "attic");
   CHECK(script.events[2].to.name == "outside");
-  CHECK(script.events[2].to.place.column == 20);
+  CHECK(script.events[2].to.place().column == 20);
   CHECK(script.events[3].to.name.empty());
   CHECK(script.events[4].kind == Event::Kind::kGoesTo);
   CHECK(script.events[4].region.name == "garden");
