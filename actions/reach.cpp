@@ -54,6 +54,39 @@ double solve(const RobotModel& robot, const std::vector<int>& indices, Eigen::Ve
 
 std::string metres(double value) { return fixed(value, 3) + " m"; }
 
+// How far the grasp frame of `hand` can be from its arm's first joint, whatever the arm's values:
+// the lengths of the chain's offsets from that joint to the grasp frame, summed (a bound, since
+// rotations keep lengths). The first joint's position is fixed while only the arm moves. Nothing
+// when no such bound holds: the first joint is not revolute, an arm joint lies off the chain, or
+// a prismatic joint is on it.
+struct ArmReach {
+  int first_joint = -1;  // the arm's first joint, about which it turns
+  double length = 0;     // m, the most the grasp frame can be from that joint's centre
+};
+
+std::optional<ArmReach> arm_reach(const RobotModel& robot, const RobotHand& hand) {
+  if (hand.arm_q_indices.empty()) return std::nullopt;
+  ArmReach reach;
+  reach.length = hand.grasp.translation().norm();
+  std::size_t arm_joints_on_chain = 0;
+  for (int link = hand.link; reach.first_joint < 0;) {
+    const int j = robot.links()[link].parent_joint;
+    if (j < 0) return std::nullopt;  // the root: the first arm joint is not on the chain
+    const RobotJoint& joint = robot.joints()[j];
+    if (joint.type == RobotJoint::Type::kPrismatic) return std::nullopt;
+    if (std::find(hand.arm_q_indices.begin(), hand.arm_q_indices.end(), joint.q_index) !=
+        hand.arm_q_indices.end())
+      ++arm_joints_on_chain;
+    if (joint.q_index == hand.arm_q_indices.front())
+      reach.first_joint = j;
+    else
+      reach.length += joint.origin.translation().norm();
+    link = joint.parent_link;
+  }
+  if (arm_joints_on_chain != hand.arm_q_indices.size()) return std::nullopt;
+  return reach;
+}
+
 // Tries each seed of the arm in turn; the first converged, collision-free solution wins.
 Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
                                          const ReachOptions& options, const Vec3& target,
@@ -61,7 +94,21 @@ Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
   const RobotModel& robot = *query.scene->agents[query.agent].robot;
   const RobotHand& robot_hand = robot.hands()[hand];
   const AgentState& state = query.world->agents[query.agent];
+  const std::string hand_text = "the " + robot_hand.name + " hand";
   std::vector<Pose> links;
+  // A target farther from the arm's first joint than the arm reaches, by more than the
+  // tolerance, is missed from every seed: fail at once rather than iterate from each.
+  if (const std::optional<ArmReach> reach = arm_reach(robot, robot_hand)) {
+    forward_kinematics(robot, state.base, state.joints, links);
+    const RobotJoint& first = robot.joints()[reach->first_joint];
+    const Vec3 pivot = (links[first.parent_link] * first.origin).translation();
+    const double distance = (target - pivot).norm();
+    if (distance > reach->length + options.tolerance + 1e-9) {
+      return Unexpected{hand_text + " cannot " + verb + ": it is " + metres(distance) +
+                        " from the arm's first joint, which the hand can be " +
+                        metres(reach->length) + " from at most"};
+    }
+  }
   const auto error = [&](const Eigen::VectorXd& q) -> Eigen::Vector3d {
     forward_kinematics(robot, state.base, q, links);
     return (links[robot_hand.link] * robot_hand.grasp).translation() - target;
@@ -94,7 +141,6 @@ Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
     for (int index : robot_hand.arm_q_indices) values.push_back(q[index]);
     return values;
   }
-  const std::string hand_text = "the " + robot_hand.name + " hand";
   if (!contact.empty()) {
     return Unexpected{"every arm configuration with which " + hand_text + " can " + verb +
                       " collides (" + contact + ")"};
