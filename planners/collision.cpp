@@ -33,7 +33,8 @@ struct CollisionWorld::Impl {
     ShapeOwner owner;
     Vec3 half = Vec3::Zero();  // of its bounding box (box_overlap.hpp)
     Pose pose = Pose::Identity();
-    Aabb box;  // around that bounding box
+    Aabb box;      // around that bounding box
+    Aabb fcl_box;  // FCL's box of the object, as its broadphase holds it
   };
   // A shape that moves with a robot link: a link's primitive or a held object.
   struct RobotShape {
@@ -151,8 +152,8 @@ struct CollisionWorld::Impl {
     return objects_touch(a, b, margin);
   }
 
-  std::unique_ptr<fcl::CollisionObjectd> bound;  // around the robot with fixed joints
-  double bound_z = 0;
+  Vec3 bound_half = Vec3::Zero();  // of an upright box around the robot (fix_joints); its centre's
+  double bound_z = 0;              // height
   mutable std::vector<int> candidates;
 
   // Collects the world entries whose boxes overlap the query's box; no narrow phase.
@@ -234,6 +235,7 @@ void CollisionWorld::Impl::build(const WorldState& state) {
     entry.object->setUserData(
         reinterpret_cast<void*>(static_cast<std::intptr_t>(world.size()) + 1));
     entry.object->computeAABB();
+    entry.fcl_box = Aabb{entry.object->getAABB().min_, entry.object->getAABB().max_};
     entry.owner = owner;
     entry.half = bounding_half_extents(shape, 0);
     entry.pose = pose;
@@ -387,25 +389,23 @@ void CollisionWorld::fix_joints(const Eigen::VectorXd& q) {
     z_low = std::min(z_low, s.in_base.translation().z() - s.radius);
     z_high = std::max(z_high, s.in_base.translation().z() + s.radius);
   }
-  // An upright box around the robot, whatever its heading: one broadphase query finds what it
-  // may touch.
+  // An upright box around the robot, whatever its heading: all it may touch overlaps it.
   const double side = 2 * m.fixed_radius;
-  m.bound = std::make_unique<fcl::CollisionObjectd>(
-      std::make_shared<fcl::Boxd>(side, side, std::max(z_high - z_low, 1e-6)));
-  m.bound->setUserData(nullptr);  // FCL leaves it uninitialised
+  m.bound_half = Vec3(0.5 * side, 0.5 * side, 0.5 * std::max(z_high - z_low, 1e-6));
   m.bound_z = (z_low + z_high) / 2;
 }
 
 bool CollisionWorld::is_valid_base(const Pose2& base) const {
   Impl& m = *impl_;
-  assert(m.bound && "fix_joints first");
-  Pose at = Pose::Identity();
-  at.translation() = Vec3(base.x, base.y, m.bound_z);
-  m.bound->setTransform(at);
-  m.bound->computeAABB();
+  assert(m.bound_half.z() > 0 && "fix_joints first");
   m.placed_for_arm = false;
+  // The entries FCL's broadphase finds (its boxes overlap the bound's, which FCL makes the centre
+  // plus and minus the half extents), by a scan of the world's few dozen: cheaper than its tree.
+  const Vec3 centre(base.x, base.y, m.bound_z);
+  const Aabb bound{centre - m.bound_half, centre + m.bound_half};
   m.candidates.clear();
-  m.manager.collide(m.bound.get(), &m.candidates, &Impl::candidate_callback);
+  for (std::size_t c = 0; c < m.world.size(); ++c)
+    if (overlaps(bound, m.world[c].fcl_box)) m.candidates.push_back(static_cast<int>(c));
   if (m.candidates.empty()) return true;
   // Each shape's ball first (its centre is cheap), placed only when a candidate is near.
   const Pose lift = to_pose(base);

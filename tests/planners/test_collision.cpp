@@ -1,6 +1,7 @@
 // The FCL collision world: the world, the robot's own links, held objects, ignored owners.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "fixtures.hpp"
 #include "planners/collision.hpp"
@@ -122,6 +123,33 @@ TEST_CASE("the base and arm fast paths agree with the full check", "[collision]"
     CHECK(world.is_valid_base(Pose2{x, -2.5, 0.3}) ==
           world.is_valid(Pose2{x, -2.5, 0.3}, arm(0, 0)));
   }
+}
+
+TEST_CASE("the base fast path agrees with the full check at random poses among turned bodies",
+          "[collision]") {
+  // Turned bodies have FCL boxes larger than their own (around their bounding spheres): the fast
+  // path's scan of the world must find what FCL's broadphase found.
+  test::TestScene t = test::make_room();
+  const int crate = t.add_body("crate", Shape::box(0.6, 0.3, 0.8), Vec3(1.0, 0.5, 0.4));
+  t.model->bodies[crate].pose.linear() = Eigen::AngleAxisd(0.7, Vec3::UnitZ()).toRotationMatrix() *
+                                         Eigen::AngleAxisd(0.3, Vec3::UnitX()).toRotationMatrix();
+  t.add_body("pole", Shape::cylinder(0.05, 1.2), Vec3(2.5, -1.0, 0.6));
+  t.add_body("ball", Shape::sphere(0.2), Vec3(3.5, 1.0, 0.9));
+  CollisionOptions padded;
+  padded.padding = 0.02;
+  CollisionWorld world(t.model, t.world, 0, padded);
+  world.fix_joints(arm(0.4, -0.6));
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> x(-1.5, 5.5), y(-2.5, 2.5), yaw(-M_PI, M_PI);
+  int invalid = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Pose2 base{x(random), y(random), yaw(random)};
+    INFO("base " << base.x << " " << base.y << " " << base.yaw);
+    const bool valid = world.is_valid(base, arm(0.4, -0.6));
+    CHECK(world.is_valid_base(base) == valid);
+    invalid += valid ? 0 : 1;
+  }
+  CHECK(invalid > 100);
 }
 
 TEST_CASE("the base fast path sees what a padded corner touches", "[collision]") {
