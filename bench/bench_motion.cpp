@@ -186,6 +186,17 @@ int main(int argc, char** argv) {
       return w;
     };
   };
+  // The arm's motions start mid-way between repository and goal area, clear of the objects on
+  // the table: at the robot's start, the left hand's `front` posture reaches into the football
+  // lying in the repository, so that motion could not start.
+  auto posed_clear = [&](int hand, const std::string& posture) {
+    return [&, hand, posture] {
+      WorldState w = scene.initial;
+      set_posture(robot, hand, posture, w.agents[robot_agent].joints);
+      w.agents[robot_agent].base = Pose2{0, 0.9, -M_PI / 2};
+      return w;
+    };
+  };
   auto holding = [&](int hand, const std::string& posture) {
     return [&, hand, posture] {
       WorldState w = scene.initial;
@@ -210,10 +221,10 @@ int main(int argc, char** argv) {
     };
   };
   const std::vector<Case> cases = {
-      {"arm right home -> behind", posed(right, "home"), arm_to(right, "behind"), 5},
-      {"arm right front -> side", posed(right, "front"), arm_to(right, "side"), 5},
-      {"arm left home -> behind", posed(left, "home"), arm_to(left, "behind"), 5},
-      {"arm left front -> side", posed(left, "front"), arm_to(left, "side"), 5},
+      {"arm right home -> behind", posed_clear(right, "home"), arm_to(right, "behind"), 5},
+      {"arm right front -> side", posed_clear(right, "front"), arm_to(right, "side"), 5},
+      {"arm left home -> behind", posed_clear(left, "home"), arm_to(left, "behind"), 5},
+      {"arm left front -> side", posed_clear(left, "front"), arm_to(left, "side"), 5},
       {"arm right front -> behind, cylinder held, mid-path", holding(right, "front"),
        arm_to(right, "behind"), 5},
       {"base repository -> goal area", posed(right, "home"), base_to(Pose2{0.95, 0.9, -M_PI / 2}),
