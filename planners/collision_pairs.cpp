@@ -20,6 +20,36 @@ std::vector<std::pair<int, int>> self_collision_pairs(const RobotModel& robot,
     adjacent[j.parent_link].push_back(j.child_link);
     adjacent[j.child_link].push_back(j.parent_link);
   }
+  // The links joined to `link`, directly or through links without shapes, and `link` itself.
+  const auto joined = [&](int link) {
+    std::vector<int> reached = {link};
+    for (std::size_t next = 0; next < reached.size(); ++next) {
+      if (next > 0 && !robot.links()[reached[next]].shapes.empty()) continue;
+      for (int other : adjacent[reached[next]]) {
+        if (std::find(reached.begin(), reached.end(), other) == reached.end())
+          reached.push_back(other);
+      }
+    }
+    return reached;
+  };
+  // What a held object may touch: the links that carry it (its hand link and, for a hand on a
+  // frame without shapes such as `tool0`, the links with shapes it is fixed to through such
+  // frames) and the links joined to those, as a hand link's own neighbours are (found once per
+  // hand link).
+  std::vector<std::vector<int>> touchable(robot.links().size());
+  const auto touchable_from = [&](int hand_link) -> const std::vector<int>& {
+    std::vector<int>& may_touch = touchable[hand_link];
+    if (!may_touch.empty()) return may_touch;
+    const bool bare = robot.links()[hand_link].shapes.empty();
+    for (int carrier : joined(hand_link)) {
+      if (carrier != hand_link && (!bare || robot.links()[carrier].shapes.empty())) continue;
+      for (int link : joined(carrier)) {
+        if (std::find(may_touch.begin(), may_touch.end(), link) == may_touch.end())
+          may_touch.push_back(link);
+      }
+    }
+    return may_touch;
+  };
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     for (std::size_t k = i + 1; k < shapes.size(); ++k) {
@@ -31,13 +61,10 @@ std::vector<std::pair<int, int>> self_collision_pairs(const RobotModel& robot,
         if (a.link == b.link || allowed.count({std::min(a.link, b.link), std::max(a.link, b.link)}))
           continue;
       } else if (a_held != b_held) {
-        // A held object may touch its own hand link and the links next to it.
         const int hand_link = a_held ? a.held_by_link : b.held_by_link;
         const int other_link = a_held ? b.link : a.link;
-        const auto& next = adjacent[hand_link];
-        if (other_link == hand_link ||
-            std::find(next.begin(), next.end(), other_link) != next.end())
-          continue;
+        const std::vector<int>& may_touch = touchable_from(hand_link);
+        if (std::find(may_touch.begin(), may_touch.end(), other_link) != may_touch.end()) continue;
       }
       pairs.emplace_back(static_cast<int>(i), static_cast<int>(k));
     }

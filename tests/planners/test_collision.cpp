@@ -85,6 +85,46 @@ TEST_CASE("a held object collides with the world but not with its own hand", "[c
   CHECK(CollisionWorld(t.model, t.world, 0, bare).is_valid(Pose2{0, 0, 0}, arm(0, 0)));
 }
 
+TEST_CASE("a hand on a frame without shapes holds against the link that carries it",
+          "[collision]") {
+  // As URDFs from ROS write an arm's end: the hand is `tool0`, a frame without shapes fixed to
+  // `flange`, itself without shapes, fixed to the hand sphere. A stick held 0.1 m beyond tool0
+  // overlaps the sphere, which carries it, and the forearm joined to the sphere: allowed, as for
+  // a hand link with shapes of its own.
+  test::TestScene t = test::make_room();
+  const std::shared_ptr<RobotModel> tool_robot = test::make_arm_robot();
+  RobotModel& robot = *tool_robot;
+  const auto frame = [&](const std::string& name, int parent) {
+    RobotLink link;
+    link.name = name;
+    link.parent_joint = static_cast<int>(robot.joints_.size());
+    robot.links_.push_back(link);
+    RobotJoint joint;
+    joint.name = name + "_fixed";
+    joint.type = RobotJoint::Type::kFixed;
+    joint.parent_link = parent;
+    joint.child_link = static_cast<int>(robot.links_.size()) - 1;
+    joint.origin = Pose::Identity();
+    robot.joints_.push_back(joint);
+    return joint.child_link;
+  };
+  const int flange = frame("flange", 4);
+  robot.hands_[0].link = frame("tool0", flange);
+  t.model->agents[0].robot = tool_robot;
+  const int stick = t.add_object("stick", Shape::box(0.3, 0.04, 0.04), Vec3(0, 0, 0));
+  t.hold(stick);
+  std::vector<PlacedShape> shapes;
+  append_agent_shapes(*t.model, t.world, 0, shapes);
+  PlacedShape stick_shape{t.model->objects[stick].shape, t.world.objects[stick].pose, {}};
+  REQUIRE(shapes_overlap(stick_shape, shapes[4]));  // the hand sphere
+  REQUIRE(shapes_overlap(stick_shape, shapes[3]));  // the forearm
+  CollisionWorld world(t.model, t.world, 0);
+  const auto contact = world.first_contact(Pose2{0, 0, 0}, arm(0, 0));
+  CHECK_FALSE(contact.has_value());
+  // It still may not touch the torso, two shaped links away.
+  CHECK_FALSE(world.is_valid(Pose2{0, 0, 0}, arm(0.8, 2.6)));
+}
+
 TEST_CASE("an ignored owner is left out of the world", "[collision]") {
   test::TestScene t = test::make_room();
   const int cup = t.add_object("cup", Shape::cylinder(0.04, 0.1), Vec3(0.72, -0.17, 1.0));
