@@ -75,6 +75,7 @@ Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
   }
   CollisionOptions collision;
   collision.padding = options.padding;
+  collision.self_padding = options.padding;
   collision.ignored = options.ignored;
   CollisionWorld world(query.scene, *query.world, query.agent, collision);
   double closest = 1e300;

@@ -12,8 +12,11 @@ namespace selfsim::actions {
 
 /// What a reach query may touch and how close it must get.
 struct ReachOptions {
-  double tolerance = 0.01;          ///< m: how far the grasp frame may end from the target
-  double padding = 0.005;           ///< m: robot shapes grown by this for the collision check
+  double tolerance = 0.01;  ///< m: how far the grasp frame may end from the target
+  /// m: robot shapes grown by this for the collision check, against the world and against the
+  /// robot's own links, as the motion planner checks an arm's goal (MotionSettings::padding for
+  /// both), so that no configuration it accepts is then refused as the motion's goal
+  double padding = 0.005;
   std::vector<ShapeOwner> ignored;  ///< left out of the collision check (the object to grab)
 };
 

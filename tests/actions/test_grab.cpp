@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include "actions/grab.hpp"
+#include "actions/reach.hpp"
 #include "game.hpp"
+#include "planners/collision.hpp"
 
 using namespace selfsim;
 using test::Game;
@@ -110,4 +112,52 @@ TEST_CASE("an object held by another agent cannot be grabbed") {
   apply_expectation(Expectation::held(game.object("cylinder"), game.human, 0), game.world);
   CHECK(actions::grab_problem(game.query(), game.object("cylinder"), 0) ==
         "cylinder is held by human");
+}
+
+TEST_CASE("every arm the reach solver accepts is a goal the arm planner accepts") {
+  // The solver and the planner check one collision world: the same padding against the world
+  // and against the robot's own links. (The solver once grew the robot's shapes against the
+  // world only, so from (-1.2, 0.85) it took an arm whose forearm came within the padding of the
+  // torso, and grab failed with `goal_invalid` rather than trying its next seed.)
+  Game game;
+  const MotionSettings settings = game.planner->settings();
+  int accepted = 0;
+  for (int ix = -2; ix <= 2; ++ix) {
+    for (int iy = -4; iy <= 2; ++iy) {
+      const Pose2 base{-1.2 + 0.05 * ix, 0.9 + 0.025 * iy, -M_PI / 2};
+      game.world.agents[game.robot].base = base;
+      for (const char* id : {"cylinder", "football"}) {
+        for (int hand = 0; hand < 2; ++hand) {
+          const int object = game.object(id);
+          actions::ReachOptions options;
+          options.padding = settings.padding;
+          options.ignored = {ShapeOwner{ShapeOwner::Kind::kObject, object, 0}};
+          const Vec3 target = game.world.objects[object].pose.translation() +
+                              Vec3(0, 0, actions::grasp_lift(game.scene->objects[object].shape));
+          const Expected<std::vector<double>> arm =
+              actions::solve_reach(game.query(), hand, target, options);
+          if (!arm.ok()) continue;
+          ++accepted;
+          Eigen::VectorXd q = game.world.agents[game.robot].joints;
+          const RobotHand& h = game.scene->agents[game.robot].robot->hands()[hand];
+          for (std::size_t k = 0; k < h.arm_q_indices.size(); ++k)
+            q[h.arm_q_indices[k]] = arm.value()[k];
+          CollisionOptions planner_check;
+          planner_check.padding = settings.padding;
+          planner_check.self_padding = settings.padding;
+          planner_check.ignored = options.ignored;
+          const std::optional<Contact> contact =
+              CollisionWorld(game.scene, game.world, game.robot, planner_check)
+                  .first_contact(base, q);
+          INFO("base (" << base.x << ", " << base.y << "), " << id << ", hand " << hand);
+          CHECK_FALSE(contact.has_value());
+        }
+      }
+    }
+  }
+  CHECK(accepted > 20);
+  // From there the grab that failed now succeeds.
+  game.world.agents[game.robot].base = Pose2{-1.2, 0.85, -M_PI / 2};
+  CHECK(play(game, "grab", {{"object", "cylinder"}, {"hand", "right"}}).status ==
+        bt::Status::kSuccess);
 }
