@@ -92,6 +92,29 @@ std::string why_it_ended(const std::string& stopped_by, const PlanOptions& optio
          " was tried (--max-depth): none meets every goal";
 }
 
+// A word of a command line as a POSIX shell reads it: as it is when it holds only characters no
+// shell treats specially, else in single quotes (a quote inside as '\'').
+std::string shell_word(const std::string& word) {
+  const bool plain = !word.empty() && word.find_first_not_of(
+                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789_./:=+,@%-") == std::string::npos;
+  if (plain) return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The command that simulates the written tree again: the scene, the tree, the seed, and the
+// options the scene and tree need to be read as the plan read them (package paths, plugins).
+std::string simulate_command(const PlanOptions& options, const nlohmann::ordered_json& plan) {
+  std::string command = "selfsim simulate " + shell_word(options.scene) + " " +
+                        shell_word(options.tree) + " --seed " + plan["seed"].dump();
+  for (const std::string& directory : options.package_path)
+    command += " --package-path " + shell_word(directory);
+  for (const std::string& plugin : options.plugins) command += " --plugin " + shell_word(plugin);
+  return command;
+}
+
 std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& options) {
   std::ostringstream out;
   const bool found = plan["status"] == "found";
@@ -141,8 +164,7 @@ std::string text_report(const nlohmann::ordered_json& plan, const PlanOptions& o
   out << "\n";
   if (!found) out << "  " << why_it_ended(stopped_by, options) << "\n";
   if (!options.tree.empty() && options.events.empty()) {
-    out << "tree: " << options.tree << " (selfsim simulate " << options.scene << " " << options.tree
-        << " --seed " << plan["seed"] << ")\n";
+    out << "tree: " << options.tree << " (" << simulate_command(options, plan) << ")\n";
   } else if (!options.tree.empty()) {
     out << "tree: " << options.tree << " (it starts where " << options.events
         << " ends; simulate starts from the scene)\n";

@@ -63,6 +63,17 @@ for seed in 1 2 3; do
       || { echo "simulate the plan, seed $seed: $goal not met:"; cat "$out"; exit 1; }
   done
 done
+# The plan's account ends with the command that simulates the written tree again: it names the
+# package path the robot's meshes need (and quotes a path with a space), so it runs as printed.
+tree="$big/open plan.json"
+"$selfsim" plan $scene examples/competitive_game/game.goals --goals open \
+  --package-path tests/data/robots --tree "$tree" >"$out"
+again=$(sed -n 's/^tree: .* (\(selfsim simulate .*\))$/\1/p' "$out")
+[ "$again" = "selfsim simulate $scene '$tree' --seed 1 --package-path tests/data/robots" ] \
+  || { echo "plan: the command to simulate the tree again: $again"; cat "$out"; exit 1; }
+eval "\"\$selfsim\" ${again#selfsim }" >"$out"
+grep -q "cylinder: in robot_goal" "$out" \
+  || { echo "the printed command does not carry the cylinder:"; cat "$out"; exit 1; }
 # The mesh robot's package again, its torso a binary STL of 200,001 triangles (10 MB).
 cp -r tests/data/robots/mesh_manipulator "$big/"
 python3 - "$big/mesh_manipulator/meshes/torso.stl" <<'PY'
