@@ -86,6 +86,20 @@ std::string srdf_place(const SrdfDescription& srdf, int line) {
   return srdf.path + ":" + std::to_string(line);
 }
 
+// The moving joints between the root and `link`, root first, as a list for a message.
+std::string moving_joints_to(const RobotModel& model, int link) {
+  std::vector<std::string> names;
+  for (int at = link; model.links_[at].parent_joint >= 0;) {
+    const RobotJoint& joint = model.joints_[model.links_[at].parent_joint];
+    if (joint.q_index >= 0) names.insert(names.begin(), selfsim::quoted(joint.name));
+    at = joint.parent_link;
+  }
+  if (names.empty()) return "none";
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 // A hand's link and arm from the sidecar, else from the SRDF's end effector of the hand's name
 // (or the one "end_effector" names); where both say them, they must agree.
 void read_hand_body(const RobotModel& model, const SrdfDescription& srdf, const JsonValue& item,
@@ -120,25 +134,38 @@ void read_hand_body(const RobotModel& model, const SrdfDescription& srdf, const 
   } else {
     hand.link = from_srdf->parent_link;
   }
-  const bool arm_in_srdf = from_srdf && from_srdf->arm_group >= 0;
+  // Without an end effector, the arm is the SRDF group whose chain ends at the hand's link (a
+  // MoveIt config of a bare arm: `manipulator`, a chain from base_link to tool0).
+  const int chain_arm = from_srdf ? -1 : srdf.chain_group_ending_at(hand.link);
+  const bool arm_in_srdf = (from_srdf && from_srdf->arm_group >= 0) || chain_arm >= 0;
   if (item.has("arm_joints") || !arm_in_srdf) {
-    if (!item.has("arm_joints") && from_srdf) {
+    if (!item.has("arm_joints")) {
+      const std::string why =
+          from_srdf ? said_by + " names no parent group, and no group's chain ends at its link"
+          : srdf.path.empty()
+              ? "the robot has no SRDF with a group whose chain ends at link " +
+                    selfsim::quoted(model.links_[hand.link].name)
+              : "no group of the SRDF (" + srdf.path + ") has a chain that ends at link " +
+                    selfsim::quoted(model.links_[hand.link].name);
       item.fail("hand " + selfsim::quoted(hand.name) + " needs " + selfsim::quoted("arm_joints") +
-                ": " + said_by + " names no parent group, and no group's chain ends at its link");
+                ": " + why + "; list the arm's moving joints, shoulder first (between the root " +
+                "and that link: " + moving_joints_to(model, hand.link) + ")");
     }
     for (const JsonValue& joint : item.at("arm_joints").as_array(1)) {
       hand.arm_q_indices.push_back(read_q_index(model, joint));
     }
-    if (arm_in_srdf && hand.arm_q_indices != srdf.groups[from_srdf->arm_group].q_indices) {
+    if (from_srdf && from_srdf->arm_group >= 0 &&
+        hand.arm_q_indices != srdf.groups[from_srdf->arm_group].q_indices) {
       item.at("arm_joints")
           .fail("hand " + selfsim::quoted(hand.name) + ": these arm joints differ from group " +
                 selfsim::quoted(srdf.groups[from_srdf->arm_group].name) + " of " + said_by);
     }
   } else {
-    const SrdfDescription::Group& arm = srdf.groups[from_srdf->arm_group];
+    const SrdfDescription::Group& arm = srdf.groups[from_srdf ? from_srdf->arm_group : chain_arm];
     if (arm.q_indices.empty()) {
       item.fail("hand " + selfsim::quoted(hand.name) + ": group " + selfsim::quoted(arm.name) +
-                " of " + said_by + " has no moving joint");
+                " of " + (from_srdf ? said_by : "the SRDF (" + srdf.path + ")") +
+                " has no moving joint");
     }
     hand.arm_q_indices = arm.q_indices;
   }

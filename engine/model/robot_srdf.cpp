@@ -27,6 +27,14 @@ int SrdfDescription::find_end_effector(const std::string& name) const {
   return -1;
 }
 
+int SrdfDescription::chain_group_ending_at(int link) const {
+  for (int g = 0; g < int(groups.size()); ++g) {
+    const std::vector<int>& tips = groups[g].chain_tips;
+    if (std::find(tips.begin(), tips.end(), link) != tips.end()) return g;
+  }
+  return -1;
+}
+
 namespace {
 
 // The most groups, states and elements an SRDF may hold (a robot's are a few dozen).
@@ -233,12 +241,7 @@ struct Reader {
       effector.arm_group = group(element, required(element, "parent_group"));
     } else {
       // The arm: the first group one of whose chains ends at the parent link.
-      for (int g = 0; g < int(out.groups.size()) && effector.arm_group < 0; ++g) {
-        const auto& tips = out.groups[g].chain_tips;
-        if (std::find(tips.begin(), tips.end(), effector.parent_link) != tips.end()) {
-          effector.arm_group = g;
-        }
-      }
+      effector.arm_group = out.chain_group_ending_at(effector.parent_link);
     }
     out.end_effectors.push_back(effector);
   }

@@ -40,6 +40,8 @@ struct SrdfDescription {
   std::vector<EndEffector> end_effectors;
   std::vector<std::pair<int, int>> disabled_collisions;  ///< link pairs (lower index first)
   int find_end_effector(const std::string& name) const;  ///< -1 if absent
+  /// The first group one of whose chains ends at `link` (the arm that moves it); -1 if none.
+  int chain_group_ending_at(int link) const;
 };
 
 /// Reads the SRDF at `path` for `model` (its URDF read); throws InputError with the line on any

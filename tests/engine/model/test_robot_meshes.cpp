@@ -279,6 +279,34 @@ TEST_CASE("bad SRDFs are errors at their line and column", "[srdf]") {
         ":65:60: error: invalid SRDF: <disable_collisions> has no attribute `why` selfsim reads");
 }
 
+TEST_CASE("a hand on a link with no end effector takes the SRDF group whose chain ends there",
+          "[srdf]") {
+  // A MoveIt config of a bare arm has a group (`manipulator`: a chain from base_link to tool0)
+  // and no end effector; the sidecar names the hand's link and leaves the arm to the SRDF.
+  const Scratch scratch;
+  scratch.edit("urdf/robot.srdf", "<end_effector name=\"left\"", "<!-- <end_effector name=\"l\"");
+  scratch.edit("urdf/robot.srdf", "parent_group=\"left_arm\"/>", "parent_group=\"left_arm\"/> -->");
+  scratch.edit("urdf/robot.sidecar.json", "{\"name\": \"left\",",
+               "{\"name\": \"left\", \"link\": \"left_hand_link\",");
+  const auto robot = RobotModel::load(scratch.path("urdf/robot.urdf"),
+                                      scratch.path("urdf/robot.sidecar.json"), scratch.options());
+  const std::vector<std::string> names = robot->moving_joint_names();
+  std::vector<std::string> left_arm;
+  for (int q : robot->hands()[robot->find_hand("left")].arm_q_indices) left_arm.push_back(names[q]);
+  CHECK(left_arm == std::vector<std::string>{"left_shoulder_pitch", "left_shoulder_roll",
+                                             "left_shoulder_yaw", "left_elbow"});
+  CHECK(robot->find_posture(robot->find_hand("left"), "front") >= 0);
+  // No group ends there either: the message says what to write, and which joints there are.
+  scratch.edit("urdf/robot.srdf", "tip_link=\"left_hand_link\"", "tip_link=\"left_forearm_link\"");
+  CHECK(scratch.error() ==
+        scratch.path("urdf/robot.sidecar.json") +
+            ": error: at /hands/0: hand `left` needs `arm_joints`: no group of the SRDF (" +
+            scratch.path("urdf/robot.srdf") +
+            ") has a chain that ends at link `left_hand_link`; list the arm's moving joints, "
+            "shoulder first (between the root and that link: `left_shoulder_pitch`, "
+            "`left_shoulder_roll`, `left_shoulder_yaw`, `left_elbow`)");
+}
+
 TEST_CASE("a posture both the sidecar and the SRDF define is refused", "[srdf]") {
   const Scratch scratch;
   scratch.edit("urdf/robot.sidecar.json", "\"home\": {",
