@@ -129,6 +129,17 @@ std::string start_collisions(const Scene& scene, const std::string& file) {
       text += "  " + agent.name + " at its start: free of collision\n";
     }
   }
+  for (std::size_t i = 0; i < scene.model->objects.size(); ++i) {
+    // An object inside a body is hidden there, and no hand reaches it without touching the body.
+    const std::optional<std::string> inside =
+        object_body_contact(*scene.model, scene.initial, static_cast<int>(i));
+    if (!inside) continue;
+    const std::string& id = scene.model->objects[i].id;
+    std::cerr << file << ": warning: at /objects/" << i << ": object " << quoted(id)
+              << " starts inside " << *inside
+              << " (hidden in it, and no hand can reach it without touching it)\n";
+    text += "  " + id + " at its start: inside " + *inside + "\n";
+  }
   return text;
 }
 

@@ -1,8 +1,10 @@
-// A human's body against the static bodies, by FCL, for `selfsim check`'s start warnings.
+// A human's body, and each object, against the static bodies, by FCL, for `selfsim check`'s
+// start warnings.
 #include "planners/placement.hpp"
 
 #include <fcl/fcl.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -30,6 +32,36 @@ std::optional<std::string> human_body_contact(const SceneModel& scene, const Wor
       return std::string(part.owner.part == 1 ? "head" : "torso") + " touches static body " +
              quoted(wall.name);
     }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> object_body_contact(const SceneModel& scene, const WorldState& world,
+                                               int object) {
+  const ObjectState& state = world.objects[object];
+  if (!state.present || state.holder >= 0) return std::nullopt;
+  const Shape& shape = scene.objects[object].shape;
+  double smallest = 0;
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      smallest = shape.size.minCoeff();
+      break;
+    case ShapeKind::kCylinder:
+      smallest = std::min(2 * shape.radius, shape.length);
+      break;
+    case ShapeKind::kSphere:
+    case ShapeKind::kCapsule:
+      smallest = 2 * shape.radius;
+      break;
+    case ShapeKind::kMesh:
+      return std::nullopt;  // objects are primitives (docs/scene.md)
+  }
+  // Shrunk, the object no longer touches a surface it rests on: what it still touches, it is in.
+  const double shrink = std::min(0.002, 0.25 * smallest);
+  const fcl::CollisionObjectd object_shape(make_geometry(shape, -shrink), state.pose);
+  for (const StaticBody& body : scene.bodies) {
+    const fcl::CollisionObjectd body_shape(make_geometry(body.shape, 0), body.pose);
+    if (objects_touch(&object_shape, &body_shape, 0)) return "static body " + quoted(body.name);
   }
   return std::nullopt;
 }

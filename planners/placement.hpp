@@ -1,4 +1,5 @@
-// Where agents stand at the start: the static bodies a human's torso or head stands inside.
+// Where agents and objects are at the start: the static bodies a human's torso or head stands
+// inside, and those an object lies inside.
 #pragma once
 
 #include <optional>
@@ -14,5 +15,12 @@ namespace selfsim {
 /// stands free or is absent. Robots are checked by CollisionWorld::first_contact.
 std::optional<std::string> human_body_contact(const SceneModel& scene, const WorldState& world,
                                               int agent);
+
+/// The first static body that object `object` overlaps at its place in `world` by more than
+/// 2 mm (a quarter of its smallest extent for a smaller object), named ("static body `shelf`");
+/// nothing when it is free, rests on a body's surface, is held or is absent. An object inside a
+/// table or an occluder is hidden there and no hand reaches it without touching the body.
+std::optional<std::string> object_body_contact(const SceneModel& scene, const WorldState& world,
+                                               int object);
 
 }  // namespace selfsim

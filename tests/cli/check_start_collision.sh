@@ -33,4 +33,33 @@ grep -Fqx "$human: warning: at /agents/1: human \`sally\` stands inside a static
   || { echo "human in wall: unexpected stderr: $(cat "$err")"; exit 1; }
 grep -Fqx "  sally at its start: inside a static body: torso touches static body \`wall\`" "$out" \
   || { echo "human in wall: unexpected summary:"; cat "$out"; exit 1; }
+# An object inside a static body gets a warning (hidden there, out of every hand's reach): the
+# game with its left occluder moved onto the robot's repository, and a cube sunk 1 cm into the
+# table; one resting on the table's top, or touching the occluder's face, gets none.
+objects=$(mktemp --suffix=.json)
+trap 'rm -f "$out" "$err" "$human" "$objects"' EXIT
+python3 - examples/competitive_game/scene.json "$objects" "$PWD" <<'PY'
+import json, sys
+scene = json.load(open(sys.argv[1]))
+for agent in scene["agents"]:
+    for key in ("urdf", "sidecar"):
+        if key in agent:
+            agent[key] = agent[key].replace("../..", sys.argv[3])
+scene["bodies"][1]["pose"]["xyz"][1] = 0.33
+cube = {"kind": "cube", "shape": {"type": "box", "size": [0.1, 0.1, 0.1]}}
+scene["objects"] += [dict(cube, id="sunk", pose={"xyz": [0.2, -0.2, 0.79]}),
+                     dict(cube, id="resting", pose={"xyz": [0, -0.2, 0.8]}),
+                     dict(cube, id="leaning", pose={"xyz": [0.4, 0.07, 1.0]})]
+json.dump(scene, open(sys.argv[2], "w"))
+PY
+"$selfsim" check "$objects" >"$out" 2>"$err" || { echo "objects inside: exit $?"; cat "$err"; exit 1; }
+for line in "0: object \`cylinder\` starts inside static body \`occluder_left\`" \
+            "1: object \`football\` starts inside static body \`occluder_left\`" \
+            "4: object \`sunk\` starts inside static body \`table\`"; do
+  grep -Fqx "$objects: warning: at /objects/$line (hidden in it, and no hand can reach it without touching it)" "$err" \
+    || { echo "objects inside: no warning /objects/$line: $(cat "$err")"; exit 1; }
+done
+[ "$(wc -l <"$err")" = 3 ] || { echo "objects inside: other warnings: $(cat "$err")"; exit 1; }
+grep -Fqx "  sunk at its start: inside static body \`table\`" "$out" \
+  || { echo "objects inside: unexpected summary:"; cat "$out"; exit 1; }
 echo "ok"
