@@ -248,9 +248,14 @@ void check_origin(const urdf::Pose& pose, const std::string& path, const std::st
 double checked_length(double value, const std::string& path, const std::string& text,
                       const std::string& needle, const std::string& what) {
   if (!(value > 0 && value <= kMaxRobotLength)) {
+    // A shape of no size (a disc of length 0, as some robots' files have) is no volume to check:
+    // say what to write instead.
     fail_urdf(path, text, needle,
               what + " must be a length above 0 and at most " + format_number(kMaxRobotLength) +
-                  " m, got " + format_number(value));
+                  " m, got " + format_number(value) +
+                  (value <= 0 ? ": give the shape a size, or remove the <collision> element if the "
+                                "link should collide with nothing"
+                              : ""));
   }
   return value;
 }

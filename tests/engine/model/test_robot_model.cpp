@@ -293,7 +293,13 @@ const std::vector<BadRobot> kBadRobots = {
     {"a URDF collision size that is not a positive length is an input error at its link",
      kBadDir + "robot_negative_radius.urdf", kSidecar,
      kBadDir + "robot_negative_radius.urdf:7: error: link `base_link`: collision cylinder radius "
-               "must be a length above 0 and at most 100 m, got -0.28"},
+               "must be a length above 0 and at most 100 m, got -0.28: give the shape a size, or "
+               "remove the <collision> element if the link should collide with nothing"},
+    {"a collision shape of no size says what to write instead", kBadDir + "robot_zero_length.urdf",
+     kSidecar,
+     kBadDir + "robot_zero_length.urdf:7: error: link `base_link`: collision cylinder length "
+               "must be a length above 0 and at most 100 m, got 0: give the shape a size, or "
+               "remove the <collision> element if the link should collide with nothing"},
     // urdfdom logs a cylinder without a radius as an error and loads the link without its
     // collision.
     {"an error urdfdom logs while carrying on is an input error, not a dropped collision",
