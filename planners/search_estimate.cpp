@@ -84,8 +84,14 @@ int fact_steps(const CompiledClause& clause, const SceneModel& scene, const Worl
   const ObjectState& object = world.objects[clause.args[0].index];
   const AgentState& robot = world.agents[agent];
   const Vec3 centre = scene.regions[clause.args[1].index].pose.translation();
-  const bool far = floor_distance(Vec3(robot.base.x, robot.base.y, 0), centre) > kNavigateDistance;
-  return 1 + (object.holder == agent ? 0 : 1) + (far ? 1 : 0);
+  const Vec3 here(robot.base.x, robot.base.y, 0);
+  const bool far = floor_distance(here, centre) > kNavigateDistance;
+  if (object.holder == agent) return 1 + (far ? 1 : 0);
+  // Not held: a grab, and before it a walk to the object when it lies out of the rings' reach;
+  // then the walk to R is counted from the object, where the robot will stand.
+  const Vec3 at = object.pose.translation();
+  if (floor_distance(here, at) <= kNavigateDistance) return 2 + (far ? 1 : 0);
+  return 3 + (floor_distance(at, centre) > kNavigateDistance ? 1 : 0);
 }
 
 int steps(const CompiledClause& clause, const SceneModel& scene, const Mind& root,

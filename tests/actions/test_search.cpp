@@ -299,6 +299,32 @@ TEST_CASE("the estimate counts the actions a world fact still needs", "[search]"
   world.agents[robot].base = Pose2{1.2, 0.9, -1.5707963};
   CHECK(search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot) ==
         1);
+  // Not held, the robot at the goal and the cylinder at the repository, 2.6 m away: walk back
+  // to it, grab it, walk to the goal, place it (the estimate counted no walk to the object, so
+  // best-first took a walk away from what it must grab for a step towards the goal).
+  world.objects[cylinder].holder = -1;
+  world.objects[cylinder].hand = -1;
+  CHECK(search_detail::open_goal_steps(scene, simulator.goals(), simulator.mind(), world, robot) ==
+        4);
+}
+
+TEST_CASE("a robot that starts facing away from the table still finds the carry", "[search]") {
+  // Turned away from its repository, no grab is in reach and no walk to the goal helps: the
+  // estimate must send the search back to the object (it spent its 3000 sequences on walks
+  // towards the goal before). The game's robot turned round, at its own place.
+  Scene scene = load_scene(kScene);
+  scene.initial.agents[scene.model->find_agent("robot")].base.yaw = 1.5707963;
+  const ActionRegistry registry = Planning::make_registry();
+  Problem problem(std::move(scene), registry, Planning::options(1));
+  const GoalFile file = parse_goal_file("goals g { cylinder in robot_goal }", "test.goals");
+  problem.set_goals(file.sets.front().goals, "g");
+  MotionPlanner planner(problem.scene().model, 1);
+  problem.services().provide(&planner);
+  SearchOptions options;
+  options.max_sequences = 300;
+  const SearchResult result = search(problem, options);
+  INFO(steps_text(result));
+  CHECK(result.found);
 }
 
 TEST_CASE("the estimate counts hiding what a goal forbids being seen, and learns", "[search]") {
