@@ -3,6 +3,7 @@
 
 #include <tinyxml.h>  // urdfdom parses with TinyXML; its elements and attributes know their place
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <utility>
@@ -133,12 +134,48 @@ void check_numbers_in(const std::string& path, const std::string& text, const Ti
   }
 }
 
+// A xacro file given as a URDF: urdfdom would drop its macros, properties and includes in
+// silence and read what is left (a robot without the links the macros make). Refused at the
+// first xacro element, or at the first `${...}` or `$(...)` in a link, joint or material.
+void check_not_xacro(const std::string& path, const std::string& text, const TiXmlElement& robot) {
+  const std::string expand =
+      ": this is xacro, not URDF: expand it first (`xacro FILE.urdf.xacro > FILE.urdf`, with "
+      "its arguments) and give the expanded file";
+  std::vector<std::pair<const TiXmlElement*, bool>> stack = {{&robot, false}};
+  while (!stack.empty()) {
+    const auto [element, in_model] = stack.back();
+    stack.pop_back();
+    const std::string name = element->ValueStr();
+    if (name.rfind("xacro:", 0) == 0) {
+      fail_at(path, text, element->Row(), element->Column(),
+              "invalid URDF: <" + name + ">" + expand);
+    }
+    const bool model = in_model || (element != &robot && element->Parent() == &robot &&
+                                    (name == "link" || name == "joint" || name == "material"));
+    for (const TiXmlAttribute* attribute = element->FirstAttribute(); model && attribute;
+         attribute = attribute->Next()) {
+      const std::string value = attribute->ValueStr();
+      if (value.find("${") == std::string::npos && value.find("$(") == std::string::npos) continue;
+      fail_at(path, text, attribute->Row(), attribute->Column(),
+              "invalid URDF: <" + name + "> attribute " + quoted(attribute->Name()) + " holds " +
+                  quoted(value) + expand);
+    }
+    const std::size_t first = stack.size();  // children in document order off the stack
+    for (const TiXmlElement* child = element->FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
+      stack.push_back({child, model});
+    }
+    std::reverse(stack.begin() + static_cast<std::ptrdiff_t>(first), stack.end());
+  }
+}
+
 }  // namespace
 
 void check_urdf_document(const std::string& path, const std::string& text,
                          const TiXmlDocument& document) {
   const TiXmlElement* robot = document.RootElement();
   if (robot == nullptr) return;
+  check_not_xacro(path, text, *robot);
   check_counts(path, text, *robot);
   // Only what urdfdom reads: the robot's links, joints and materials (not <gazebo> or
   // <transmission>, whose contents are other tools' business).

@@ -313,6 +313,24 @@ const std::vector<BadRobot> kBadRobots = {
          "attribute `radius`: not a decimal number, got `nan`\n"
          "      <geometry><cylinder radius=\"nan\" length=\"0.25\"/></geometry>\n" +
          std::string(26, ' ') + "^"},
+    {"a xacro file given as a URDF is refused at its first xacro element, not read in part",
+     kBadDir + "robot_xacro.urdf", kSidecar,
+     kBadDir +
+         "robot_xacro.urdf:7:3: error: invalid URDF: <xacro:property>: this is xacro, not URDF: "
+         "expand it first (`xacro FILE.urdf.xacro > FILE.urdf`, with its arguments) and give the "
+         "expanded file\n"
+         "  <xacro:property name=\"base_radius\" value=\"0.28\"/>\n"
+         "  ^"},
+    {"a xacro expression left in a URDF is refused at its attribute",
+     kBadDir + "robot_xacro_expression.urdf", kSidecar,
+     kBadDir +
+         "robot_xacro_expression.urdf:14:23: error: invalid URDF: <mesh> attribute `filename` "
+         "holds `$(find mobile_manipulator)/meshes/base.stl`: this is xacro, not URDF: expand it "
+         "first (`xacro FILE.urdf.xacro > FILE.urdf`, with its arguments) and give the expanded "
+         "file\n"
+         "      <geometry><mesh filename=\"$(find "
+         "mobile_manipulator)/meshes/base.stl\"/></geometry>\n" +
+         std::string(22, ' ') + "^"},
     {"a URDF nested too deeply for TinyXML's recursion is refused before it is parsed",
      kBadDir + "robot_deep.urdf", kSidecar,
      kBadDir + "robot_deep.urdf:5: error: invalid URDF: elements nested more than 100 deep"},
