@@ -84,6 +84,12 @@ std::optional<ArmReach> arm_reach(const RobotModel& robot, const RobotHand& hand
     link = joint.parent_link;
   }
   if (arm_joints_on_chain != hand.arm_q_indices.size()) return std::nullopt;
+  // A joint that mimics an arm joint may move the first joint itself: no bound then.
+  for (const RobotJoint& joint : robot.joints()) {
+    if (joint.mimic_q >= 0 && std::find(hand.arm_q_indices.begin(), hand.arm_q_indices.end(),
+                                        joint.mimic_q) != hand.arm_q_indices.end())
+      return std::nullopt;
+  }
   return reach;
 }
 

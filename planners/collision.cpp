@@ -439,9 +439,9 @@ void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& 
   int first_joint = -1;
   for (std::size_t j = 0; j < robot.joints().size(); ++j) {
     const RobotJoint& joint = robot.joints()[j];
-    const bool arm_joint = std::find(h.arm_q_indices.begin(), h.arm_q_indices.end(),
-                                     joint.q_index) != h.arm_q_indices.end() &&
-                           joint.q_index >= 0;
+    const int by = joint.moved_by();  // an arm joint, or a mimic of one
+    const bool arm_joint = by >= 0 && std::find(h.arm_q_indices.begin(), h.arm_q_indices.end(),
+                                                by) != h.arm_q_indices.end();
     if (arm_joint && first_joint < 0) first_joint = static_cast<int>(j);
     if (arm_joint || moving_link[joint.parent_link]) {
       moving_link[joint.child_link] = true;
@@ -482,8 +482,8 @@ bool CollisionWorld::is_valid_arm(const Eigen::VectorXd& q) const {
     const Eigen::Matrix3d r = parent.linear() * joint.origin.linear();
     child.translation() = parent.linear() * joint.origin.translation() + parent.translation();
     child.linear() = r;
-    if (joint.q_index < 0) continue;
-    const double value = q[joint.q_index];
+    if (!joint.moves()) continue;
+    const double value = joint.value(q);
     if (joint.type == RobotJoint::Type::kPrismatic)
       child.translation() = r * (joint.axis * value) + child.translation();
     else

@@ -18,8 +18,8 @@ void forward_kinematics(const RobotModel& model, const Pose2& base, const Eigen:
   link_world[0] = to_pose(base);
   for (const RobotJoint& joint : model.joints()) {
     Pose motion = Pose::Identity();
-    if (joint.q_index >= 0) {
-      const double value = joint.q_index < q.size() ? q[joint.q_index] : 0.0;
+    if (joint.moves()) {
+      const double value = joint.value(q);
       if (joint.type == RobotJoint::Type::kPrismatic) {
         motion.translation() = joint.axis * value;
       } else {

@@ -48,7 +48,21 @@ struct RobotJoint {
   Vec3 axis = Vec3::UnitZ();
   double lower = 0, upper = 0;  ///< position limits (continuous: unbounded)
   double max_velocity = 1;      ///< rad/s or m/s, from the URDF
-  int q_index = -1;             ///< index into the joint vector; -1 for fixed joints
+  int q_index = -1;             ///< index into the joint vector; -1 for fixed and mimic joints
+  /// A joint that mimics another (URDF `<mimic joint multiplier offset>`): it has no index of
+  /// its own; its value is multiplier * q[mimic_q] + offset, mimic_q being the leader's index.
+  int mimic_q = -1;
+  double mimic_multiplier = 1, mimic_offset = 0;
+  /// Whether the joint moves with the joint vector (its own index, or its leader's).
+  bool moves() const { return q_index >= 0 || mimic_q >= 0; }
+  /// The index of the joint vector that moves it: its own, or its leader's (-1: fixed).
+  int moved_by() const { return q_index >= 0 ? q_index : mimic_q; }
+  /// Its value for the joint vector `q` (0 for a fixed joint or an index past `q`).
+  double value(const Eigen::VectorXd& q) const {
+    const int at = moved_by();
+    if (at < 0 || at >= q.size()) return 0.0;
+    return q_index >= 0 ? q[at] : mimic_multiplier * q[at] + mimic_offset;
+  }
 };
 
 /// A hand: the link it is on, the grasp frame in which a held object sits, and its arm's joints.

@@ -41,6 +41,11 @@ std::string no_moving_joint(const RobotModel& model, const std::string& name, bo
 int read_q_index(const RobotModel& model, const JsonValue& value) {
   const std::string name = value.as_string();
   const int joint = find_joint(model, name);
+  if (joint >= 0 && model.joints_[joint].mimic_q >= 0) {
+    const std::string leader = model.joint_for_q(model.joints_[joint].mimic_q).name;
+    value.fail("joint " + selfsim::quoted(name) + " mimics " + selfsim::quoted(leader) +
+               " (URDF <mimic>): it moves with it; name " + selfsim::quoted(leader));
+  }
   if (joint < 0 || model.joints_[joint].q_index < 0)
     value.fail(no_moving_joint(model, name, joint < 0));
   return model.joints_[joint].q_index;

@@ -197,6 +197,9 @@ struct Reader {
       allow_only(child, {"name", "value"});
       const std::string name = required(child, "name");
       const RobotJoint& j = model.joints()[joint(child, name)];
+      // A joint that mimics another (URDF <mimic>) follows its leader's value, as in MoveIt:
+      // the value written for it is not used.
+      if (j.mimic_q >= 0) continue;
       if (j.q_index < 0)
         fail(child, "joint " + selfsim::quoted(name) + " is fixed: it has no value");
       if (std::find(in_group.begin(), in_group.end(), j.q_index) == in_group.end()) {

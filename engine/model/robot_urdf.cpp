@@ -413,6 +413,7 @@ void read_urdf_text(RobotModel& model, const std::string& text, const std::strin
   std::vector<urdf::LinkConstSharedPtr> stack = {urdf_model->getRoot()};
   std::map<std::string, int> link_index;
   MeshReading meshes{packages, {}, 0};
+  std::vector<std::pair<int, std::string>> mimics;  // (joint, the joint it mimics)
   while (!stack.empty()) {
     const urdf::LinkConstSharedPtr link = stack.back();
     stack.pop_back();
@@ -469,8 +470,14 @@ void read_urdf_text(RobotModel& model, const std::string& text, const std::strin
         } else if (!(j.lower <= j.upper)) {
           fail_urdf(path, text, joint_needle, joint_named + ": lower limit above upper limit");
         }
-        j.q_index = model.dof_++;
-        model.q_to_joint_.push_back(static_cast<int>(model.joints_.size()));
+        if (joint.mimic) {  // it follows its leader (checked by check_urdf_document)
+          mimics.emplace_back(static_cast<int>(model.joints_.size()), joint.mimic->joint_name);
+          j.mimic_multiplier = joint.mimic->multiplier;
+          j.mimic_offset = joint.mimic->offset;
+        } else {
+          j.q_index = model.dof_++;
+          model.q_to_joint_.push_back(static_cast<int>(model.joints_.size()));
+        }
       }
       out.parent_joint = static_cast<int>(model.joints_.size());
       model.joints_.push_back(j);
@@ -480,6 +487,10 @@ void read_urdf_text(RobotModel& model, const std::string& text, const std::strin
     for (auto child = link->child_links.rbegin(); child != link->child_links.rend(); ++child) {
       stack.push_back(*child);
     }
+  }
+  for (const auto& [follower, leader] : mimics) {
+    for (const RobotJoint& j : model.joints_)
+      if (j.name == leader) model.joints_[follower].mimic_q = j.q_index;
   }
   add_adjacent_pairs(model);
 }

@@ -169,6 +169,42 @@ void check_not_xacro(const std::string& path, const std::string& text, const TiX
   }
 }
 
+// Each <mimic joint="J"> of a joint names a moving joint J of the robot that mimics none itself
+// (its value gives the mimic's: selfsim moves the leader, the mimic follows).
+void check_mimics(const std::string& path, const std::string& text, const TiXmlElement& robot) {
+  std::vector<std::pair<std::string, const TiXmlElement*>> joints;
+  for (const TiXmlElement* joint = robot.FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
+    const char* name = joint->Attribute("name");
+    joints.emplace_back(name == nullptr ? "" : name, joint);
+  }
+  for (const auto& [name, joint] : joints) {
+    const TiXmlElement* mimic = joint->FirstChildElement("mimic");
+    if (mimic == nullptr) continue;
+    const char* leader = mimic->Attribute("joint");
+    const std::string named = leader == nullptr ? "" : leader;
+    const std::string problem = "invalid URDF: joint " + quoted(name) + " mimics " + quoted(named);
+    const auto found = std::find_if(joints.begin(), joints.end(),
+                                    [&](const auto& entry) { return entry.first == named; });
+    const TiXmlAttribute* place = mimic->FirstAttribute();
+    while (place != nullptr && std::strcmp(place->Name(), "joint") != 0) place = place->Next();
+    const int line = place ? place->Row() : mimic->Row();
+    const int column = place ? place->Column() : mimic->Column();
+    if (found == joints.end()) {
+      std::vector<std::string> names;
+      for (const auto& entry : joints) names.push_back(entry.first);
+      fail_at(path, text, line, column,
+              problem + ", which the URDF lacks" + did_you_mean(named, names));
+    }
+    const char* type = found->second->Attribute("type");
+    if (type != nullptr && std::strcmp(type, "fixed") == 0)
+      fail_at(path, text, line, column, problem + ", a fixed joint: it cannot follow it");
+    if (found->second->FirstChildElement("mimic") != nullptr)
+      fail_at(path, text, line, column,
+              problem + ", which mimics another joint itself: name that joint's leader");
+  }
+}
+
 }  // namespace
 
 void check_urdf_document(const std::string& path, const std::string& text,
@@ -177,6 +213,7 @@ void check_urdf_document(const std::string& path, const std::string& text,
   if (robot == nullptr) return;
   check_not_xacro(path, text, *robot);
   check_counts(path, text, *robot);
+  check_mimics(path, text, *robot);
   // Only what urdfdom reads: the robot's links, joints and materials (not <gazebo> or
   // <transmission>, whose contents are other tools' business).
   for (const TiXmlElement* top = robot->FirstChildElement(); top; top = top->NextSiblingElement()) {
