@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -205,6 +207,61 @@ void check_mimics(const std::string& path, const std::string& text, const TiXmlE
   }
 }
 
+// The joints must make the links a tree: a joint whose parent is its child, a link that is the
+// child of two joints, or joints leading round in a loop are refused at the <child> that closes
+// it, before urdfdom reads them (it would tie the loop's links to each other and never free them).
+void check_joint_tree(const std::string& path, const std::string& text, const TiXmlElement& robot) {
+  struct Up {
+    std::string parent, joint;
+    const TiXmlElement* child;
+  };
+  std::map<std::string, Up> up;  // child link -> its parent link
+  for (const TiXmlElement* joint = robot.FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* from = parent ? parent->Attribute("link") : nullptr;
+    const char* to = child ? child->Attribute("link") : nullptr;
+    if (from == nullptr || to == nullptr) continue;  // urdfdom's error
+    const char* name = joint->Attribute("name");
+    const std::string joint_name = name == nullptr ? "" : name;
+    const std::string problem = "invalid URDF: joint " + quoted(joint_name) + ": ";
+    if (std::strcmp(from, to) == 0)
+      fail_at(path, text, child->Row(), child->Column(),
+              problem + "its parent and child are the same link " + quoted(to) +
+                  ": a robot's links form a tree");
+    const auto [entry, added] = up.emplace(to, Up{from, joint_name, child});
+    if (!added)
+      fail_at(path, text, child->Row(), child->Column(),
+              problem + "link " + quoted(to) + " is already the child of joint " +
+                  quoted(entry->second.joint) + ": a link has one parent joint");
+  }
+  std::map<std::string, bool> done;  // false: on the walk being made; true: leads to a root
+  for (const auto& start : up) {
+    std::vector<std::string> walk;
+    for (std::string at = start.first;;) {
+      const auto seen = done.find(at);
+      if (seen != done.end()) {
+        if (!seen->second) {
+          const Up& closing = up.at(at);
+          fail_at(path, text, closing.child->Row(), closing.child->Column(),
+                  "invalid URDF: joint " + quoted(closing.joint) +
+                      ": the joints lead round in a "
+                      "loop through link " +
+                      quoted(at) + ": a robot's links form a tree");
+        }
+        break;
+      }
+      done[at] = false;
+      walk.push_back(at);
+      const auto next = up.find(at);
+      if (next == up.end()) break;
+      at = next->second.parent;
+    }
+    for (const std::string& link : walk) done[link] = true;
+  }
+}
+
 }  // namespace
 
 void check_urdf_document(const std::string& path, const std::string& text,
@@ -214,6 +271,7 @@ void check_urdf_document(const std::string& path, const std::string& text,
   check_not_xacro(path, text, *robot);
   check_counts(path, text, *robot);
   check_mimics(path, text, *robot);
+  check_joint_tree(path, text, *robot);
   // Only what urdfdom reads: the robot's links, joints and materials (not <gazebo> or
   // <transmission>, whose contents are other tools' business).
   for (const TiXmlElement* top = robot->FirstChildElement(); top; top = top->NextSiblingElement()) {

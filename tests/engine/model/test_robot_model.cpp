@@ -331,6 +331,22 @@ const std::vector<BadRobot> kBadRobots = {
          "      <geometry><mesh filename=\"$(find "
          "mobile_manipulator)/meshes/base.stl\"/></geometry>\n" +
          std::string(22, ' ') + "^"},
+    // urdfdom would tie a loop's links to each other and never free them (found by fuzz_urdf).
+    {"a joint whose parent is its child is refused at its <child>",
+     kBadDir + "robot_joint_self_loop.urdf", kSidecar,
+     kBadDir + "robot_joint_self_loop.urdf:54:5: error: invalid URDF: joint `head_tilt`: its "
+               "parent and child are the same link `head_link`: a robot's links form a tree"
+               "\n    <child link=\"head_link\"/>\n    ^"},
+    {"joints leading round in a loop are refused at the <child> that closes it",
+     kBadDir + "robot_joint_loop.urdf", kSidecar,
+     kBadDir + "robot_joint_loop.urdf:54:5: error: invalid URDF: joint `head_tilt`: the joints "
+               "lead round in a loop through link `head_link`: a robot's links form a tree"
+               "\n    <child link=\"head_link\"/>\n    ^"},
+    {"a link that is the child of two joints is refused at the second <child>",
+     kBadDir + "robot_two_parents.urdf", kSidecar,
+     kBadDir + "robot_two_parents.urdf:206:5: error: invalid URDF: joint `right_wrist`: link "
+               "`right_hand_link` is already the child of joint `left_wrist`: a link has one "
+               "parent joint\n    <child link=\"right_hand_link\"/>\n    ^"},
     {"a URDF nested too deeply for TinyXML's recursion is refused before it is parsed",
      kBadDir + "robot_deep.urdf", kSidecar,
      kBadDir + "robot_deep.urdf:5: error: invalid URDF: elements nested more than 100 deep"},
