@@ -1,11 +1,11 @@
 // `selfsim check SCENE [GOALS]`: validates a scene (and a goal file's names against it).
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/package_path.hpp"
+#include "cli/start_warnings.hpp"
 #include "dsl/names.hpp"
 #include "dsl/parser.hpp"
 #include "engine/goals/compile.hpp"
@@ -13,8 +13,6 @@
 #include "engine/goals/tracker.hpp"
 #include "engine/model/json_input.hpp"
 #include "engine/model/scene.hpp"
-#include "planners/collision.hpp"
-#include "planners/placement.hpp"
 
 namespace selfsim::cli {
 
@@ -37,13 +35,25 @@ std::string count(std::size_t n, const std::string& singular, const std::string&
   return std::to_string(n) + " " + (n == 1 ? singular : plural);
 }
 
+// `3 bodies: a, b, c`, or `0 bodies` when there are none (no colon before an empty list).
+template <typename T, typename Name>
+std::string listed(const std::vector<T>& items, const std::string& singular,
+                   const std::string& plural, Name name) {
+  const std::string counted = count(items.size(), singular, plural);
+  return items.empty() ? counted : counted + ": " + join(items, name);
+}
+
 std::string describe_agent(const SceneModel& scene, const AgentModel& agent) {
   std::ostringstream out;
   out << agent.name << " (";
   if (agent.kind == AgentModel::Kind::kRobot) {
     const RobotModel& robot = *agent.robot;
-    out << "robot " << robot.name() << ", " << robot.dof() << " joints, hands "
-        << join(robot.hands(), [](const RobotHand& hand) { return hand.name; });
+    out << "robot " << robot.name() << ", " << robot.dof() << " joints, ";
+    if (robot.hands().empty()) {
+      out << "no hands";
+    } else {
+      out << "hands " << join(robot.hands(), [](const RobotHand& hand) { return hand.name; });
+    }
   } else {
     out << "human, ";
     if (agent.gaze.mode == Gaze::Mode::kTrack) {
@@ -72,75 +82,25 @@ std::string summary(const SceneModel& scene, const WorldState& world) {
       << ", root agent "
       << (scene.root_agent >= 0 ? scene.agents[scene.root_agent].name : std::string("none"))
       << "\n";
-  out << "  " << count(scene.bodies.size(), "body", "bodies") << ": "
-      << join(scene.bodies, [](const StaticBody& body) { return body.name; }) << "\n";
-  out << "  " << count(scene.regions.size(), "region", "regions") << ": "
-      << join(scene.regions,
-              [&](const Region& region) {
-                std::string text = region.name + " (" + region.kind;
-                if (region.parent >= 0) text += " in " + scene.regions[region.parent].name;
-                return text + ")";
-              })
+  out << "  "
+      << listed(scene.bodies, "body", "bodies", [](const StaticBody& body) { return body.name; })
       << "\n";
-  out << "  " << count(scene.objects.size(), "object", "objects") << ": "
-      << join(scene.objects,
-              [&](const ObjectModel& object) {
-                std::string text = object.id + " (" + object.kind;
-                if (!object.colour.empty()) text += ", " + object.colour;
-                if (!object.graspable) text += ", not graspable";
-                const int index = static_cast<int>(&object - &scene.objects[0]);
-                return text + ", " + placement(scene, world, index) + ")";
-              })
-      << "\n";
-  out << "  " << count(scene.agents.size(), "agent", "agents") << ": "
-      << join(scene.agents, [&](const AgentModel& agent) { return describe_agent(scene, agent); })
-      << "\n";
+  out << "  " << listed(scene.regions, "region", "regions", [&](const Region& region) {
+    std::string text = region.name + " (" + region.kind;
+    if (region.parent >= 0) text += " in " + scene.regions[region.parent].name;
+    return text + ")";
+  }) << "\n";
+  out << "  " << listed(scene.objects, "object", "objects", [&](const ObjectModel& object) {
+    std::string text = object.id + " (" + object.kind;
+    if (!object.colour.empty()) text += ", " + object.colour;
+    if (!object.graspable) text += ", not graspable";
+    const int index = static_cast<int>(&object - &scene.objects[0]);
+    return text + ", " + placement(scene, world, index) + ")";
+  }) << "\n";
+  out << "  " << listed(scene.agents, "agent", "agents", [&](const AgentModel& agent) {
+    return describe_agent(scene, agent);
+  }) << "\n";
   return out.str();
-}
-
-// Each robot's start checked by FCL as a motion planner will check it (scene bodies, objects,
-// other agents, its own links, what it holds): a robot that starts touching something can load
-// and be observed, but no motion from there can be planned, so `check` says so (a warning).
-std::string start_collisions(const Scene& scene, const std::string& file) {
-  std::string text;
-  for (std::size_t i = 0; i < scene.model->agents.size(); ++i) {
-    const AgentModel& agent = scene.model->agents[i];
-    if (agent.kind != AgentModel::Kind::kRobot) {
-      // A human inside a wall sees from inside it: the scene is valid, but surely not meant.
-      const std::optional<std::string> contact =
-          human_body_contact(*scene.model, scene.initial, static_cast<int>(i));
-      if (contact) {
-        std::cerr << file << ": warning: at /agents/" << i << ": human " << quoted(agent.name)
-                  << " stands inside a static body: " << *contact << "\n";
-        text += "  " + agent.name + " at its start: inside a static body: " + *contact + "\n";
-      }
-      continue;
-    }
-    if (!scene.initial.agents[i].present) continue;
-    const AgentState& state = scene.initial.agents[i];
-    const CollisionWorld world(scene.model, scene.initial, static_cast<int>(i));
-    const std::optional<Contact> contact = world.first_contact(state.base, state.joints);
-    if (contact) {
-      std::cerr << file << ": warning: at /agents/" << i << ": robot " << quoted(agent.name)
-                << " starts in collision: " << contact->description
-                << " (no motion can be planned from there)\n";
-      text += "  " + agent.name + " at its start: in collision: " + contact->description + "\n";
-    } else {
-      text += "  " + agent.name + " at its start: free of collision\n";
-    }
-  }
-  for (std::size_t i = 0; i < scene.model->objects.size(); ++i) {
-    // An object inside a body is hidden there, and no hand reaches it without touching the body.
-    const std::optional<std::string> inside =
-        object_body_contact(*scene.model, scene.initial, static_cast<int>(i));
-    if (!inside) continue;
-    const std::string& id = scene.model->objects[i].id;
-    std::cerr << file << ": warning: at /objects/" << i << ": object " << quoted(id)
-              << " starts inside " << *inside
-              << " (hidden in it, and no hand can reach it without touching it)\n";
-    text += "  " + id + " at its start: inside " + *inside + "\n";
-  }
-  return text;
 }
 
 // The robot a plan would be made for: the scene's root agent, else its first robot (-1: none).
@@ -156,7 +116,9 @@ int run_check(const CheckOptions& options) {
   const InputScope scope(options.scene, "checking the scene");
   const Scene scene = load_scene(options.scene, scene_load_options(options.package_path));
   std::string text = summary(*scene.model, scene.initial);
-  text += start_collisions(scene, options.scene);
+  const std::vector<StartFinding> findings = start_findings(scene);
+  print_start_warnings(findings, options.scene, std::cerr);
+  for (const StartFinding& finding : findings) text += "  " + finding.summary + "\n";
   if (!options.goals.empty()) {
     const GoalFile goals = load_goal_file(options.goals);
     resolve_names(goals, name_table(*scene.model));
@@ -166,10 +128,12 @@ int run_check(const CheckOptions& options) {
     for (const GoalSet& set : goals.sets) (void)GoalTracker(*scene.model, set.goals, planner);
     std::size_t statements = 0;
     for (const GoalSet& set : goals.sets) statements += set.goals.size();
-    text += "goals " + options.goals + ": ok, " +
-            count(goals.sets.size(), "goal set", "goal sets") + " (" +
-            join(goals.set_names(), [](const std::string& name) { return name; }) + "), " +
-            count(statements, "goal", "goals") + ", every name found in the scene\n";
+    text +=
+        "goals " + options.goals + ": ok, " + count(goals.sets.size(), "goal set", "goal sets") +
+        (goals.sets.empty()
+             ? ""
+             : " (" + join(goals.set_names(), [](const std::string& name) { return name; }) + ")") +
+        ", " + count(statements, "goal", "goals") + ", every name found in the scene\n";
   }
   // Printed only once everything is valid: a failing check prints the error alone.
   std::cout << text;

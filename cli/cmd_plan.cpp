@@ -16,6 +16,7 @@
 #include "cli/output_file.hpp"
 #include "cli/package_path.hpp"
 #include "cli/plan_events.hpp"
+#include "cli/start_warnings.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
@@ -223,6 +224,8 @@ int run_plan(const PlanOptions& options) {
   }
   Problem problem = Problem::load(options.scene, registry, simulator_options,
                                   scene_load_options(options.package_path));
+  // `check`'s warnings about the start, before the work (stdout and the exit status unchanged).
+  print_start_warnings(start_findings(problem.scene()), options.scene, std::cerr);
   const SourcePlace set_place = problem.load_goals(options.goals, options.goals_name, "--goals");
   if (problem.goals().empty()) {
     throw InputError(Diagnostic{

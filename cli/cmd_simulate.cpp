@@ -15,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/output_file.hpp"
 #include "cli/package_path.hpp"
+#include "cli/start_warnings.hpp"
 #include "dsl/diagnostics.hpp"
 #include "dsl/names.hpp"
 #include "dsl/numbers.hpp"
@@ -128,6 +129,8 @@ int run_simulate(SimulateOptions options) {
   for (const std::string& plugin : options.plugins) load_plugin(plugin, registry);
   Problem problem = Problem::load(options.scene, registry, simulator_options,
                                   scene_load_options(options.package_path));
+  // `check`'s warnings about the start, before the work (stdout and the exit status unchanged).
+  print_start_warnings(start_findings(problem.scene()), options.scene, std::cerr);
   MotionPlanner planner(problem.scene().model, options.seed);
   problem.services().provide(&planner);
 

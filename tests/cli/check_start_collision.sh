@@ -62,4 +62,26 @@ done
 [ "$(wc -l <"$err")" = 3 ] || { echo "objects inside: other warnings: $(cat "$err")"; exit 1; }
 grep -Fqx "  sunk at its start: inside static body \`table\`" "$out" \
   || { echo "objects inside: unexpected summary:"; cat "$out"; exit 1; }
+# `plan` and `simulate` give the same warnings as `check`, before their work, on stderr only.
+for command in "plan $objects examples/competitive_game/game.goals --goals open --max-sequences 1" \
+               "simulate $objects examples/competitive_game/trees/carry_open.json --max-frames 1"; do
+  set +e
+  "$selfsim" $command >"$out" 2>"$err"
+  set -e
+  for line in "0: object \`cylinder\` starts inside static body \`occluder_left\`" \
+              "4: object \`sunk\` starts inside static body \`table\`"; do
+    grep -Fqx "$objects: warning: at /objects/$line (hidden in it, and no hand can reach it without touching it)" "$err" \
+      || { echo "${command%% *}: no warning /objects/$line: $(cat "$err")"; exit 1; }
+  done
+  ! grep -q warning "$out" || { echo "${command%% *}: a warning on stdout"; exit 1; }
+done
+
+# A list that is empty is counted without a colon; a robot without hands says so.
+empty=$(mktemp --suffix=.json)
+trap 'rm -f "$out" "$err" "$human" "$objects" "$empty"' EXIT
+echo '{"name": "empty", "agents": [{"name": "ann", "kind": "human", "base": {"x": 0, "y": 0}}]}' >"$empty"
+"$selfsim" check "$empty" >"$out" 2>"$err" || { echo "empty: exit $?"; cat "$err"; exit 1; }
+for line in "  0 bodies" "  0 regions" "  0 objects"; do
+  grep -Fqx "$line" "$out" || { echo "empty: no line '$line':"; cat "$out"; exit 1; }
+done
 echo "ok"
