@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "dsl/names.hpp"
+
 namespace selfsim::bt {
 
 const std::vector<std::string>& btcpp_builtin_nodes() {
@@ -39,6 +41,11 @@ const std::vector<std::string>& btcpp_builtin_nodes() {
                                                   "UnsetBlackboard",
                                                   "SubTree",
                                                   "Precondition",
+                                                  "Switch2",
+                                                  "Switch3",
+                                                  "Switch4",
+                                                  "Switch5",
+                                                  "Switch6",
                                                   "LoopInt",
                                                   "LoopBool",
                                                   "LoopDouble",
@@ -96,6 +103,33 @@ std::string btcpp_port_name_problem(const std::string& name) {
   if (const char c = forbidden_character(name)) return "it holds " + describe(c);
   if (btcpp_reserved_attribute(name)) return "it is a reserved attribute";
   return "";
+}
+
+std::string sleep_seconds(const std::string& msec, std::string* problem) {
+  const std::string what = "<Sleep> msec must be whole milliseconds from 0 to 4294967295";
+  if (!msec.empty() && msec[0] == '{') {
+    *problem = what + ", got " + quoted(msec) +
+               ": selfsim reads <Sleep> as its `wait` action, whose seconds may read the "
+               "blackboard: write <wait seconds=\"" +
+               msec + "\"/> with the key holding seconds";
+    return "";
+  }
+  const bool digits =
+      !msec.empty() && msec.size() <= 10 &&
+      std::all_of(msec.begin(), msec.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const unsigned long long value = digits ? std::stoull(msec) : 0;
+  if (!digits || value > 4294967295ULL) {
+    const bool negative = !msec.empty() && msec[0] == '-';
+    *problem = what + (negative ? " (it is never negative)" : "") + ", got " + quoted(msec);
+    return "";
+  }
+  std::string seconds = std::to_string(value / 1000);
+  if (const unsigned long long fraction = value % 1000; fraction != 0) {
+    std::string digits_of = std::to_string(fraction + 1000).substr(1);  // three digits
+    while (digits_of.back() == '0') digits_of.pop_back();
+    seconds += "." + digits_of;
+  }
+  return seconds;
 }
 
 }  // namespace selfsim::bt

@@ -23,4 +23,9 @@ std::string btcpp_model_name_problem(const std::string& name);
 /// letter, a forbidden character, or a reserved attribute.
 std::string btcpp_port_name_problem(const std::string& name);
 
+/// The seconds of selfsim's `wait` for BehaviorTree.CPP's `<Sleep msec="MSEC"/>`, exact as
+/// text (`1500` -> `1.5`, `20` -> `0.02`), or "" with `problem` set when MSEC is not whole
+/// milliseconds from 0 to 4294967295 (Sleep's port is an `unsigned`).
+std::string sleep_seconds(const std::string& msec, std::string* problem);
+
 }  // namespace selfsim::bt

@@ -15,6 +15,7 @@
 #include "dsl/diagnostics.hpp"
 #include "dsl/input_file.hpp"
 #include "dsl/names.hpp"
+#include "engine/bt/btcpp_rules.hpp"
 #include "engine/bt/tree_blackboard.hpp"
 #include "engine/bt/tree_flow.hpp"
 #include "engine/bt/tree_xml_include.hpp"
@@ -240,11 +241,13 @@ class XmlReader {
       only_attributes(element, {"name"});
       return std::make_unique<Inverter>(only_child(element));
     }
-    if (tag == "SequenceWithMemory" || tag == "ReactiveFallback" || tag == "IfThenElse" ||
-        tag == "WhileDoElse") {
+    if (tag == "SequenceWithMemory" || tag == "SequenceStar" || tag == "ReactiveFallback" ||
+        tag == "IfThenElse" || tag == "WhileDoElse") {
       only_attributes(element, {"name"});
       auto list = children(element);
-      if (tag == "SequenceWithMemory") return std::make_unique<SequenceWithMemory>(std::move(list));
+      // SequenceStar: BehaviorTree.CPP 3's name of SequenceWithMemory, kept for old files.
+      if (tag == "SequenceWithMemory" || tag == "SequenceStar")
+        return std::make_unique<SequenceWithMemory>(std::move(list));
       if (tag == "ReactiveFallback") return std::make_unique<ReactiveFallback>(std::move(list));
       if (list.size() != 2 && list.size() != 3) {
         fail(element, "<" + tag + "> needs 2 or 3 children (condition, then, else), has " +
@@ -293,6 +296,7 @@ class XmlReader {
       made->set_count_key(blackboard_reference(element->Attribute("num_attempts")));
       return made;
     }
+    if (tag == "Sleep") return sleep_node(element);
     if (tag == "Condition" || tag == kClauseConditionId) {
       if (tag == "Condition" && id_of(element) != kClauseConditionId) {
         fail(element, "unknown condition " + quoted(id_of(element)) + "; selfsim conditions are <" +
@@ -356,37 +360,62 @@ class XmlReader {
     if (options_.registry != nullptr && options_.registry->find(tag) != nullptr) {
       return action_node(element, tag);  // the compact form <grab object="..."/>
     }
-    std::vector<std::string> known = {"Sequence",
-                                      "Fallback",
-                                      "ReactiveSequence",
-                                      "Parallel",
-                                      "Inverter",
-                                      "RetryUntilSuccessful",
-                                      "Condition",
-                                      "Action",
-                                      "SubTree",
-                                      "AlwaysSuccess",
-                                      "AlwaysFailure",
-                                      "ForceSuccess",
-                                      "ForceFailure",
-                                      "SequenceWithMemory",
-                                      "ReactiveFallback",
-                                      "IfThenElse",
-                                      "WhileDoElse",
-                                      "Repeat",
-                                      "KeepRunningUntilFailure"};
+    // The node names this reader takes, in the order its message gives them.
+    static const char* const kRead[] = {"Sequence",
+                                        "Fallback",
+                                        "ReactiveSequence",
+                                        "Parallel",
+                                        "Inverter",
+                                        "RetryUntilSuccessful",
+                                        "AlwaysSuccess",
+                                        "AlwaysFailure",
+                                        "ForceSuccess",
+                                        "ForceFailure",
+                                        "SequenceWithMemory",
+                                        "SequenceStar",
+                                        "ReactiveFallback",
+                                        "IfThenElse",
+                                        "WhileDoElse",
+                                        "Repeat",
+                                        "KeepRunningUntilFailure",
+                                        "Sleep"};
+    std::vector<std::string> known(std::begin(kRead), std::end(kRead));
     known.insert(known.end(), blackboard_nodes.begin(), blackboard_nodes.end());
+    known.insert(known.end(), {"Condition", "Action"});
+    std::string reads;
+    for (const std::string& name : known) reads += name + ", ";
+    reads = "selfsim reads " + reads.substr(0, reads.size() - 2) + " and registered actions";
+    const auto& builtins = btcpp_builtin_nodes();
+    if (std::find(builtins.begin(), builtins.end(), tag) != builtins.end()) {
+      fail(element, "<" + tag + "> is a BehaviorTree.CPP built-in that selfsim does not read (" +
+                        reads + ")");
+    }
     if (options_.registry != nullptr) {
       for (const std::string& name : options_.registry->names()) known.push_back(name);
     }
-    fail(element, "unknown node <" + tag +
-                      "> (selfsim reads Sequence, Fallback, ReactiveSequence, Parallel, Inverter, "
-                      "RetryUntilSuccessful, AlwaysSuccess, AlwaysFailure, ForceSuccess, "
-                      "ForceFailure, SequenceWithMemory, ReactiveFallback, IfThenElse, "
-                      "WhileDoElse, Repeat, KeepRunningUntilFailure, Script, ScriptCondition, "
-                      "SetBlackboard, Precondition, Delay, Timeout, Condition, Action, SubTree "
-                      "and registered actions)" +
-                      did_you_mean(tag, known));
+    fail(element, "unknown node <" + tag + "> (" + reads + ")" + did_you_mean(tag, known));
+  }
+
+  // BehaviorTree.CPP's <Sleep msec="..."/>: selfsim's `wait` for msec / 1000 seconds (written
+  // back as <wait seconds="..."/>, which behaves the same).
+  std::unique_ptr<Node> sleep_node(const XMLElement* element) {
+    only_attributes(element, {"name", "msec"});
+    const char* msec = element->Attribute("msec");
+    if (msec == nullptr) fail(element, "<Sleep> needs msec (the milliseconds it sleeps)");
+    std::string problem;
+    const std::string seconds = sleep_seconds(msec, &problem);
+    if (!problem.empty()) fail(element, problem, "msec");
+    if (element->FirstChildElement() != nullptr) {
+      fail(element->FirstChildElement(), "<Sleep> has no children");
+    }
+    if (options_.registry != nullptr && options_.registry->find("wait") == nullptr) {
+      fail(element, "<Sleep> is read as selfsim's `wait` action, which the registry lacks");
+    }
+    const ActionParams params{{"seconds", seconds}};
+    const std::string check = check_action_node(options_, "wait", params, nullptr);
+    if (!check.empty())
+      fail(element, "<Sleep msec=\"" + std::string(msec) + "\"> as `wait`: " + check, "msec");
+    return std::make_unique<ActionNode>(*options_.registry, "wait", params);
   }
 
   const XmlSources& sources_;

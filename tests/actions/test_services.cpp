@@ -2,11 +2,11 @@
 // not apply, snapshots carry none, and the query side is asked of a const simulator.
 #include <catch2/catch.hpp>
 
-#include "actions/builtins.hpp"
 #include "engine/sim/simulator.hpp"
 #include "engine/trace/trace.hpp"
 #include "game.hpp"
 #include "planners/motion.hpp"
+#include "tests/support/builtin_registry.hpp"
 
 using namespace selfsim;
 
@@ -18,14 +18,7 @@ const Scene& game_scene() {
   return scene;
 }
 
-const ActionRegistry& builtins() {
-  static const ActionRegistry registry = [] {
-    ActionRegistry r;
-    register_builtin_actions(r);
-    return r;
-  }();
-  return registry;
-}
+const ActionRegistry& builtins() { return testing::builtin_registry(); }
 
 }  // namespace
 

@@ -129,10 +129,10 @@ TEST_CASE("bad XML trees get errors with the line and column", "[bt][xml]") {
   REQUIRE(error_of(v4("<Sequense/>")) ==
           "tree.xml:3:1: error: unknown node <Sequense> (selfsim reads Sequence, Fallback, "
           "ReactiveSequence, Parallel, Inverter, RetryUntilSuccessful, AlwaysSuccess, "
-          "AlwaysFailure, ForceSuccess, ForceFailure, SequenceWithMemory, ReactiveFallback, "
-          "IfThenElse, WhileDoElse, Repeat, KeepRunningUntilFailure, Script, ScriptCondition, "
-          "SetBlackboard, Precondition, Delay, Timeout, Condition, Action, SubTree and registered "
-          "actions); did you mean `Sequence`?");
+          "AlwaysFailure, ForceSuccess, ForceFailure, SequenceWithMemory, SequenceStar, "
+          "ReactiveFallback, IfThenElse, WhileDoElse, Repeat, KeepRunningUntilFailure, Sleep, "
+          "Script, ScriptCondition, SetBlackboard, Precondition, Delay, Timeout, SubTree, "
+          "Condition, Action and registered actions); did you mean `Sequence`?");
   REQUIRE(error_of(v4("<Action ID=\"grab\" object=\"cylinder\" hnd=\"left\"/>")) ==
           "tree.xml:3:1: error: action `grab`: unknown parameter `hnd` (this action takes: object, "
           "hand); did you mean `hand`?");
