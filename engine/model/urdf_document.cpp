@@ -8,6 +8,7 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -174,25 +175,30 @@ void check_not_xacro(const std::string& path, const std::string& text, const TiX
 // Each <mimic joint="J"> of a joint names a moving joint J of the robot that mimics none itself
 // (its value gives the mimic's: selfsim moves the leader, the mimic follows).
 void check_mimics(const std::string& path, const std::string& text, const TiXmlElement& robot) {
-  std::vector<std::pair<std::string, const TiXmlElement*>> joints;
+  std::vector<std::pair<std::string, const TiXmlElement*>> joints;  // in document order
+  bool any_mimic = false;
   for (const TiXmlElement* joint = robot.FirstChildElement("joint"); joint;
        joint = joint->NextSiblingElement("joint")) {
     const char* name = joint->Attribute("name");
     joints.emplace_back(name == nullptr ? "" : name, joint);
+    any_mimic = any_mimic || joint->FirstChildElement("mimic") != nullptr;
   }
+  if (!any_mimic) return;
+  // Each leader found by name at once (a search of the joints for each mimic was quadratic).
+  std::unordered_map<std::string, const TiXmlElement*> by_name;  // the first joint of each name
+  for (const auto& [name, joint] : joints) by_name.emplace(name, joint);
   for (const auto& [name, joint] : joints) {
     const TiXmlElement* mimic = joint->FirstChildElement("mimic");
     if (mimic == nullptr) continue;
     const char* leader = mimic->Attribute("joint");
     const std::string named = leader == nullptr ? "" : leader;
     const std::string problem = "invalid URDF: joint " + quoted(name) + " mimics " + quoted(named);
-    const auto found = std::find_if(joints.begin(), joints.end(),
-                                    [&](const auto& entry) { return entry.first == named; });
+    const auto found = by_name.find(named);
     const TiXmlAttribute* place = mimic->FirstAttribute();
     while (place != nullptr && std::strcmp(place->Name(), "joint") != 0) place = place->Next();
     const int line = place ? place->Row() : mimic->Row();
     const int column = place ? place->Column() : mimic->Column();
-    if (found == joints.end()) {
+    if (found == by_name.end()) {
       std::vector<std::string> names;
       for (const auto& entry : joints) names.push_back(entry.first);
       fail_at(path, text, line, column,
@@ -244,11 +250,10 @@ void check_joint_tree(const std::string& path, const std::string& text, const Ti
       if (seen != done.end()) {
         if (!seen->second) {
           const Up& closing = up.at(at);
+          const std::string loop = ": the joints lead round in a loop through link ";
           fail_at(path, text, closing.child->Row(), closing.child->Column(),
-                  "invalid URDF: joint " + quoted(closing.joint) +
-                      ": the joints lead round in a "
-                      "loop through link " +
-                      quoted(at) + ": a robot's links form a tree");
+                  "invalid URDF: joint " + quoted(closing.joint) + loop + quoted(at) +
+                      ": a robot's links form a tree");
         }
         break;
       }
