@@ -2,6 +2,7 @@
 #include "actions/place.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "actions/grab.hpp"
 #include "actions/reach.hpp"
@@ -30,33 +31,81 @@ double half_extent(const Shape& shape, int axis) {
 
 }  // namespace
 
-std::optional<Pose> resting_pose(const ActionQuery& query, int object, int region) {
+namespace {
+
+// Whether `pose` is free of the objects at rest (other than `object` itself).
+bool spot_free(const ActionQuery& query, int object, const Pose& pose) {
   const SceneModel& scene = *query.scene;
   const WorldState& world = *query.world;
+  PlacedShape candidate{scene.objects[object].shape, pose,
+                        ShapeOwner{ShapeOwner::Kind::kObject, object, 0}};
+  for (int other = 0; other < static_cast<int>(scene.objects.size()); ++other) {
+    if (other == object || !world.objects[other].present || world.objects[other].holder >= 0) {
+      continue;
+    }
+    if (shapes_overlap(candidate, object_shape(scene, world, other))) return false;
+  }
+  return true;
+}
+
+// The offsets along one of the region's axes where the object fits: 0, +step, -step, +2 step...
+std::vector<double> spot_offsets(const Shape& area, const Shape& shape, int axis) {
+  const double room = half_extent(area, axis) - half_extent(shape, axis);
+  const double step = 2 * half_extent(shape, axis) + 0.02;
+  std::vector<double> offsets;
+  for (int k = 0; k * step / 2 <= room + 1e-9; ++k) {
+    const double offset = (k % 2 == 1 ? 1 : -1) * ((k + 1) / 2) * step;
+    if (std::abs(offset) <= room + 1e-9) offsets.push_back(offset);
+  }
+  return offsets;
+}
+
+// The spot at (x, y) in the region's frame on the region's floor, upright whatever its heading.
+Pose spot_at(const Region& area, double x, double y, double floor) {
+  Pose local = Pose::Identity();
+  local.translation() = Vec3(x, y, floor);
+  Pose pose = area.pose * local;
+  pose.linear() = Eigen::Matrix3d::Identity();
+  return pose;
+}
+
+}  // namespace
+
+std::optional<Pose> resting_pose(const ActionQuery& query, int object, int region) {
+  const SceneModel& scene = *query.scene;
   const Region& area = scene.regions[region];
   const Shape& shape = scene.objects[object].shape;
   const double floor = -half_extent(area.shape, 2) + half_extent(shape, 2);
-  const double room = half_extent(area.shape, 0) - half_extent(shape, 0);
-  const double step = 2 * half_extent(shape, 0) + 0.02;
-  for (int k = 0; k * step / 2 <= room + 1e-9; ++k) {
-    // Spots: 0, +step, -step, +2 step, ... along the region's own x axis.
-    const double offset = (k % 2 == 1 ? 1 : -1) * ((k + 1) / 2) * step;
-    if (std::abs(offset) > room + 1e-9) continue;
-    Pose local = Pose::Identity();
-    local.translation() = Vec3(offset, 0, floor);
-    Pose pose = area.pose * local;
-    pose.linear() = Eigen::Matrix3d::Identity();  // upright, whatever the region's heading
-    PlacedShape candidate{shape, pose, ShapeOwner{ShapeOwner::Kind::kObject, object, 0}};
-    bool free = true;
-    for (int other = 0; other < static_cast<int>(scene.objects.size()) && free; ++other) {
-      if (other == object || !world.objects[other].present || world.objects[other].holder >= 0) {
-        continue;
-      }
-      free = !shapes_overlap(candidate, object_shape(scene, world, other));
+  std::optional<Pose> first;  // the first free spot along the region's middle line
+  for (double x : spot_offsets(area.shape, shape, 0)) {
+    const Pose pose = spot_at(area, x, 0, floor);
+    if (spot_free(query, object, pose)) {
+      first = pose;
+      break;
     }
-    if (free) return pose;
   }
-  return std::nullopt;
+  // Held by the acting robot, and that spot beyond the arm's reach where it stands (a deep
+  // region approached from its side): the free spot of the whole region nearest to the arm, if
+  // the arm reaches that one.
+  const ObjectState& state = query.world->objects[object];
+  if (!first || state.holder != query.agent || state.hand < 0) return first;
+  const double tolerance = ReachOptions{}.tolerance;
+  const Vec3 lift(0, 0, grasp_lift(shape));
+  if (beyond_reach(query, state.hand, first->translation() + lift) <= tolerance) return first;
+  std::optional<Pose> nearest;
+  double nearest_beyond = tolerance;
+  for (double y : spot_offsets(area.shape, shape, 1)) {
+    for (double x : spot_offsets(area.shape, shape, 0)) {
+      const Pose pose = spot_at(area, x, y, floor);
+      const double beyond = beyond_reach(query, state.hand, pose.translation() + lift);
+      // Strictly nearer only: of spots equally far, the first in this order wins.
+      if (beyond < nearest_beyond - 1e-9 && spot_free(query, object, pose)) {
+        nearest = pose;
+        nearest_beyond = beyond;
+      }
+    }
+  }
+  return nearest ? nearest : first;
 }
 
 PortList Place::ports() {

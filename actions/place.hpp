@@ -10,7 +10,10 @@
 namespace selfsim::actions {
 
 /// Where `object` would rest in `region`: upright on the region's floor, at the first spot along
-/// the region's x axis (centre first, then outwards) that no other resting object overlaps.
+/// the region's x axis (centre first, then outwards) that no other resting object overlaps. When
+/// the acting robot holds the object and that spot is beyond its arm's reach (beyond_reach), the
+/// free spot of the region's whole floor (a grid of the same steps along both axes) nearest to
+/// the arm instead, if the arm reaches it: a deep region is filled from the side it is reached.
 std::optional<Pose> resting_pose(const ActionQuery& query, int object, int region);
 
 /// Ports: `object` (held by the robot), `region`. Applies to a robot holding something. Valid

@@ -93,6 +93,24 @@ std::optional<ArmReach> arm_reach(const RobotModel& robot, const RobotHand& hand
   return reach;
 }
 
+// The acting robot's arm of `hand` as it stands: where its first joint is and how far from
+// there the grasp frame can be (nothing when arm_reach has no bound).
+struct ArmFromPivot {
+  Vec3 pivot;
+  double length = 0;
+};
+
+std::optional<ArmFromPivot> arm_from_pivot(const ActionQuery& query, int hand) {
+  const RobotModel& robot = *query.scene->agents[query.agent].robot;
+  const std::optional<ArmReach> reach = arm_reach(robot, robot.hands()[hand]);
+  if (!reach) return std::nullopt;
+  const AgentState& state = query.world->agents[query.agent];
+  std::vector<Pose> links;
+  forward_kinematics(robot, state.base, state.joints, links);
+  const RobotJoint& first = robot.joints()[reach->first_joint];
+  return ArmFromPivot{(links[first.parent_link] * first.origin).translation(), reach->length};
+}
+
 // Tries each seed of the arm in turn; the first converged, collision-free solution wins.
 Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
                                          const ReachOptions& options, const Vec3& target,
@@ -104,15 +122,12 @@ Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
   std::vector<Pose> links;
   // A target farther from the arm's first joint than the arm reaches, by more than the
   // tolerance, is missed from every seed: fail at once rather than iterate from each.
-  if (const std::optional<ArmReach> reach = arm_reach(robot, robot_hand)) {
-    forward_kinematics(robot, state.base, state.joints, links);
-    const RobotJoint& first = robot.joints()[reach->first_joint];
-    const Vec3 pivot = (links[first.parent_link] * first.origin).translation();
-    const double distance = (target - pivot).norm();
-    if (distance > reach->length + options.tolerance + 1e-9) {
+  if (const std::optional<ArmFromPivot> arm = arm_from_pivot(query, hand)) {
+    const double distance = (target - arm->pivot).norm();
+    if (distance > arm->length + options.tolerance + 1e-9) {
       return Unexpected{hand_text + " cannot " + verb + ": it is " + metres(distance) +
                         " from the arm's first joint, which the hand can be " +
-                        metres(reach->length) + " from at most"};
+                        metres(arm->length) + " from at most"};
     }
   }
   const auto error = [&](const Eigen::VectorXd& q) -> Eigen::Vector3d {
@@ -156,6 +171,11 @@ Expected<std::vector<double>> search_arm(const ActionQuery& query, int hand,
 }
 
 }  // namespace
+
+double beyond_reach(const ActionQuery& query, int hand, const Vec3& target) {
+  const std::optional<ArmFromPivot> arm = arm_from_pivot(query, hand);
+  return arm ? (target - arm->pivot).norm() - arm->length : 0;
+}
 
 Expected<std::vector<double>> solve_reach(const ActionQuery& query, int hand, const Vec3& target,
                                           const ReachOptions& options) {

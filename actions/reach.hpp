@@ -26,6 +26,12 @@ struct ReachOptions {
 Expected<std::vector<double>> solve_reach(const ActionQuery& query, int hand, const Vec3& target,
                                           const ReachOptions& options = {});
 
+/// How far `target` lies beyond what the grasp frame of `hand` can reach from the arm's first
+/// joint, whatever the arm's values (positive: out of reach; zero or less: maybe reachable). 0
+/// when no such bound holds for the arm (a prismatic or mimicking joint on it, an arm joint off
+/// the chain): then only the inverse kinematics can tell.
+double beyond_reach(const ActionQuery& query, int hand, const Vec3& target);
+
 /// Arm values that make `hand` point at `target`: the arm stretched along the line from its
 /// shoulder to the target, as far as it reaches (same search and checks as solve_reach).
 Expected<std::vector<double>> solve_point(const ActionQuery& query, int hand, const Vec3& target,
