@@ -6,6 +6,7 @@
 
 #include "engine/goals/compile.hpp"
 #include "engine/goals/evaluate.hpp"
+#include "engine/model/bodies.hpp"
 #include "engine/model/robot_model.hpp"
 #include "planners/search_samples.hpp"
 
@@ -74,9 +75,41 @@ double floor_distance(const Vec3& a, const Vec3& b) {
   return std::hypot(a.x() - b.x(), a.y() - b.y());
 }
 
+// Whether some free hand of the acting robot has `object` within its reach (the grab's own
+// offer rule: the hand's grasp point within the hand's `reach` of the object). An object out of
+// every free hand's reach needs an action before its grab: a walk, a turn or an arm's posture.
+bool within_free_reach(const SceneModel& scene, const WorldState& world, int agent, int object) {
+  const RobotModel* robot = scene.agents[agent].robot.get();
+  if (robot == nullptr) return true;  // nothing to tell: count no move
+  const AgentState& me = world.agents[agent];
+  const Vec3 at = world.objects[object].pose.translation();
+  for (int hand = 0; hand < static_cast<int>(robot->hands().size()); ++hand) {
+    if (hand < static_cast<int>(me.held.size()) && me.held[hand] >= 0) continue;
+    const Vec3 grasp = hand_pose(scene, world, agent, hand).translation();
+    if ((grasp - at).norm() <= robot->hands()[hand].reach) return true;
+  }
+  return false;
+}
+
+// The actions before the grab of an object the robot does not hold: none when a free hand has
+// it within reach, else one (a walk to it when it lies out of the rings' reach, else a turn or a
+// posture may do).
+int steps_to_reach(const SceneModel& scene, const WorldState& world, int agent, int object) {
+  return within_free_reach(scene, world, agent, object) ? 0 : 1;
+}
+
 int fact_steps(const CompiledClause& clause, const SceneModel& scene, const WorldState& world,
                int agent) {
   if (fact_holds_in(clause, scene, world)) return 0;
+  const bool object_arg =
+      clause.args[1].kind == EntityRef::Kind::kObject && clause.args[1].index >= 0;
+  if (clause.relation == Relation::kCarries && object_arg &&
+      clause.args[0].kind == EntityRef::Kind::kAgent && clause.args[0].index == agent) {
+    // The acting robot carries O: a grab, and before it a move when O is out of reach.
+    const ObjectState& object = world.objects[clause.args[1].index];
+    if (object.holder == agent) return 0;
+    return 1 + steps_to_reach(scene, world, agent, clause.args[1].index);
+  }
   if (clause.relation != Relation::kIn || clause.args[0].kind != EntityRef::Kind::kObject ||
       clause.args[1].kind != EntityRef::Kind::kRegion) {
     return 1;
@@ -87,10 +120,12 @@ int fact_steps(const CompiledClause& clause, const SceneModel& scene, const Worl
   const Vec3 here(robot.base.x, robot.base.y, 0);
   const bool far = floor_distance(here, centre) > kNavigateDistance;
   if (object.holder == agent) return 1 + (far ? 1 : 0);
-  // Not held: a grab, and before it a walk to the object when it lies out of the rings' reach;
-  // then the walk to R is counted from the object, where the robot will stand.
+  // Not held: a grab, and before it a move when no free hand reaches the object (a walk to it
+  // when it lies out of the rings' reach: the walk to R is then counted from the object, where
+  // the robot will stand).
   const Vec3 at = object.pose.translation();
-  if (floor_distance(here, at) <= kNavigateDistance) return 2 + (far ? 1 : 0);
+  const int reach = steps_to_reach(scene, world, agent, clause.args[0].index);
+  if (floor_distance(here, at) <= kNavigateDistance) return 2 + reach + (far ? 1 : 0);
   return 3 + (floor_distance(at, centre) > kNavigateDistance ? 1 : 0);
 }
 

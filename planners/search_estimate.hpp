@@ -40,8 +40,10 @@ using FailedConcealments = std::set<std::tuple<int, int, int>>;
 /// The estimate of the actions still needed for the goals not met if the sequence ended now,
 /// counted on the robot's believed `world` (which may carry an action's stated expectations)
 /// and the minds of `root` (docs/planning.md, "The estimate"):
-///   `X in R` not holding: 1 (place), +1 (grab) when the robot does not hold X, +1 (navigate)
-///   when the robot stands farther than 1 m from R's centre; `A carries O`: 1; `X near Y`: 1;
+///   `X in R` not holding: 1 (place), +1 (grab) when the robot does not hold X and +1 more when
+///   no free hand has X within its reach (a walk, turn or posture first), +1 (navigate) when
+///   the robot stands farther than 1 m from R's centre; the acting robot carries O: 1 (grab),
+///   +1 when O is out of every free hand's reach; other `carries` and `X near Y`: 1;
 ///   an attitude (`knows`, `believes`, `sees`, `not-sees`) not holding: 1 + what its inner
 ///   clause needs; `not`: 1; `and`: the sum; `or`: the least. `always`/`never` goals not yet
 ///   broken need nothing, except a goal that forbids being seen (`not-sees`, `never ... sees`):
