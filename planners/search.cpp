@@ -14,52 +14,27 @@
 #include "planners/concealment.hpp"
 #include "planners/search_budget.hpp"
 #include "planners/search_estimate.hpp"
+#include "planners/search_node.hpp"
 #include "planners/search_runs.hpp"
 #include "planners/search_samples.hpp"
 
 namespace selfsim {
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using search_detail::BoundaryPtr;
+using search_detail::Candidate;
+using search_detail::End;
 using search_detail::Entities;
+using search_detail::Node;
+using search_detail::NodePtr;
+using search_detail::Outcome;
 using search_detail::StepFrames;
 
 constexpr double kSecondsPerStep = 30.0;     // what one action still needed is taken to cost
 constexpr double kGuessActionSeconds = 1.0;  // an action not simulated yet is taken to last
-constexpr double kSecondsPerAction = 1.0;    // what each action of a sequence adds besides its time
+constexpr double kSecondsPerAction = 10.0;   // what each action of a sequence adds besides its time
 constexpr int kProgressEvery = 16;           // simulations between progress calls
-
-// An action boundary (search_runs.hpp) and how the search reached it.
-struct Node : search_detail::Boundary, std::enable_shared_from_this<Node> {
-  std::vector<PlanStep> steps;
-  double g = 0;                        // simulated seconds
-  int h = 0;                           // the estimate, in actions
-  std::shared_ptr<const Node> parent;  // the boundary before the last step (null at the start)
-  long long sequence = -1;             // the id of the tried sequence that reached it
-};
-using NodePtr = std::shared_ptr<const Node>;
-
-struct Candidate {
-  const ActionType* type = nullptr;
-  ActionParams params;
-  int tier = 0;         // 0 relevant, 1 not
-  int estimate = 0;     // open goals' actions after its stated expectations
-  WorldState expected;  // the boundary's believed world with those expectations applied
-};
-
-enum class End { kContinues, kActionFailed, kViolated, kTooLong, kBudget, kRepeats };
-
-struct Outcome {
-  End end = End::kContinues;
-  NodePtr node;  // the boundary after the action (kContinues)
-  std::vector<PlanStep> steps;
-  bool met = false;
-  int goals_met = 0;
-  std::int64_t frame = 0;
-  std::string reason;
-};
 
 class Searcher {
  public:
@@ -137,17 +112,26 @@ class Searcher {
                             &sim_.services()};
     std::vector<Candidate> list;
     // Goals already decided (an `eventually` met) no longer make a candidate relevant.
-    const Entities entities = search_detail::goal_entities(problem_.model(), node.state.goals);
+    Entities entities = search_detail::goal_entities(problem_.model(), node.state.goals);
+    search_detail::add_places_of_objects(problem_.model(), node.state.mind.believed(), sim_.agent(),
+                                         entities);
+    const std::uint64_t world_key = search_detail::world_key(node.state.mind.believed());
     for (const std::string& name : types_) {
       const Action& action = *instances_.at(name);
       const ActionType& type = problem_.registry().at(name);
       if (!action.applicable(query).applicable) continue;
       const std::string seed_key = search_detail::seed_port(type);
       for (const ActionParams& params : all_valid_parameters(action, query)) {
-        Candidate candidate{&type, params, 0, 0, {}};
+        Candidate candidate{&type, params, 0, 0, {}, 0};
         // Every motion is bound to the seed it is checked with, so the plan replays it.
         if (!seed_key.empty() && !params.has(seed_key))
           candidate.params.set(seed_key, std::to_string(result_.seed));
+        // The same action from the same world failed at once before: it would again.
+        candidate.failure_key = search_detail::failure_key(name, candidate.params, world_key);
+        if (failed_at_once_.count(candidate.failure_key) > 0) {
+          ++result_.stats.known_failures;
+          continue;
+        }
         if (options_.relevance != Relevance::kOff &&
             !search_detail::relevant(type, params, problem_.model(), entities, sim_.agent(),
                                      node.state.mind.believed())) {
@@ -205,6 +189,7 @@ class Searcher {
     }
     if (status != bt::Status::kSuccess) {
       out.end = End::kActionFailed;
+      out.at_once = frames == 0;
       out.reason = sim_.failure_reason();
       out.frame = sim_.frame();
       return out;
@@ -333,6 +318,8 @@ class Searcher {
                       : simulate_from_snapshot(parent, candidate);
     SearchStats& stats = result_.stats;
     ++stats.simulations;
+    // An action that failed at once is not tried again from the same world (candidates()).
+    if (out.end == End::kActionFailed && out.at_once) failed_at_once_.insert(candidate.failure_key);
     const int depth = static_cast<int>(parent.steps.size()) + 1;
     stats.max_depth_reached = std::max(stats.max_depth_reached, depth);
     if (out.end == End::kContinues && !action_holds_for_motion_samples(parent, candidate)) {
@@ -483,6 +470,7 @@ class Searcher {
   std::vector<PlanStep> best_steps_;
   std::unordered_set<std::uint64_t> seen_;                 // state keys of the boundaries reached
   search_detail::FailedConcealments failed_concealments_;  // learnt from broken goals
+  std::unordered_set<std::uint64_t> failed_at_once_;       // failure keys of such actions
   NodePtr found_;                                          // the boundary at the found plan's end
   NodePtr live_;           // literal: the boundary the simulation ended on and goes on from
   long long lessons_ = 0;  // how many times failed_concealments_ grew

@@ -98,6 +98,7 @@ struct SearchStats {
   long long motion_checks = 0;     ///< candidates re-simulated with other motion seeds
   long long minimise_checks = 0;   ///< shorter plans tried once one was found
   long long repeated_states = 0;   ///< sequences that reached a state reached before
+  long long known_failures = 0;    ///< candidates not tried: they failed at once from that world
   int max_depth_reached = 0;
   double wall_ms = 0;
   std::string stopped_by;  ///< "", "max_sequences", "max_frames", "time_limit", "interrupt"

@@ -257,6 +257,19 @@ Entities goal_entities(const SceneModel& scene, const GoalTracker& goals) {
   return entities;
 }
 
+void add_places_of_objects(const SceneModel& scene, const WorldState& world, int agent,
+                           Entities& entities) {
+  std::vector<int> regions;
+  for (const auto& [kind, index] : entities) {
+    if (kind != static_cast<int>(EntityRef::Kind::kObject) || world.objects[index].holder == agent)
+      continue;
+    regions.push_back(region_of(scene, world, EntityRef{EntityRef::Kind::kObject, index}));
+  }
+  for (int region : regions) {
+    if (region >= 0) entities.insert({static_cast<int>(EntityRef::Kind::kRegion), region});
+  }
+}
+
 bool relevant(const ActionType& type, const ActionParams& params, const SceneModel& scene,
               const Entities& entities, int agent, const WorldState& world) {
   const auto named = [&](int object) {
@@ -316,38 +329,72 @@ bool learn_failed_concealments(const SceneModel& scene, const GoalTracker& goals
   return learnt;
 }
 
-std::uint64_t state_key(const WorldState& world, const GoalTracker& goals) {
-  std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a over the quantised numbers
-  const auto add = [&hash](long long value) {
+namespace {
+
+// FNV-1a over quantised numbers.
+struct Digest {
+  std::uint64_t hash = 1469598103934665603ULL;
+  void add(long long value) {
     for (int byte = 0; byte < 8; ++byte) {
       hash ^= static_cast<std::uint64_t>(value >> (8 * byte)) & 0xffU;
       hash *= 1099511628211ULL;
     }
-  };
-  const auto quantise = [](double value, double step) { return std::llround(value / step); };
+  }
+  void add(double value, double step) { add(static_cast<long long>(std::llround(value / step))); }
+  void add(const Vec3& p) {
+    add(p.x(), 0.01);
+    add(p.y(), 0.01);
+    add(p.z(), 0.01);
+  }
+};
+
+void add_agents(const WorldState& world, bool gazes, Digest& d) {
   for (const AgentState& agent : world.agents) {
-    add(agent.present);
-    add(quantise(agent.base.x, 0.01));
-    add(quantise(agent.base.y, 0.01));
-    add(quantise(agent.base.yaw, 0.01));
-    add(quantise(agent.gaze_yaw, 0.01));
-    for (Eigen::Index j = 0; j < agent.joints.size(); ++j) add(quantise(agent.joints[j], 0.01));
-    for (int held : agent.held) add(held);
+    d.add(static_cast<long long>(agent.present));
+    d.add(agent.base.x, 0.01);
+    d.add(agent.base.y, 0.01);
+    d.add(agent.base.yaw, 0.01);
+    if (gazes) d.add(agent.gaze_yaw, 0.01);
+    for (Eigen::Index j = 0; j < agent.joints.size(); ++j) d.add(agent.joints[j], 0.01);
+    for (int held : agent.held) d.add(static_cast<long long>(held));
   }
+}
+
+void add_objects(const WorldState& world, Digest& d) {
   for (const ObjectState& object : world.objects) {
-    add(object.present);
-    add(object.holder);
-    add(object.hand);
-    const Vec3 p = object.pose.translation();
-    add(quantise(p.x(), 0.01));
-    add(quantise(p.y(), 0.01));
-    add(quantise(p.z(), 0.01));
+    d.add(static_cast<long long>(object.present));
+    d.add(static_cast<long long>(object.holder));
+    d.add(static_cast<long long>(object.hand));
+    d.add(object.pose.translation());
   }
+}
+
+}  // namespace
+
+std::uint64_t world_key(const WorldState& world) {
+  Digest d;
+  add_agents(world, false, d);
+  add_objects(world, d);
+  return d.hash;
+}
+
+std::uint64_t failure_key(const std::string& type, const ActionParams& params,
+                          std::uint64_t world) {
+  Digest d;
+  d.add(static_cast<long long>(world));
+  for (const char c : type + "(" + params.to_string() + ")") d.add(static_cast<long long>(c));
+  return d.hash;
+}
+
+std::uint64_t state_key(const WorldState& world, const GoalTracker& goals) {
+  Digest d;
+  add_agents(world, true, d);
+  add_objects(world, d);
   for (const GoalProgress& goal : goals.goals()) {
-    add(static_cast<long long>(goal.status));
-    add(goal.holds_now);
+    d.add(static_cast<long long>(goal.status));
+    d.add(static_cast<long long>(goal.holds_now));
   }
-  return hash;
+  return d.hash;
 }
 
 }  // namespace selfsim::search_detail

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <set>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -20,6 +21,12 @@ namespace selfsim::search_detail {
 /// `every human` / `some robot`), each as (EntityRef::Kind, index).
 using Entities = std::set<std::pair<int, int>>;
 Entities goal_entities(const SceneModel& scene, const GoalTracker& goals);
+
+/// Adds to `entities` the region holding each object they name that the robot `agent` does not
+/// hold, in `world` (the most specific one; none for an object in no region): where the robot
+/// goes to take it.
+void add_places_of_objects(const SceneModel& scene, const WorldState& world, int agent,
+                           Entities& entities);
 
 /// An action with these parameters is relevant when every parameter that names a scene entity
 /// (ports of type object, region, agent, target) names one the goals name, or the acting robot
@@ -65,5 +72,14 @@ bool learn_failed_concealments(const SceneModel& scene, const GoalTracker& goals
 /// in which hand, objects' positions to 1 cm) and each goal's status and current value. Minds
 /// are not compared beyond what the goals ask of them. A 64-bit digest of those numbers.
 std::uint64_t state_key(const WorldState& world, const GoalTracker& goals);
+
+/// What decides whether an action can start, for the search's memory of actions that failed at
+/// once: every agent's base and joints and who holds what, objects' poses, quantised as in
+/// state_key; gazes and goals are left out. A 64-bit digest.
+std::uint64_t world_key(const WorldState& world);
+
+/// The key under which the search remembers that action `type` with `params` failed at once
+/// from a world of key `world` (world_key).
+std::uint64_t failure_key(const std::string& type, const ActionParams& params, std::uint64_t world);
 
 }  // namespace selfsim::search_detail
