@@ -2,8 +2,12 @@
 #include "planners/concealment.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "engine/goals/compile.hpp"
+#include "engine/model/bodies.hpp"
+#include "engine/sight/perception.hpp"
+#include "engine/sight/sight.hpp"
 #include "planners/search_estimate.hpp"
 
 namespace selfsim {
@@ -67,10 +71,22 @@ Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals) {
   return concealment;
 }
 
-bool offers_concealment(const Concealment& concealment, ConcealingHeadings when) {
+bool offers_concealment(const Concealment& concealment, ConcealingHeadings when,
+                        const SceneModel& scene, const WorldState& start) {
   if (when == ConcealingHeadings::kOff) return false;
   for (const Concealment::Secret& secret : concealment.secrets) {
     if (when == ConcealingHeadings::kOn || secret.watchers.size() >= 2) return true;
+  }
+  std::optional<SightIndex> index;  // built only when some secret lies at rest
+  for (const Concealment::Secret& secret : concealment.secrets) {
+    const ObjectState& object = start.objects[secret.object];
+    if (!object.present) continue;
+    for (int watcher : secret.watchers) {
+      if (!index) index.emplace(world_shapes(scene, start));
+      if (object_visible_fraction(scene, start, *index, watcher, secret.object) >=
+          scene.visibility_threshold)
+        return true;
+    }
   }
   return false;
 }

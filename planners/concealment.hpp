@@ -6,6 +6,7 @@
 
 #include "engine/goals/tracker.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/model/world.hpp"
 
 namespace selfsim {
 
@@ -41,7 +42,10 @@ Concealment concealment_of(const SceneModel& scene, const GoalTracker& goals);
 /// Whether the search offers the concealing headings and poses for `concealment`: with `kOn`
 /// when there is a secret at all, with `kAuto` when some secret has two watchers or more (the
 /// poses and postures offered anyway put the body between a hand and one person; between a
-/// hand and several people it takes the headings chosen for them).
-bool offers_concealment(const Concealment& concealment, ConcealingHeadings when);
+/// hand and several people it takes the headings chosen for them), or when a watcher sees a
+/// secret where it lies in `start` (in plain view, a hiding posture comes too late: the robot
+/// must stand with its body in the way before it takes the object up).
+bool offers_concealment(const Concealment& concealment, ConcealingHeadings when,
+                        const SceneModel& scene, const WorldState& start);
 
 }  // namespace selfsim

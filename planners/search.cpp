@@ -52,7 +52,8 @@ class Searcher {
       const ActionType& type = problem.registry().at(name);  // InputError for an unknown name
       instances_.emplace(name, type.factory());
     }
-    if (offers_concealment(concealment_, options.concealing_headings)) {
+    if (offers_concealment(concealment_, options.concealing_headings, problem.model(),
+                           sim_.world())) {
       sim_.services().provide(&concealment_);
     }
     initial_ = sim_.snapshot();
