@@ -1,7 +1,10 @@
 // The motion actions' shared start, tick and halt, and where their planner comes from.
 #include "actions/motion_action.hpp"
 
+#include <algorithm>
 #include <utility>
+
+#include "planners/collision.hpp"
 
 namespace selfsim::actions {
 
@@ -62,10 +65,57 @@ void MotionAction::halt(ActionContext& context) {
   forget();
 }
 
+namespace {
+
+// Whether one of the robot's arm joints moves `link` (it lies below the joint on the way up).
+bool moved_by_an_arm(const RobotModel& robot, int link) {
+  for (int at = link; at >= 0;) {
+    const int joint = robot.links()[at].parent_joint;
+    if (joint < 0) return false;
+    const int q = robot.joints()[joint].q_index;
+    for (const RobotHand& hand : robot.hands()) {
+      if (q >= 0 && std::find(hand.arm_q_indices.begin(), hand.arm_q_indices.end(), q) !=
+                        hand.arm_q_indices.end())
+        return true;
+    }
+    at = robot.joints()[joint].parent_link;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<ShapeOwner> released_in_touch(const ActionQuery& query) {
+  const MotionPlanner* planner = motion_planner(query);
+  const AgentModel& agent = query.scene->agents[query.agent];
+  if (planner == nullptr || agent.robot == nullptr) return {};
+  const AgentState& state = query.world->agents[query.agent];
+  CollisionOptions options;
+  options.padding = planner->settings().padding;
+  // Each found contact is left out and the check asked again: at most one round per object.
+  for (std::size_t round = 0; round <= query.scene->objects.size(); ++round) {
+    const CollisionWorld world(query.scene, *query.world, query.agent, options);
+    const std::optional<Contact> contact = world.first_contact(state.base, state.joints);
+    if (!contact || contact->other.kind != ShapeOwner::Kind::kObject ||
+        contact->robot_part.kind != ShapeOwner::Kind::kAgent ||
+        query.world->objects[contact->other.index].holder >= 0 ||
+        !moved_by_an_arm(*agent.robot, contact->robot_part.part))
+      break;
+    options.ignored.push_back(contact->other);
+  }
+  return options.ignored;
+}
+
 MotionRequest MotionAction::request() const {
   MotionRequest request;
   request.seed = seed_;
   return request;
+}
+
+MotionRequest MotionAction::request(const ActionQuery& query) const {
+  MotionRequest made = request();
+  made.ignored = released_in_touch(query);
+  return made;
 }
 
 ActionResult MotionAction::follow(Trajectory trajectory) {

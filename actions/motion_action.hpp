@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "actions/follow.hpp"
 #include "engine/action/action.hpp"
@@ -24,6 +25,13 @@ PortList with_motion_seed(PortList ports);
 /// Applicability every motion action shares: the acting agent is a robot of the scene and the
 /// context provides a motion planner.
 Applicability motion_ready(const ActionQuery& query);
+
+/// The objects at rest (held by no one) that a link moved by one of the acting robot's arms
+/// touches where it stands now, grown by the planner's arm padding: what a hand has just let go
+/// of (`place` leaves the hand on it). A motion from there leaves them out of its collision
+/// check, since no motion could otherwise start (docs/motion.md); anything else touched, and an
+/// object touched by the base or the head, still makes the start invalid.
+std::vector<ShapeOwner> released_in_touch(const ActionQuery& query);
 
 /// A motion action: start() takes the planner from the context and asks plan() for a motion,
 /// tick() follows it frame by frame, halt() forgets it. Derive as
@@ -53,7 +61,12 @@ class MotionAction : public Action {
   virtual void forget() {}
   /// Starts following `trajectory`: what plan() returns once it has a motion.
   ActionResult follow(Trajectory trajectory);
-  /// The request every query of plan() makes: the action's bound `seed`, if it has one.
+  /// The request every query of plan() makes: the action's bound `seed`, if it has one, and
+  /// the objects at rest that an arm touches where the motion starts, left out of its check
+  /// (released_in_touch).
+  MotionRequest request(const ActionQuery& query) const;
+  /// The bound `seed` alone (a motion that starts touching a released object then fails as
+  /// `start_invalid`): for plugins written before request(query).
   MotionRequest request() const;
 
  private:

@@ -4,6 +4,7 @@
 
 #include "../planners/fixtures.hpp"
 #include "actions/grab.hpp"
+#include "actions/motion_action.hpp"
 #include "actions/navigate.hpp"
 #include "actions/place.hpp"
 #include "actions/posture.hpp"
@@ -66,4 +67,31 @@ TEST_CASE("the robot carries the cylinder behind its back from its repository in
                               *followed<actions::Posture>(front)) == "");
   WARN("frames: grab " << grab.frames << " behind " << behind.frames << " navigate " << go.frames
                        << " front " << front.frames << " place " << put.frames);
+}
+
+TEST_CASE("after a place, the hand that let go moves off the object it still touches") {
+  Game game;
+  const int cylinder = game.object("cylinder");
+  REQUIRE(play(game, "grab", {{"object", "cylinder"}, {"hand", "right"}}).status ==
+          bt::Status::kSuccess);
+  CHECK(actions::released_in_touch(game.query()).empty());  // held: not at rest
+  REQUIRE(play(game, "navigate", {{"region", "robot_goal"}}).status == bt::Status::kSuccess);
+  test::Played put = play(game, "place", {{"object", "cylinder"}, {"region", "robot_goal"}});
+  REQUIRE(put.status == bt::Status::kSuccess);
+  // The hand rests on the cylinder it put down: that alone is left out of the next motion.
+  const std::vector<ShapeOwner> touched = actions::released_in_touch(game.query());
+  REQUIRE(touched.size() == 1);
+  CHECK(touched.front() == (ShapeOwner{ShapeOwner::Kind::kObject, cylinder, 0}));
+  test::Played home = play(game, "posture", {{"hand", "right"}, {"posture", "home"}});
+  INFO(home.reason);  // on the old code: start_invalid, right_hand_link touches the cylinder
+  REQUIRE(home.status == bt::Status::kSuccess);
+  WorldState without = home.before;
+  without.objects[cylinder].present = false;
+  CHECK(test::dense_collision(*game.scene, without, game.robot,
+                              *followed<actions::Posture>(home)) == "");
+  CHECK(actions::released_in_touch(game.query()).empty());  // clear of it at home
+  CHECK(game.scene->region_at(game.world.objects[cylinder].pose.translation()) ==
+        game.region("robot_goal"));  // left where it was put
+  // And the robot walks away from there.
+  CHECK(play(game, "navigate", {{"region", "robot_repository"}}).status == bt::Status::kSuccess);
 }
