@@ -113,6 +113,7 @@ void Mind::update_from(Update& update, const WorldState& source, SightWorld& see
                            : BeliefMeta{Knowledge::kUnknown, agent_meta_[a].last_seen_frame};
     }
     // It believes the truth as it is: its models imagine the very world already prepared.
+    for (const Mind& model : models_) seen.will_be_asked(model.owner());
     for (Mind& model : models_) model.update_from(update, believed_, seen);
     return;
   }
@@ -138,6 +139,8 @@ void Mind::update_models_from(Update& update, SightWorld* source_seen) {
   // Most often this mind believes a world that looks just like its source: then that one's
   // sight index and sightings serve its models too.
   SightWorld& mine = update.worlds.prepare(believed_, source_seen);
+  // Every model perceives it: a world prepared beside it may take from their sightings early.
+  for (const Mind& model : models_) mine.will_be_asked(model.owner());
   for (Mind& model : models_) model.update_from(update, believed_, mine);
 }
 

@@ -108,7 +108,9 @@ SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shap
   // Padding boxes sit far away as points: no segment of a sane scene reaches them.
   bounds_.assign(6 * std::size_t(padded_), kFarAway);
   prepared_.reserve(order.size());
+  slot_of_.resize(order.size());
   for (std::size_t slot = 0; slot < order.size(); ++slot) {
+    slot_of_[order[slot]] = int(slot);
     const PlacedShape& placed = shapes_[order[slot]];
     const Aabb& box = boxes[order[slot]];
     Prepared prepared;
@@ -228,6 +230,12 @@ bool SightIndex::may_block(int i, const Vec3& from, const Vec3& axis, double axi
   // Balls are loose around flat shapes (walls, table tops): also ask the shape's bounding box
   // grown by `radius`, which holds every point within `radius` of the box.
   return box_meets(i, from, inverse_of(axis), radius);
+}
+
+bool SightIndex::shape_may_block(int shape, const Vec3& from, const Vec3& centre,
+                                 double radius) const {
+  const Vec3 axis = centre - from;
+  return may_block(slot_of_[shape], from, axis, axis.squaredNorm(), radius);
 }
 
 inline bool SightIndex::box_meets(int i, const Vec3& from, const Vec3& inverse_axis,

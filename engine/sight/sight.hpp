@@ -99,6 +99,11 @@ class SightIndex {
   void gather_within(const SightBundle& within, const Vec3& centre, double radius,
                      SightBundle& bundle) const;
 
+  /// Whether shape `shape` (an index into shapes()) may block a segment from `from` to a point
+  /// within `radius` of `centre`: the test by which `gather` takes a shape, so false means it
+  /// blocks none of those segments.
+  bool shape_may_block(int shape, const Vec3& from, const Vec3& centre, double radius) const;
+
   /// Prepares `fan` for gathers from `eye` (reusing its storage).
   void look_from(const Vec3& eye, SightFan& fan) const;
   /// Gathers from `fan`'s eye: a bundle that holds every shape that may block a segment from
@@ -158,6 +163,7 @@ class SightIndex {
 
   std::vector<PlacedShape> shapes_;
   std::vector<Prepared> prepared_;  ///< largest bounding boxes first: likely blockers early
+  std::vector<int> slot_of_;        ///< per shape of shapes_: where it is in prepared_
   /// Widened bounding boxes of `prepared_` in single precision, as six arrays of `padded_`
   /// values (min x, y, z, max x, y, z) so that the prefilter runs four or eight boxes at once.
   std::vector<float> bounds_;

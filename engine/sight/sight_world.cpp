@@ -111,7 +111,10 @@ void SightWorld::reset(const WorldState& world, const SightIndex* index, SightSc
   places_seen_.resize(agents);
   for (std::vector<PlaceSeen>& asked : places_seen_) asked.clear();
   sighting_ready_.assign(agents, 0);
+  will_be_asked_.assign(agents, 0);
   sightings_computed_ = 0;
+  targets_reused_ = 0;
+  reference_ = nullptr;
 }
 
 bool SightWorld::places(int observer) const {
@@ -241,21 +244,49 @@ const Sighting& SightWorld::sighting(int observer) {
   Sighting& sighting = sightings_[observer];
   if (sighting_ready_[observer]) return sighting;
   ++sightings_computed_;
-  index_->look_from(viewpoint(observer).eye, scratch_->fan);
+  const Vec3& eye = viewpoint(observer).eye;
+  // What the world this one was prepared beside saw from the same eye, where it still holds.
+  const Sighting* known = reference_sighting(observer);
+  bool fan_ready = false;
+  const auto fraction_of = [&](const ShapeOwner& target, int surface_points) {
+    if (!fan_ready) {
+      index_->look_from(eye, scratch_->fan);
+      fan_ready = true;
+    }
+    return target_fraction(observer, target, surface_points, scene_->visibility_threshold);
+  };
+  const auto seen_in = [](const std::vector<Sighting::Seen>& seen, int index) {
+    for (const Sighting::Seen& entry : seen) {
+      if (entry.index == index) return &entry;
+    }
+    return static_cast<const Sighting::Seen*>(nullptr);
+  };
   sighting.objects.reserve(world_->objects.size());
   sighting.agents.reserve(world_->agents.size());
   const double threshold = scene_->visibility_threshold;
   for (int object = 0; object < int(world_->objects.size()); ++object) {
     if (!world_->objects[object].present) continue;
-    const double fraction =
-        target_fraction(observer, object_owner(object), kObjectSurfacePoints, threshold);
+    if (known != nullptr && reuses_target(eye, object)) {
+      ++targets_reused_;
+      if (const Sighting::Seen* seen = seen_in(known->objects, object)) {
+        sighting.objects.push_back(*seen);
+      }
+      continue;
+    }
+    const double fraction = fraction_of(object_owner(object), kObjectSurfacePoints);
     if (fraction < threshold) continue;
     sighting.objects.push_back(Sighting::Seen{object, fraction});
   }
   for (int agent = 0; agent < int(world_->agents.size()); ++agent) {
     if (agent == observer || !world_->agents[agent].present) continue;
-    const double fraction =
-        target_fraction(observer, agent_owner(agent), kBodySurfacePoints, threshold);
+    if (known != nullptr && reuses_target(eye, int(world_->objects.size()) + agent)) {
+      ++targets_reused_;
+      if (const Sighting::Seen* seen = seen_in(known->agents, agent)) {
+        sighting.agents.push_back(*seen);
+      }
+      continue;
+    }
+    const double fraction = fraction_of(agent_owner(agent), kBodySurfacePoints);
     if (fraction < threshold) continue;
     sighting.agents.push_back(Sighting::Seen{agent, fraction});
   }
@@ -378,6 +409,7 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
     }
     worlds_.push_back(std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index,
                                                    &thread_scratch()));
+    if (likely != nullptr && sharing_ == Sharing::kShared) worlds_.back()->compare_with(*likely);
     return *worlds_.back();
   }
   worlds_.push_back(std::move(spare.back()));
@@ -399,6 +431,7 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
   }
   prepared.scene_ = &scene_;
   prepared.reset(world, index, &thread_scratch());
+  if (likely != nullptr && sharing_ == Sharing::kShared) prepared.compare_with(*likely);
   return prepared;
 }
 

@@ -159,8 +159,15 @@ class SightWorld {
   /// bit for bit. Every sighting is then the same in both; what percepts read off a world
   /// beyond its look (who holds what, recorded gazes) is read from the world itself.
   bool looks_same(const WorldState& other) const;
+  /// Records that `observer`'s sighting here will be asked for in this update (a mind that
+  /// perceives this world from that observer's eye is to be updated): a world prepared beside
+  /// this one may then have it computed early, to take from it what still holds there.
+  void will_be_asked(int observer);
   /// How many sightings were computed here (each observer's at most once).
   int sightings_computed() const { return sightings_computed_; }
+  /// Of the targets those sightings asked about, how many took the answer of the world this
+  /// one was prepared beside (SightWorlds::prepare's `likely`) instead of casting lines.
+  int targets_reused() const { return targets_reused_; }
 
  private:
   /// The fraction of `target`'s sample points seen by `observer` (whose eye the scratch fan
@@ -174,6 +181,18 @@ class SightWorld {
   /// Prepares `world` by the kinematics already in kinematics_, forgetting every answer of the
   /// world prepared before (the storage is kept: SightWorlds reuses spent worlds).
   void reset(const WorldState& world, const SightIndex* index, SightScratch* scratch);
+  /// Compares this world, just prepared, with `reference`, prepared before it in the same pool
+  /// (which must outlive this): from then on, what `reference` saw of a target from an eye
+  /// placed the same in both is this world's answer too, where no shape that differs between
+  /// the two may block a line to that target (sight_reuse.cpp).
+  void compare_with(SightWorld& reference);
+  /// The reference's sighting of `observer` (computed now if it will be asked for there
+  /// anyway), when the observer's eye is the same in both worlds; else null.
+  const Sighting* reference_sighting(int observer);
+  /// Whether the reference's answer for the target in owner slot `slot` seen from `eye` is
+  /// this world's too: the target's shapes are the same in both, and no shape of an owner
+  /// whose shapes differ (in either world) may block a line from `eye` to them.
+  bool reuses_target(const Vec3& eye, int slot) const;
   friend class SightWorlds;
 
   const SceneModel* scene_;
@@ -196,6 +215,12 @@ class SightWorld {
   std::vector<std::vector<PlaceSeen>> places_seen_;  ///< per observer: the places asked about
   std::vector<char> sighting_ready_;
   int sightings_computed_ = 0;
+  int targets_reused_ = 0;
+  std::vector<char> will_be_asked_;  ///< per observer: see will_be_asked
+  SightWorld* reference_ = nullptr;  ///< see compare_with
+  std::vector<char> owner_changed_;  ///< per owner slot: its shapes differ from the reference's
+  std::vector<int> changed_here_;    ///< the shapes of changed owners, here
+  std::vector<int> changed_there_;   ///< and in the reference
   SightScratch* scratch_ = nullptr;
 };
 
@@ -211,9 +236,11 @@ class SightWorlds {
   SightWorlds(const SightWorlds&) = delete;
   SightWorlds& operator=(const SightWorlds&) = delete;
 
-  /// `world` prepared: `likely` when it looks the same, else another prepared world that does,
-  /// else a new one (by `index` when given: it must hold world_shapes(scene, world)). `world`
-  /// must stay unchanged while this pool lives. With Sharing::kNone, always a new one.
+  /// `world` prepared: `likely` (a world of this pool) when it looks the same, else another
+  /// prepared world that does, else a new one (by `index` when given: it must hold
+  /// world_shapes(scene, world)), which then takes from `likely`'s sightings what nothing that
+  /// differs between the two may change (SightWorld::targets_reused). `world` must stay
+  /// unchanged while this pool lives. With Sharing::kNone, always a new one, taking nothing.
   SightWorld& prepare(const WorldState& world, SightWorld* likely = nullptr,
                       const SightIndex* index = nullptr);
   /// Body frames by state, shared by every world of this update.
