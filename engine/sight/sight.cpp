@@ -8,6 +8,7 @@
 #include <numeric>
 #include <optional>
 
+#include "engine/model/bodies.hpp"
 #include "engine/sight/mesh_sight.hpp"
 
 namespace selfsim {
@@ -89,30 +90,67 @@ inline bool slab_interval_meets(const Vec3& inverse, const Vec3& low, const Vec3
 
 }  // namespace
 
-SightIndex::SightIndex(std::vector<PlacedShape> shapes) : shapes_(std::move(shapes)) {
-  std::vector<Aabb> boxes;
-  boxes.reserve(shapes_.size());
-  for (const PlacedShape& placed : shapes_) boxes.push_back(bounding_box(placed));
+namespace {
+
+// The same placed shape, bit for bit: what an index prepares of it is then the same too.
+bool same_placed(const PlacedShape& a, const PlacedShape& b) {
+  return a.owner == b.owner && a.shape.kind == b.shape.kind && a.shape.mesh == b.shape.mesh &&
+         same_bits(a.shape.size.data(), b.shape.size.data(), 3) &&
+         same_bits(&a.shape.radius, &b.shape.radius, 1) &&
+         same_bits(&a.shape.length, &b.shape.length, 1) && same_bits(a.pose, b.pose);
+}
+
+}  // namespace
+
+SightIndex::SightIndex(std::vector<PlacedShape> shapes) { assign(shapes, false); }
+
+void SightIndex::assign(std::vector<PlacedShape>& shapes, bool keep_same) {
+  // The new shapes in, the old ones out to the caller (its storage to reuse), after telling
+  // which shapes are the same as before at the same place in the list.
+  shapes_.swap(shapes);
+  const std::vector<PlacedShape>& old = shapes;
+  old_prepared_.swap(prepared_);
+  old_slot_of_.swap(slot_of_);
+  const std::size_t count = shapes_.size();
+  kept_.assign(count, 0);
+  boxes_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (keep_same && i < old.size() && same_placed(shapes_[i], old[i])) {
+      kept_[i] = 1;  // its box is still in boxes_[i], its prepared entry in old_prepared_
+    } else {
+      boxes_[i] = bounding_box(shapes_[i]);
+    }
+  }
   // Big shapes (walls, tables, torsos) block most lines; testing them first ends blocked
   // queries sooner. The order never changes an answer, only how fast it comes.
-  std::vector<int> order(shapes_.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::vector<double> volumes(shapes_.size());
-  for (std::size_t i = 0; i < shapes_.size(); ++i)
-    volumes[i] = (boxes[i].max - boxes[i].min).prod();
-  std::sort(order.begin(), order.end(), [&volumes](int a, int b) {
-    const double va = volumes[a], vb = volumes[b];
+  order_.resize(count);
+  std::iota(order_.begin(), order_.end(), 0);
+  volumes_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) volumes_[i] = (boxes_[i].max - boxes_[i].min).prod();
+  std::sort(order_.begin(), order_.end(), [this](int a, int b) {
+    const double va = volumes_[a], vb = volumes_[b];
     return va > vb || (va == vb && a < b);
   });
-  padded_ = int((shapes_.size() + kBlock - 1) / kBlock * kBlock);
+  padded_ = int((count + kBlock - 1) / kBlock * kBlock);
   // Padding boxes sit far away as points: no segment of a sane scene reaches them.
   bounds_.assign(6 * std::size_t(padded_), kFarAway);
-  prepared_.reserve(order.size());
-  slot_of_.resize(order.size());
-  for (std::size_t slot = 0; slot < order.size(); ++slot) {
-    slot_of_[order[slot]] = int(slot);
-    const PlacedShape& placed = shapes_[order[slot]];
-    const Aabb& box = boxes[order[slot]];
+  prepared_.clear();
+  prepared_.reserve(count);
+  slot_of_.resize(count);
+  for (std::size_t slot = 0; slot < count; ++slot) {
+    const int i = order_[slot];
+    slot_of_[i] = int(slot);
+    if (kept_[i]) {
+      const Prepared& prepared = old_prepared_[old_slot_of_[i]];
+      for (int axis = 0; axis < 3; ++axis) {
+        bounds_[axis * padded_ + slot] = float(prepared.low[axis]);
+        bounds_[(axis + 3) * padded_ + slot] = float(prepared.high[axis]);
+      }
+      prepared_.push_back(prepared);
+      continue;
+    }
+    const PlacedShape& placed = shapes_[i];
+    const Aabb& box = boxes_[i];
     Prepared prepared;
     for (int axis = 0; axis < 3; ++axis) {
       bounds_[axis * padded_ + slot] = float(box.min[axis]) - margin(box.min[axis]);

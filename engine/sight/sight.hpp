@@ -84,6 +84,12 @@ class SightIndex {
  public:
   SightIndex() = default;
   explicit SightIndex(std::vector<PlacedShape> shapes);
+  /// Becomes the index of `shapes` (swapped in: `shapes` gets the old ones, for their storage).
+  /// With `keep_same`, a shape equal bit for bit to the one at the same place in the old list
+  /// keeps what was prepared of it (kept()): the same as preparing it again.
+  void assign(std::vector<PlacedShape>& shapes, bool keep_same);
+  /// Whether shape `shape` is the same as the previous assign()'s at the same place (kept).
+  bool kept(int shape) const { return kept_[shape] != 0; }
 
   /// True when no non-ignored shape intersects the open segment from `from` to `to`.
   bool line_clear(const Vec3& from, const Vec3& to, const SightIgnore& ignore) const;
@@ -164,6 +170,13 @@ class SightIndex {
   std::vector<PlacedShape> shapes_;
   std::vector<Prepared> prepared_;  ///< largest bounding boxes first: likely blockers early
   std::vector<int> slot_of_;        ///< per shape of shapes_: where it is in prepared_
+  std::vector<char> kept_;          ///< per shape of shapes_: see kept()
+  std::vector<Aabb> boxes_;         ///< per shape of shapes_: its bounding box
+  // Storage of the last assign(), reused by the next.
+  std::vector<Prepared> old_prepared_;
+  std::vector<int> old_slot_of_;
+  std::vector<int> order_;
+  std::vector<double> volumes_;
   /// Widened bounding boxes of `prepared_` in single precision, as six arrays of `padded_`
   /// values (min x, y, z, max x, y, z) so that the prefilter runs four or eight boxes at once.
   std::vector<float> bounds_;

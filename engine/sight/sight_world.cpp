@@ -65,19 +65,22 @@ Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye)
 SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
                        const SightIndex* index, SightScratch* scratch)
     : scene_(&scene), world_(&world), kinematics_(std::move(kinematics)) {
-  reset(world, index, scratch);
+  reset(world, index, scratch, false);
 }
 
-void SightWorld::reset(const WorldState& world, const SightIndex* index, SightScratch* scratch) {
+void SightWorld::reset(const WorldState& world, const SightIndex* index, SightScratch* scratch,
+                       bool keep_same) {
   const SceneModel& scene = *scene_;
   world_ = &world;
   index_ = index;
   scratch_ = scratch != nullptr ? scratch : &thread_scratch();
-  own_index_.reset();
+  // What this world prepared of a shape is kept only from its own index of the world before.
+  const bool keep = keep_same && index == nullptr && own_index_current_;
+  own_index_current_ = index == nullptr;
   if (index_ == nullptr) {
-    std::vector<PlacedShape> shapes;
-    world_shapes(scene, world, kinematics_, shapes);
-    own_index_ = std::make_unique<SightIndex>(std::move(shapes));
+    world_shapes(scene, world, kinematics_, shape_storage_);
+    if (!own_index_) own_index_ = std::make_unique<SightIndex>();
+    own_index_->assign(shape_storage_, keep);
     index_ = own_index_.get();
   }
   // Each owner's shapes, grouped (a counting sort that keeps the index's order within one).
@@ -95,9 +98,13 @@ void SightWorld::reset(const WorldState& world, const SightIndex* index, SightSc
     const int slot = owner_slot(scene, shapes[i].owner);
     if (slot >= 0) by_owner_[next[slot]++] = i;
   }
-  point_first_.assign(shapes.size(), -1);
-  points_.clear();
-  points_.reserve(by_owner_.size() * (1 + kObjectSurfacePoints));
+  // Each shape's sample points have their own place; a shape the same as the one at its place
+  // in the world before keeps those computed then (the same bits: they follow from the shape).
+  points_.resize(shapes.size() * kPointStride);
+  point_count_.resize(shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    if (!keep || !own_index_->kept(int(i))) point_count_[i] = 0;
+  }
   radii_.resize(shapes.size());
   for (std::size_t i = 0; i < shapes.size(); ++i) radii_[i] = bounding_radius(shapes[i].shape);
   const std::size_t agents = scene.agents.size();
@@ -138,15 +145,17 @@ std::pair<int, int> SightWorld::shapes_of(const ShapeOwner& target) const {
 }
 
 const Vec3* SightWorld::sample_points(int shape, int surface_points) {
-  if (point_first_[shape] < 0) {
-    point_first_[shape] = int(points_.size());
+  Vec3* points = points_.data() + std::size_t(shape) * kPointStride;
+  if (point_count_[shape] == 0) {
     const PlacedShape& placed = index_->shapes()[shape];
     // As sample_point, with each shape's local samples computed once per thread.
     const Vec3* local = local_samples(placed.shape);
-    points_.push_back(placed.pose.translation());
-    for (int k = 0; k < surface_points; ++k) points_.push_back(placed.pose * local[k]);
+    points[0] = placed.pose.translation();
+    for (int k = 0; k < surface_points; ++k) points[1 + k] = placed.pose * local[k];
+    point_count_[shape] = 1 + surface_points;
   }
-  return points_.data() + point_first_[shape];
+  assert(point_count_[shape] == 1 + surface_points);  // an owner's kind fixes how many
+  return points;
 }
 
 double SightWorld::target_fraction(int observer, const ShapeOwner& target, int surface_points,
@@ -383,10 +392,12 @@ SightWorlds::SightWorlds(const SceneModel& scene, Sharing sharing)
     : scene_(scene), sharing_(sharing), bodies_(sharing == Sharing::kShared) {}
 
 SightWorlds::~SightWorlds() {
+  // Last first, so that the next pool's first world gets this one's first: worlds prepared in
+  // the same order on the next frame then find the most shapes the same (SightIndex::kept).
   std::vector<std::unique_ptr<SightWorld>>& spare = spare_worlds();
-  for (std::unique_ptr<SightWorld>& world : worlds_) {
+  for (auto world = worlds_.rbegin(); world != worlds_.rend(); ++world) {
     if (spare.size() >= kSpareWorlds) break;
-    spare.push_back(std::move(world));
+    spare.push_back(std::move(*world));
   }
 }
 
@@ -430,7 +441,7 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
     }
   }
   prepared.scene_ = &scene_;
-  prepared.reset(world, index, &thread_scratch());
+  prepared.reset(world, index, &thread_scratch(), sharing_ == Sharing::kShared);
   if (likely != nullptr && sharing_ == Sharing::kShared) prepared.compare_with(*likely);
   return prepared;
 }

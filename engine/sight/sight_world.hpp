@@ -179,8 +179,11 @@ class SightWorld {
   /// The shapes of `target`, as a range of `by_owner_`.
   std::pair<int, int> shapes_of(const ShapeOwner& target) const;
   /// Prepares `world` by the kinematics already in kinematics_, forgetting every answer of the
-  /// world prepared before (the storage is kept: SightWorlds reuses spent worlds).
-  void reset(const WorldState& world, const SightIndex* index, SightScratch* scratch);
+  /// world prepared before (the storage is kept: SightWorlds reuses spent worlds). With
+  /// `keep_same`, what was prepared of a shape that is the same, bit for bit, at the same place
+  /// in the world before (its index entry, its sample points) is kept instead of made again.
+  void reset(const WorldState& world, const SightIndex* index, SightScratch* scratch,
+             bool keep_same);
   /// Compares this world, just prepared, with `reference`, prepared before it in the same pool
   /// (which must outlive this): from then on, what `reference` saw of a target from an eye
   /// placed the same in both is this world's answer too, where no shape that differs between
@@ -199,10 +202,13 @@ class SightWorld {
   const WorldState* world_;
   Kinematics kinematics_;
   std::unique_ptr<SightIndex> own_index_;
+  bool own_index_current_ = false;          ///< the last reset built own_index_
+  std::vector<PlacedShape> shape_storage_;  ///< the shapes before the last, for their storage
   const SightIndex* index_ = nullptr;
   std::vector<int> by_owner_;     ///< shape indices grouped by owner: objects, then agents
   std::vector<int> owner_first_;  ///< objects, then agents: start of each owner's group; + end
-  std::vector<int> point_first_;  ///< per shape: start of its sample points in points_, or -1
+  static constexpr int kPointStride = 1 + kObjectSurfacePoints;
+  std::vector<int> point_count_;  ///< per shape: its sample points computed (at shape * stride)
   std::vector<double> radii_;     ///< per shape: its bounding radius
   std::vector<Vec3> points_;
   std::vector<Viewpoint> viewpoints_;

@@ -80,3 +80,47 @@ TEST_CASE("in the observer mode, shared sight gives the same minds as unshared s
   REQUIRE(shared.substr(0, shared.find('\n')) !=
           shared.substr(shared.rfind('\n', shared.size() - 2)));
 }
+
+TEST_CASE(
+    "minds over frames where people walk and stop and an object is put down are the same "
+    "with perception shared or not",
+    "[mind][sharing]") {
+  // What is kept from one frame to the next (shapes that stayed where they were) and taken from
+  // a world beside another must change no answer while things move, stop and move again: the
+  // robot walks, stands, turns; one human walks off and back while the others stand; the
+  // cylinder is put down on the table and left there.
+  const Scene scene = crowded_game(4, 2);
+  const SceneModel& model = *scene.model;
+  const int robot = model.find_agent("robot");
+  const int walker = model.find_agent("human3");
+  const int cylinder = model.find_object("cylinder");
+  const auto run = [&](Sharing sharing) {
+    Mind mind(model, robot, scene.initial, model.mind_depth);
+    std::string out;
+    for (int frame = 1; frame <= 300; ++frame) {
+      WorldState& world = mind.believed_for_writing();
+      world.frame = frame;
+      if (frame < 60 || (frame >= 120 && frame < 180)) {
+        world.agents[robot].base.x += 1.4 / model.frame_rate * (frame < 60 ? 1 : -1);
+      } else if (frame >= 240 && frame < 250) {
+        world.agents[robot].base.yaw += 0.05;
+      }
+      if (frame >= 80 && frame < 140) {
+        world.agents[walker].base.y += (frame < 110 ? 1 : -1) * 1.2 / model.frame_rate;
+      }
+      if (frame == 150) {  // put down where it is, on the table top
+        world.objects[cylinder].holder = -1;
+        world.objects[cylinder].hand = -1;
+        world.agents[robot].held.assign(world.agents[robot].held.size(), -1);
+        world.objects[cylinder].pose.translation().z() = 0.75 + 0.07;
+      }
+      update_gazes(model, world);
+      apply_holding(model, world);
+      mind.update_models(model, sharing);
+      out += mind_json(model, mind).dump() + "\n";
+    }
+    return out;
+  };
+  const std::string shared = run(Sharing::kShared);
+  REQUIRE(shared == run(Sharing::kNone));
+}

@@ -146,3 +146,57 @@ TEST_CASE("worlds prepared beside others see what they see alone (seeded)", "[pe
   }
   CHECK(reused > 100);  // enough targets were taken for the comparison to mean something
 }
+
+TEST_CASE("an index made again keeps only the shapes that stayed, and answers as a fresh one",
+          "[sight]") {
+  // A table, a wall, a ball and a box; between two assignments some move (a little or much),
+  // some change size, one is added: every line gives the fresh index's answer.
+  std::mt19937 random(31);
+  std::uniform_real_distribution<double> coordinate(-2, 2), unit(0, 1), nudge(-1e-3, 1e-3);
+  const auto place = [](Shape shape, const Vec3& at, int owner) {
+    PlacedShape placed;
+    placed.shape = std::move(shape);
+    placed.pose = Pose::Identity();
+    placed.pose.translation() = at;
+    placed.owner = ShapeOwner{ShapeOwner::Kind::kObject, owner, 0};
+    return placed;
+  };
+  std::vector<PlacedShape> shapes = {place(Shape::box(3.2, 1.0, 0.75), Vec3(0, 0, 0.375), 0),
+                                     place(Shape::box(1.5, 0.04, 0.5), Vec3(-1.1, 0, 1), 1),
+                                     place(Shape::sphere(0.3), Vec3(0.5, -0.5, 1.2), 2),
+                                     place(Shape::box(0.2, 0.2, 0.2), Vec3(0.5, 0.5, 1.0), 3)};
+  SightIndex index;
+  std::vector<PlacedShape> given = shapes;
+  index.assign(given, true);
+  int kept = 0, made = 0, blocked = 0;
+  for (int round = 0; round < 40; ++round) {
+    std::vector<PlacedShape> next = shapes;
+    for (PlacedShape& shape : next) {
+      const double dice = unit(random);
+      if (dice < 0.3)
+        shape.pose.translation().x() += nudge(random);  // barely moved
+      else if (dice < 0.4)
+        shape.pose.translation().y() = coordinate(random) / 2;
+      else if (dice < 0.5)
+        shape.shape.size *= 1.5;
+      else if (dice < 0.55)
+        shape.owner.index += 10;  // another's, at the same place
+    }
+    if (round % 7 == 3) next.push_back(place(Shape::box(0.3, 0.3, 0.3), Vec3(0, 0.4, 1.3), 9));
+    const SightIndex fresh(next);
+    given = next;
+    index.assign(given, true);
+    for (int i = 0; i < int(next.size()); ++i) (index.kept(i) ? kept : made) += 1;
+    for (int line = 0; line < 200; ++line) {
+      const Vec3 from(coordinate(random), coordinate(random), 1 + unit(random));
+      const Vec3 to(coordinate(random), coordinate(random), unit(random) * 1.5);
+      const bool expected = fresh.line_clear(from, to, SightIgnore{});
+      CHECK(index.line_clear(from, to, SightIgnore{}) == expected);
+      if (!expected) ++blocked;
+    }
+    shapes = next;
+  }
+  CHECK(kept > 40);  // both kinds happened often enough to mean something
+  CHECK(made > 40);
+  CHECK(blocked > 1000);
+}
