@@ -171,7 +171,7 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
   // First the points in view (cheap): a target with too few of them is not seen, whatever the
   // sight lines say, and needs no line at all.
   scratch.shapes.clear();
-  scratch.points.clear();
+  int remaining = 0;  // points in view
   for (int k = first; k < last; ++k) {
     const int shape = by_owner_[k];
     const PlacedShape& placed = shapes[shape];
@@ -181,23 +181,27 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
     const int where = view.ball_in_view(centre, radii_[shape]);
     if (where < 0) continue;
     const Vec3* points = sample_points(shape, surface_points);
-    const int before = int(scratch.points.size());
-    if (where > 0) {
-      scratch.points.insert(scratch.points.end(), points, points + per_shape);
-    } else {
+    // Which of its points are in view, as bits (at most 15 points a shape).
+    std::uint32_t in_view = (1u << per_shape) - 1;
+    int count = per_shape;
+    if (where == 0) {
+      in_view = 0;
+      count = 0;
       for (int p = 0; p < per_shape; ++p) {
-        if (view.in_view(points[p])) scratch.points.push_back(points[p]);
+        if (view.in_view(points[p])) {
+          in_view |= 1u << p;
+          ++count;
+        }
       }
     }
-    const int count = int(scratch.points.size()) - before;
-    if (count > 0) scratch.shapes.push_back(SightScratch::InView{shape, before, count});
+    remaining += count;
+    if (count > 0) scratch.shapes.push_back(SightScratch::InView{shape, points, in_view, count});
   }
   // The fewest points seen that reach `threshold` (double(n) / total grows with n, so
   // `double(n) / total < threshold` is `n < needed`): no division per line.
   int needed = std::clamp(int(std::clamp(threshold, 0.0, 1.0) * total) - 1, 0, total + 1);
   while (needed > 0 && !(double(needed - 1) / total < threshold)) --needed;
   while (needed <= total && double(needed) / total < threshold) ++needed;
-  int remaining = int(scratch.points.size());
   if (remaining < needed) return -1;
   SightIgnore ignore;
   ignore.add(target, true);
@@ -238,8 +242,9 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
       remaining -= entry.count;
       continue;
     }
-    for (int p = 0; p < entry.count; ++p) {
-      if (index_->line_clear(scratch.bundle, scratch.points[entry.first + p])) ++visible;
+    for (int p = 0; p < per_shape; ++p) {
+      if (!(entry.in_view >> p & 1u)) continue;
+      if (index_->line_clear(scratch.bundle, entry.points[p])) ++visible;
       --remaining;
       if (visible + remaining < needed) return -1;
     }

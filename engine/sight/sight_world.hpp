@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -110,12 +111,12 @@ Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye)
 struct SightScratch {
   struct InView {
     int shape;
-    int first;  ///< into points
-    int count;
+    const Vec3* points;     ///< the shape's sample points (SightWorld::sample_points)
+    std::uint32_t in_view;  ///< bit p: point p is in view
+    int count;              ///< how many are
   };
   SightFan fan;
   std::vector<InView> shapes;
-  std::vector<Vec3> points;
   SightBundle coarse;
   SightBundle bundle;
 };
