@@ -65,19 +65,22 @@ Viewpoint make_viewpoint(const SceneModel& scene, int observer, const Pose& eye)
 SightWorld::SightWorld(const SceneModel& scene, const WorldState& world, Kinematics kinematics,
                        const SightIndex* index, SightScratch* scratch)
     : scene_(&scene), world_(&world), kinematics_(std::move(kinematics)) {
-  reset(world, index, scratch);
+  reset(world, index, scratch, false);
 }
 
-void SightWorld::reset(const WorldState& world, const SightIndex* index, SightScratch* scratch) {
+void SightWorld::reset(const WorldState& world, const SightIndex* index, SightScratch* scratch,
+                       bool keep_same) {
   const SceneModel& scene = *scene_;
   world_ = &world;
   index_ = index;
   scratch_ = scratch != nullptr ? scratch : &thread_scratch();
-  own_index_.reset();
+  // What this world prepared of a shape is kept only from its own index of the world before.
+  const bool keep = keep_same && index == nullptr && own_index_current_;
+  own_index_current_ = index == nullptr;
   if (index_ == nullptr) {
-    std::vector<PlacedShape> shapes;
-    world_shapes(scene, world, kinematics_, shapes);
-    own_index_ = std::make_unique<SightIndex>(std::move(shapes));
+    world_shapes(scene, world, kinematics_, shape_storage_);
+    if (!own_index_) own_index_ = std::make_unique<SightIndex>();
+    own_index_->assign(shape_storage_, keep);
     index_ = own_index_.get();
   }
   // Each owner's shapes, grouped (a counting sort that keeps the index's order within one).
@@ -95,9 +98,13 @@ void SightWorld::reset(const WorldState& world, const SightIndex* index, SightSc
     const int slot = owner_slot(scene, shapes[i].owner);
     if (slot >= 0) by_owner_[next[slot]++] = i;
   }
-  point_first_.assign(shapes.size(), -1);
-  points_.clear();
-  points_.reserve(by_owner_.size() * (1 + kObjectSurfacePoints));
+  // Each shape's sample points have their own place; a shape the same as the one at its place
+  // in the world before keeps those computed then (the same bits: they follow from the shape).
+  points_.resize(shapes.size() * kPointStride);
+  point_count_.resize(shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    if (!keep || !own_index_->kept(int(i))) point_count_[i] = 0;
+  }
   radii_.resize(shapes.size());
   for (std::size_t i = 0; i < shapes.size(); ++i) radii_[i] = bounding_radius(shapes[i].shape);
   const std::size_t agents = scene.agents.size();
@@ -111,7 +118,10 @@ void SightWorld::reset(const WorldState& world, const SightIndex* index, SightSc
   places_seen_.resize(agents);
   for (std::vector<PlaceSeen>& asked : places_seen_) asked.clear();
   sighting_ready_.assign(agents, 0);
+  will_be_asked_.assign(agents, 0);
   sightings_computed_ = 0;
+  targets_reused_ = 0;
+  reference_ = nullptr;
 }
 
 bool SightWorld::places(int observer) const {
@@ -135,15 +145,17 @@ std::pair<int, int> SightWorld::shapes_of(const ShapeOwner& target) const {
 }
 
 const Vec3* SightWorld::sample_points(int shape, int surface_points) {
-  if (point_first_[shape] < 0) {
-    point_first_[shape] = int(points_.size());
+  Vec3* points = points_.data() + std::size_t(shape) * kPointStride;
+  if (point_count_[shape] == 0) {
     const PlacedShape& placed = index_->shapes()[shape];
     // As sample_point, with each shape's local samples computed once per thread.
     const Vec3* local = local_samples(placed.shape);
-    points_.push_back(placed.pose.translation());
-    for (int k = 0; k < surface_points; ++k) points_.push_back(placed.pose * local[k]);
+    points[0] = placed.pose.translation();
+    for (int k = 0; k < surface_points; ++k) points[1 + k] = placed.pose * local[k];
+    point_count_[shape] = 1 + surface_points;
   }
-  return points_.data() + point_first_[shape];
+  assert(point_count_[shape] == 1 + surface_points);  // an owner's kind fixes how many
+  return points;
 }
 
 double SightWorld::target_fraction(int observer, const ShapeOwner& target, int surface_points,
@@ -159,7 +171,7 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
   // First the points in view (cheap): a target with too few of them is not seen, whatever the
   // sight lines say, and needs no line at all.
   scratch.shapes.clear();
-  scratch.points.clear();
+  int remaining = 0;  // points in view
   for (int k = first; k < last; ++k) {
     const int shape = by_owner_[k];
     const PlacedShape& placed = shapes[shape];
@@ -169,23 +181,27 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
     const int where = view.ball_in_view(centre, radii_[shape]);
     if (where < 0) continue;
     const Vec3* points = sample_points(shape, surface_points);
-    const int before = int(scratch.points.size());
-    if (where > 0) {
-      scratch.points.insert(scratch.points.end(), points, points + per_shape);
-    } else {
+    // Which of its points are in view, as bits (at most 15 points a shape).
+    std::uint32_t in_view = (1u << per_shape) - 1;
+    int count = per_shape;
+    if (where == 0) {
+      in_view = 0;
+      count = 0;
       for (int p = 0; p < per_shape; ++p) {
-        if (view.in_view(points[p])) scratch.points.push_back(points[p]);
+        if (view.in_view(points[p])) {
+          in_view |= 1u << p;
+          ++count;
+        }
       }
     }
-    const int count = int(scratch.points.size()) - before;
-    if (count > 0) scratch.shapes.push_back(SightScratch::InView{shape, before, count});
+    remaining += count;
+    if (count > 0) scratch.shapes.push_back(SightScratch::InView{shape, points, in_view, count});
   }
   // The fewest points seen that reach `threshold` (double(n) / total grows with n, so
   // `double(n) / total < threshold` is `n < needed`): no division per line.
   int needed = std::clamp(int(std::clamp(threshold, 0.0, 1.0) * total) - 1, 0, total + 1);
   while (needed > 0 && !(double(needed - 1) / total < threshold)) --needed;
   while (needed <= total && double(needed) / total < threshold) ++needed;
-  int remaining = int(scratch.points.size());
   if (remaining < needed) return -1;
   SightIgnore ignore;
   ignore.add(target, true);
@@ -226,8 +242,9 @@ double SightWorld::target_fraction(int observer, const ShapeOwner& target, int s
       remaining -= entry.count;
       continue;
     }
-    for (int p = 0; p < entry.count; ++p) {
-      if (index_->line_clear(scratch.bundle, scratch.points[entry.first + p])) ++visible;
+    for (int p = 0; p < per_shape; ++p) {
+      if (!(entry.in_view >> p & 1u)) continue;
+      if (index_->line_clear(scratch.bundle, entry.points[p])) ++visible;
       --remaining;
       if (visible + remaining < needed) return -1;
     }
@@ -241,21 +258,49 @@ const Sighting& SightWorld::sighting(int observer) {
   Sighting& sighting = sightings_[observer];
   if (sighting_ready_[observer]) return sighting;
   ++sightings_computed_;
-  index_->look_from(viewpoint(observer).eye, scratch_->fan);
+  const Vec3& eye = viewpoint(observer).eye;
+  // What the world this one was prepared beside saw from the same eye, where it still holds.
+  const Sighting* known = reference_sighting(observer);
+  bool fan_ready = false;
+  const auto fraction_of = [&](const ShapeOwner& target, int surface_points) {
+    if (!fan_ready) {
+      index_->look_from(eye, scratch_->fan);
+      fan_ready = true;
+    }
+    return target_fraction(observer, target, surface_points, scene_->visibility_threshold);
+  };
+  const auto seen_in = [](const std::vector<Sighting::Seen>& seen, int index) {
+    for (const Sighting::Seen& entry : seen) {
+      if (entry.index == index) return &entry;
+    }
+    return static_cast<const Sighting::Seen*>(nullptr);
+  };
   sighting.objects.reserve(world_->objects.size());
   sighting.agents.reserve(world_->agents.size());
   const double threshold = scene_->visibility_threshold;
   for (int object = 0; object < int(world_->objects.size()); ++object) {
     if (!world_->objects[object].present) continue;
-    const double fraction =
-        target_fraction(observer, object_owner(object), kObjectSurfacePoints, threshold);
+    if (known != nullptr && reuses_target(eye, object)) {
+      ++targets_reused_;
+      if (const Sighting::Seen* seen = seen_in(known->objects, object)) {
+        sighting.objects.push_back(*seen);
+      }
+      continue;
+    }
+    const double fraction = fraction_of(object_owner(object), kObjectSurfacePoints);
     if (fraction < threshold) continue;
     sighting.objects.push_back(Sighting::Seen{object, fraction});
   }
   for (int agent = 0; agent < int(world_->agents.size()); ++agent) {
     if (agent == observer || !world_->agents[agent].present) continue;
-    const double fraction =
-        target_fraction(observer, agent_owner(agent), kBodySurfacePoints, threshold);
+    if (known != nullptr && reuses_target(eye, int(world_->objects.size()) + agent)) {
+      ++targets_reused_;
+      if (const Sighting::Seen* seen = seen_in(known->agents, agent)) {
+        sighting.agents.push_back(*seen);
+      }
+      continue;
+    }
+    const double fraction = fraction_of(agent_owner(agent), kBodySurfacePoints);
     if (fraction < threshold) continue;
     sighting.agents.push_back(Sighting::Seen{agent, fraction});
   }
@@ -352,10 +397,12 @@ SightWorlds::SightWorlds(const SceneModel& scene, Sharing sharing)
     : scene_(scene), sharing_(sharing), bodies_(sharing == Sharing::kShared) {}
 
 SightWorlds::~SightWorlds() {
+  // Last first, so that the next pool's first world gets this one's first: worlds prepared in
+  // the same order on the next frame then find the most shapes the same (SightIndex::kept).
   std::vector<std::unique_ptr<SightWorld>>& spare = spare_worlds();
-  for (std::unique_ptr<SightWorld>& world : worlds_) {
+  for (auto world = worlds_.rbegin(); world != worlds_.rend(); ++world) {
     if (spare.size() >= kSpareWorlds) break;
-    spare.push_back(std::move(world));
+    spare.push_back(std::move(*world));
   }
 }
 
@@ -378,6 +425,7 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
     }
     worlds_.push_back(std::make_unique<SightWorld>(scene_, world, std::move(kinematics), index,
                                                    &thread_scratch()));
+    if (likely != nullptr && sharing_ == Sharing::kShared) worlds_.back()->compare_with(*likely);
     return *worlds_.back();
   }
   worlds_.push_back(std::move(spare.back()));
@@ -398,7 +446,8 @@ SightWorld& SightWorlds::prepare(const WorldState& world, SightWorld* likely,
     }
   }
   prepared.scene_ = &scene_;
-  prepared.reset(world, index, &thread_scratch());
+  prepared.reset(world, index, &thread_scratch(), sharing_ == Sharing::kShared);
+  if (likely != nullptr && sharing_ == Sharing::kShared) prepared.compare_with(*likely);
   return prepared;
 }
 
