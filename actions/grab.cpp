@@ -90,8 +90,8 @@ ActionResult Grab::plan(ActionContext& context, const ActionParams& params,
   const Expected<std::vector<double>> arm = solve_reach(query, hand.value(), target, options);
   if (!arm.ok())
     return ActionResult::failure(scene.objects[object.value()].id + ": " + arm.error());
-  MotionRequest request = this->request(query);
-  request.ignored.insert(request.ignored.end(), options.ignored.begin(), options.ignored.end());
+  MotionRequest request = this->request();
+  request.ignored = options.ignored;
   MotionResult motion =
       planner.plan_arm(*query.world, query.agent, hand.value(), arm.value(), request);
   if (!motion.solved()) {

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <utility>
 
+#include "actions/reach.hpp"
+#include "dsl/names.hpp"
+#include "engine/model/bodies.hpp"
 #include "planners/collision.hpp"
 
 namespace selfsim::actions {
@@ -41,6 +44,37 @@ Applicability MotionAction::applicable_to_robot(const ActionQuery& query) const 
   return Applicability::yes();
 }
 
+namespace {
+
+// The hand whose arm's joints move `link` (it lies below one of them on the way up), or -1.
+int hand_moving(const RobotModel& robot, int link) {
+  for (int at = link; at >= 0;) {
+    const int joint = robot.links()[at].parent_joint;
+    if (joint < 0) return -1;
+    const int q = robot.joints()[joint].q_index;
+    for (std::size_t hand = 0; hand < robot.hands().size(); ++hand) {
+      const std::vector<int>& arm = robot.hands()[hand].arm_q_indices;
+      if (q >= 0 && std::find(arm.begin(), arm.end(), q) != arm.end())
+        return static_cast<int>(hand);
+    }
+    at = robot.joints()[joint].parent_link;
+  }
+  return -1;
+}
+
+// `first` then `second` (which starts where `first` ends), as one trajectory.
+Trajectory joined(const Trajectory& first, const Trajectory& second) {
+  std::vector<TrajectoryPoint> points = first.waypoints();
+  for (std::size_t i = 1; i < second.waypoints().size(); ++i) {
+    TrajectoryPoint point = second.waypoints()[i];
+    point.time += first.duration();
+    points.push_back(std::move(point));
+  }
+  return Trajectory(std::move(points));
+}
+
+}  // namespace
+
 ActionResult MotionAction::start(ActionContext& context, const ActionParams& params) {
   follower_.clear();
   forget();
@@ -52,7 +86,22 @@ ActionResult MotionAction::start(ActionContext& context, const ActionParams& par
     if (!seed.ok()) return ActionResult::failure(seed.error());
     seed_ = seed.value();
   }
-  return plan(context, params, *planner);
+  const ReleasedTouch touched = released_in_touch(context.query());
+  if (touched.objects.empty()) return plan(context, params, *planner);
+  // First off what the hand let go of; then the motion asked for, from there.
+  Expected<Trajectory> off = move_off(context.query(), touched, *planner);
+  if (!off.ok()) return ActionResult::failure(off.error());
+  WorldState lifted = *context.world;
+  const TrajectoryPoint& end = off.value().waypoints().back();
+  lifted.agents[context.agent].base = end.base;
+  lifted.agents[context.agent].joints = end.joints;
+  apply_holding(*context.scene, lifted);
+  ActionContext from_there = context;
+  from_there.world = &lifted;
+  const ActionResult result = plan(from_there, params, *planner);
+  if (result.status == Status::kFailure) return result;
+  follower_.start(joined(off.value(), follower_.trajectory()));
+  return ActionResult::running();
 }
 
 ActionResult MotionAction::tick(ActionContext& context) {
@@ -65,45 +114,34 @@ void MotionAction::halt(ActionContext& context) {
   forget();
 }
 
-namespace {
-
-// Whether one of the robot's arm joints moves `link` (it lies below the joint on the way up).
-bool moved_by_an_arm(const RobotModel& robot, int link) {
-  for (int at = link; at >= 0;) {
-    const int joint = robot.links()[at].parent_joint;
-    if (joint < 0) return false;
-    const int q = robot.joints()[joint].q_index;
-    for (const RobotHand& hand : robot.hands()) {
-      if (q >= 0 && std::find(hand.arm_q_indices.begin(), hand.arm_q_indices.end(), q) !=
-                        hand.arm_q_indices.end())
-        return true;
-    }
-    at = robot.joints()[joint].parent_link;
-  }
-  return false;
-}
-
-}  // namespace
-
-std::vector<ShapeOwner> released_in_touch(const ActionQuery& query) {
+ReleasedTouch released_in_touch(const ActionQuery& query) {
   const MotionPlanner* planner = motion_planner(query);
   const AgentModel& agent = query.scene->agents[query.agent];
   if (planner == nullptr || agent.robot == nullptr) return {};
   const AgentState& state = query.world->agents[query.agent];
   CollisionOptions options;
   options.padding = planner->settings().padding;
+  ReleasedTouch touched;
   // Each found contact is left out and the check asked again: at most one round per object.
   for (std::size_t round = 0; round <= query.scene->objects.size(); ++round) {
     const CollisionWorld world(query.scene, *query.world, query.agent, options);
     const std::optional<Contact> contact = world.first_contact(state.base, state.joints);
     if (!contact || contact->other.kind != ShapeOwner::Kind::kObject ||
         contact->robot_part.kind != ShapeOwner::Kind::kAgent ||
-        query.world->objects[contact->other.index].holder >= 0 ||
-        !moved_by_an_arm(*agent.robot, contact->robot_part.part))
+        query.world->objects[contact->other.index].holder >= 0)
       break;
-    options.ignored.push_back(contact->other);
+    const int hand = hand_moving(*agent.robot, contact->robot_part.part);
+    if (hand < 0 || (touched.hand >= 0 && hand != touched.hand)) return {};
+    touched.hand = hand;
+    touched.objects.push_back(contact->other);
+    options.ignored = touched.objects;
   }
-  return options.ignored;
+  return touched;
+}
+
+ActionResult MotionAction::follow(Trajectory trajectory) {
+  follower_.start(std::move(trajectory));
+  return ActionResult::running();
 }
 
 MotionRequest MotionAction::request() const {
@@ -112,15 +150,33 @@ MotionRequest MotionAction::request() const {
   return request;
 }
 
-MotionRequest MotionAction::request(const ActionQuery& query) const {
-  MotionRequest made = request();
-  made.ignored = released_in_touch(query);
-  return made;
-}
-
-ActionResult MotionAction::follow(Trajectory trajectory) {
-  follower_.start(std::move(trajectory));
-  return ActionResult::running();
+Expected<Trajectory> MotionAction::move_off(const ActionQuery& query, const ReleasedTouch& touched,
+                                            MotionPlanner& planner) const {
+  const AgentState& state = query.world->agents[query.agent];
+  const RobotHand& hand = query.scene->agents[query.agent].robot->hands()[touched.hand];
+  const Vec3 grasp = grasp_point(query, touched.hand);
+  ReachOptions reach;
+  reach.padding = planner.settings().padding;
+  reach.ignored = touched.objects;
+  CollisionOptions whole;  // the end of the lift is checked against everything
+  whole.padding = planner.settings().padding;
+  const CollisionWorld world(query.scene, *query.world, query.agent, whole);
+  for (double lift : {0.04, 0.08, 0.12, 0.16}) {
+    const Expected<std::vector<double>> arm =
+        solve_reach(query, touched.hand, grasp + Vec3(0, 0, lift), reach);
+    if (!arm.ok()) continue;
+    Eigen::VectorXd q = state.joints;
+    for (std::size_t k = 0; k < arm.value().size(); ++k) q[hand.arm_q_indices[k]] = arm.value()[k];
+    if (world.first_contact(state.base, q)) continue;
+    MotionRequest off = request();
+    off.ignored = touched.objects;
+    MotionResult motion =
+        planner.plan_arm(*query.world, query.agent, touched.hand, arm.value(), off);
+    if (motion.solved()) return std::move(motion.trajectory);
+  }
+  return Unexpected{"the " + hand.name + " hand cannot be lifted off " +
+                    quoted(query.scene->objects[touched.objects.front().index].id) +
+                    ", which it let go of (up to 16 cm)"};
 }
 
 }  // namespace selfsim::actions

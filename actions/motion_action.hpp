@@ -26,12 +26,15 @@ PortList with_motion_seed(PortList ports);
 /// context provides a motion planner.
 Applicability motion_ready(const ActionQuery& query);
 
-/// The objects at rest (held by no one) that a link moved by one of the acting robot's arms
-/// touches where it stands now, grown by the planner's arm padding: what a hand has just let go
-/// of (`place` leaves the hand on it). A motion from there leaves them out of its collision
-/// check, since no motion could otherwise start (docs/motion.md); anything else touched, and an
-/// object touched by the base or the head, still makes the start invalid.
-std::vector<ShapeOwner> released_in_touch(const ActionQuery& query);
+/// The objects at rest (held by no one) that the links moved by one arm of the acting robot
+/// touch where it stands now, grown by the planner's arm padding: what its hand has just let go
+/// of (`place` leaves the hand on it). `hand` is that arm's hand, or -1 when nothing is touched
+/// so (or when a second arm touches one too: then the motion's start is simply refused).
+struct ReleasedTouch {
+  int hand = -1;
+  std::vector<ShapeOwner> objects;
+};
+ReleasedTouch released_in_touch(const ActionQuery& query);
 
 /// A motion action: start() takes the planner from the context and asks plan() for a motion,
 /// tick() follows it frame by frame, halt() forgets it. Derive as
@@ -41,7 +44,10 @@ class MotionAction : public Action {
  public:
   /// motion_ready, then what applicable_to_robot() asks.
   Applicability applicable(const ActionQuery& query) const override;
-  /// Forgets any earlier motion, then plans; fails when the context provides no planner.
+  /// Forgets any earlier motion, then plans; fails when the context provides no planner. When
+  /// an arm starts on an object its hand let go of (released_in_touch), that hand is first
+  /// lifted straight off it (the only motion checked without the object), and plan() plans from
+  /// there; the two motions are followed as one.
   ActionResult start(ActionContext& context, const ActionParams& params) override;
   /// One frame along the trajectory; success at its end.
   ActionResult tick(ActionContext& context) override;
@@ -61,15 +67,15 @@ class MotionAction : public Action {
   virtual void forget() {}
   /// Starts following `trajectory`: what plan() returns once it has a motion.
   ActionResult follow(Trajectory trajectory);
-  /// The request every query of plan() makes: the action's bound `seed`, if it has one, and
-  /// the objects at rest that an arm touches where the motion starts, left out of its check
-  /// (released_in_touch).
-  MotionRequest request(const ActionQuery& query) const;
-  /// The bound `seed` alone (a motion that starts touching a released object then fails as
-  /// `start_invalid`): for plugins written before request(query).
+  /// The request every query of plan() makes: the action's bound `seed`, if it has one.
   MotionRequest request() const;
 
  private:
+  /// A motion that lifts the hand of `touched` straight up off its objects (4 to 16 cm, the end
+  /// free of everything), planned with those objects alone left out; or why there is none.
+  Expected<Trajectory> move_off(const ActionQuery& query, const ReleasedTouch& touched,
+                                MotionPlanner& planner) const;
+
   TrajectoryFollower follower_;
   std::optional<std::uint64_t> seed_;  // the `seed` parameter of the motion being made
 };

@@ -221,7 +221,7 @@ ActionResult Navigate::plan(ActionContext& context, const ActionParams& params,
     what = "to pose " + params.text("pose").value();
   }
   if (near(goal, query.world->agents[query.agent].base)) return ActionResult::success();
-  MotionResult motion = planner.plan_base(*query.world, query.agent, goal, request(query));
+  MotionResult motion = planner.plan_base(*query.world, query.agent, goal, request());
   if (!motion.solved()) return ActionResult::failure(motion_failure(what, motion));
   return follow(std::move(motion.trajectory));
 }

@@ -175,8 +175,7 @@ ActionResult Place::plan(ActionContext& context, const ActionParams& params,
   const Expected<std::vector<double>> arm = solve_reach(query, hand, target, options);
   if (!arm.ok())
     return ActionResult::failure(scene.regions[region.value()].name + ": " + arm.error());
-  MotionResult motion =
-      planner.plan_arm(*query.world, query.agent, hand, arm.value(), request(query));
+  MotionResult motion = planner.plan_arm(*query.world, query.agent, hand, arm.value(), request());
   if (!motion.solved()) {
     return ActionResult::failure(
         motion_failure("to " + scene.regions[region.value()].name, motion));

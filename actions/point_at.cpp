@@ -76,8 +76,7 @@ ActionResult PointAt::plan(ActionContext& context, const ActionParams& params,
       solve_point(query, hand, state.pose.translation(), options);
   if (!arm.ok())
     return ActionResult::failure(scene.objects[object.value()].id + ": " + arm.error());
-  MotionResult motion =
-      planner.plan_arm(*query.world, query.agent, hand, arm.value(), request(query));
+  MotionResult motion = planner.plan_arm(*query.world, query.agent, hand, arm.value(), request());
   if (!motion.solved()) {
     return ActionResult::failure(
         motion_failure("to point at " + scene.objects[object.value()].id, motion));

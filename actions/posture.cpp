@@ -58,7 +58,7 @@ ActionResult Posture::plan(ActionContext& context, const ActionParams& params,
   const RobotPosture& posture = scene.agents[query.agent].robot->postures()[index.value()];
   if (in_posture(query, posture)) return ActionResult::success();
   MotionResult motion =
-      planner.plan_arm(*query.world, query.agent, hand.value(), posture.arm_values, request(query));
+      planner.plan_arm(*query.world, query.agent, hand.value(), posture.arm_values, request());
   if (!motion.solved()) {
     return ActionResult::failure(motion_failure(
         "of the " + hand_name(query, hand.value()) + " arm to " + quoted(posture.name), motion));

@@ -76,7 +76,7 @@ ActionResult Turn::plan(ActionContext& context, const ActionParams& params,
   }
   if (std::abs(wrap_angle(heading - base.yaw)) < kAlreadyFacing) return ActionResult::success();
   MotionResult motion =
-      planner.plan_base(*query.world, query.agent, Pose2{base.x, base.y, heading}, request(query));
+      planner.plan_base(*query.world, query.agent, Pose2{base.x, base.y, heading}, request());
   if (!motion.solved()) return ActionResult::failure(motion_failure(what, motion));
   return follow(std::move(motion.trajectory));
 }

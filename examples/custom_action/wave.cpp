@@ -72,8 +72,8 @@ class Wave : public ClonableAction<Wave, actions::MotionAction> {
   // action with the planner's reason instead of passing through it; request() carries the
   // action's `seed`, if the tree binds one.
   ActionResult plan_next(ActionContext& context, MotionPlanner& planner) {
-    MotionResult motion = planner.plan_arm(context.believed(), context.agent, hand_,
-                                           goals_[next_++], request(context.query()));
+    MotionResult motion =
+        planner.plan_arm(context.believed(), context.agent, hand_, goals_[next_++], request());
     if (!motion.solved()) return ActionResult::failure(actions::motion_failure("to wave", motion));
     return follow(std::move(motion.trajectory));
   }

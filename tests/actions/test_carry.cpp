@@ -74,22 +74,42 @@ TEST_CASE("after a place, the hand that let go moves off the object it still tou
   const int cylinder = game.object("cylinder");
   REQUIRE(play(game, "grab", {{"object", "cylinder"}, {"hand", "right"}}).status ==
           bt::Status::kSuccess);
-  CHECK(actions::released_in_touch(game.query()).empty());  // held: not at rest
+  CHECK(actions::released_in_touch(game.query()).objects.empty());  // held: not at rest
   REQUIRE(play(game, "navigate", {{"region", "robot_goal"}}).status == bt::Status::kSuccess);
   test::Played put = play(game, "place", {{"object", "cylinder"}, {"region", "robot_goal"}});
   REQUIRE(put.status == bt::Status::kSuccess);
   // The hand rests on the cylinder it put down: that alone is left out of the next motion.
-  const std::vector<ShapeOwner> touched = actions::released_in_touch(game.query());
-  REQUIRE(touched.size() == 1);
-  CHECK(touched.front() == (ShapeOwner{ShapeOwner::Kind::kObject, cylinder, 0}));
+  const actions::ReleasedTouch touched = actions::released_in_touch(game.query());
+  CHECK(touched.hand == game.hand("right"));
+  REQUIRE(touched.objects.size() == 1);
+  CHECK(touched.objects.front() == (ShapeOwner{ShapeOwner::Kind::kObject, cylinder, 0}));
   test::Played home = play(game, "posture", {{"hand", "right"}, {"posture", "home"}});
   INFO(home.reason);  // on the old code: start_invalid, right_hand_link touches the cylinder
   REQUIRE(home.status == bt::Status::kSuccess);
+  const Trajectory& moved = *followed<actions::Posture>(home);
   WorldState without = home.before;
   without.objects[cylinder].present = false;
-  CHECK(test::dense_collision(*game.scene, without, game.robot,
-                              *followed<actions::Posture>(home)) == "");
-  CHECK(actions::released_in_touch(game.query()).empty());  // clear of it at home
+  CHECK(test::dense_collision(*game.scene, without, game.robot, moved) == "");
+  // The arm touches the cylinder only at first: once off it, it never comes back to it.
+  bool left = false;
+  WorldState state = home.before;
+  for (int k = 0; k <= 400; ++k) {
+    const TrajectoryPoint p = moved.sample(moved.duration() * k / 400);
+    state.agents[game.robot].base = p.base;
+    state.agents[game.robot].joints = p.joints;
+    bool touching = false;
+    const PlacedShape put_down = object_shape(*game.scene, state, cylinder);
+    for (const PlacedShape& shape : world_shapes(*game.scene, state)) {
+      if (shape.owner.kind == ShapeOwner::Kind::kAgent && shape.owner.index == game.robot &&
+          shapes_overlap(shape, put_down))
+        touching = true;
+    }
+    INFO("sample " << k);
+    CHECK_FALSE((left && touching));
+    left = left || !touching;
+  }
+  CHECK(left);
+  CHECK(actions::released_in_touch(game.query()).objects.empty());  // clear of it at home
   CHECK(game.scene->region_at(game.world.objects[cylinder].pose.translation()) ==
         game.region("robot_goal"));  // left where it was put
   // And the robot walks away from there.
