@@ -170,7 +170,9 @@ void sight_objects(const CompiledClause& clause, std::vector<int>& objects) {
       if (arg.kind == EntityRef::Kind::kObject && arg.index >= 0) objects.push_back(arg.index);
     }
   }
-  if (clause.kind == Clause::Kind::kAttitude && clause.object) {
+  // `A not-sees O` names an object, or an agent (`cook not-sees robot`): only objects count.
+  if (clause.kind == Clause::Kind::kAttitude && clause.object &&
+      clause.object->kind == EntityRef::Kind::kObject && clause.object->index >= 0) {
     objects.push_back(clause.object->index);
   }
   for (const CompiledClausePtr& operand : clause.operands) sight_objects(*operand, objects);

@@ -93,4 +93,12 @@ TEST_CASE("the knife is put in the drawer without the cook seeing it carried",
   }
 }
 
+TEST_CASE("an agent that must not be seen is no object's secret", "[search][conceal]") {
+  // The robot is agent 0 and the knife object 0: the agent's index is not taken for an object.
+  Kitchen kitchen("unseen_robot");
+  const Simulator simulator = kitchen.problem.simulator();
+  REQUIRE(simulator.scene().find_agent("robot") == 0);
+  CHECK(concealment_of(simulator.scene(), simulator.goals()).secrets.empty());
+}
+
 }  // namespace selfsim
