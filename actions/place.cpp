@@ -1,6 +1,7 @@
 // place: a resting spot in the region, inverse kinematics above it, an OMPL arm motion.
 #include "actions/place.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -96,6 +97,12 @@ std::optional<Pose> resting_pose(const ActionQuery& query, int object, int regio
   double nearest_beyond = tolerance;
   for (double y : spot_offsets(area.shape, shape, 1)) {
     for (double x : spot_offsets(area.shape, shape, 0)) {
+      // A round region's corners are outside it: the footprint must lie within its radius.
+      const bool round = area.shape.kind == ShapeKind::kCylinder ||
+                         area.shape.kind == ShapeKind::kSphere ||
+                         area.shape.kind == ShapeKind::kCapsule;
+      const double footprint = std::max(half_extent(shape, 0), half_extent(shape, 1));
+      if (round && std::hypot(x, y) + footprint > half_extent(area.shape, 0) + 1e-9) continue;
       const Pose pose = spot_at(area, x, y, floor);
       const double beyond = beyond_reach(query, state.hand, pose.translation() + lift);
       // Strictly nearer only: of spots equally far, the first in this order wins.

@@ -82,6 +82,7 @@ nlohmann::ordered_json plan_json(const Problem& problem, const SearchResult& res
   s["motion_checks"] = stats.motion_checks;
   s["minimise_checks"] = stats.minimise_checks;
   s["repeated_states"] = stats.repeated_states;
+  s["known_failures"] = stats.known_failures;
   s["max_depth_reached"] = stats.max_depth_reached;
   s["stopped_by"] = stats.stopped_by;
   s["wall_ms"] = stats.wall_ms;

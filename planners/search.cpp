@@ -190,8 +190,10 @@ class Searcher {
     }
     if (status != bt::Status::kSuccess) {
       out.end = End::kActionFailed;
-      out.at_once = frames == 0;
       out.reason = sim_.failure_reason();
+      // Remembered only when the work decided it: a motion the wall-time safety limit ended
+      // might succeed on a quieter machine.
+      out.at_once = frames == 0 && out.reason.find("safety_time_limit") == std::string::npos;
       out.frame = sim_.frame();
       return out;
     }

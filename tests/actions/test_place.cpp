@@ -109,4 +109,29 @@ TEST_CASE("the search puts the apple on the island from the counter", "[place][s
                replay.world().objects[apple].pose.translation()));
   CHECK(replay.world().objects[apple].holder < 0);
 }
+TEST_CASE("a round region's spot lies within its radius", "[place]") {
+  // The robot north-east of a round island top, holding the apple: the middle is beyond the
+  // arm, and of the grid's spots nearest the arm only those within the radius are taken.
+  const Problem problem = Problem::load(
+      std::string(SELFSIM_SOURCE_DIR) + "/tests/data/scenes/kitchen_round_island.json",
+      testing::builtin_registry());
+  MotionPlanner planner(problem.scene().model, 1);
+  Simulator simulator = problem.simulator();
+  simulator.services().provide(&planner);
+  const SceneModel& scene = simulator.scene();
+  const int apple = scene.find_object("apple");
+  const Region& top = scene.regions[scene.find_region("island_top")];
+  const ActionQuery query = simulator.action_query();
+  const int hand = simulator.world().objects[apple].hand;
+  REQUIRE(hand >= 0);
+  const Vec3 lift(0, 0, actions::grasp_lift(scene.objects[apple].shape));
+  REQUIRE(actions::beyond_reach(query, hand, top.pose.translation() + lift) > 0.01);
+  const std::optional<Pose> spot =
+      actions::resting_pose(query, apple, scene.find_region("island_top"));
+  REQUIRE(spot);
+  const Vec3 offset = spot->translation() - top.pose.translation();
+  CHECK(std::hypot(offset.x(), offset.y()) + 0.04 <= top.shape.radius + 1e-9);
+  CHECK(scene.region_at(spot->translation()) == scene.find_region("island_top"));
+}
+
 }  // namespace selfsim
