@@ -114,8 +114,10 @@ std::string sleep_seconds(const std::string& msec, std::string* problem) {
                msec + "\"/> with the key holding seconds";
     return "";
   }
+  // Leading zeros do not count towards the ten digits an unsigned can have (`0001500` is 1500).
+  const std::size_t first = std::min(msec.find_first_not_of('0'), msec.size() - 1);
   const bool digits =
-      !msec.empty() && msec.size() <= 10 &&
+      !msec.empty() && msec.size() - first <= 10 &&
       std::all_of(msec.begin(), msec.end(), [](char c) { return c >= '0' && c <= '9'; });
   const unsigned long long value = digits ? std::stoull(msec) : 0;
   if (!digits || value > 4294967295ULL) {

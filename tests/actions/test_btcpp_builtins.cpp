@@ -68,6 +68,7 @@ TEST_CASE("a Sleep's msec is whole milliseconds from 0 to 4294967295", "[bt][xml
   CHECK(error_of("<Sleep msec=\"1000000001\"/>") ==
         "tree.xml:3:8: error: <Sleep msec=\"1000000001\"> as `wait`: action `wait`: parameter "
         "`seconds`: expected seconds (a number from 0 to 1000000), got `1000000.001`");
+  CHECK(error_of("<Sleep msec=\"000000001500\"/>") == "(no error)");  // leading zeros
   CHECK(error_of("<Sleep/>") ==
         "tree.xml:3:1: error: <Sleep> needs msec (the milliseconds it sleeps)");
   CHECK(error_of("<Sleep msec=\"-5\"/>") ==
