@@ -92,16 +92,24 @@ struct Restarts : SearchListener {
 
 }  // namespace
 
-// bench_plan [all | best-first | literal]: everything (the default), or one part.
+// bench_plan [all | best-first | literal] [CONDITION]: everything (the default), or one part;
+// with a condition (open, hide, decoy), only its lines (e.g. to profile one under callgrind).
 int main(int argc, char** argv) {
   const std::string part = argc > 1 ? argv[1] : "all";
+  const std::string only = argc > 2 ? argv[2] : "";
+  if ((part != "all" && part != "best-first" && part != "literal") ||
+      (!only.empty() && only != "open" && only != "hide" && only != "decoy") || argc > 3) {
+    std::fprintf(stderr, "usage: bench_plan [all | best-first | literal] [open | hide | decoy]\n");
+    return 2;
+  }
   if (part != "literal")
     std::printf(
         "== each condition, each strategy (all built-in actions, depth 8, 3000 sequences)\n");
   for (const char* goals : {"open", "hide", "decoy"}) {
     for (SearchStrategy strategy : {SearchStrategy::kBestFirst, SearchStrategy::kDepthFirst,
                                     SearchStrategy::kIterativeDeepening}) {
-      if (part == "literal" || (part == "best-first" && strategy != SearchStrategy::kBestFirst))
+      if (part == "literal" || (part == "best-first" && strategy != SearchStrategy::kBestFirst) ||
+          (!only.empty() && only != goals))
         continue;
       print(goals, strategy_name(strategy), plan(goals, strategy, {}, 8, 3000));
     }
@@ -120,6 +128,7 @@ int main(int argc, char** argv) {
                                                {"decoy", 7, 120, four}, {"open", 8, 600, {}},
                                                {"hide", 8, 600, {}},    {"decoy", 8, 600, {}}};
   for (const Comparison& c : comparisons) {
+    if (!only.empty() && only != c.goals) continue;
     if (&c == &comparisons.front())
       std::printf(
           "\n== the literal loop against snapshots (dfs order; grab, navigate, place, "
