@@ -11,6 +11,13 @@ namespace selfsim {
 /// own, a cylinder's or capsule's axis along z, a sphere's centre).
 Vec3 bounding_half_extents(const Shape& shape, double padding);
 
+/// Whether the shape grown by any padding lies in the cylinder about its own z axis whose radius
+/// and half length are the x and z of its bounding_half_extents: cylinders, capsules, spheres.
+inline bool is_round(const Shape& shape) {
+  return shape.kind == ShapeKind::kCylinder || shape.kind == ShapeKind::kCapsule ||
+         shape.kind == ShapeKind::kSphere;
+}
+
 /// Radius of the smallest ball about the shape's origin that holds the shape grown by `padding`
 /// as a collision world grows it (make_geometry; a mesh by its margin). A box's or a cylinder's
 /// padded corners reach farther than bounding_radius + padding, a box's by up to
@@ -23,6 +30,12 @@ double padded_bounding_radius(const Shape& shape, double padding);
 /// caller then runs the exact test. Near-parallel edges make the test more cautious, never less.
 bool boxes_apart(const Pose& a, const Vec3& half_a, const Pose& b, const Vec3& half_b,
                  double margin = 1e-6);
+
+/// The Euclidean distance between two axis-aligned boxes (0 when they overlap or touch).
+inline double box_distance(const Aabb& a, const Aabb& b) {
+  const Vec3 gap = (a.min - b.max).cwiseMax(b.min - a.max).cwiseMax(0.0);
+  return gap.norm();
+}
 
 /// The axis-aligned box around the box of half extents `half` placed at `pose`.
 inline Aabb box_around(const Pose& pose, const Vec3& half) {

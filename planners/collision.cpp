@@ -12,19 +12,11 @@
 #include "engine/model/bodies.hpp"
 #include "engine/model/robot_model.hpp"
 #include "planners/box_overlap.hpp"
+#include "planners/collision_clearance.hpp"
 #include "planners/collision_geometry.hpp"
 #include "planners/collision_pairs.hpp"
 
 namespace selfsim {
-namespace {
-
-bool owner_ignored(const std::vector<ShapeOwner>& ignored, const ShapeOwner& owner) {
-  for (const ShapeOwner& o : ignored)
-    if (o.kind == owner.kind && o.index == owner.index) return true;
-  return false;
-}
-
-}  // namespace
 
 struct CollisionWorld::Impl {
   // Something in the world the robot may touch.
@@ -51,9 +43,10 @@ struct CollisionWorld::Impl {
     double margin = 0, self_margin = 0;
     Pose origin = Pose::Identity();  // link from shape
     ShapeOwner owner;
-    double radius = 0;  // bounding_radius + padding: the planner's metric (fixed_radius, lever)
-    double reach = 0;   // the padded shape's own bounding ball: what fix_joints' bound holds
-    double ball = 0;    // radius of the ball around its bounding box, and a millimetre
+    double radius = 0;   // bounding_radius + padding: the planner's metric (fixed_radius, lever)
+    double reach = 0;    // the padded shape's own bounding ball: what fix_joints' bound holds
+    double ball = 0;     // radius of the ball around its bounding box, and a millimetre
+    bool round = false;  // round about its box's z axis (box_overlap.hpp's is_round)
     Pose in_base = Pose::Identity();  // base from shape, with the joints of fix_joints
     bool moving = true;               // moved by the arm of fix_base_for_arm
     // Where the shape is and the axis-aligned boxes around its bounding boxes. The arm's fast
@@ -153,8 +146,7 @@ struct CollisionWorld::Impl {
     return objects_touch(a, b, margin);
   }
 
-  Vec3 bound_half = Vec3::Zero();  // of an upright box around the robot (fix_joints); its centre's
-  double bound_z = 0;              // height
+  BaseClearance clearance;  // the base's fast path: the robot of fix_joints, the world's boxes
   mutable std::vector<int> candidates;
 
   // Collects the world entries whose boxes overlap the query's box; no narrow phase.
@@ -229,7 +221,7 @@ void CollisionWorld::Impl::build(const WorldState& state) {
   robot = s.agents[agent].robot.get();
   assert(robot && "collision worlds are built for robots");
   auto add_world = [&](const Shape& shape, const Pose& pose, const ShapeOwner& owner) {
-    if (owner_ignored(options.ignored, owner)) return;
+    if (owner_listed(options.ignored, owner)) return;
     WorldEntry entry;
     entry.object = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape, 0), pose);
     // User data: index + 1, so that query objects (null) are told apart.
@@ -241,6 +233,7 @@ void CollisionWorld::Impl::build(const WorldState& state) {
     entry.half = bounding_half_extents(shape, 0);
     entry.pose = pose;
     entry.box = box_around(pose, entry.half);
+    clearance.add_world(PlacedBox{pose, entry.half});
     world.push_back(std::move(entry));
   };
   for (std::size_t i = 0; i < s.bodies.size(); ++i)
@@ -290,6 +283,7 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       r.owner = ShapeOwner{ShapeOwner::Kind::kAgent, agent, static_cast<int>(l)};
       r.radius = bounding_radius(ls.shape) + options.padding;
       r.reach = padded_bounding_radius(ls.shape, options.padding);
+      r.round = is_round(ls.shape);
       r.half = bounding_half_extents(ls.shape, options.padding);
       r.self_half = bounding_half_extents(ls.shape, options.self_padding);
       shapes.push_back(std::move(r));
@@ -322,6 +316,7 @@ void CollisionWorld::Impl::build(const WorldState& state) {
       r.owner = ShapeOwner{ShapeOwner::Kind::kObject, object, 0};
       r.radius = bounding_radius(s.objects[object].shape) + options.padding;
       r.reach = padded_bounding_radius(s.objects[object].shape, options.padding);
+      r.round = is_round(s.objects[object].shape);
       r.half = bounding_half_extents(s.objects[object].shape, options.padding);
       r.self_half = bounding_half_extents(s.objects[object].shape, options.self_padding);
       shapes.push_back(std::move(r));
@@ -383,32 +378,24 @@ void CollisionWorld::fix_joints(const Eigen::VectorXd& q) {
   forward_kinematics(*m.robot, Pose2{}, q, m.link_world);
   m.placed_for_arm = false;
   m.fixed_radius = 0;
-  double reach = 0, z_low = 1e300, z_high = -1e300;
+  m.clearance.clear_robot();
   for (auto& s : m.shapes) {
     s.in_base = m.link_world[s.link] * s.origin;
     s.moving = true;
     s.ball = s.half.norm() + 1e-3;
     const double across = s.in_base.translation().head<2>().norm();
     m.fixed_radius = std::max(m.fixed_radius, across + s.radius);
-    reach = std::max(reach, across + s.reach);
-    z_low = std::min(z_low, s.in_base.translation().z() - s.reach);
-    z_high = std::max(z_high, s.in_base.translation().z() + s.reach);
+    m.clearance.add_robot(PlacedBox{s.in_base, s.half}, s.reach, s.round);
   }
-  // An upright box around the robot's padded shapes, whatever its heading: all it may touch
-  // overlaps it.
-  const double side = 2 * reach;
-  m.bound_half = Vec3(0.5 * side, 0.5 * side, 0.5 * std::max(z_high - z_low, 1e-6));
-  m.bound_z = (z_low + z_high) / 2;
 }
 
 bool CollisionWorld::is_valid_base(const Pose2& base) const {
   Impl& m = *impl_;
-  assert(m.bound_half.z() > 0 && "fix_joints first");
+  assert(m.clearance.bound(base).max.z() > m.clearance.bound(base).min.z() && "fix_joints first");
   m.placed_for_arm = false;
-  // The entries FCL's broadphase finds (its boxes overlap the bound's, which FCL makes the centre
-  // plus and minus the half extents), by a scan of the world's few dozen: cheaper than its tree.
-  const Vec3 centre(base.x, base.y, m.bound_z);
-  const Aabb bound{centre - m.bound_half, centre + m.bound_half};
+  // The entries FCL's broadphase finds (its boxes overlap an upright box around the robot's
+  // padded shapes), by a scan of the world's few dozen: cheaper than its tree.
+  const Aabb bound = m.clearance.bound(base);
   m.candidates.clear();
   for (std::size_t c = 0; c < m.world.size(); ++c)
     if (overlaps(bound, m.world[c].fcl_box)) m.candidates.push_back(static_cast<int>(c));
@@ -429,6 +416,12 @@ bool CollisionWorld::is_valid_base(const Pose2& base) const {
 }
 
 double CollisionWorld::fixed_radius() const { return impl_->fixed_radius; }
+
+void CollisionWorld::begin_base_edge(const Vec3& step) const { impl_->clearance.begin_edge(step); }
+
+double CollisionWorld::base_free_steps(const Pose2& base, int index, double enough) const {
+  return impl_->clearance.free_steps(base, index, enough);
+}
 
 void CollisionWorld::fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& q, int hand) {
   Impl& m = *impl_;

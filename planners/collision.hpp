@@ -65,6 +65,15 @@ class CollisionWorld {
   /// distance metric; is_valid_base's broadphase bound holds the padded shapes' true reach).
   double fixed_radius() const;
 
+  /// Base motions along a straight edge whose poses are `step` apart (x, y, and the turn): starts
+  /// proving its poses free by the robot's clearance (collision_clearance.hpp), with the joints
+  /// given to fix_joints.
+  void begin_base_edge(const Vec3& step) const;
+  /// How many steps the robot at `base`, the edge's pose `index`, may make either way with every
+  /// pose on the way proven free (at most `enough`); below 0 when `base` itself is not proven.
+  /// is_valid_base finds every proven pose free: a proof only spares its test.
+  double base_free_steps(const Pose2& base, int index, double enough) const;
+
   /// Fast path for arm motions: only shapes moved by `hand`'s arm joints are checked, the base
   /// stays at `base` and the other joints at `q`.
   void fix_base_for_arm(const Pose2& base, const Eigen::VectorXd& q, int hand);

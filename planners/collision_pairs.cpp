@@ -91,4 +91,10 @@ std::string describe_owner(const SceneModel& scene, int agent, const ShapeOwner&
   return "?";
 }
 
+bool owner_listed(const std::vector<ShapeOwner>& owners, const ShapeOwner& owner) {
+  for (const ShapeOwner& o : owners)
+    if (o.kind == owner.kind && o.index == owner.index) return true;
+  return false;
+}
+
 }  // namespace selfsim

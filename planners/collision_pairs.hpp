@@ -25,6 +25,9 @@ struct SelfShape {
 std::vector<std::pair<int, int>> self_collision_pairs(const RobotModel& robot,
                                                       const std::vector<SelfShape>& shapes);
 
+/// Whether `owner` is in `owners`, agents matched on kind and index alone (every part).
+bool owner_listed(const std::vector<ShapeOwner>& owners, const ShapeOwner& owner);
+
 /// A shape's owner as contacts name it: "static body 'table'", "object 'cylinder'", "link
 /// 'left_hand_link'" (a link of robot `agent`, the one checked), "agent 'human' torso".
 std::string describe_owner(const SceneModel& scene, int agent, const ShapeOwner& owner);

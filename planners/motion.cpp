@@ -285,6 +285,12 @@ MotionResult MotionPlanner::plan_base(const WorldState& world, int agent, const 
     space.valid = [checker](const double* c) {
       return checker->is_valid_base(Pose2{c[0], c[1], c[2]});
     };
+    if (m.settings.base_clearance_proofs) {
+      space.begin_edge = [checker](const Vec3& step) { checker->begin_base_edge(step); };
+      space.free_steps = [checker](const double* c, int index, double enough) {
+        return checker->base_free_steps(Pose2{c[0], c[1], c[2]}, index, enough);
+      };
+    }
     return std::nullopt;
   };
   const auto timed = [&](const Path& path) {

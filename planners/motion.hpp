@@ -54,6 +54,9 @@ struct MotionWork {
   long long search_checks = 0;    ///< validity checks of the search (what the budget bounds)
   long long iterations = 0;       ///< the search's rounds (evaluations of its stop condition)
   long long simplify_checks = 0;  ///< validity checks of the path simplification after it
+  /// Of those checks (both kinds), the base states a clearance proof found free without a test
+  /// (MotionSettings::base_clearance_proofs): the same answers, less work.
+  long long proven_checks = 0;
 };
 
 /// The outcome of one query.
@@ -99,6 +102,10 @@ struct MotionSettings {
   /// Base motions: independent searches (within the one budget), the shortest simplified path
   /// kept, since no shortcut moves a path to the other side of an obstacle.
   int base_searches = 3;
+  /// Base motions: a state's clearance (a cheap lower bound on its distance to the world) proves
+  /// the nearby states of its edge free, which are then counted as checked without a test. The
+  /// answers, the counts and so the paths are the same either way (docs/motion.md).
+  bool base_clearance_proofs = true;
   bool use_cache = true;
   double cache_quantum_m = 1e-3;      ///< start and goal positions are snapped to this grid
   double cache_quantum_rad = 1e-3;    ///< ... and angles and joint values to this one

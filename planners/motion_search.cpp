@@ -2,6 +2,7 @@
 // that counts validity checks, with OMPL's timed condition only as a safety net.
 #include "planners/motion_search.hpp"
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -15,6 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -75,6 +77,96 @@ class SeededSimplifier : public og::PathSimplifier {
   SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::PathSimplifier(si) {
     rng_.setLocalSeed(seed);
   }
+};
+
+// One state check as the budget counts it: false (the state refused unchecked) once `limit` checks
+// are made, else counted.
+struct CheckCount {
+  long long* checks = nullptr;
+  const long long* limit = nullptr;
+  long long* proven = nullptr;  // the checks a clearance proof answered
+  bool spend() const {
+    if (*checks >= *limit) return false;
+    ++*checks;
+    return true;
+  }
+};
+
+// OMPL's discrete check of a base edge, in its order (the end state, then the middle of each
+// stretch still unchecked, breadth first) and with its count of state checks, so that every
+// answer and count is OMPL's; but a state's clearance proves free the edge's states within so
+// many steps of it (SearchSpace::free_steps), and those are counted without a test. The proven
+// states are truly free: the test would have found them free too.
+class ProvingMotionValidator : public ob::DiscreteMotionValidator {
+ public:
+  ProvingMotionValidator(const ob::SpaceInformationPtr& si, const SearchSpace& space,
+                         const CheckCount& count)
+      : ob::DiscreteMotionValidator(si), space_(space), count_(count) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const ob::StateSpace& space = *si_->getStateSpace();
+    const int steps = space.validSegmentCount(s1, s2);
+    const auto* a = s1->as<ob::SE2StateSpace::StateType>();
+    const auto* b = s2->as<ob::SE2StateSpace::StateType>();
+    double turn = std::abs(b->getYaw() - a->getYaw());  // interpolated the short way round
+    if (turn > M_PI) turn = 2 * M_PI - turn;
+    // From one of the edge's states to the next.
+    space_.begin_edge(Vec3(b->getX() - a->getX(), b->getY() - a->getY(), turn) /
+                      std::max(steps, 1));
+    proven_.assign(static_cast<std::size_t>(steps) + 1, 0);
+    ob::State* test = nullptr;  // allocated for the first state that is not proven
+    // The edge's state `index`, interpolated as OMPL's check does, only when it must be looked at.
+    const auto state = [&](int index) -> const ob::State* {
+      if (index == steps) return s2;
+      if (!test) test = si_->allocState();
+      space.interpolate(s1, s2, static_cast<double>(index) / static_cast<double>(steps), test);
+      return test;
+    };
+    bool free = check(state, steps, steps);
+    stretches_.clear();
+    if (free && steps >= 2) {
+      stretches_.emplace_back(1, steps - 1);
+      for (std::size_t next = 0; next < stretches_.size(); ++next) {
+        const auto [first, last] = stretches_[next];
+        const int middle = (first + last) / 2;
+        if (!check(state, middle, steps)) {
+          free = false;
+          break;
+        }
+        if (first < middle) stretches_.emplace_back(first, middle - 1);
+        if (last > middle) stretches_.emplace_back(middle + 1, last);
+      }
+    }
+    if (test) si_->freeState(test);
+    ++(free ? valid_ : invalid_);
+    return free;
+  }
+
+ private:
+  // The check of the edge's state `index` (of `steps`; `state(index)` makes it): counted, then
+  // proven or tested.
+  template <class State>
+  bool check(const State& state, int index, int steps) const {
+    if (!count_.spend()) return false;
+    if (proven_[index]) {
+      ++*count_.proven;
+      return true;
+    }
+    const auto* s = state(index)->template as<ob::SE2StateSpace::StateType>();
+    const double coordinates[3] = {s->getX(), s->getY(), s->getYaw()};
+    // No proof needs to reach past the edge's ends.
+    const double free = space_.free_steps(coordinates, index, std::max(index, steps - index));
+    if (free < 0) return space_.valid(coordinates);
+    const int reach = static_cast<int>(free);  // this state and its neighbours within it are free
+    const int from = std::max(1, index - reach), to = std::min(steps, index + reach);
+    std::fill(proven_.begin() + from, proven_.begin() + to + 1, 1);
+    return true;
+  }
+
+  const SearchSpace& space_;
+  const CheckCount& count_;
+  mutable std::vector<char> proven_;
+  mutable std::vector<std::pair<int, int>> stretches_;
 };
 
 // OMPL's local seeds are 32-bit and must not be zero.
@@ -146,17 +238,17 @@ SearchOutcome search_path(const SearchSpace& described, const std::vector<double
     return std::make_shared<SeededSampler>(s, lower, upper, sampler_seed);
   });
   // Every check is counted, into the search's count while a search runs, the simplifier's after.
-  long long* checks = &outcome.work.search_checks;
-  const bool base = described.kind == SearchSpace::Kind::kBase;
-  const auto& valid = described.valid;
-  auto si = std::make_shared<ob::SpaceInformation>(space);
   // The simplification's budget: once it is spent every further state is refused unchecked, so
   // no shortcut is taken on trust and the path keeps the last form whose edges were all checked.
   const long long unbounded = std::numeric_limits<long long>::max();
-  const long long* limit = &unbounded;
-  si->setStateValidityChecker([&checks, &limit, &valid, base](const ob::State* state) {
-    if (*checks >= *limit) return false;
-    ++*checks;
+  CheckCount count{&outcome.work.search_checks, &unbounded, &outcome.work.proven_checks};
+  long long*& checks = count.checks;
+  const long long*& limit = count.limit;
+  const bool base = described.kind == SearchSpace::Kind::kBase;
+  const auto& valid = described.valid;
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&count, &valid, base](const ob::State* state) {
+    if (!count.spend()) return false;
     if (base) {
       const auto* s = state->as<ob::SE2StateSpace::StateType>();
       const double coordinates[3] = {s->getX(), s->getY(), s->getYaw()};
@@ -165,6 +257,8 @@ SearchOutcome search_path(const SearchSpace& described, const std::vector<double
     return valid(state->as<ob::RealVectorStateSpace::StateType>()->values);
   });
   si->setStateValidityCheckingResolution(described.resolution);
+  if (base && described.free_steps && described.begin_edge)
+    si->setMotionValidator(std::make_shared<ProvingMotionValidator>(si, described, count));
   si->setup();
   ob::ScopedState<> start_state(space), goal_state(space);
   space->copyFromReals(start_state.get(), start);

@@ -26,6 +26,14 @@ struct SearchSpace {
   int searches = 1;
   /// Whether the state with these coordinates is free of collision.
   std::function<bool(const double* coordinates)> valid;
+  /// Base only, optional, both or neither: `begin_edge(step)` starts proofs along a straight
+  /// edge whose states are `step` apart (x, y, and the turn); `free_steps(coordinates, index,
+  /// enough)` says how many steps the edge's state `index` at these coordinates may make either
+  /// way with every state on the way certainly free (`valid` would find it free), at most
+  /// `enough`, or below 0 when the state itself is not proven. Proven states are counted as
+  /// checked without a test.
+  std::function<void(const Vec3& step)> begin_edge;
+  std::function<double(const double* coordinates, int index, double enough)> free_steps;
 };
 
 /// What ended a search.

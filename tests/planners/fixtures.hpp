@@ -79,6 +79,19 @@ inline std::shared_ptr<RobotModel> make_arm_robot() {
   return robot;
 }
 
+/// The competitive game's scene (examples/competitive_game/scene.json), loaded once.
+inline const Scene& game_scene() {
+  static const Scene loaded =
+      load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
+  return loaded;
+}
+
+/// Turns a static body by `yaw` about the vertical, after tilting it by `tilt` about its x axis.
+inline void turn_body(StaticBody& body, double yaw, double tilt) {
+  body.pose.linear() = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix() *
+                       Eigen::AngleAxisd(tilt, Vec3::UnitX()).toRotationMatrix();
+}
+
 /// A room 8 m x 6 m with walls, a robot at the origin facing +x, and a human in a corner.
 struct TestScene {
   std::shared_ptr<SceneModel> model;

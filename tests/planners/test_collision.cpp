@@ -186,8 +186,7 @@ TEST_CASE("the base fast path agrees with the full check at random poses among t
   // path's scan of the world must find what FCL's broadphase found.
   test::TestScene t = test::make_room();
   const int crate = t.add_body("crate", Shape::box(0.6, 0.3, 0.8), Vec3(1.0, 0.5, 0.4));
-  t.model->bodies[crate].pose.linear() = Eigen::AngleAxisd(0.7, Vec3::UnitZ()).toRotationMatrix() *
-                                         Eigen::AngleAxisd(0.3, Vec3::UnitX()).toRotationMatrix();
+  test::turn_body(t.model->bodies[crate], 0.7, 0.3);
   t.add_body("pole", Shape::cylinder(0.05, 1.2), Vec3(2.5, -1.0, 0.6));
   t.add_body("ball", Shape::sphere(0.2), Vec3(3.5, 1.0, 0.9));
   CollisionOptions padded;

@@ -13,11 +13,7 @@ using namespace selfsim;
 
 namespace {
 
-const Scene& game() {
-  static const Scene loaded =
-      load_scene(std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json");
-  return loaded;
-}
+const Scene& game() { return test::game_scene(); }
 
 double base_length(const Trajectory& trajectory) {
   double length = 0;
