@@ -122,14 +122,17 @@ class ProvingMotionValidator : public ob::DiscreteMotionValidator {
       space.interpolate(s1, s2, static_cast<double>(index) / static_cast<double>(steps), test);
       return test;
     };
-    bool free = check(state, steps, steps);
+    // A proof is worked out only as far as half the stretch the state is the middle of (the end
+    // state: half the edge): the rest of the stretch gets its own (measured: fewer instructions
+    // than proofs reaching farther, or less far).
+    bool free = check(state, steps, steps, steps / 2 + 1);
     stretches_.clear();
     if (free && steps >= 2) {
       stretches_.emplace_back(1, steps - 1);
       for (std::size_t next = 0; next < stretches_.size(); ++next) {
         const auto [first, last] = stretches_[next];
         const int middle = (first + last) / 2;
-        if (!check(state, middle, steps)) {
+        if (!check(state, middle, steps, (last - first) / 2 + 1)) {
           free = false;
           break;
         }
@@ -144,9 +147,9 @@ class ProvingMotionValidator : public ob::DiscreteMotionValidator {
 
  private:
   // The check of the edge's state `index` (of `steps`; `state(index)` makes it): counted, then
-  // proven or tested.
+  // proven, or proving its neighbours up to `enough` steps away, or tested.
   template <class State>
-  bool check(const State& state, int index, int steps) const {
+  bool check(const State& state, int index, int steps, int enough) const {
     if (!count_.spend()) return false;
     if (proven_[index]) {
       ++*count_.proven;
@@ -154,8 +157,7 @@ class ProvingMotionValidator : public ob::DiscreteMotionValidator {
     }
     const auto* s = state(index)->template as<ob::SE2StateSpace::StateType>();
     const double coordinates[3] = {s->getX(), s->getY(), s->getYaw()};
-    // No proof needs to reach past the edge's ends.
-    const double free = space_.free_steps(coordinates, index, std::max(index, steps - index));
+    const double free = space_.free_steps(coordinates, index, enough);
     if (free < 0) return space_.valid(coordinates);
     const int reach = static_cast<int>(free);  // this state and its neighbours within it are free
     const int from = std::max(1, index - reach), to = std::min(steps, index + reach);
