@@ -46,22 +46,6 @@ Applicability MotionAction::applicable_to_robot(const ActionQuery& query) const 
 
 namespace {
 
-// The hand whose arm's joints move `link` (it lies below one of them on the way up), or -1.
-int hand_moving(const RobotModel& robot, int link) {
-  for (int at = link; at >= 0;) {
-    const int joint = robot.links()[at].parent_joint;
-    if (joint < 0) return -1;
-    const int q = robot.joints()[joint].q_index;
-    for (std::size_t hand = 0; hand < robot.hands().size(); ++hand) {
-      const std::vector<int>& arm = robot.hands()[hand].arm_q_indices;
-      if (q >= 0 && std::find(arm.begin(), arm.end(), q) != arm.end())
-        return static_cast<int>(hand);
-    }
-    at = robot.joints()[joint].parent_link;
-  }
-  return -1;
-}
-
 // `first` then `second` (which starts where `first` ends), as one trajectory.
 Trajectory joined(const Trajectory& first, const Trajectory& second) {
   std::vector<TrajectoryPoint> points = first.waypoints();
@@ -112,6 +96,21 @@ void MotionAction::halt(ActionContext& context) {
   (void)context;
   follower_.clear();
   forget();
+}
+
+int hand_moving(const RobotModel& robot, int link) {
+  for (int at = link; at >= 0;) {
+    const int joint = robot.links()[at].parent_joint;
+    if (joint < 0) return -1;
+    const int q = robot.joints()[joint].q_index;
+    for (std::size_t hand = 0; hand < robot.hands().size(); ++hand) {
+      const std::vector<int>& arm = robot.hands()[hand].arm_q_indices;
+      if (q >= 0 && std::find(arm.begin(), arm.end(), q) != arm.end())
+        return static_cast<int>(hand);
+    }
+    at = robot.joints()[joint].parent_link;
+  }
+  return -1;
 }
 
 ReleasedTouch released_in_touch(const ActionQuery& query) {

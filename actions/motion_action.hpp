@@ -26,6 +26,10 @@ PortList with_motion_seed(PortList ports);
 /// context provides a motion planner.
 Applicability motion_ready(const ActionQuery& query);
 
+/// The hand whose arm's joints move `link` of `robot` (the link lies below one of them on the
+/// way up to the root), or -1.
+int hand_moving(const RobotModel& robot, int link);
+
 /// The objects at rest (held by no one) that the links moved by one arm of the acting robot
 /// touch where it stands now, grown by the planner's arm padding: what its hand has just let go
 /// of (`place` leaves the hand on it). `hand` is that arm's hand, or -1 when nothing is touched

@@ -4,6 +4,7 @@
 #include <optional>
 #include <ostream>
 
+#include "actions/motion_action.hpp"
 #include "dsl/names.hpp"
 #include "planners/collision.hpp"
 #include "planners/placement.hpp"
@@ -33,10 +34,17 @@ std::vector<StartFinding> start_findings(const Scene& scene) {
     const AgentState& state = scene.initial.agents[i];
     const CollisionWorld world(scene.model, scene.initial, static_cast<int>(i));
     const std::optional<Contact> contact = world.first_contact(state.base, state.joints);
+    // An arm on an object at rest is lifted off it before a motion (actions/motion_action.hpp).
+    const bool arm_on_object = contact && contact->other.kind == ShapeOwner::Kind::kObject &&
+                               contact->robot_part.kind == ShapeOwner::Kind::kAgent &&
+                               scene.initial.objects[contact->other.index].holder < 0 &&
+                               actions::hand_moving(*agent.robot, contact->robot_part.part) >= 0;
     if (contact) {
       findings.push_back({agent.name + " at its start: in collision: " + contact->description,
-                          at + "robot " + quoted(agent.name) + " starts in collision: " +
-                              contact->description + " (no motion can be planned from there)"});
+                          at + "robot " + quoted(agent.name) +
+                              " starts in collision: " + contact->description +
+                              (arm_on_object ? " (a motion first lifts that hand off it, if it can)"
+                                             : " (no motion can be planned from there)")});
     } else {
       findings.push_back({agent.name + " at its start: free of collision", ""});
     }

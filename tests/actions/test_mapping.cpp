@@ -11,16 +11,16 @@
 #include "planners/motion.hpp"
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
+#include "tests/support/builtin_registry.hpp"
 
 namespace selfsim {
 namespace {
 
 struct Planned {
   Planned()
-      : registry(make_registry()),
-        problem(Problem::load(std::string(SELFSIM_SOURCE_DIR) +
-                                  "/examples/competitive_game/scene.json",
-                              registry)),
+      : registry(testing::builtin_registry()),
+        problem(Problem::load(
+            std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json", registry)),
         planner(problem.scene().model, 1) {
     const GoalFile file = parse_goal_file("goals g { cylinder in robot_goal }", "test.goals");
     problem.set_goals(file.sets.front().goals, "g");
@@ -33,14 +33,9 @@ struct Planned {
     replay.add_listener(&starts);
     replay_plan(replay, plan_tree(result, registry, "p"), log, 30 * 600);
   }
-  static ActionRegistry make_registry() {
-    ActionRegistry r;
-    register_builtin_actions(r);
-    return r;
-  }
   const SceneModel& scene() const { return problem.model(); }
   int object(const std::string& id) const { return scene().find_object(id); }
-  ActionRegistry registry;
+  const ActionRegistry& registry;
   Problem problem;
   MotionPlanner planner;
   SearchResult result;

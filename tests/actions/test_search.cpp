@@ -18,6 +18,7 @@
 #include "planners/search.hpp"
 #include "planners/search_estimate.hpp"
 #include "planners/search_samples.hpp"
+#include "tests/support/builtin_registry.hpp"
 
 namespace selfsim {
 namespace {
@@ -29,17 +30,12 @@ const std::string kScene =
 struct Planning {
   explicit Planning(const std::string& goals, std::uint64_t seed = 1,
                     const std::string& scene = kScene)
-      : registry(make_registry()),
+      : registry(testing::builtin_registry()),
         problem(Problem::load(scene, registry, options(seed))),
         planner(problem.scene().model, seed) {
     const GoalFile file = parse_goal_file("goals g { " + goals + " }", "test.goals");
     problem.set_goals(file.sets.front().goals, "g");
     problem.services().provide(&planner);
-  }
-  static ActionRegistry make_registry() {
-    ActionRegistry r;
-    register_builtin_actions(r);
-    return r;
   }
   static SimulatorOptions options(std::uint64_t seed) {
     SimulatorOptions o;
@@ -54,7 +50,7 @@ struct Planning {
     o.actions = {"grab", "navigate", "place", "posture"};
     return search(problem, o);
   }
-  ActionRegistry registry;
+  const ActionRegistry& registry;
   Problem problem;
   MotionPlanner planner;
 };
@@ -232,7 +228,7 @@ TEST_CASE("budgets that count work stop the search and say so", "[search]") {
 }
 
 TEST_CASE("a search without goals, or with an unknown action type, is refused", "[search]") {
-  ActionRegistry registry = Planning::make_registry();
+  const ActionRegistry& registry = testing::builtin_registry();
   Problem problem = Problem::load(kScene, registry);
   CHECK_THROWS_AS(search(problem, SearchOptions{}), std::invalid_argument);
   Planning planning("cylinder in robot_goal");
@@ -314,7 +310,7 @@ TEST_CASE("a robot that starts facing away from the table still finds the carry"
   // towards the goal before). The game's robot turned round, at its own place.
   Scene scene = load_scene(kScene);
   scene.initial.agents[scene.model->find_agent("robot")].base.yaw = 1.5707963;
-  const ActionRegistry registry = Planning::make_registry();
+  const ActionRegistry& registry = testing::builtin_registry();
   Problem problem(std::move(scene), registry, Planning::options(1));
   const GoalFile file = parse_goal_file("goals g { cylinder in robot_goal }", "test.goals");
   problem.set_goals(file.sets.front().goals, "g");

@@ -19,6 +19,7 @@
 #include "planners/motion.hpp"
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
+#include "tests/support/builtin_registry.hpp"
 
 namespace selfsim {
 namespace {
@@ -28,17 +29,12 @@ const std::string kDir = std::string(SELFSIM_SOURCE_DIR) + "/examples/cooperativ
 // The cooperative problem with `goals` (goal-language text of one set), not yet started.
 struct Cooperative {
   explicit Cooperative(const std::string& goals)
-      : registry(make_registry()),
+      : registry(testing::builtin_registry()),
         problem(Problem::load(kDir + "scene.json", registry)),
         planner(problem.scene().model, 1) {
     const GoalFile file = parse_goal_file("goals g { " + goals + " }", "test.goals");
     problem.set_goals(file.sets.front().goals, "g");
     problem.services().provide(&planner);
-  }
-  static ActionRegistry make_registry() {
-    ActionRegistry r;
-    register_builtin_actions(r);
-    return r;
   }
   // The story replayed with the robot as the observer's root: its mind where the story ends.
   Mind story_end() const {
@@ -46,7 +42,7 @@ struct Cooperative {
     observer.replay(load_event_script(kDir + "story.events"));
     return observer.root();
   }
-  ActionRegistry registry;
+  const ActionRegistry& registry;
   Problem problem;
   MotionPlanner planner;
 };

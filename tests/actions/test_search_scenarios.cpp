@@ -18,6 +18,7 @@
 #include "planners/motion.hpp"
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
+#include "tests/support/builtin_registry.hpp"
 
 namespace selfsim {
 namespace {
@@ -37,16 +38,11 @@ const char* const kDecoy =
 // A search problem: `goals` (goal-language text of one set) on the scene file `scene`.
 struct Scenario {
   Scenario(const std::string& scene, const std::string& goals)
-      : registry(make_registry()),
+      : registry(testing::builtin_registry()),
         problem(Problem::load(scene, registry)),
         planner(problem.scene().model, 1) {
     follow(goals);
     problem.services().provide(&planner);
-  }
-  static ActionRegistry make_registry() {
-    ActionRegistry r;
-    register_builtin_actions(r);
-    return r;
   }
   void follow(const std::string& goals) {
     const GoalFile file = parse_goal_file("goals g { " + goals + " }", "test.goals");
@@ -62,7 +58,7 @@ struct Scenario {
     return search(problem, o);
   }
   ConcealingHeadings concealing_headings = ConcealingHeadings::kAuto;  ///< SearchOptions's
-  ActionRegistry registry;
+  const ActionRegistry& registry;
   Problem problem;
   MotionPlanner planner;
 };

@@ -22,6 +22,7 @@
 #include "planners/motion.hpp"
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
+#include "tests/support/builtin_registry.hpp"
 
 namespace selfsim {
 namespace {
@@ -31,7 +32,7 @@ const char* const kGoals =
 
 struct TwoHumans {
   TwoHumans()
-      : registry(make_registry()),
+      : registry(testing::builtin_registry()),
         problem(Problem::load(
             std::string(SELFSIM_SOURCE_DIR) + "/tests/data/scenes/game_two_humans.json", registry)),
         planner(problem.scene().model, 1) {
@@ -44,11 +45,6 @@ struct TwoHumans {
                             {scene.find_agent("alice"), scene.find_agent("bob")},
                             {scene.find_region("robot_goal")}}};
     problem.services().provide(&concealment);
-  }
-  static ActionRegistry make_registry() {
-    ActionRegistry r;
-    register_builtin_actions(r);
-    return r;
   }
   // `steps` simulated from the start; the simulator as it ended. `walk_top`: the highest the
   // cylinder's centre was while the robot carried it during the walk (`navigate`).
@@ -81,7 +77,7 @@ struct TwoHumans {
     const Simulator sim = run(steps);
     return all_valid_parameters(*registry.create(action), sim.action_query());
   }
-  ActionRegistry registry;
+  const ActionRegistry& registry;
   Problem problem;
   MotionPlanner planner;
   Concealment concealment;

@@ -18,6 +18,7 @@
 #include "planners/plan_report.hpp"
 #include "planners/search.hpp"
 #include "planners/search_estimate.hpp"
+#include "tests/support/builtin_registry.hpp"
 
 namespace selfsim {
 namespace {
@@ -37,18 +38,13 @@ struct Carried {
 // plan simulated again from the start with every frame kept.
 struct Variant {
   Variant(const std::string& scene, const std::string& set)
-      : registry(make_registry()),
+      : registry(testing::builtin_registry()),
         problem(Problem::load(
             std::string(SELFSIM_SOURCE_DIR) + "/tests/data/scenes/" + scene + ".json", registry)),
         planner(problem.scene().model, 1) {
     problem.load_goals(kGoals, set);
     problem.services().provide(&planner);
     result = search(problem, SearchOptions{});
-  }
-  static ActionRegistry make_registry() {
-    ActionRegistry r;
-    register_builtin_actions(r);
-    return r;
   }
   // Simulates the plan again; false when its tree did not meet the goals.
   bool replay() {
@@ -72,7 +68,7 @@ struct Variant {
     goals = sim.goals().goals();
     return met;
   }
-  ActionRegistry registry;
+  const ActionRegistry& registry;
   Problem problem;
   MotionPlanner planner;
   SearchResult result;
@@ -134,7 +130,7 @@ TEST_CASE("variant: with the human moved towards the repositories the decoy is f
 
 TEST_CASE("the estimate counts a move before the grab of an object no free hand reaches",
           "[variant]") {
-  ActionRegistry registry = Variant::make_registry();
+  const ActionRegistry& registry = testing::builtin_registry();
   Problem problem = Problem::load(
       std::string(SELFSIM_SOURCE_DIR) + "/tests/data/scenes/game_robot_turned_away.json", registry);
   problem.load_goals(kGoals, "open");  // cylinder in robot_goal
@@ -158,7 +154,7 @@ TEST_CASE("the estimate counts a move before the grab of an object no free hand 
 
 TEST_CASE("an action's world key leaves out gazes and goals and tells bases 1 cm apart",
           "[variant]") {
-  ActionRegistry registry = Variant::make_registry();
+  const ActionRegistry& registry = testing::builtin_registry();
   Problem problem = Problem::load(
       std::string(SELFSIM_SOURCE_DIR) + "/examples/competitive_game/scene.json", registry);
   const WorldState start = problem.simulator().world();
