@@ -98,6 +98,9 @@ void MotionAction::halt(ActionContext& context) {
   forget();
 }
 
+namespace {
+
+// The hand whose arm's joints move `link` (it lies below one of them on the way up), or -1.
 int hand_moving(const RobotModel& robot, int link) {
   for (int at = link; at >= 0;) {
     const int joint = robot.links()[at].parent_joint;
@@ -113,6 +116,22 @@ int hand_moving(const RobotModel& robot, int link) {
   return -1;
 }
 
+// Whether `contact` is a robot link on an object no one holds.
+bool link_on_resting_object(const WorldState& world, const Contact& contact) {
+  return contact.other.kind == ShapeOwner::Kind::kObject &&
+         contact.robot_part.kind == ShapeOwner::Kind::kAgent &&
+         world.objects[contact.other.index].holder < 0;
+}
+
+}  // namespace
+
+int arm_on_resting_object(const SceneModel& scene, const WorldState& world, int agent,
+                          const Contact& contact) {
+  const RobotModel* robot = scene.agents[agent].robot.get();
+  if (robot == nullptr || !link_on_resting_object(world, contact)) return -1;
+  return hand_moving(*robot, contact.robot_part.part);
+}
+
 ReleasedTouch released_in_touch(const ActionQuery& query) {
   const MotionPlanner* planner = motion_planner(query);
   const AgentModel& agent = query.scene->agents[query.agent];
@@ -125,10 +144,7 @@ ReleasedTouch released_in_touch(const ActionQuery& query) {
   for (std::size_t round = 0; round <= query.scene->objects.size(); ++round) {
     const CollisionWorld world(query.scene, *query.world, query.agent, options);
     const std::optional<Contact> contact = world.first_contact(state.base, state.joints);
-    if (!contact || contact->other.kind != ShapeOwner::Kind::kObject ||
-        contact->robot_part.kind != ShapeOwner::Kind::kAgent ||
-        query.world->objects[contact->other.index].holder >= 0)
-      break;
+    if (!contact || !link_on_resting_object(*query.world, *contact)) break;
     const int hand = hand_moving(*agent.robot, contact->robot_part.part);
     if (hand < 0 || (touched.hand >= 0 && hand != touched.hand)) return {};
     touched.hand = hand;

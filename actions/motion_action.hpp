@@ -11,6 +11,10 @@
 #include "planners/motion.hpp"
 #include "planners/trajectory.hpp"
 
+namespace selfsim {
+struct Contact;
+}  // namespace selfsim
+
 namespace selfsim::actions {
 
 /// The motion planner the query's services provide, or nullptr.
@@ -26,9 +30,10 @@ PortList with_motion_seed(PortList ports);
 /// context provides a motion planner.
 Applicability motion_ready(const ActionQuery& query);
 
-/// The hand whose arm's joints move `link` of `robot` (the link lies below one of them on the
-/// way up to the root), or -1.
-int hand_moving(const RobotModel& robot, int link);
+/// The hand whose arm `contact` (of robot `agent` in `world`) puts on an object at rest: a link
+/// moved by that arm's joints touching an object no one holds. -1 for any other contact.
+int arm_on_resting_object(const SceneModel& scene, const WorldState& world, int agent,
+                          const Contact& contact);
 
 /// The objects at rest (held by no one) that the links moved by one arm of the acting robot
 /// touch where it stands now, grown by the planner's arm padding: what its hand has just let go

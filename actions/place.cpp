@@ -9,6 +9,7 @@
 #include "actions/reach.hpp"
 #include "dsl/numbers.hpp"
 #include "engine/model/bodies.hpp"
+#include "planners/box_overlap.hpp"
 #include "planners/collision.hpp"
 
 namespace selfsim::actions {
@@ -29,10 +30,6 @@ double half_extent(const Shape& shape, int axis) {
   }
   return 0;
 }
-
-}  // namespace
-
-namespace {
 
 // Whether `pose` is free of the objects at rest (other than `object` itself).
 bool spot_free(const ActionQuery& query, int object, const Pose& pose) {
@@ -95,13 +92,11 @@ std::optional<Pose> resting_pose(const ActionQuery& query, int object, int regio
   if (beyond_reach(query, state.hand, first->translation() + lift) <= tolerance) return first;
   std::optional<Pose> nearest;
   double nearest_beyond = tolerance;
+  // A round region's corners are outside it: there the footprint must lie within its radius.
+  const bool round = is_round(area.shape);
+  const double footprint = std::max(half_extent(shape, 0), half_extent(shape, 1));
   for (double y : spot_offsets(area.shape, shape, 1)) {
     for (double x : spot_offsets(area.shape, shape, 0)) {
-      // A round region's corners are outside it: the footprint must lie within its radius.
-      const bool round = area.shape.kind == ShapeKind::kCylinder ||
-                         area.shape.kind == ShapeKind::kSphere ||
-                         area.shape.kind == ShapeKind::kCapsule;
-      const double footprint = std::max(half_extent(shape, 0), half_extent(shape, 1));
       if (round && std::hypot(x, y) + footprint > half_extent(area.shape, 0) + 1e-9) continue;
       const Pose pose = spot_at(area, x, y, floor);
       const double beyond = beyond_reach(query, state.hand, pose.translation() + lift);

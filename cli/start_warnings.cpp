@@ -35,10 +35,9 @@ std::vector<StartFinding> start_findings(const Scene& scene) {
     const CollisionWorld world(scene.model, scene.initial, static_cast<int>(i));
     const std::optional<Contact> contact = world.first_contact(state.base, state.joints);
     // An arm on an object at rest is lifted off it before a motion (actions/motion_action.hpp).
-    const bool arm_on_object = contact && contact->other.kind == ShapeOwner::Kind::kObject &&
-                               contact->robot_part.kind == ShapeOwner::Kind::kAgent &&
-                               scene.initial.objects[contact->other.index].holder < 0 &&
-                               actions::hand_moving(*agent.robot, contact->robot_part.part) >= 0;
+    const bool arm_on_object =
+        contact && actions::arm_on_resting_object(*scene.model, scene.initial, static_cast<int>(i),
+                                                  *contact) >= 0;
     if (contact) {
       findings.push_back({agent.name + " at its start: in collision: " + contact->description,
                           at + "robot " + quoted(agent.name) +

@@ -77,7 +77,7 @@ bool offers_concealment(const Concealment& concealment, ConcealingHeadings when,
   for (const Concealment::Secret& secret : concealment.secrets) {
     if (when == ConcealingHeadings::kOn || secret.watchers.size() >= 2) return true;
   }
-  std::optional<SightIndex> index;  // built only when some secret lies at rest
+  std::optional<SightIndex> index;  // built only when some secret is present
   for (const Concealment::Secret& secret : concealment.secrets) {
     const ObjectState& object = start.objects[secret.object];
     if (!object.present) continue;

@@ -27,6 +27,14 @@ inline bool same_bits(const Pose& a, const Pose& b) {
 inline bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.size() == b.size() && same_bits(a.data(), b.data(), std::size_t(a.size()));
 }
+/// The same placed shape, bit for bit (owner, kind, mesh, sizes, pose): whatever is computed of
+/// one is then the same for the other.
+inline bool same_bits(const PlacedShape& a, const PlacedShape& b) {
+  return a.owner == b.owner && a.shape.kind == b.shape.kind && a.shape.mesh == b.shape.mesh &&
+         same_bits(a.shape.size.data(), b.shape.size.data(), 3) &&
+         same_bits(&a.shape.radius, &b.shape.radius, 1) &&
+         same_bits(&a.shape.length, &b.shape.length, 1) && same_bits(a.pose, b.pose);
+}
 
 /// Where one agent's body is in one world state: the frames its eyes, hands and shapes are
 /// placed by. Computed once per world and frame, then read by sight, perception, expectations

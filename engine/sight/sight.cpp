@@ -90,18 +90,6 @@ inline bool slab_interval_meets(const Vec3& inverse, const Vec3& low, const Vec3
 
 }  // namespace
 
-namespace {
-
-// The same placed shape, bit for bit: what an index prepares of it is then the same too.
-bool same_placed(const PlacedShape& a, const PlacedShape& b) {
-  return a.owner == b.owner && a.shape.kind == b.shape.kind && a.shape.mesh == b.shape.mesh &&
-         same_bits(a.shape.size.data(), b.shape.size.data(), 3) &&
-         same_bits(&a.shape.radius, &b.shape.radius, 1) &&
-         same_bits(&a.shape.length, &b.shape.length, 1) && same_bits(a.pose, b.pose);
-}
-
-}  // namespace
-
 SightIndex::SightIndex(std::vector<PlacedShape> shapes) { assign(shapes, false); }
 
 void SightIndex::assign(std::vector<PlacedShape>& shapes, bool keep_same) {
@@ -115,7 +103,7 @@ void SightIndex::assign(std::vector<PlacedShape>& shapes, bool keep_same) {
   kept_.assign(count, 0);
   boxes_.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
-    if (keep_same && i < old.size() && same_placed(shapes_[i], old[i])) {
+    if (keep_same && i < old.size() && same_bits(shapes_[i], old[i])) {
       kept_[i] = 1;  // its box is still in boxes_[i], its prepared entry in old_prepared_
     } else {
       boxes_[i] = bounding_box(shapes_[i]);

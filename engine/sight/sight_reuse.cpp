@@ -25,13 +25,10 @@ void SightWorld::compare_with(SightWorld& reference) {
   for (int slot = 0; slot < owners; ++slot) {
     const int first = owner_first_[slot], count = owner_first_[slot + 1] - first;
     const int other = reference.owner_first_[slot];
-    // An owner's shapes come from the scene in a fixed order (its links, its body parts), so
-    // the same parts at the same poses, bit for bit, are the same shapes.
+    // An owner's shapes come from the scene in a fixed order (its links, its body parts).
     bool same = count == reference.owner_first_[slot + 1] - other;
     for (int k = 0; same && k < count; ++k) {
-      const PlacedShape& a = mine[by_owner_[first + k]];
-      const PlacedShape& b = theirs[reference.by_owner_[other + k]];
-      same = a.owner == b.owner && a.shape.kind == b.shape.kind && same_bits(a.pose, b.pose);
+      same = same_bits(mine[by_owner_[first + k]], theirs[reference.by_owner_[other + k]]);
     }
     if (same) continue;
     owner_changed_[slot] = 1;

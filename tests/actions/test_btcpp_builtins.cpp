@@ -74,15 +74,12 @@ TEST_CASE("a Sleep's msec is whole milliseconds from 0 to 4294967295", "[bt][xml
   CHECK(error_of("<Sleep msec=\"-5\"/>") ==
         "tree.xml:3:8: error: <Sleep> msec must be whole milliseconds from 0 to 4294967295 (it "
         "is never negative), got `-5`");
-  CHECK(error_of("<Sleep msec=\"1.5\"/>") ==
-        "tree.xml:3:8: error: <Sleep> msec must be whole milliseconds from 0 to 4294967295, got "
-        "`1.5`");
-  CHECK(error_of("<Sleep msec=\"\"/>") ==
-        "tree.xml:3:8: error: <Sleep> msec must be whole milliseconds from 0 to 4294967295, got "
-        "``");
-  CHECK(error_of("<Sleep msec=\"4294967296\"/>") ==
-        "tree.xml:3:8: error: <Sleep> msec must be whole milliseconds from 0 to 4294967295, got "
-        "`4294967296`");
+  for (const std::string msec : {"1.5", "", "4294967296"}) {  // fractional, empty, too large
+    CHECK(error_of("<Sleep msec=\"" + msec + "\"/>") ==
+          "tree.xml:3:8: error: <Sleep> msec must be whole milliseconds from 0 to 4294967295, "
+          "got `" +
+              msec + "`");
+  }
   CHECK_THAT(error_of("<Sleep msec=\"{pause}\"/>"),
              Catch::StartsWith("tree.xml:3:8: error: <Sleep> msec must be whole milliseconds") &&
                  Catch::Contains("write <wait seconds=\"{pause}\"/>"));
