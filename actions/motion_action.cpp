@@ -70,10 +70,13 @@ ActionResult MotionAction::start(ActionContext& context, const ActionParams& par
     if (!seed.ok()) return ActionResult::failure(seed.error());
     seed_ = seed.value();
   }
-  const ReleasedTouch touched = released_in_touch(context.query());
+  // The padding the motion's start will be checked with.
+  const double padding =
+      moves_base() ? planner->settings().base_padding : planner->settings().padding;
+  const ReleasedTouch touched = released_in_touch(context.query(), padding);
   if (touched.objects.empty()) return plan(context, params, *planner);
   // First off what the hand let go of; then the motion asked for, from there.
-  Expected<Trajectory> off = move_off(context.query(), touched, *planner);
+  Expected<Trajectory> off = move_off(context.query(), touched, padding, *planner);
   if (!off.ok()) return ActionResult::failure(off.error());
   WorldState lifted = *context.world;
   const TrajectoryPoint& end = off.value().waypoints().back();
@@ -132,13 +135,12 @@ int arm_on_resting_object(const SceneModel& scene, const WorldState& world, int 
   return hand_moving(*robot, contact.robot_part.part);
 }
 
-ReleasedTouch released_in_touch(const ActionQuery& query) {
-  const MotionPlanner* planner = motion_planner(query);
+ReleasedTouch released_in_touch(const ActionQuery& query, double padding) {
   const AgentModel& agent = query.scene->agents[query.agent];
-  if (planner == nullptr || agent.robot == nullptr) return {};
+  if (agent.robot == nullptr) return {};
   const AgentState& state = query.world->agents[query.agent];
   CollisionOptions options;
-  options.padding = planner->settings().padding;
+  options.padding = padding;
   ReleasedTouch touched;
   // Each found contact is left out and the check asked again: at most one round per object.
   for (std::size_t round = 0; round <= query.scene->objects.size(); ++round) {
@@ -166,7 +168,7 @@ MotionRequest MotionAction::request() const {
 }
 
 Expected<Trajectory> MotionAction::move_off(const ActionQuery& query, const ReleasedTouch& touched,
-                                            MotionPlanner& planner) const {
+                                            double padding, MotionPlanner& planner) const {
   const AgentState& state = query.world->agents[query.agent];
   const RobotHand& hand = query.scene->agents[query.agent].robot->hands()[touched.hand];
   const Vec3 grasp = grasp_point(query, touched.hand);
@@ -174,7 +176,7 @@ Expected<Trajectory> MotionAction::move_off(const ActionQuery& query, const Rele
   reach.padding = planner.settings().padding;
   reach.ignored = touched.objects;
   CollisionOptions whole;  // the end of the lift is checked against everything
-  whole.padding = planner.settings().padding;
+  whole.padding = padding;
   const CollisionWorld world(query.scene, *query.world, query.agent, whole);
   for (double lift : {0.04, 0.08, 0.12, 0.16}) {
     const Expected<std::vector<double>> arm =

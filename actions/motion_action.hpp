@@ -36,14 +36,15 @@ int arm_on_resting_object(const SceneModel& scene, const WorldState& world, int 
                           const Contact& contact);
 
 /// The objects at rest (held by no one) that the links moved by one arm of the acting robot
-/// touch where it stands now, grown by the planner's arm padding: what its hand has just let go
-/// of (`place` leaves the hand on it). `hand` is that arm's hand, or -1 when nothing is touched
-/// so (or when a second arm touches one too: then the motion's start is simply refused).
+/// touch where it stands now, its shapes grown by `padding` (that of the motion to come): what its
+/// hand has just let go of (`place` leaves the hand on it). `hand` is that arm's hand, or -1 when
+/// nothing is touched so (or when a second arm touches one too: then the motion's start is simply
+/// refused).
 struct ReleasedTouch {
   int hand = -1;
   std::vector<ShapeOwner> objects;
 };
-ReleasedTouch released_in_touch(const ActionQuery& query);
+ReleasedTouch released_in_touch(const ActionQuery& query, double padding);
 
 /// A motion action: start() takes the planner from the context and asks plan() for a motion,
 /// tick() follows it frame by frame, halt() forgets it. Derive as
@@ -72,6 +73,9 @@ class MotionAction : public Action {
   /// to do, or failure with the reason.
   virtual ActionResult plan(ActionContext& context, const ActionParams& params,
                             MotionPlanner& planner) = 0;
+  /// Whether plan() moves the base (its start is then checked with the planner's base padding,
+  /// else with the arm's); the default: no.
+  virtual bool moves_base() const { return false; }
   /// Forgets what plan() decided besides the trajectory (start and halt call it).
   virtual void forget() {}
   /// Starts following `trajectory`: what plan() returns once it has a motion.
@@ -81,9 +85,10 @@ class MotionAction : public Action {
 
  private:
   /// A motion that lifts the hand of `touched` straight up off its objects (4 to 16 cm, the end
-  /// free of everything), planned with those objects alone left out; or why there is none.
+  /// free of everything with `padding`), planned with those objects alone left out; or why
+  /// there is none.
   Expected<Trajectory> move_off(const ActionQuery& query, const ReleasedTouch& touched,
-                                MotionPlanner& planner) const;
+                                double padding, MotionPlanner& planner) const;
 
   TrajectoryFollower follower_;
   std::optional<std::uint64_t> seed_;  // the `seed` parameter of the motion being made

@@ -23,6 +23,7 @@ class Navigate : public ClonableAction<Navigate, MotionAction> {
   void valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const override;
 
  protected:
+  bool moves_base() const override { return true; }
   ActionResult plan(ActionContext& context, const ActionParams& params,
                     MotionPlanner& planner) override;
 };

@@ -14,6 +14,7 @@ class Turn : public ClonableAction<Turn, MotionAction> {
   void valid_parameters(const ActionQuery& query, const ParameterVisitor& visit) const override;
 
  protected:
+  bool moves_base() const override { return true; }
   ActionResult plan(ActionContext& context, const ActionParams& params,
                     MotionPlanner& planner) override;
 };

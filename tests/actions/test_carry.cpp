@@ -74,12 +74,14 @@ TEST_CASE("after a place, the hand that let go moves off the object it still tou
   const int cylinder = game.object("cylinder");
   REQUIRE(play(game, "grab", {{"object", "cylinder"}, {"hand", "right"}}).status ==
           bt::Status::kSuccess);
-  CHECK(actions::released_in_touch(game.query()).objects.empty());  // held: not at rest
+  CHECK(actions::released_in_touch(game.query(), game.planner->settings().padding)
+            .objects.empty());  // held: not at rest
   REQUIRE(play(game, "navigate", {{"region", "robot_goal"}}).status == bt::Status::kSuccess);
   test::Played put = play(game, "place", {{"object", "cylinder"}, {"region", "robot_goal"}});
   REQUIRE(put.status == bt::Status::kSuccess);
   // The hand rests on the cylinder it put down: that alone is left out of the next motion.
-  const actions::ReleasedTouch touched = actions::released_in_touch(game.query());
+  const actions::ReleasedTouch touched =
+      actions::released_in_touch(game.query(), game.planner->settings().padding);
   CHECK(touched.hand == game.hand("right"));
   REQUIRE(touched.objects.size() == 1);
   CHECK(touched.objects.front() == (ShapeOwner{ShapeOwner::Kind::kObject, cylinder, 0}));
@@ -109,9 +111,32 @@ TEST_CASE("after a place, the hand that let go moves off the object it still tou
     left = left || !touching;
   }
   CHECK(left);
-  CHECK(actions::released_in_touch(game.query()).objects.empty());  // clear of it at home
+  CHECK(actions::released_in_touch(game.query(), game.planner->settings().padding)
+            .objects.empty());  // clear of it at home
   CHECK(game.scene->region_at(game.world.objects[cylinder].pose.translation()) ==
         game.region("robot_goal"));  // left where it was put
   // And the robot walks away from there.
   CHECK(play(game, "navigate", {{"region", "robot_repository"}}).status == bt::Status::kSuccess);
+}
+
+TEST_CASE("a base motion's start counts what the hand touches with the base's padding") {
+  // The cylinder at rest just below the right hand (the game's start, arms at home): near
+  // enough to touch with the base motions' padding, not with the arms'. A turn lifts the hand
+  // first.
+  Game game;
+  const int cylinder = game.object("cylinder");
+  const MotionSettings& settings = game.planner->settings();
+  const Vec3 grasp = actions::grasp_point(game.query(), game.hand("right"));
+  const double arm = settings.padding, base = settings.base_padding;
+  bool found = false;
+  for (double below = 0.02; below < 0.2 && !found; below += 0.002) {
+    game.world.objects[cylinder].pose.translation() = grasp - Vec3(0, 0, below);
+    found = actions::released_in_touch(game.query(), arm).objects.empty() &&
+            !actions::released_in_touch(game.query(), base).objects.empty();
+  }
+  REQUIRE(found);
+  test::Played turn = play(game, "turn", {{"heading", "-60"}});
+  INFO(turn.reason);  // with the arms' padding: start_invalid, the hand touching the cylinder
+  CHECK(turn.status == bt::Status::kSuccess);
+  CHECK(actions::released_in_touch(game.query(), base).objects.empty());
 }
